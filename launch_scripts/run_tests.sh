@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Sets up (launch_scripts/setup.sh), then runs every test with ctest's summary visible.
+# Exits non-zero when any test fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+launch_scripts/setup.sh "$@"
+# Tests must never see a user's discovery server or profile overrides (FACTS.md traps 5, 7).
+unset ROS_DISCOVERY_SERVER FASTRTPS_DEFAULT_PROFILES_FILE BILATERAL_DDS_PROFILES
+rc=0
+colcon test --merge-install --executor sequential --event-handlers console_direct+ \
+  --return-code-on-test-failure || rc=$?
+colcon test-result --verbose --test-result-base build || rc=1
+if [ "$rc" -ne 0 ]; then
+  echo "run_tests: FAILED" >&2
+  exit 1
+fi
+echo "run_tests: all tests passed"

@@ -1,0 +1,83 @@
+// A Node is one DDS participant created from a named XML profile, with typed publishers and
+// subscribers on ROS 2-named topics. Each component process owns exactly one Node.
+#pragma once
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "bilateral_dds/qos.hpp"
+
+namespace bilateral::dds {
+
+/// Any failure to set up DDS (profile, domain, type, topic, endpoint). Executables print
+/// what() and exit non-zero: no component ever runs on a fallback configuration.
+class DdsSetupError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct NodeOptions {
+  std::string name;               // participant name, e.g. "path_generator"
+  std::string profile = "localhost";
+  std::string profiles_file;      // "" = $BILATERAL_DDS_PROFILES or the installed default
+  int domain_id = -1;             // -1 = $ROS_DOMAIN_ID or 0
+  std::string ns;                 // ROS namespace prepended to every topic
+  QosTiming timing;
+};
+
+/// The installed default profiles file (config/dds/profiles.xml).
+std::string default_profiles_file();
+/// Resolves the domain: explicit value if >= 0, else $ROS_DOMAIN_ID, else 0. Valid: 0..232.
+int resolve_domain_id(int requested);
+
+/// Counters of the DDS status events every endpoint reports (also logged when they happen).
+struct EndpointCounters {
+  std::atomic<uint64_t> matched{0};             // currently matched remote endpoints
+  std::atomic<uint64_t> incompatible_qos{0};
+  std::atomic<uint64_t> deadline_missed{0};
+  std::atomic<uint64_t> liveliness_lost{0};     // writer side: we failed to assert liveliness
+  std::atomic<uint64_t> liveliness_changed{0};  // reader side: a writer became alive/not alive
+  std::atomic<uint64_t> alive_writers{0};
+  std::atomic<uint64_t> samples{0};             // written or received
+  std::atomic<uint64_t> rejected{0};            // received samples failing validation
+  std::atomic<int> last_incompatible_policy{-1};
+};
+
+class Node {
+ public:
+  explicit Node(NodeOptions options);  // throws DdsSetupError
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  const NodeOptions& options() const { return options_; }
+  const std::string& name() const { return options_.name; }
+  int domain_id() const { return domain_id_; }
+  eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
+  eprosima::fastdds::dds::Publisher* dds_publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* dds_subscriber() const { return subscriber_; }
+
+  /// Full DDS name ("rt/ns/topic") of a ROS topic name.
+  std::string dds_topic(const std::string& ros_topic) const;
+  /// Registers the type (once) and returns the topic (created once per name).
+  eprosima::fastdds::dds::Topic* topic(const std::string& ros_topic,
+                                       eprosima::fastdds::dds::TypeSupport type);
+
+ private:
+  NodeOptions options_;
+  int domain_id_ = 0;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+};
+
+}  // namespace bilateral::dds

@@ -1,0 +1,165 @@
+// Typed publisher and subscriber on a contract topic, with status events logged and counted.
+// Modelled on the Fast DDS examples: one type, one writer or reader, nothing else.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <fastdds/dds/core/status/StatusMask.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "bilateral_dds/log.hpp"
+#include "bilateral_dds/node.hpp"
+#include "bilateral_dds/validate.hpp"
+#include "bilateral_msgs/reflection.hpp"
+
+namespace bilateral::dds {
+
+namespace detail {
+class WriterEvents : public eprosima::fastdds::dds::DataWriterListener {
+ public:
+  WriterEvents(std::string topic, EndpointCounters& c) : topic_(std::move(topic)), c_(c) {}
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& s) override;
+  void on_offered_deadline_missed(eprosima::fastdds::dds::DataWriter*,
+                                  const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& s) override;
+  void on_offered_incompatible_qos(eprosima::fastdds::dds::DataWriter*,
+                                   const eprosima::fastdds::dds::OfferedIncompatibleQosStatus& s) override;
+  void on_liveliness_lost(eprosima::fastdds::dds::DataWriter*,
+                          const eprosima::fastdds::dds::LivelinessLostStatus& s) override;
+
+ private:
+  std::string topic_;
+  EndpointCounters& c_;
+};
+
+class ReaderEvents : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  ReaderEvents(std::string topic, EndpointCounters& c, std::function<void()> on_data)
+      : topic_(std::move(topic)), c_(c), on_data_(std::move(on_data)) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override { on_data_(); }
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override;
+  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
+                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& s) override;
+  void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader*,
+                                     const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& s) override;
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& s) override;
+  void set_deadline_callback(std::function<void()> cb) { on_deadline_ = std::move(cb); }
+
+ private:
+  std::string topic_;
+  EndpointCounters& c_;
+  std::function<void()> on_data_;
+  std::function<void()> on_deadline_;
+};
+}  // namespace detail
+
+template <class T>
+class Publisher {
+ public:
+  using PubSubType = typename bilateral_msgs_reflection::Reflect<T>::PubSubType;
+
+  Publisher(Node& node, const std::string& ros_topic, QosClass qos)
+      : node_(node), name_(node.dds_topic(ros_topic)), events_(name_, counters_) {
+    auto* topic = node.topic(ros_topic, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+    writer_ = node.dds_publisher()->create_datawriter(topic, writer_qos(qos, node.options().timing),
+                                                      &events_);
+    if (writer_ == nullptr) throw DdsSetupError("cannot create writer on '" + name_ + "'");
+  }
+  ~Publisher() {
+    if (writer_ != nullptr) {
+      writer_->set_listener(nullptr);
+      node_.dds_publisher()->delete_datawriter(writer_);
+    }
+  }
+  Publisher(const Publisher&) = delete;
+  Publisher& operator=(const Publisher&) = delete;
+
+  /// Publishes a sample; returns false (and logs) when DDS refuses it.
+  bool publish(const T& sample) {
+    T copy = sample;
+    if (!writer_->write(&copy)) {
+      LOG_WARN("write on '" << name_ << "' failed");
+      return false;
+    }
+    ++counters_.samples;
+    return true;
+  }
+  const EndpointCounters& counters() const { return counters_; }
+  const std::string& dds_name() const { return name_; }
+  eprosima::fastdds::dds::DataWriter* writer() const { return writer_; }
+
+ private:
+  Node& node_;
+  std::string name_;
+  EndpointCounters counters_;
+  detail::WriterEvents events_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+template <class T>
+class Subscriber {
+ public:
+  using PubSubType = typename bilateral_msgs_reflection::Reflect<T>::PubSubType;
+  using Callback = std::function<void(const T&)>;
+
+  /// callback runs on the DDS listener thread; keep it short and thread-safe.
+  Subscriber(Node& node, const std::string& ros_topic, QosClass qos, Callback callback)
+      : node_(node),
+        name_(node.dds_topic(ros_topic)),
+        callback_(std::move(callback)),
+        events_(name_, counters_, [this] { drain(); }) {
+    auto* topic = node.topic(ros_topic, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+    reader_ = node.dds_subscriber()->create_datareader(topic, reader_qos(qos, node.options().timing),
+                                                       &events_);
+    if (reader_ == nullptr) throw DdsSetupError("cannot create reader on '" + name_ + "'");
+  }
+  ~Subscriber() {
+    if (reader_ != nullptr) {
+      reader_->set_listener(nullptr);
+      node_.dds_subscriber()->delete_datareader(reader_);
+    }
+  }
+  Subscriber(const Subscriber&) = delete;
+  Subscriber& operator=(const Subscriber&) = delete;
+
+  /// Called when the requested deadline is missed (e.g. state lost), on the listener thread.
+  void on_deadline_missed(std::function<void()> cb) { events_.set_deadline_callback(std::move(cb)); }
+  const EndpointCounters& counters() const { return counters_; }
+  const std::string& dds_name() const { return name_; }
+  eprosima::fastdds::dds::DataReader* reader() const { return reader_; }
+
+ private:
+  void drain() {
+    T sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_ != nullptr &&
+           reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      const std::string bad = find_non_finite(sample);
+      if (!bad.empty()) {
+        ++counters_.rejected;
+        LOG_WARN("rejected sample on '" << name_ << "': field '" << bad << "' is not finite ("
+                                        << counters_.rejected.load() << " rejected so far)");
+        continue;
+      }
+      ++counters_.samples;
+      callback_(sample);
+    }
+  }
+
+  Node& node_;
+  std::string name_;
+  Callback callback_;
+  EndpointCounters counters_;
+  detail::ReaderEvents events_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace bilateral::dds

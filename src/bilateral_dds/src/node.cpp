@@ -1,0 +1,107 @@
+#include "bilateral_dds/node.hpp"
+
+#include <cstdlib>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+#include "bilateral_dds/contract.hpp"
+#include "bilateral_dds/log.hpp"
+
+#ifndef BILATERAL_DDS_DEFAULT_PROFILES
+#define BILATERAL_DDS_DEFAULT_PROFILES "config/dds/profiles.xml"
+#endif
+
+namespace bilateral::dds {
+namespace fdds = eprosima::fastdds::dds;
+
+std::string default_profiles_file() {
+  const char* env = std::getenv("BILATERAL_DDS_PROFILES");
+  if (env != nullptr && *env != '\0') return env;
+  return BILATERAL_DDS_DEFAULT_PROFILES;
+}
+
+int resolve_domain_id(int requested) {
+  std::string source = "--domain";
+  std::string text = std::to_string(requested);
+  if (requested < 0) {
+    const char* env = std::getenv("ROS_DOMAIN_ID");
+    if (env == nullptr || *env == '\0') return 0;
+    source = "ROS_DOMAIN_ID";
+    text = env;
+  }
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  // DDS allows 0..232 with the default port mapping (7400 + 250 * domain must fit in 16 bits).
+  if (end == text.c_str() || *end != '\0' || v < 0 || v > 232) {
+    throw DdsSetupError("invalid domain id '" + text + "' from " + source +
+                        ": expected an integer in 0..232 (ROS 2 recommends 0..101)");
+  }
+  return static_cast<int>(v);
+}
+
+Node::Node(NodeOptions options) : options_(std::move(options)) {
+  options_.ns = normalize_namespace(options_.ns);
+  domain_id_ = resolve_domain_id(options_.domain_id);
+  const std::string file = options_.profiles_file.empty() ? default_profiles_file()
+                                                          : options_.profiles_file;
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  // Fast DDS only logs a bad profile and falls back to multicast defaults (FACTS.md trap 1):
+  // load explicitly and refuse to start on any failure.
+  if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
+    throw DdsSetupError("cannot load DDS profiles file '" + file +
+                        "' (missing, unreadable or not valid Fast DDS XML); refusing to start");
+  }
+  fdds::DomainParticipantQos pqos;
+  if (factory->get_participant_qos_from_profile(options_.profile, pqos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsSetupError("DDS profile '" + options_.profile + "' is not defined in '" + file +
+                        "' (profiles there: localhost, localhost_shm, lan, discovery_client)");
+  }
+  pqos.name(options_.name);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), pqos);
+  if (participant_ == nullptr) {
+    throw DdsSetupError("cannot create DDS participant '" + options_.name + "' with profile '" +
+                        options_.profile + "' on domain " + std::to_string(domain_id_));
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw DdsSetupError("cannot create DDS publisher/subscriber for '" + options_.name + "'");
+  }
+  LOG_DEBUG("participant '" << options_.name << "' on domain " << domain_id_ << ", profile '"
+                            << options_.profile << "'");
+}
+
+Node::~Node() {
+  if (participant_ != nullptr) {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+std::string Node::dds_topic(const std::string& ros_topic) const {
+  return dds_topic_name(options_.ns, ros_topic);
+}
+
+fdds::Topic* Node::topic(const std::string& ros_topic, fdds::TypeSupport type) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string name = dds_topic(ros_topic);
+  const std::string type_name = type.get_type_name();
+  if (participant_->find_type(type_name).empty()) {
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw DdsSetupError("cannot register type '" + type_name + "'");
+    }
+  }
+  if (auto* desc = participant_->lookup_topicdescription(name)) {
+    if (desc->get_type_name() != type_name) {
+      throw DdsSetupError("topic '" + name + "' already used with type '" + desc->get_type_name() +
+                          "', not '" + type_name + "'");
+    }
+    return static_cast<fdds::Topic*>(desc);
+  }
+  fdds::Topic* t = participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw DdsSetupError("cannot create topic '" + name + "'");
+  return t;
+}
+
+}  // namespace bilateral::dds

@@ -1,0 +1,91 @@
+#include "bilateral_dds/qos.hpp"
+
+#include <stdexcept>
+
+namespace bilateral::dds {
+namespace fdds = eprosima::fastdds::dds;
+namespace {
+eprosima::fastrtps::Duration_t to_duration(std::chrono::milliseconds ms) {
+  const auto c = ms.count();
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(c / 1000),
+                                        static_cast<uint32_t>((c % 1000) * 1000000));
+}
+
+template <class Qos>
+void apply_common(Qos& qos, QosClass q, const QosTiming& t) {
+  switch (q) {
+    case QosClass::StateStream:
+    case QosClass::CommandStream:
+      qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+      qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+      qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 1;
+      qos.deadline().period =
+          to_duration(q == QosClass::StateStream ? t.state_deadline : t.command_deadline);
+      if (q == QosClass::StateStream) {
+        qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+        qos.liveliness().lease_duration = to_duration(t.liveliness_lease);
+      }
+      break;
+    case QosClass::Latched:
+      qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+      qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+      qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 1;
+      break;
+    case QosClass::Event:
+      qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+      qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+      qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 32;
+      break;
+    case QosClass::EventKeepAll:
+      qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+      qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+      qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+      qos.resource_limits().max_samples = 256;
+      qos.resource_limits().max_instances = 1;
+      qos.resource_limits().max_samples_per_instance = 256;
+      break;
+  }
+}
+}  // namespace
+
+const char* to_string(QosClass q) {
+  switch (q) {
+    case QosClass::StateStream: return "state";
+    case QosClass::CommandStream: return "command";
+    case QosClass::Latched: return "latched";
+    case QosClass::Event: return "event";
+    case QosClass::EventKeepAll: return "event_keep_all";
+  }
+  return "?";
+}
+
+QosClass qos_class_from_string(const std::string& name) {
+  for (QosClass q : {QosClass::StateStream, QosClass::CommandStream, QosClass::Latched,
+                     QosClass::Event, QosClass::EventKeepAll}) {
+    if (name == to_string(q)) return q;
+  }
+  throw std::invalid_argument("unknown QoS class '" + name +
+                              "' (expected state, command, latched, event or event_keep_all)");
+}
+
+fdds::DataWriterQos writer_qos(QosClass q, const QosTiming& t) {
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  apply_common(qos, q, t);
+  if (q == QosClass::Latched || q == QosClass::Event || q == QosClass::EventKeepAll) {
+    qos.reliable_writer_qos().times.heartbeatPeriod = to_duration(t.heartbeat);
+  }
+  // Writers on state/command streams must never block a control loop (FACTS.md: a write on
+  // a lost carrier blocked 0.1-0.6 s): best-effort writes do not block.
+  return qos;
+}
+
+fdds::DataReaderQos reader_qos(QosClass q, const QosTiming& t) {
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  apply_common(qos, q, t);
+  return qos;
+}
+
+}  // namespace bilateral::dds
