@@ -6,6 +6,9 @@ project(bilateral_dds VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# Installed binaries find the project's libraries without sourcing setup.bash.
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/lib")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
@@ -34,7 +37,7 @@ target_compile_options(bilateral_topic PRIVATE -Wall -Wextra)
 
 include(GNUInstallDirs)
 install(TARGETS bilateral_dds EXPORT bilateral_ddsTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS bilateral_topic RUNTIME DESTINATION bin)
+install(TARGETS bilateral_topic EXPORT bilateral_ddsTargets RUNTIME DESTINATION bin)
 install(DIRECTORY include/ DESTINATION include)
 install(DIRECTORY "${CONFIG_ROOT}/dds/" DESTINATION share/bilateral_dds/dds)
 install(EXPORT bilateral_ddsTargets NAMESPACE bilateral_dds:: DESTINATION share/bilateral_dds/cmake)

@@ -25,6 +25,8 @@ void apply_common(Qos& qos, QosClass q, const QosTiming& t) {
       if (q == QosClass::StateStream) {
         qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
         qos.liveliness().lease_duration = to_duration(t.liveliness_lease);
+        // Fast DDS rejects a writer whose announcement period is not below its lease.
+        qos.liveliness().announcement_period = to_duration(t.liveliness_lease / 2);
       }
       break;
     case QosClass::Latched:
@@ -85,6 +87,9 @@ fdds::DataWriterQos writer_qos(QosClass q, const QosTiming& t) {
 fdds::DataReaderQos reader_qos(QosClass q, const QosTiming& t) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   apply_common(qos, q, t);
+  if (!t.reader_deadlines) qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
+  // Requested liveliness stays infinite: compatible with any writer's lease.
+  qos.liveliness() = fdds::LivelinessQosPolicy();
   return qos;
 }
 

@@ -11,6 +11,7 @@ Only the IDL subset used in idl/ is accepted (modules, structs, constants, primi
 strings, sequences, fixed arrays, scoped struct names); anything else is a clear error.
 
 usage: idl_reflect.py OUTPUT_HEADER IDL_ROOT IDL_FILE...
+       idl_reflect.py --msg OUTPUT_DIR IDL_ROOT IDL_FILE...   (ROS 2 .msg files, one per struct)
 """
 import os
 import re
@@ -175,7 +176,25 @@ def c_string(text):
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
 
 
+def write_msg_files(out_dir, files):
+    """Writes Name.msg for every struct: the form rosidl_generate_interfaces() takes."""
+    os.makedirs(out_dir, exist_ok=True)
+    for f in files:
+        with open(f, encoding="utf-8") as fh:
+            p = Parser(tokenize(fh.read(), f), f)
+        p.parse()
+        for name, fields in p.structs:
+            lines = [f"# Generated from {os.path.basename(f)} by idl_reflect.py; the IDL is the source of truth."]
+            lines += [f"{c[0]} {c[1]}={c[2]}" for c in p.constants.get(name, [])]
+            lines += [f"{msg_type(t)} {fn}" for fn, t in fields]
+            with open(os.path.join(out_dir, name.split("::")[-1] + ".msg"), "w", encoding="utf-8") as out:
+                out.write("\n".join(lines) + "\n")
+    return 0
+
+
 def main(argv):
+    if len(argv) >= 5 and argv[1] == "--msg":
+        return write_msg_files(argv[2], argv[4:])
     if len(argv) < 4:
         print(__doc__, file=sys.stderr)
         return 2

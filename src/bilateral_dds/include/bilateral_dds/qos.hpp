@@ -29,6 +29,10 @@ struct QosTiming {
   std::chrono::milliseconds command_deadline{200};
   // Liveliness lease of state streams: a silent writer is reported after this.
   std::chrono::milliseconds liveliness_lease{1000};
+  // Readers request a deadline only when asked: a reader deadline is incompatible with every
+  // writer that offers none (e.g. `ros2 topic pub`), so components detect stale streams with
+  // their own injected-time watchdogs instead, and writers always offer their deadline.
+  bool reader_deadlines = false;
   // Heartbeat of reliable writers: late joiners get latched samples within this (FACTS.md).
   std::chrono::milliseconds heartbeat{200};
 };

@@ -1,0 +1,51 @@
+# bilateral_tests: every test of the project, by layer (dds/, core/, components/, system/).
+# Each test binary gets its own DDS domain so parallel runs never cross-talk (FACTS.md).
+cmake_minimum_required(VERSION 3.16)
+project(bilateral_tests LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# Installed binaries find the project's libraries without sourcing setup.bash.
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/lib")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(bilateral_msgs REQUIRED)
+find_package(bilateral_dds REQUIRED)
+find_package(GTest REQUIRED)
+
+enable_testing()
+add_library(test_support STATIC support/child_process.cpp)
+target_include_directories(test_support PUBLIC support)
+
+# bilateral_add_test(NAME DOMAIN SOURCES... [LIBS ...])
+set(BILATERAL_NEXT_DOMAIN 40)
+function(bilateral_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;DEFINES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE test_support GTest::gtest_main ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE ${T_DEFINES})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300
+    ENVIRONMENT "ROS_DOMAIN_ID=${BILATERAL_NEXT_DOMAIN};BILATERAL_LOG_LEVEL=warn")
+  math(EXPR next "${BILATERAL_NEXT_DOMAIN} + 1")
+  set(BILATERAL_NEXT_DOMAIN ${next} PARENT_SCOPE)
+endfunction()
+
+set(DDS_TOOL_DEFINES
+  BILATERAL_TOPIC="$<TARGET_FILE:bilateral_dds::bilateral_topic>"
+  DDS_ECHO_PEER="$<TARGET_FILE:dds_echo_peer>")
+
+add_executable(dds_echo_peer dds/dds_echo_peer.cpp)
+target_link_libraries(dds_echo_peer PRIVATE bilateral_dds::bilateral_dds)
+
+bilateral_add_test(test_message_text SOURCES dds/test_message_text.cpp LIBS bilateral_dds::bilateral_dds)
+bilateral_add_test(test_dds_roundtrip SOURCES dds/test_dds_roundtrip.cpp
+  LIBS bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES})
+bilateral_add_test(test_dds_qos_and_discovery SOURCES dds/test_dds_qos_and_discovery.cpp
+  LIBS bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES})
+bilateral_add_test(test_dds_bad_setup SOURCES dds/test_dds_bad_setup.cpp
+  LIBS bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES})
