@@ -1,0 +1,66 @@
+// The known map: obstacles as line segments (thesis 3.1) or as an occupancy raster (ROS
+// map_server, Moving AI), with the exact obstacle distance d_obs used everywhere.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bilateral_core/geometry.hpp"
+
+namespace bilateral::core {
+
+struct Bounds {
+  Vec2 min{0, 0};
+  Vec2 max{0, 0};
+  bool contains(const Vec2& p) const {
+    return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
+  }
+};
+
+/// Occupancy raster: cell (i, j) covers [origin + i*res, origin + (i+1)*res) in x and y.
+struct Raster {
+  int width = 0;
+  int height = 0;
+  double resolution = 1.0;
+  Vec2 origin{0, 0};
+  std::vector<uint8_t> occupied;  // row-major, j * width + i; 1 = obstacle
+  bool is_occupied(int i, int j) const { return occupied[static_cast<size_t>(j) * width + i] != 0; }
+};
+
+class ObstacleMap {
+ public:
+  /// Segment map. When bounds_are_walls, the four room walls are obstacles too.
+  static ObstacleMap from_segments(std::vector<Segment> segments, Bounds bounds, double resolution,
+                                   bool bounds_are_walls);
+  /// Raster map; d_obs is the exact Euclidean distance to the nearest occupied cell (as a
+  /// square), computed by a distance transform over cell centres, plus the half-cell.
+  static ObstacleMap from_raster(Raster raster);
+
+  bool is_raster() const { return raster_.has_value(); }
+  const std::vector<Segment>& segments() const { return segments_; }
+  const std::optional<Raster>& raster() const { return raster_; }
+  const Bounds& bounds() const { return bounds_; }
+  /// Grid resolution the planner uses on this map, metres.
+  double resolution() const { return resolution_; }
+
+  /// d_obs(x): smallest Euclidean distance from p to an obstacle (0 inside one). Points outside
+  /// the bounds of a raster map are inside an obstacle.
+  double d_obs(const Vec2& p) const;
+  /// d_obs of the segment p->q (line of sight, thesis IV-A).
+  double d_obs(const Vec2& p, const Vec2& q) const;
+  /// Nearest obstacle point to p (segment maps: exact; raster maps: nearest occupied cell point).
+  Vec2 nearest_obstacle_point(const Vec2& p) const;
+  /// Nearest obstacle point ignoring obstacle `skip` (index into segments()), for double
+  /// relocation; returns the point and the index of its obstacle.
+  std::pair<Vec2, int> nearest_obstacle(const Vec2& p, int skip = -1) const;
+
+ private:
+  std::vector<Segment> segments_;
+  std::optional<Raster> raster_;
+  std::vector<float> raster_dist_;  // per cell: distance from its centre to the nearest occupied cell centre
+  Bounds bounds_;
+  double resolution_ = 0.1;
+};
+
+}  // namespace bilateral::core

@@ -1,0 +1,63 @@
+// AR.Drone-like quadrotor for simulation (replaces Gazebo + tum_simulator): commanded tilt
+// followed with a first-order lag, horizontal acceleration from tilt, linear drag, a vertical
+// speed loop, seeded coloured disturbances that grow near walls (the turbulence the thesis
+// blames for overshoot, section 3.3.5), and a collision check of the UAV's radius.
+// Deterministic for a given seed and time step.
+#pragma once
+#include <cstdint>
+#include <random>
+
+#include "bilateral_core/obstacle_map.hpp"
+#include "bilateral_core/position_controller.hpp"
+
+namespace bilateral::core {
+
+struct QuadrotorParams {
+  double euler_angle_max = 0.21;  // rad at |linear.x| = 1
+  double tau_tilt = 0.15;         // s, attitude response lag
+  double drag = 0.35;             // 1/s, linear drag
+  double vz_max = 0.7;            // m/s at linear.z = 1
+  double tau_vz = 0.3;            // s
+  double yaw_rate_max = 1.75;     // rad/s at angular.z = 1
+  double tau_yaw = 0.2;           // s
+  double uav_radius = 0.26;       // m (AR.Drone 2.0 with indoor hull: 0.52 m across)
+  double g = 9.81;
+  // Disturbance: Ornstein-Uhlenbeck acceleration per axis, standard deviation sigma (m/s^2)
+  // scaled by intensity and by (1 + wall_gain * exp(-d_obs / wall_length)).
+  double disturbance_sigma = 0.15;
+  double disturbance_tau = 0.4;   // s, correlation time
+  double disturbance_intensity = 1.0;
+  double wall_gain = 2.0;
+  double wall_length = 0.4;       // m
+  void validate() const;
+};
+
+class QuadrotorModel {
+ public:
+  QuadrotorModel(QuadrotorParams p, uint64_t seed);
+  void reset(const Eigen::Vector3d& position, double yaw = 0.0);
+  /// Advances by dt seconds under cmd; map (may be null) drives wall turbulence and collisions.
+  void step(const TwistCommand& cmd, double dt, const ObstacleMap* map);
+
+  const UavState& state() const { return s_; }
+  double pitch() const { return pitch_; }
+  double roll() const { return roll_; }
+  /// Collision: d_obs(position) < uav_radius at any step so far.
+  bool collided() const { return collisions_ > 0; }
+  int collision_count() const { return collisions_; }  // separate contact episodes
+  double min_clearance() const { return min_clearance_; }  // min d_obs(position) so far
+  const QuadrotorParams& params() const { return p_; }
+
+ private:
+  QuadrotorParams p_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  UavState s_;
+  double pitch_ = 0.0, roll_ = 0.0;
+  Vec2 disturbance_{0, 0};
+  int collisions_ = 0;
+  bool in_contact_ = false;
+  double min_clearance_ = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace bilateral::core

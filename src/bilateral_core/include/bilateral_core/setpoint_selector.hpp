@@ -1,0 +1,97 @@
+// Path executor, setpoint selection (paper IV-A): relocation of x_c onto the r_s border when
+// d_obs(x_c) < r_s (Fig. 6), line of sight to the furthest path point x_p (Algorithm 1), the
+// R_max limit on x_sp, target-reached and no-progress (help request) detection.
+// Time is injected (seconds, any epoch); nothing here reads a clock.
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "bilateral_core/obstacle_map.hpp"
+
+namespace bilateral::core {
+
+struct SetpointSelectorParams {
+  double r_max = 0.5;               // R_max: largest |x_sp - x_c|, metres
+  double target_tolerance = 0.10;   // |x_c - x_t| below which the target is reached, metres
+  double blocked_time = 2.0;        // seconds without progress before help is requested
+  double progress_epsilon = 0.05;   // metres of progress that count as progress
+  double help_repeat_period = 3.0;  // seconds between repeated help requests while blocked
+  double relocation_margin = 0.005; // x_c is relocated this far beyond the r_s border, metres
+  int max_relocations = 4;          // projection steps (1 = single, 2+ = double relocation, Fig. 6)
+  void validate() const;
+};
+
+struct SetpointOutput {
+  Vec2 x_c_measured{0, 0};  // as measured
+  Vec2 x_c{0, 0};           // after relocation
+  Vec2 x_p{0, 0};           // furthest path point in line of sight
+  Vec2 x_sp{0, 0};          // the setpoint
+  double r_s = 0.0;
+  double d_obs = 0.0;       // d_obs(x_c measured)
+  std::size_t path_index = 0;
+  bool relocated = false;
+  bool double_relocated = false;
+  bool r_max_limited = false;
+  bool target_reached = false;
+  bool blocked = false;     // no progress: help requested
+  bool hover = false;       // no path: hold position
+  bool breach = false;      // d_obs(x_c) < r_s
+};
+
+enum class SelectorEventType {
+  HelpRequested,     // blocked (first time, and again every help_repeat_period)
+  HelpCleared,       // progress again after a help request
+  BreachStarted,     // d_obs(x_c) < r_s began
+  BreachEnded,
+  TargetReached,
+};
+
+struct SelectorEvent {
+  SelectorEventType type;
+  double t;
+  Vec2 position;
+  int repeat = 0;  // HelpRequested: 0 for the first request, then 1, 2, ...
+};
+
+class SetpointSelector {
+ public:
+  SetpointSelector(const ObstacleMap& map, SetpointSelectorParams params, double r_s);
+
+  /// A new path p(x_s, x_t) (world points, start first); an empty path means hover.
+  void set_path(std::vector<Vec2> path, double t);
+  void set_r_s(double r_s, double t);
+  double r_s() const { return r_s_; }
+  bool has_path() const { return !path_.empty(); }
+
+  /// One selection step for the measured position x_c at time t.
+  SetpointOutput update(const Vec2& x_c, double t);
+  /// Events raised since the last call.
+  std::vector<SelectorEvent> take_events();
+
+  /// Relocation alone (Fig. 6): returns x_c moved onto the r_s border and the step count.
+  std::pair<Vec2, int> relocate(const Vec2& x_c) const;
+  /// Algorithm 1 alone: index of the furthest path point visible from x_c with clearance > r_s,
+  /// or nullopt.
+  std::optional<std::size_t> line_of_sight(const Vec2& x_c) const;
+  /// The R_max limit: the point on x_c -> x_p at distance R_max from x_c, or x_p if closer.
+  static Vec2 limit_r_max(const Vec2& x_c, const Vec2& x_p, double r_max, bool* limited = nullptr);
+
+ private:
+  void reset_progress(double t);
+
+  const ObstacleMap& map_;
+  SetpointSelectorParams p_;
+  double r_s_;
+  std::vector<Vec2> path_;
+  std::vector<double> remaining_;  // path length from point i to the end
+  double best_remaining_ = 0.0;
+  double last_progress_t_ = 0.0;
+  bool blocked_ = false;
+  int help_count_ = 0;
+  double last_help_t_ = 0.0;
+  bool breach_ = false;
+  bool reached_ = false;
+  std::vector<SelectorEvent> events_;
+};
+
+}  // namespace bilateral::core

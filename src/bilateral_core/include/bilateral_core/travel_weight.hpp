@@ -1,0 +1,73 @@
+// Travel weight w(x), eq. (2) of the paper, and the static per-node table the planner uses
+// (the thesis's lookup table M(X, n), section 3.3.1 "Optimization", without list searches).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "bilateral_core/obstacle_map.hpp"
+
+namespace bilateral::core {
+
+struct TravelWeightParams {
+  double r_i = 0.31;   // lowest assignable safety distance, metres
+  double r_o = 0.62;   // highest assignable safety distance, metres
+  double alpha = 49;   // scale factor, [0, 99]
+  double beta = 50;    // weight offset, [1, 99 - alpha]
+  /// Throws ParameterError naming the first parameter outside its range.
+  void validate() const;
+};
+
+/// Eq. (2): w = 1 if d_obs > r_o; beta + alpha (r_o - d_obs) / (r_o - r_i) if d_obs > r_i; else 100.
+double travel_weight(double d_obs, const TravelWeightParams& p);
+
+/// How r_s acts on the planner (paper Fig. 7).
+enum class RsMode {
+  InfluencedByRs,  // nodes with d_obs <= r_s are not traversable: the path ends at min h(X)
+  AwareOfLimits,   // default: weights of eq. (2) from r_i and r_o; r_s is the executor's business
+  IgnoringRs,      // uniform weights: the shortest path, hugging obstacles
+};
+const char* to_string(RsMode m);
+RsMode rs_mode_from_string(const std::string& s);  // "influenced", "aware", "ignoring"
+
+/// Planning grid X: node (i, j) at origin + (i, j) * resolution.
+struct Grid {
+  int nx = 0;
+  int ny = 0;
+  double resolution = 0.1;
+  Vec2 origin{0, 0};
+  Vec2 point(int i, int j) const { return origin + Vec2(i, j) * resolution; }
+  /// Nearest node to p (clamped into the grid).
+  std::pair<int, int> nearest(const Vec2& p) const;
+  int index(int i, int j) const { return j * nx + i; }
+};
+
+/// The grid of a map: segment maps put nodes on the bounds at the map resolution (a 5 m room
+/// at 0.1 m has 51 x 51 nodes, as Fig. 4); raster maps put one node at each cell centre.
+Grid grid_for(const ObstacleMap& map);
+
+/// Per-node d_obs, w(x) and traversability. Not traversable: inside an obstacle, i.e.
+/// d_obs <= blocked_radius (for segment maps at least half a diagonal step, so that no grid edge
+/// can cross a wall), or an occupied raster cell; in InfluencedByRs mode also d_obs <= r_s.
+class WeightGrid {
+ public:
+  WeightGrid(const ObstacleMap& map, const TravelWeightParams& params, RsMode mode, double r_s = 0.0,
+             bool uniform = false);
+  /// A uniform-cost grid (w = 1) from explicit traversability, for benchmarks and tests.
+  WeightGrid(Grid grid, const std::vector<uint8_t>& traversable, std::vector<float> weights = {});
+
+  const Grid& grid() const { return grid_; }
+  float w(int idx) const { return w_[idx]; }
+  bool traversable(int idx) const { return traversable_[idx] != 0; }
+  float d_obs(int idx) const { return d_obs_.empty() ? 0.f : d_obs_[idx]; }
+  double blocked_radius() const { return blocked_radius_; }
+  const std::vector<float>& weights() const { return w_; }
+
+ private:
+  Grid grid_;
+  std::vector<float> w_;
+  std::vector<float> d_obs_;
+  std::vector<uint8_t> traversable_;
+  double blocked_radius_ = 0.0;
+};
+
+}  // namespace bilateral::core

@@ -1,0 +1,194 @@
+#include "bilateral_core/obstacle_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bilateral_core/errors.hpp"
+
+namespace bilateral::core {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// 1D squared Euclidean distance transform (Felzenszwalb & Huttenlocher 2012) of f into d.
+void edt_1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v, std::vector<double>& z) {
+  const int n = static_cast<int>(f.size());
+  int k = 0;
+  v[0] = 0;
+  z[0] = -kInf;
+  z[1] = kInf;
+  for (int q = 1; q < n; ++q) {
+    if (f[q] == kInf && f[v[k]] == kInf) continue;
+    double s;
+    while (true) {
+      const int p = v[k];
+      s = ((f[q] + q * q) - (f[p] + p * p)) / (2.0 * q - 2.0 * p);
+      if (s <= z[k] && k > 0) {
+        --k;
+        continue;
+      }
+      break;
+    }
+    if (s <= z[k]) {  // k == 0 and the new parabola dominates everywhere
+      v[0] = q;
+      z[0] = -kInf;
+      z[1] = kInf;
+      continue;
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const double dq = q - v[k];
+    d[q] = f[v[k]] == kInf ? kInf : dq * dq + f[v[k]];
+  }
+}
+
+// Squared distance (in cells) from every cell centre to the nearest occupied cell centre.
+std::vector<double> squared_edt(const Raster& r) {
+  const int w = r.width, h = r.height;
+  std::vector<double> g(static_cast<size_t>(w) * h);
+  const int n = std::max(w, h);
+  std::vector<double> f(n), d(n), z(n + 1);
+  std::vector<int> v(n);
+  for (int i = 0; i < w; ++i) {  // columns
+    f.resize(h); d.resize(h);
+    for (int j = 0; j < h; ++j) f[j] = r.is_occupied(i, j) ? 0.0 : kInf;
+    edt_1d(f, d, v, z);
+    for (int j = 0; j < h; ++j) g[static_cast<size_t>(j) * w + i] = d[j];
+  }
+  for (int j = 0; j < h; ++j) {  // rows
+    f.resize(w); d.resize(w);
+    for (int i = 0; i < w; ++i) f[i] = g[static_cast<size_t>(j) * w + i];
+    edt_1d(f, d, v, z);
+    for (int i = 0; i < w; ++i) g[static_cast<size_t>(j) * w + i] = d[i];
+  }
+  return g;
+}
+
+// Distance from p to the axis-aligned box [lo, hi].
+double box_distance(const Vec2& p, const Vec2& lo, const Vec2& hi) {
+  const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
+  const double dy = std::max({lo.y() - p.y(), 0.0, p.y() - hi.y()});
+  return std::hypot(dx, dy);
+}
+}  // namespace
+
+ObstacleMap ObstacleMap::from_segments(std::vector<Segment> segments, Bounds bounds, double resolution,
+                                       bool bounds_are_walls) {
+  require_positive("resolution", resolution);
+  if (!(bounds.max.x() > bounds.min.x() && bounds.max.y() > bounds.min.y())) {
+    throw ParameterError("bounds", "max must be greater than min in x and y");
+  }
+  ObstacleMap m;
+  m.segments_ = std::move(segments);
+  if (bounds_are_walls) {
+    const Vec2 a = bounds.min, c = bounds.max, b(c.x(), a.y()), d(a.x(), c.y());
+    m.segments_.push_back({a, b});
+    m.segments_.push_back({b, c});
+    m.segments_.push_back({c, d});
+    m.segments_.push_back({d, a});
+  }
+  m.bounds_ = bounds;
+  m.resolution_ = resolution;
+  return m;
+}
+
+ObstacleMap ObstacleMap::from_raster(Raster raster) {
+  require_positive("resolution", raster.resolution);
+  if (raster.width <= 0 || raster.height <= 0 ||
+      raster.occupied.size() != static_cast<size_t>(raster.width) * raster.height) {
+    throw ParameterError("raster", "width x height must match the number of cells");
+  }
+  ObstacleMap m;
+  const auto sq = squared_edt(raster);
+  m.raster_dist_.resize(sq.size());
+  for (size_t k = 0; k < sq.size(); ++k) {
+    m.raster_dist_[k] = sq[k] == kInf ? std::numeric_limits<float>::infinity()
+                                      : static_cast<float>(std::sqrt(sq[k]) * raster.resolution);
+  }
+  m.bounds_.min = raster.origin;
+  m.bounds_.max = raster.origin + Vec2(raster.width, raster.height) * raster.resolution;
+  m.resolution_ = raster.resolution;
+  m.raster_ = std::move(raster);
+  return m;
+}
+
+double ObstacleMap::d_obs(const Vec2& p) const {
+  if (raster_) {
+    const Raster& r = *raster_;
+    if (!bounds_.contains(p)) return 0.0;
+    const int i = std::min(r.width - 1, static_cast<int>((p.x() - r.origin.x()) / r.resolution));
+    const int j = std::min(r.height - 1, static_cast<int>((p.y() - r.origin.y()) / r.resolution));
+    if (r.is_occupied(i, j)) return 0.0;
+    // Centre-to-centre distance minus half a cell: the distance to the occupied cell's edge,
+    // to within res * (sqrt(2) - 1) / 2.
+    return std::max(0.0, static_cast<double>(raster_dist_[static_cast<size_t>(j) * r.width + i]) - 0.5 * r.resolution);
+  }
+  double best = kInf;
+  for (const auto& s : segments_) best = std::min(best, distance(s, p));
+  return best;
+}
+
+double ObstacleMap::d_obs(const Vec2& p, const Vec2& q) const {
+  if (raster_) {
+    // Sample at a quarter cell: conservative to within that step.
+    const double len = (q - p).norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(len / (0.25 * raster_->resolution))));
+    double best = kInf;
+    for (int k = 0; k <= n; ++k) best = std::min(best, d_obs(p + (q - p) * (static_cast<double>(k) / n)));
+    return best;
+  }
+  const Segment path{p, q};
+  double best = kInf;
+  for (const auto& s : segments_) best = std::min(best, distance(s, path));
+  return best;
+}
+
+std::pair<Vec2, int> ObstacleMap::nearest_obstacle(const Vec2& p, int skip) const {
+  if (raster_) {
+    const Raster& r = *raster_;
+    // Search a window that surely contains the nearest occupied cell.
+    const double reach = std::min(d_obs(p) + 2.0 * r.resolution, 5.0);
+    const int ci = static_cast<int>(std::floor((p.x() - r.origin.x()) / r.resolution));
+    const int cj = static_cast<int>(std::floor((p.y() - r.origin.y()) / r.resolution));
+    const int rad = static_cast<int>(std::ceil(reach / r.resolution)) + 1;
+    double best = kInf;
+    Vec2 best_p = p;
+    for (int j = std::max(0, cj - rad); j <= std::min(r.height - 1, cj + rad); ++j) {
+      for (int i = std::max(0, ci - rad); i <= std::min(r.width - 1, ci + rad); ++i) {
+        if (!r.is_occupied(i, j)) continue;
+        const Vec2 lo = r.origin + Vec2(i, j) * r.resolution;
+        const Vec2 hi = lo + Vec2(r.resolution, r.resolution);
+        const double dist = box_distance(p, lo, hi);
+        if (dist < best) {
+          best = dist;
+          best_p = Vec2(std::clamp(p.x(), lo.x(), hi.x()), std::clamp(p.y(), lo.y(), hi.y()));
+        }
+      }
+    }
+    return {best_p, -1};
+  }
+  double best = kInf;
+  int best_i = -1;
+  Vec2 best_p = p;
+  for (int i = 0; i < static_cast<int>(segments_.size()); ++i) {
+    if (i == skip) continue;
+    const Vec2 c = closest_point(segments_[i], p);
+    const double dist = (c - p).norm();
+    if (dist < best) {
+      best = dist;
+      best_i = i;
+      best_p = c;
+    }
+  }
+  return {best_p, best_i};
+}
+
+Vec2 ObstacleMap::nearest_obstacle_point(const Vec2& p) const { return nearest_obstacle(p).first; }
+
+}  // namespace bilateral::core

@@ -1,0 +1,78 @@
+#include "bilateral_core/quadrotor_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bilateral_core/errors.hpp"
+
+namespace bilateral::core {
+
+void QuadrotorParams::validate() const {
+  require_range("euler_angle_max", euler_angle_max, 0.01, 0.52);
+  require_positive("tau_tilt", tau_tilt);
+  require_range("drag", drag, 0.0, 10.0);
+  require_positive("vz_max", vz_max);
+  require_positive("tau_vz", tau_vz);
+  require_positive("yaw_rate_max", yaw_rate_max);
+  require_positive("tau_yaw", tau_yaw);
+  require_positive("uav_radius", uav_radius);
+  require_range("disturbance_sigma", disturbance_sigma, 0.0, 10.0);
+  require_positive("disturbance_tau", disturbance_tau);
+  require_range("disturbance_intensity", disturbance_intensity, 0.0, 100.0);
+  require_range("wall_gain", wall_gain, 0.0, 100.0);
+  require_positive("wall_length", wall_length);
+}
+
+QuadrotorModel::QuadrotorModel(QuadrotorParams p, uint64_t seed) : p_(p), rng_(seed) { p_.validate(); }
+
+void QuadrotorModel::reset(const Eigen::Vector3d& position, double yaw) {
+  s_ = UavState{};
+  s_.position = position;
+  s_.yaw = yaw;
+  pitch_ = roll_ = 0.0;
+  disturbance_.setZero();
+  collisions_ = 0;
+  in_contact_ = false;
+  min_clearance_ = std::numeric_limits<double>::infinity();
+}
+
+void QuadrotorModel::step(const TwistCommand& cmd, double dt, const ObstacleMap* map) {
+  require_positive("dt", dt);
+  auto clamp1 = [](double v) { return std::clamp(std::isfinite(v) ? v : 0.0, -1.0, 1.0); };
+  const double a_lag = dt / (p_.tau_tilt + dt);  // exact-enough discrete first-order lag
+  pitch_ += (clamp1(cmd.linear_x) * p_.euler_angle_max - pitch_) * a_lag;
+  roll_ += (clamp1(cmd.linear_y) * p_.euler_angle_max - roll_) * a_lag;
+  s_.yaw_rate += (clamp1(cmd.angular_z) * p_.yaw_rate_max - s_.yaw_rate) * (dt / (p_.tau_yaw + dt));
+  s_.velocity.z() += (clamp1(cmd.linear_z) * p_.vz_max - s_.velocity.z()) * (dt / (p_.tau_vz + dt));
+
+  const double d_obs = map ? map->d_obs(s_.position.head<2>()) : std::numeric_limits<double>::infinity();
+  // Coloured disturbance, stronger near walls.
+  const double sigma = p_.disturbance_sigma * p_.disturbance_intensity *
+                       (1.0 + p_.wall_gain * std::exp(-d_obs / p_.wall_length));
+  if (sigma > 0) {
+    const double k = std::sqrt(2.0 * dt / p_.disturbance_tau);
+    disturbance_.x() += -disturbance_.x() * dt / p_.disturbance_tau + sigma * k * normal_(rng_);
+    disturbance_.y() += -disturbance_.y() * dt / p_.disturbance_tau + sigma * k * normal_(rng_);
+  } else {
+    disturbance_.setZero();
+  }
+  const double c = std::cos(s_.yaw), sn = std::sin(s_.yaw);
+  const double a_fwd = p_.g * std::tan(pitch_), a_left = p_.g * std::tan(roll_);
+  const Vec2 a(c * a_fwd - sn * a_left, sn * a_fwd + c * a_left);
+  Vec2 v = s_.velocity.head<2>();
+  v += (a - p_.drag * v + disturbance_) * dt;  // semi-implicit Euler
+  s_.velocity.head<2>() = v;
+  s_.position += s_.velocity * dt;
+  s_.position.z() = std::max(0.0, s_.position.z());
+  s_.yaw = std::remainder(s_.yaw + s_.yaw_rate * dt, 2.0 * M_PI);
+
+  if (map) {
+    const double d = map->d_obs(s_.position.head<2>());
+    min_clearance_ = std::min(min_clearance_, d);
+    const bool contact = d < p_.uav_radius;
+    if (contact && !in_contact_) ++collisions_;
+    in_contact_ = contact;
+  }
+}
+
+}  // namespace bilateral::core

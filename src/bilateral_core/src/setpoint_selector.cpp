@@ -1,0 +1,167 @@
+#include "bilateral_core/setpoint_selector.hpp"
+
+#include <cmath>
+
+#include "bilateral_core/errors.hpp"
+
+namespace bilateral::core {
+
+void SetpointSelectorParams::validate() const {
+  require_positive("r_max", r_max);
+  require_positive("target_tolerance", target_tolerance);
+  require_positive("blocked_time", blocked_time);
+  require_positive("progress_epsilon", progress_epsilon);
+  require_positive("help_repeat_period", help_repeat_period);
+  require_range("relocation_margin", relocation_margin, 0.0, 0.1);
+  require_range("max_relocations", max_relocations, 1, 16);
+}
+
+SetpointSelector::SetpointSelector(const ObstacleMap& map, SetpointSelectorParams params, double r_s)
+    : map_(map), p_(params), r_s_(r_s) {
+  p_.validate();
+  require_positive("r_s", r_s);
+}
+
+void SetpointSelector::set_path(std::vector<Vec2> path, double t) {
+  path_ = std::move(path);
+  remaining_.assign(path_.size(), 0.0);
+  for (std::size_t k = path_.size(); k-- > 1;) remaining_[k - 1] = remaining_[k] + (path_[k] - path_[k - 1]).norm();
+  reached_ = false;
+  if (blocked_) events_.push_back({SelectorEventType::HelpCleared, t, path_.empty() ? Vec2(0, 0) : path_.front(), 0});
+  blocked_ = false;
+  reset_progress(t);
+}
+
+void SetpointSelector::set_r_s(double r_s, double t) {
+  require_positive("r_s", r_s);
+  r_s_ = r_s;
+  (void)t;  // progress is judged by the motion it allows, not by the change itself
+}
+
+void SetpointSelector::reset_progress(double t) {
+  best_remaining_ = std::numeric_limits<double>::infinity();
+  last_progress_t_ = t;
+}
+
+std::pair<Vec2, int> SetpointSelector::relocate(const Vec2& x_c) const {
+  // Fig. 6: push x_c out along the normal from the nearest obstacle point onto the r_s border.
+  // A second step handles a second obstacle within r_s (double relocation, e.g. a corner).
+  Vec2 x = x_c;
+  int steps = 0;
+  int last_obstacle = -1;
+  for (int k = 0; k < p_.max_relocations; ++k) {
+    const auto [q, idx] = map_.nearest_obstacle(x);
+    Vec2 away = x - q;
+    const double d = away.norm();
+    if (d >= r_s_) break;
+    if (d < 1e-9) {
+      // On the obstacle itself: leave along the segment's normal, towards the previous x.
+      if (idx >= 0) {
+        const Segment& s = map_.segments()[idx];
+        const Vec2 t = (s.b - s.a).normalized();
+        away = Vec2(-t.y(), t.x());
+        if (away.dot(x_c - q) < 0) away = -away;
+      } else {
+        away = Vec2(1, 0);
+      }
+    } else {
+      away /= d;
+    }
+    x = q + away * (r_s_ + p_.relocation_margin);
+    ++steps;
+    last_obstacle = idx;
+  }
+  (void)last_obstacle;
+  return {x, steps};
+}
+
+std::optional<std::size_t> SetpointSelector::line_of_sight(const Vec2& x_c) const {
+  // Algorithm 1: from the end of the path backwards, the first x_{p,i} whose segment from
+  // x_c keeps d_obs > r_s.
+  for (std::size_t i = path_.size(); i-- > 0;) {
+    if (map_.d_obs(x_c, path_[i]) > r_s_) return i;
+  }
+  return std::nullopt;
+}
+
+Vec2 SetpointSelector::limit_r_max(const Vec2& x_c, const Vec2& x_p, double r_max, bool* limited) {
+  const Vec2 d = x_p - x_c;
+  const double len = d.norm();
+  if (limited) *limited = len > r_max;
+  if (len <= r_max) return x_p;
+  return x_c + d * (r_max / len);  // the point of x_c -> x_p at distance R_max from x_c
+}
+
+SetpointOutput SetpointSelector::update(const Vec2& x_c, double t) {
+  SetpointOutput out;
+  out.x_c_measured = x_c;
+  out.r_s = r_s_;
+  out.d_obs = map_.d_obs(x_c);
+  out.breach = out.d_obs < r_s_;
+  if (out.breach != breach_) {
+    events_.push_back({out.breach ? SelectorEventType::BreachStarted : SelectorEventType::BreachEnded, t, x_c, 0});
+    breach_ = out.breach;
+  }
+  const auto [x_rel, steps] = out.breach ? relocate(x_c) : std::make_pair(x_c, 0);
+  out.x_c = x_rel;
+  out.relocated = steps >= 1;
+  out.double_relocated = steps >= 2;
+  if (path_.empty()) {
+    out.hover = true;
+    out.x_p = out.x_sp = out.x_c;
+    return out;
+  }
+  // Target reached: hold the target.
+  if ((x_c - path_.back()).norm() < p_.target_tolerance) {
+    out.target_reached = true;
+    out.path_index = path_.size() - 1;
+    out.x_p = path_.back();
+    out.x_sp = limit_r_max(out.x_c, out.x_p, p_.r_max, &out.r_max_limited);
+    if (!reached_) {
+      reached_ = true;
+      events_.push_back({SelectorEventType::TargetReached, t, x_c, 0});
+      if (blocked_) events_.push_back({SelectorEventType::HelpCleared, t, x_c, 0});
+      blocked_ = false;
+    }
+    return out;
+  }
+  const auto idx = line_of_sight(out.x_c);
+  if (idx) {
+    out.path_index = *idx;
+    out.x_p = path_[*idx];
+  } else {
+    // Nothing visible with clearance r_s: hold the relocated position.
+    out.path_index = 0;
+    out.x_p = out.x_c;
+  }
+  out.x_sp = limit_r_max(out.x_c, out.x_p, p_.r_max, &out.r_max_limited);
+
+  // No-progress detection on the remaining distance |x_c - x_p| + path length after x_p.
+  const double remaining = (x_c - out.x_p).norm() + remaining_[out.path_index];
+  if (remaining < best_remaining_ - p_.progress_epsilon || best_remaining_ == std::numeric_limits<double>::infinity()) {
+    best_remaining_ = remaining;
+    last_progress_t_ = t;
+    if (blocked_) {
+      blocked_ = false;
+      events_.push_back({SelectorEventType::HelpCleared, t, x_c, 0});
+    }
+  } else if (!blocked_ && t - last_progress_t_ >= p_.blocked_time) {
+    blocked_ = true;
+    help_count_ = 0;
+    last_help_t_ = t;
+    events_.push_back({SelectorEventType::HelpRequested, t, x_c, help_count_});
+  } else if (blocked_ && t - last_help_t_ >= p_.help_repeat_period) {
+    last_help_t_ = t;
+    events_.push_back({SelectorEventType::HelpRequested, t, x_c, ++help_count_});
+  }
+  out.blocked = blocked_;
+  return out;
+}
+
+std::vector<SelectorEvent> SetpointSelector::take_events() {
+  std::vector<SelectorEvent> e;
+  e.swap(events_);
+  return e;
+}
+
+}  // namespace bilateral::core

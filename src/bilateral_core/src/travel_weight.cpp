@@ -1,0 +1,106 @@
+#include "bilateral_core/travel_weight.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bilateral_core/errors.hpp"
+
+namespace bilateral::core {
+
+void TravelWeightParams::validate() const {
+  require_positive("r_i", r_i);
+  require_positive("r_o", r_o);
+  if (!(r_o > r_i)) throw ParameterError("r_o", "must be greater than r_i");
+  require_range("alpha", alpha, 0.0, 99.0);
+  require_range("beta", beta, 1.0, 99.0 - alpha);
+}
+
+double travel_weight(double d_obs, const TravelWeightParams& p) {
+  if (d_obs > p.r_o) return 1.0;
+  if (d_obs > p.r_i) return p.beta + p.alpha * (p.r_o - d_obs) / (p.r_o - p.r_i);
+  return 100.0;
+}
+
+const char* to_string(RsMode m) {
+  switch (m) {
+    case RsMode::InfluencedByRs: return "influenced";
+    case RsMode::AwareOfLimits: return "aware";
+    case RsMode::IgnoringRs: return "ignoring";
+  }
+  return "?";
+}
+
+RsMode rs_mode_from_string(const std::string& s) {
+  if (s == "influenced") return RsMode::InfluencedByRs;
+  if (s == "aware") return RsMode::AwareOfLimits;
+  if (s == "ignoring") return RsMode::IgnoringRs;
+  throw ParameterError("rs_mode", "'" + s + "' is not one of influenced, aware, ignoring");
+}
+
+std::pair<int, int> Grid::nearest(const Vec2& p) const {
+  const Vec2 q = (p - origin) / resolution;
+  const int i = std::clamp(static_cast<int>(std::lround(q.x())), 0, nx - 1);
+  const int j = std::clamp(static_cast<int>(std::lround(q.y())), 0, ny - 1);
+  return {i, j};
+}
+
+Grid grid_for(const ObstacleMap& map) {
+  Grid g;
+  g.resolution = map.resolution();
+  if (map.is_raster()) {
+    const Raster& r = *map.raster();
+    g.nx = r.width;
+    g.ny = r.height;
+    g.origin = r.origin + Vec2(0.5, 0.5) * r.resolution;
+  } else {
+    const Vec2 ext = map.bounds().max - map.bounds().min;
+    g.nx = static_cast<int>(std::floor(ext.x() / g.resolution + 1e-9)) + 1;
+    g.ny = static_cast<int>(std::floor(ext.y() / g.resolution + 1e-9)) + 1;
+    g.origin = map.bounds().min;
+  }
+  return g;
+}
+
+WeightGrid::WeightGrid(const ObstacleMap& map, const TravelWeightParams& params, RsMode mode, double r_s,
+                       bool uniform)
+    : grid_(grid_for(map)) {
+  params.validate();
+  if (mode == RsMode::InfluencedByRs) require_range("r_s", r_s, params.r_i, params.r_o);
+  const int n = grid_.nx * grid_.ny;
+  w_.resize(n);
+  d_obs_.resize(n);
+  traversable_.resize(n);
+  // Half a diagonal step: an edge between two nodes farther than this from every segment
+  // cannot cross one (the crossing point would be within half the edge of an endpoint).
+  blocked_radius_ = map.is_raster() ? 0.0 : grid_.resolution * std::sqrt(0.5) + 1e-9;
+  const bool flat = uniform || mode == RsMode::IgnoringRs;
+  for (int j = 0; j < grid_.ny; ++j) {
+    for (int i = 0; i < grid_.nx; ++i) {
+      const int k = grid_.index(i, j);
+      const Vec2 p = grid_.point(i, j);
+      double d;
+      bool free;
+      if (map.is_raster()) {
+        free = !map.raster()->is_occupied(i, j);
+        d = map.d_obs(p);
+      } else {
+        d = map.d_obs(p);
+        free = d > blocked_radius_;
+      }
+      if (mode == RsMode::InfluencedByRs && d <= r_s) free = false;
+      d_obs_[k] = static_cast<float>(d);
+      traversable_[k] = free ? 1 : 0;
+      w_[k] = static_cast<float>(flat ? 1.0 : travel_weight(d, params));
+    }
+  }
+}
+
+WeightGrid::WeightGrid(Grid grid, const std::vector<uint8_t>& traversable, std::vector<float> weights)
+    : grid_(grid), w_(std::move(weights)), traversable_(traversable) {
+  const size_t n = static_cast<size_t>(grid_.nx) * grid_.ny;
+  if (traversable_.size() != n) throw ParameterError("traversable", "size must be nx * ny");
+  if (w_.empty()) w_.assign(n, 1.0f);
+  if (w_.size() != n) throw ParameterError("weights", "size must be nx * ny");
+}
+
+}  // namespace bilateral::core
