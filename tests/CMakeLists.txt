@@ -14,6 +14,7 @@ endif()
 
 find_package(bilateral_msgs REQUIRED)
 find_package(bilateral_dds REQUIRED)
+find_package(bilateral_core REQUIRED)
 find_package(GTest REQUIRED)
 
 enable_testing()
@@ -49,3 +50,13 @@ bilateral_add_test(test_dds_qos_and_discovery SOURCES dds/test_dds_qos_and_disco
   LIBS bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES})
 bilateral_add_test(test_dds_bad_setup SOURCES dds/test_dds_bad_setup.cpp
   LIBS bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES})
+
+# Core tests: plain C++, no processes, no DDS.
+set(MOVINGAI_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data/movingai")
+bilateral_add_test(test_astar_thesis_example SOURCES core/test_astar_thesis_example.cpp LIBS bilateral_core::bilateral_core)
+bilateral_add_test(test_movingai SOURCES core/test_movingai.cpp LIBS bilateral_core::bilateral_io
+  DEFINES MOVINGAI_DIR="${MOVINGAI_DIR}")
+bilateral_add_test(test_door_room_planning SOURCES core/test_door_room_planning.cpp LIBS bilateral_core::bilateral_core)
+bilateral_add_test(test_setpoint_selector SOURCES core/test_setpoint_selector.cpp LIBS bilateral_core::bilateral_core)
+bilateral_add_test(test_controller_and_model SOURCES core/test_controller_and_model.cpp LIBS bilateral_core::bilateral_core)
+bilateral_add_test(test_operator_logic SOURCES core/test_operator_logic.cpp LIBS bilateral_core::bilateral_core)

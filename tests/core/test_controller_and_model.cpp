@@ -1,0 +1,118 @@
+// PD controller (signs, saturation, step response in closed loop with the model) and the
+// quadrotor model (determinism, disturbance near walls, collisions).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bilateral_core/errors.hpp"
+#include "bilateral_core/position_controller.hpp"
+#include "bilateral_core/quadrotor_model.hpp"
+
+namespace core = bilateral::core;
+using core::Vec2;
+
+TEST(PositionController, SignsFollowTheArDroneConvention) {
+  core::PositionController pc({});
+  core::UavState s;
+  s.position = {0, 0, 1};
+  // Target ahead (+x, yaw 0): fly forward = positive linear.x, no sideways tilt.
+  auto c = pc.compute(Vec2(0.5, 0), s);
+  EXPECT_GT(c.linear_x, 0);
+  EXPECT_NEAR(c.linear_y, 0, 1e-12);
+  // Target to the left (+y): positive linear.y.
+  c = pc.compute(Vec2(0, 0.5), s);
+  EXPECT_GT(c.linear_y, 0);
+  // Yawed by +90 deg: +y is forward now.
+  s.yaw = M_PI / 2;
+  c = pc.compute(Vec2(0, 0.5), s);
+  EXPECT_GT(c.linear_x, 0);
+  EXPECT_NEAR(c.linear_y, 0, 1e-12);
+  // And the yaw loop turns it back (clockwise = negative angular.z).
+  EXPECT_LT(c.angular_z, 0);
+  // Below the altitude setpoint: climb.
+  s.yaw = 0;
+  s.position.z() = 0.5;
+  EXPECT_GT(pc.compute(Vec2(0, 0), s).linear_z, 0);
+  // Far targets saturate to [-1, 1].
+  s.position.z() = 1;
+  c = pc.compute(Vec2(100, -100), s);
+  EXPECT_DOUBLE_EQ(c.linear_x, 1.0);
+  EXPECT_DOUBLE_EQ(c.linear_y, -1.0);
+}
+
+TEST(PositionController, StepResponseSettlesWithBoundedOvershoot) {
+  core::PositionController pc({});
+  core::QuadrotorParams qp;
+  qp.disturbance_sigma = 0;  // the nominal response
+  core::QuadrotorModel m(qp, 1);
+  m.reset({0, 0, 1});
+  const double dt = 0.005;
+  double max_x = 0, t_reach_90 = -1;
+  for (int k = 0; k < static_cast<int>(10.0 / dt); ++k) {
+    const auto cmd = pc.compute(Vec2(1.0, 0.0), m.state());  // a 1 m step
+    m.step(cmd, dt, nullptr);
+    max_x = std::max(max_x, m.state().position.x());
+    if (t_reach_90 < 0 && m.state().position.x() >= 0.9) t_reach_90 = k * dt;
+  }
+  EXPECT_NEAR(m.state().position.x(), 1.0, 0.01) << "settles on the setpoint";
+  EXPECT_NEAR(m.state().position.y(), 0.0, 1e-9);
+  EXPECT_GT(t_reach_90, 0.5);
+  EXPECT_LT(t_reach_90, 4.0);
+  EXPECT_LT(max_x, 1.15) << "overshoot below 15 %";
+  EXPECT_GT(max_x, 1.0) << "slightly under-damped, as the thesis's controller (3.3.5)";
+}
+
+TEST(QuadrotorModel, DeterministicForSeedAndTimeStep) {
+  const auto map = core::ObstacleMap::from_segments({}, core::Bounds{{0, 0}, {5, 5}}, 0.1, true);
+  auto run = [&](uint64_t seed) {
+    core::QuadrotorModel m({}, seed);
+    m.reset({2.5, 2.5, 1});
+    core::TwistCommand cmd;
+    for (int k = 0; k < 2000; ++k) m.step(cmd, 0.005, &map);
+    return m.state().position;
+  };
+  EXPECT_EQ(run(42), run(42));
+  EXPECT_NE(run(42), run(43));
+}
+
+TEST(QuadrotorModel, DisturbanceGrowsNearWalls) {
+  const auto map = core::ObstacleMap::from_segments({}, core::Bounds{{0, 0}, {20, 20}}, 0.1, true);
+  auto spread = [&](Vec2 where) {
+    double sum2 = 0;
+    for (uint64_t seed = 1; seed <= 40; ++seed) {
+      core::QuadrotorModel m({}, seed);
+      m.reset({where.x(), where.y(), 1});
+      for (int k = 0; k < 200; ++k) m.step({}, 0.005, &map);  // 1 s free drift
+      sum2 += (m.state().position.head<2>() - where).squaredNorm();
+    }
+    return std::sqrt(sum2 / 40);
+  };
+  const double centre = spread(Vec2(10, 10)), wall = spread(Vec2(10, 0.35));
+  EXPECT_GT(wall, 1.5 * centre) << "turbulence near walls (thesis 3.3.5)";
+}
+
+TEST(QuadrotorModel, CollisionWhenCloserThanTheRadius) {
+  const auto map = core::ObstacleMap::from_segments({}, core::Bounds{{0, 0}, {5, 5}}, 0.1, true);
+  core::QuadrotorParams qp;
+  qp.disturbance_sigma = 0;
+  core::QuadrotorModel m(qp, 1);
+  m.reset({2.5, 1.0, 1});
+  core::TwistCommand back;
+  back.linear_x = -1;  // fly backwards (-x) towards the wall at x = 0
+  for (int k = 0; k < 2000 && !m.collided(); ++k) m.step(back, 0.005, &map);
+  EXPECT_TRUE(m.collided());
+  EXPECT_EQ(m.collision_count(), 1);
+  EXPECT_LT(m.min_clearance(), 0.26);
+  EXPECT_GT(m.min_clearance(), 0.2);
+}
+
+TEST(QuadrotorModel, ParametersAreValidatedByName) {
+  core::QuadrotorParams p;
+  p.tau_tilt = -1;
+  try {
+    core::QuadrotorModel m(p, 1);
+    FAIL();
+  } catch (const core::ParameterError& e) {
+    EXPECT_EQ(e.parameter(), "tau_tilt");
+  }
+}

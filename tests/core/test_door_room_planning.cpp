@@ -1,0 +1,153 @@
+// The door room of the experiment (5 x 6 m, two walls with a 0.7 m opening): the three ways
+// r_s may act on the planner (Fig. 7), the unreachable target (Fig. 4 right, III-C), d_obs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bilateral_core/astar.hpp"
+#include "bilateral_core/errors.hpp"
+
+namespace core = bilateral::core;
+using core::Vec2;
+
+namespace {
+// Walls along y = 3 from the room walls to a 0.7 m opening centred at x = 2.5.
+core::ObstacleMap door_room(double res = 0.1) {
+  core::Bounds b{{0, 0}, {5, 6}};
+  return core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}}, b, res, true);
+}
+bool passes_door(const core::PlanResult& r) {
+  for (std::size_t k = 1; k < r.points.size(); ++k) {
+    if ((r.points[k - 1].y() - 3.0) * (r.points[k].y() - 3.0) <= 0 && std::abs(r.points[k].x() - 2.5) < 0.35) return true;
+  }
+  return false;
+}
+}  // namespace
+
+TEST(DoorRoom, ObstacleDistanceIsExact) {
+  const auto m = door_room();
+  EXPECT_DOUBLE_EQ(m.d_obs(Vec2(2.5, 3.0)), 0.35);
+  EXPECT_DOUBLE_EQ(m.d_obs(Vec2(1.0, 3.4)), 0.4);
+  EXPECT_DOUBLE_EQ(m.d_obs(Vec2(0.2, 1.0)), 0.2);  // room wall
+  EXPECT_NEAR(m.d_obs(Vec2(2.5, 3.5)), std::hypot(0.35, 0.5), 1e-12);  // to the wall's end
+  EXPECT_DOUBLE_EQ(m.d_obs(Vec2(2.5, 2.0), Vec2(2.5, 4.0)), 0.35);     // straight through the door
+  EXPECT_DOUBLE_EQ(m.d_obs(Vec2(1.0, 2.0), Vec2(1.0, 4.0)), 0.0);      // through the wall
+}
+
+TEST(DoorRoom, GridMatchesFigure4) {
+  const auto m = core::ObstacleMap::from_segments({}, core::Bounds{{0, 0}, {5, 5}}, 0.1, true);
+  const core::Grid g = core::grid_for(m);
+  EXPECT_EQ(g.nx, 51);
+  EXPECT_EQ(g.ny, 51);
+}
+
+TEST(DoorRoom, AwareOfLimitsPlansThroughTheDoorCentred) {
+  const auto m = door_room();
+  const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
+  core::AStarPlanner p(wg);
+  const auto r = p.plan(Vec2(1.0, 1.0), Vec2(4.0, 5.0));
+  ASSERT_EQ(r.status, core::PlanStatus::Reached);
+  EXPECT_TRUE(passes_door(r));
+  // The alpha term centres the path in the opening.
+  for (const auto& q : r.points) {
+    if (std::abs(q.y() - 3.0) < 1e-9) EXPECT_NEAR(q.x(), 2.5, 0.051);
+  }
+  EXPECT_NEAR(r.points.front().x(), 1.0, 1e-9);
+  EXPECT_NEAR(r.points.back().y(), 5.0, 1e-9);
+}
+
+TEST(DoorRoom, InfluencedByRsEndsAtLeastHInFrontOfTheWall) {
+  const auto m = door_room();
+  const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::InfluencedByRs, 0.62);
+  core::AStarPlanner p(wg);
+  const auto r = p.plan(Vec2(1.0, 1.0), Vec2(1.0, 5.0));
+  ASSERT_EQ(r.status, core::PlanStatus::TargetRedefined);
+  EXPECT_FALSE(passes_door(r));
+  // x_{h,min}: the reachable node nearest the target, just below the r_s band of the wall.
+  const Vec2 end = r.points.back();
+  EXPECT_NEAR(end.x(), 1.0, 0.11);
+  EXPECT_LT(end.y(), 3.0 - 0.62);
+  EXPECT_GT(end.y(), 3.0 - 0.62 - 0.11);
+}
+
+TEST(DoorRoom, IgnoringRsTakesTheShortestPathAlongTheWallEnd) {
+  const auto m = door_room();
+  const core::WeightGrid aware(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
+  const core::WeightGrid ignoring(m, core::TravelWeightParams{}, core::RsMode::IgnoringRs);
+  core::AStarPlanner pa(aware), pi(ignoring);
+  const auto ra = pa.plan(Vec2(1.0, 1.0), Vec2(4.0, 5.0));
+  const auto ri = pi.plan(Vec2(1.0, 1.0), Vec2(4.0, 5.0));
+  ASSERT_EQ(ri.status, core::PlanStatus::Reached);
+  EXPECT_TRUE(passes_door(ri));
+  EXPECT_LT(ri.length_m, ra.length_m) << "ignoring r_s gives the geometrically shortest path";
+  // ... which passes closer to an obstacle than the aware path does.
+  double min_i = 1e9, min_a = 1e9;
+  for (const auto& q : ri.points) min_i = std::min(min_i, m.d_obs(q));
+  for (const auto& q : ra.points) min_a = std::min(min_a, m.d_obs(q));
+  EXPECT_LT(min_i, 0.2);
+  EXPECT_GE(min_a, 0.35 - 1e-9);
+}
+
+TEST(DoorRoom, UnreachableTargetIsRedefinedAfterExploringTheWholeGrid) {
+  // Fig. 4 right: 51 x 51 grid, target enclosed by a box; everything reachable is explored.
+  const core::Bounds b{{0, 0}, {5, 5}};
+  const auto m = core::ObstacleMap::from_segments(
+      {{{3.5, 3.5}, {4.5, 3.5}}, {{4.5, 3.5}, {4.5, 4.5}}, {{4.5, 4.5}, {3.5, 4.5}}, {{3.5, 4.5}, {3.5, 3.5}}}, b, 0.1,
+      true);
+  const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
+  core::AStarPlanner p(wg);
+  const auto r = p.plan(Vec2(0.5, 0.5), Vec2(4.0, 4.0));
+  ASSERT_EQ(r.status, core::PlanStatus::TargetRedefined);
+  std::size_t reachable = 0;
+  for (int k = 0; k < 51 * 51; ++k) reachable += wg.traversable(k) ? 1 : 0;
+  // Reachable = all traversable nodes outside the box (those inside are cut off).
+  std::size_t inside = 0;
+  for (int j = 0; j < 51; ++j)
+    for (int i = 0; i < 51; ++i)
+      if (i > 35 && i < 45 && j > 35 && j < 45 && wg.traversable(j * 51 + i)) ++inside;
+  EXPECT_EQ(r.expansions, reachable - inside);
+  // x_t := x_{h,min}: the reachable node of least h, next to the box.
+  const Vec2 end = r.points.back();
+  EXPECT_LT(m.d_obs(end), 0.2);
+  EXPECT_LT((end - Vec2(4.0, 4.0)).norm(), 0.75);
+}
+
+TEST(DoorRoom, ParametersOutsideTheirRangesAreRejectedByName) {
+  auto expect_param = [](auto fn, const std::string& name) {
+    try {
+      fn();
+      ADD_FAILURE() << "no error for " << name;
+    } catch (const core::ParameterError& e) {
+      EXPECT_EQ(e.parameter(), name) << e.what();
+    }
+  };
+  const auto m = door_room();
+  core::TravelWeightParams bad;
+  bad.alpha = 120;
+  expect_param([&] { core::WeightGrid(m, bad, core::RsMode::AwareOfLimits); }, "alpha");
+  bad = {};
+  bad.beta = 60;  // > 99 - alpha = 50
+  expect_param([&] { core::WeightGrid(m, bad, core::RsMode::AwareOfLimits); }, "beta");
+  bad = {};
+  bad.beta = 0.5;
+  expect_param([&] { core::WeightGrid(m, bad, core::RsMode::AwareOfLimits); }, "beta");
+  bad = {};
+  bad.r_o = 0.2;
+  expect_param([&] { core::WeightGrid(m, bad, core::RsMode::AwareOfLimits); }, "r_o");
+  expect_param([&] { core::WeightGrid(m, core::TravelWeightParams{}, core::RsMode::InfluencedByRs, 0.9); }, "r_s");
+  const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
+  core::AStarPlanner p(wg);
+  core::AStarOptions o;
+  o.chi = 1.5;
+  expect_param([&] { p.plan(Vec2(1, 1), Vec2(4, 5), o); }, "chi");
+  expect_param([] { core::rs_mode_from_string("sometimes"); }, "rs_mode");
+}
+
+TEST(TravelWeight, Equation2) {
+  core::TravelWeightParams p;  // r_i 0.31, r_o 0.62, alpha 49, beta 50
+  EXPECT_DOUBLE_EQ(core::travel_weight(0.7, p), 1.0);
+  EXPECT_DOUBLE_EQ(core::travel_weight(0.62, p), 50.0);  // d_obs = r_o: not "> r_o"
+  EXPECT_NEAR(core::travel_weight(0.465, p), 50.0 + 49.0 * 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(core::travel_weight(0.31, p), 100.0);
+  EXPECT_DOUBLE_EQ(core::travel_weight(0.0, p), 100.0);
+}

@@ -1,0 +1,158 @@
+// Line of sight (Algorithm 1), the R_max limit, single and double relocation (Fig. 6),
+// target reached and no-progress help requests, on small geometries with injected time.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bilateral_core/setpoint_selector.hpp"
+
+namespace core = bilateral::core;
+using core::Vec2;
+
+namespace {
+core::ObstacleMap open_room() {
+  return core::ObstacleMap::from_segments({}, core::Bounds{{0, 0}, {10, 10}}, 0.1, true);
+}
+// An L-shaped path around the corner of a wall block; wall along x = 5 from y = 0 to 5.
+core::ObstacleMap wall_room() {
+  return core::ObstacleMap::from_segments({{{5, 0}, {5, 5}}}, core::Bounds{{0, 0}, {10, 10}}, 0.1, true);
+}
+std::vector<Vec2> line(Vec2 a, Vec2 b, int n) {
+  std::vector<Vec2> out;
+  for (int k = 0; k <= n; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  return out;
+}
+}  // namespace
+
+TEST(SetpointSelector, LineOfSightPicksTheFurthestVisiblePoint) {
+  const auto map = wall_room();
+  core::SetpointSelector sel(map, {}, 0.5);
+  // Path up along x = 4, over the wall's end at (5, 6), down along x = 6.
+  std::vector<Vec2> path = line(Vec2(4, 1), Vec2(4, 6), 50);
+  auto over = line(Vec2(4, 6), Vec2(6, 6), 20);
+  path.insert(path.end(), over.begin() + 1, over.end());
+  auto down = line(Vec2(6, 6), Vec2(6, 1), 50);
+  path.insert(path.end(), down.begin() + 1, down.end());
+  sel.set_path(path, 0.0);
+  const auto idx = sel.line_of_sight(Vec2(4, 1));
+  ASSERT_TRUE(idx.has_value());
+  const Vec2 x_p = path[*idx];
+  // Furthest point whose segment from (4, 1) keeps 0.5 m from the wall end (5, 5).
+  EXPECT_GT(map.d_obs(Vec2(4, 1), x_p), 0.5);
+  ASSERT_LT(*idx + 1, path.size());
+  EXPECT_LE(map.d_obs(Vec2(4, 1), path[*idx + 1]), 0.5);
+  // The visible part of the path goes beyond the straight leg: x_p is on the top or right leg.
+  EXPECT_GT(x_p.y(), 5.4);
+}
+
+TEST(SetpointSelector, RMaxLimitPlacesTheSetpointOnTheSegmentAtRMax) {
+  bool limited = false;
+  const Vec2 x_c(1, 1), x_p(4, 5);  // |x_p - x_c| = 5
+  const Vec2 x_sp = core::SetpointSelector::limit_r_max(x_c, x_p, 0.5, &limited);
+  EXPECT_TRUE(limited);
+  EXPECT_NEAR((x_sp - x_c).norm(), 0.5, 1e-12);
+  EXPECT_NEAR(x_sp.x(), 1.3, 1e-12);  // x_c + (x_p - x_c) * R_max / |x_p - x_c|: not x_p * R_max / |...|
+  EXPECT_NEAR(x_sp.y(), 1.4, 1e-12);
+  const Vec2 near = core::SetpointSelector::limit_r_max(x_c, Vec2(1.3, 1.4), 0.5, &limited);
+  EXPECT_FALSE(limited);
+  EXPECT_EQ(near, Vec2(1.3, 1.4));
+}
+
+TEST(SetpointSelector, SingleRelocationMovesXcOntoTheBorder) {
+  const auto map = wall_room();
+  core::SetpointSelectorParams p;
+  core::SetpointSelector sel(map, p, 0.5);
+  const auto [x, steps] = sel.relocate(Vec2(4.8, 2.0));  // 0.2 m from the wall x = 5
+  EXPECT_EQ(steps, 1);
+  EXPECT_NEAR(x.x(), 5.0 - 0.5 - p.relocation_margin, 1e-12);
+  EXPECT_NEAR(x.y(), 2.0, 1e-12);
+  EXPECT_GE(map.d_obs(x), 0.5);
+}
+
+TEST(SetpointSelector, DoubleRelocationInACorner) {
+  // Corner of the room at (0, 0): 0.2 m from both walls.
+  const auto map = open_room();
+  core::SetpointSelectorParams p;
+  core::SetpointSelector sel(map, p, 0.5);
+  const auto [x, steps] = sel.relocate(Vec2(0.2, 0.3));
+  EXPECT_GE(steps, 2);
+  EXPECT_GE(map.d_obs(x), 0.5);
+  EXPECT_NEAR(x.x(), 0.5 + p.relocation_margin, 1e-9);
+  EXPECT_NEAR(x.y(), 0.5 + p.relocation_margin, 1e-9);
+  const auto out = [&] {
+    sel.set_path(line(Vec2(1, 1), Vec2(5, 5), 40), 0.0);
+    return sel.update(Vec2(0.2, 0.3), 0.0);
+  }();
+  EXPECT_TRUE(out.relocated);
+  EXPECT_TRUE(out.double_relocated);
+  EXPECT_TRUE(out.breach);
+  EXPECT_EQ(out.x_c, x);
+  EXPECT_NEAR((out.x_sp - out.x_c).norm(), 0.5, 1e-9) << "R_max from the relocated x_c";
+}
+
+TEST(SetpointSelector, ReachesTheTargetAndReportsItOnce) {
+  const auto map = open_room();
+  core::SetpointSelector sel(map, {}, 0.5);
+  sel.set_path(line(Vec2(2, 2), Vec2(6, 2), 40), 0.0);
+  auto out = sel.update(Vec2(2, 2), 0.0);
+  EXPECT_FALSE(out.target_reached);
+  EXPECT_TRUE(out.r_max_limited);
+  EXPECT_NEAR(out.x_sp.x(), 2.5, 1e-12);
+  EXPECT_EQ(out.path_index, 40u);  // open room: the whole path is visible
+  out = sel.update(Vec2(5.95, 2.0), 1.0);
+  EXPECT_TRUE(out.target_reached);
+  sel.update(Vec2(5.96, 2.0), 1.1);
+  const auto ev = sel.take_events();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].type, core::SelectorEventType::TargetReached);
+}
+
+TEST(SetpointSelector, BlockedInFrontOfANarrowDoorRequestsHelpRepeatedlyUntilRsIsLowered) {
+  // Wall along y = 3 with a 0.7 m opening centred at x = 2.5; path straight through it.
+  const auto map = core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}},
+                                                    core::Bounds{{0, 0}, {5, 6}}, 0.1, true);
+  core::SetpointSelectorParams p;  // blocked after 2 s, repeated every 3 s
+  core::SetpointSelector sel(map, p, 0.62);
+  sel.set_path(line(Vec2(2.5, 1.0), Vec2(2.5, 5.0), 40), 0.0);
+  // The UAV sits where the setpoint holds it: in front of the door, x_p stuck before it.
+  Vec2 x_c(2.5, 1.0);
+  std::vector<core::SelectorEvent> events;
+  for (int k = 0; k <= 500; ++k) {  // 10 s at 50 Hz; the UAV moves to its setpoint each tick
+    const double t = k * 0.02;
+    const auto out = sel.update(x_c, t);
+    x_c += (out.x_sp - x_c) * 0.1;
+    auto ev = sel.take_events();
+    events.insert(events.end(), ev.begin(), ev.end());
+  }
+  // It stops where the line of sight ends: the last path point 0.62 m from the wall ends.
+  EXPECT_LT(x_c.y(), 2.45) << "it must not enter the door at r_s = 0.62";
+  EXPECT_GT(map.d_obs(x_c), 0.62 - 0.01);
+  std::vector<double> help_times;
+  for (const auto& e : events)
+    if (e.type == core::SelectorEventType::HelpRequested) help_times.push_back(e.t);
+  ASSERT_GE(help_times.size(), 2u);
+  EXPECT_NEAR(help_times[1] - help_times[0], 3.0, 0.021);
+  // Lower r_s below the door's half-width (0.35): progress resumes, the help is cleared.
+  sel.set_r_s(0.338, 10.0);
+  bool cleared = false, reached = false;
+  for (int k = 0; k <= 1000 && !reached; ++k) {
+    const double t = 10.0 + k * 0.02;
+    const auto out = sel.update(x_c, t);
+    x_c += (out.x_sp - x_c) * 0.1;
+    for (const auto& e : sel.take_events()) {
+      cleared = cleared || e.type == core::SelectorEventType::HelpCleared;
+      reached = reached || e.type == core::SelectorEventType::TargetReached;
+    }
+    EXPECT_GT(map.d_obs(x_c), 0.33);
+  }
+  EXPECT_TRUE(cleared);
+  EXPECT_TRUE(reached);
+}
+
+TEST(SetpointSelector, NoPathMeansHover) {
+  const auto map = open_room();
+  core::SetpointSelector sel(map, {}, 0.5);
+  const auto out = sel.update(Vec2(3, 3), 0.0);
+  EXPECT_TRUE(out.hover);
+  EXPECT_EQ(out.x_sp, Vec2(3, 3));
+}
