@@ -56,10 +56,11 @@ TEST(PositionController, StepResponseSettlesWithBoundedOvershoot) {
   }
   EXPECT_NEAR(m.state().position.x(), 1.0, 0.01) << "settles on the setpoint";
   EXPECT_NEAR(m.state().position.y(), 0.0, 1e-9);
-  EXPECT_GT(t_reach_90, 0.5);
-  EXPECT_LT(t_reach_90, 4.0);
-  EXPECT_LT(max_x, 1.15) << "overshoot below 15 %";
-  EXPECT_GT(max_x, 1.0) << "slightly under-damped, as the thesis's controller (3.3.5)";
+  // Default gains (kp 2, kd 2.2, drag 0.35): about critically damped, so that overshoot comes
+  // from disturbances and line-of-sight jumps, not from the controller itself.
+  EXPECT_GT(t_reach_90, 1.0);
+  EXPECT_LT(t_reach_90, 3.0);
+  EXPECT_LT(max_x, 1.02) << "overshoot below 2 %";
 }
 
 TEST(QuadrotorModel, DeterministicForSeedAndTimeStep) {

@@ -87,12 +87,14 @@ TEST(SetpointSelector, DoubleRelocationInACorner) {
   EXPECT_TRUE(out.double_relocated);
   EXPECT_TRUE(out.breach);
   EXPECT_EQ(out.x_c, x);
-  EXPECT_NEAR((out.x_sp - out.x_c).norm(), 0.5, 1e-9) << "R_max from the relocated x_c";
+  EXPECT_NEAR((out.x_sp - out.x_c).norm(), p.r_max, 1e-9) << "R_max from the relocated x_c";
 }
 
 TEST(SetpointSelector, ReachesTheTargetAndReportsItOnce) {
   const auto map = open_room();
-  core::SetpointSelector sel(map, {}, 0.5);
+  core::SetpointSelectorParams p;
+  p.r_max = 0.5;
+  core::SetpointSelector sel(map, p, 0.5);
   sel.set_path(line(Vec2(2, 2), Vec2(6, 2), 40), 0.0);
   auto out = sel.update(Vec2(2, 2), 0.0);
   EXPECT_FALSE(out.target_reached);
@@ -149,10 +151,16 @@ TEST(SetpointSelector, BlockedInFrontOfANarrowDoorRequestsHelpRepeatedlyUntilRsI
   EXPECT_TRUE(reached);
 }
 
-TEST(SetpointSelector, NoPathMeansHover) {
+TEST(SetpointSelector, NoPathMeansHoldingThePositionWhereItBegan) {
   const auto map = open_room();
   core::SetpointSelector sel(map, {}, 0.5);
-  const auto out = sel.update(Vec2(3, 3), 0.0);
+  auto out = sel.update(Vec2(3, 3), 0.0);
   EXPECT_TRUE(out.hover);
   EXPECT_EQ(out.x_sp, Vec2(3, 3));
+  out = sel.update(Vec2(3.2, 3.1), 0.5);  // drifted: the setpoint stays
+  EXPECT_EQ(out.x_sp, Vec2(3, 3));
+  sel.set_path(line(Vec2(3, 3), Vec2(5, 3), 10), 1.0);
+  sel.set_path({}, 2.0);  // path withdrawn: hold where it is now
+  out = sel.update(Vec2(4, 3), 2.0);
+  EXPECT_EQ(out.x_sp, Vec2(4, 3));
 }

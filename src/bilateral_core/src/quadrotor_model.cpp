@@ -21,6 +21,7 @@ void QuadrotorParams::validate() const {
   require_range("disturbance_intensity", disturbance_intensity, 0.0, 100.0);
   require_range("wall_gain", wall_gain, 0.0, 100.0);
   require_positive("wall_length", wall_length);
+  require_range("hover_gain", hover_gain, 0.0, 20.0);
 }
 
 QuadrotorModel::QuadrotorModel(QuadrotorParams p, uint64_t seed) : p_(p), rng_(seed) { p_.validate(); }
@@ -40,8 +41,17 @@ void QuadrotorModel::step(const TwistCommand& cmd, double dt, const ObstacleMap*
   require_positive("dt", dt);
   auto clamp1 = [](double v) { return std::clamp(std::isfinite(v) ? v : 0.0, -1.0, 1.0); };
   const double a_lag = dt / (p_.tau_tilt + dt);  // exact-enough discrete first-order lag
-  pitch_ += (clamp1(cmd.linear_x) * p_.euler_angle_max - pitch_) * a_lag;
-  roll_ += (clamp1(cmd.linear_y) * p_.euler_angle_max - roll_) * a_lag;
+  double pitch_cmd = clamp1(cmd.linear_x) * p_.euler_angle_max;
+  double roll_cmd = clamp1(cmd.linear_y) * p_.euler_angle_max;
+  if (cmd.is_hover()) {
+    const double c = std::cos(s_.yaw), sn = std::sin(s_.yaw);
+    const double v_fwd = c * s_.velocity.x() + sn * s_.velocity.y();
+    const double v_left = -sn * s_.velocity.x() + c * s_.velocity.y();
+    pitch_cmd = std::clamp(std::atan(-p_.hover_gain * v_fwd / p_.g), -p_.euler_angle_max, p_.euler_angle_max);
+    roll_cmd = std::clamp(std::atan(-p_.hover_gain * v_left / p_.g), -p_.euler_angle_max, p_.euler_angle_max);
+  }
+  pitch_ += (pitch_cmd - pitch_) * a_lag;
+  roll_ += (roll_cmd - roll_) * a_lag;
   s_.yaw_rate += (clamp1(cmd.angular_z) * p_.yaw_rate_max - s_.yaw_rate) * (dt / (p_.tau_yaw + dt));
   s_.velocity.z() += (clamp1(cmd.linear_z) * p_.vz_max - s_.velocity.z()) * (dt / (p_.tau_vz + dt));
 

@@ -24,6 +24,7 @@ SetpointSelector::SetpointSelector(const ObstacleMap& map, SetpointSelectorParam
 
 void SetpointSelector::set_path(std::vector<Vec2> path, double t) {
   path_ = std::move(path);
+  hold_.reset();
   remaining_.assign(path_.size(), 0.0);
   for (std::size_t k = path_.size(); k-- > 1;) remaining_[k - 1] = remaining_[k] + (path_[k] - path_[k - 1]).norm();
   reached_ = false;
@@ -108,7 +109,8 @@ SetpointOutput SetpointSelector::update(const Vec2& x_c, double t) {
   out.double_relocated = steps >= 2;
   if (path_.empty()) {
     out.hover = true;
-    out.x_p = out.x_sp = out.x_c;
+    if (!hold_) hold_ = out.x_c;
+    out.x_p = out.x_sp = *hold_;
     return out;
   }
   // Target reached: hold the target.

@@ -26,8 +26,8 @@ struct TwistCommand {
 };
 
 struct PositionControllerParams {
-  double kp = 1.2;                // 1/s^2: desired acceleration per metre of error
-  double kd = 1.6;                // 1/s: damping per m/s of velocity
+  double kp = 2.0;                // 1/s^2: desired acceleration per metre of error
+  double kd = 2.2;                // 1/s: damping per m/s of velocity
   double euler_angle_max = 0.21;  // rad, the drone's configured maximum tilt
   double altitude = 1.0;          // elevation setpoint, metres
   double kz = 1.0;                // 1/s

@@ -22,9 +22,12 @@ struct QuadrotorParams {
   double tau_yaw = 0.2;           // s
   double uav_radius = 0.26;       // m (AR.Drone 2.0 with indoor hull: 0.52 m across)
   double g = 9.81;
+  // The AR.Drone's own hover mode (all-zero cmd_vel): it brakes on its optical-flow velocity
+  // estimate, tilt = -atan(hover_gain * v / g) in the body frame.
+  double hover_gain = 1.5;  // 1/s
   // Disturbance: Ornstein-Uhlenbeck acceleration per axis, standard deviation sigma (m/s^2)
   // scaled by intensity and by (1 + wall_gain * exp(-d_obs / wall_length)).
-  double disturbance_sigma = 0.15;
+  double disturbance_sigma = 0.04;
   double disturbance_tau = 0.4;   // s, correlation time
   double disturbance_intensity = 1.0;
   double wall_gain = 2.0;

@@ -11,7 +11,7 @@
 namespace bilateral::core {
 
 struct SetpointSelectorParams {
-  double r_max = 0.5;               // R_max: largest |x_sp - x_c|, metres
+  double r_max = 0.6;               // R_max: largest |x_sp - x_c|, metres
   double target_tolerance = 0.10;   // |x_c - x_t| below which the target is reached, metres
   double blocked_time = 2.0;        // seconds without progress before help is requested
   double progress_epsilon = 0.05;   // metres of progress that count as progress
@@ -34,7 +34,7 @@ struct SetpointOutput {
   bool r_max_limited = false;
   bool target_reached = false;
   bool blocked = false;     // no progress: help requested
-  bool hover = false;       // no path: hold position
+  bool hover = false;       // no path: hold the position where the UAV was when it got none
   bool breach = false;      // d_obs(x_c) < r_s
 };
 
@@ -91,6 +91,7 @@ class SetpointSelector {
   double last_help_t_ = 0.0;
   bool breach_ = false;
   bool reached_ = false;
+  std::optional<Vec2> hold_;  // where to hover while there is no path
   std::vector<SelectorEvent> events_;
 };
 

@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# Runs one scenario with every component as its own process and DDS participant, waits for the
+# outcome, stops everything it started (by PID) on exit or Ctrl-C, and ends with one JSON line:
+#   {"trials":N,"reached":R,"collisions":C,"min_clearance_m":D,"uav_radius_m":0.26,
+#    "help_requests":H,"operator_interventions":I,"mean_time_to_target_s":T}
+# Exit code: 0 when every trial reached its target without collision, 1 otherwise, 2 on usage.
+#
+# usage: launch_scripts/run_scenario.sh [options]
+#   --environment NAME   door (default; the thesis's experiment), corridor (environment 1),
+#                        two_doors (environment 2), unreachable (environment 3), or a .yaml path
+#   --simulation         simulated UAV and operator (default)
+#   --trials N           N random start/target pairs on opposite sides (default 1: the scenario's)
+#   --seed N             seed of trial plan and disturbances (default 1)
+#   --operator PROFILE   attentive (default), slow, absent
+#   --out DIR            output folder (default runs/<environment>-<date>)
+#   --domain ID          ROS_DOMAIN_ID for this run (default $ROS_DOMAIN_ID or 0)
+#   --profile NAME       DDS profile (default localhost)
+#   --disturbance X      disturbance intensity of the simulated UAV (default 1.0)
+#   --record, --gui, --xsens, --myo, --arduino
+#                        the thesis's launch switches for recording, the GUI and real devices;
+#                        they need the recorder/GUI and drivers, which this build does not have yet
+#   -h, --help
+set -uo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+bin="$root/install/bin"
+env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
+domain="${ROS_DOMAIN_ID:-0}"
+usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; }
+die() { echo "run_scenario: $*" >&2; exit 2; }
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --environment) env_name="${2:?--environment needs a value}"; shift ;;
+    --simulation) ;;
+    --trials) trials="${2:?}"; shift ;;
+    --seed) seed="${2:?}"; shift ;;
+    --operator) operator="${2:?}"; shift ;;
+    --out) out="${2:?}"; shift ;;
+    --domain) domain="${2:?}"; shift ;;
+    --profile) profile="${2:?}"; shift ;;
+    --disturbance) disturbance="${2:?}"; shift ;;
+    --record|--gui|--xsens|--myo|--arduino)
+      die "$1 needs components this build does not have yet (recorder/GUI: issue 7; device drivers: issues 5 and 6); run without it" ;;
+    -h|--help) usage; exit 0 ;;
+    *) die "unknown option '$1' (see --help)" ;;
+  esac
+  shift
+done
+case "$env_name" in
+  door|corridor|two_doors|unreachable) scenario="$root/config/scenarios/$env_name.yaml" ;;
+  *.yaml) scenario="$env_name"; env_name="$(basename "$env_name" .yaml)" ;;
+  *) die "unknown environment '$env_name' (door, corridor, two_doors, unreachable or a .yaml file)" ;;
+esac
+[ -f "$scenario" ] || die "scenario file '$scenario' not found"
+[[ "$trials" =~ ^[1-9][0-9]*$ ]] || die "--trials needs a positive integer"
+[[ "$seed" =~ ^[0-9]+$ ]] || die "--seed needs a non-negative integer"
+case "$operator" in attentive|slow|absent) ;; *) die "--operator must be attentive, slow or absent" ;; esac
+[ -x "$bin/mission_monitor" ] || die "components not built: run launch_scripts/setup.sh first"
+[ -n "$out" ] || out="$root/runs/$env_name-$(date +%Y%m%d-%H%M%S)-$$"
+mkdir -p "$out/logs" || die "cannot create $out"
+export ROS_DOMAIN_ID="$domain"
+unset ROS_DISCOVERY_SERVER
+
+pids=()
+cleanup() {
+  trap - EXIT INT TERM
+  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null; done
+  for pid in "${pids[@]}"; do
+    for _ in $(seq 1 30); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -KILL "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+  done
+}
+trap cleanup EXIT
+trap 'echo "run_scenario: interrupted" >&2; exit 130' INT TERM
+
+# A per-run copy of the simulator's config carries the disturbance intensity.
+uav_cfg="$out/uav_sim.yaml"
+sed "s/^\(  disturbance_intensity:\).*/\1 $disturbance/" "$root/config/components/uav_sim.yaml" > "$uav_cfg"
+
+start() {  # start NAME ARGS...: one component, logs in $out/logs/NAME.log
+  local name="$1"; shift
+  "$bin/$name" --profile "$profile" "$@" > "$out/logs/$name.log" 2>&1 &
+  pids+=("$!")
+}
+common=(--scenario "$scenario")
+echo "run_scenario: $env_name, $trials trial(s), operator $operator, domain $domain, output $out" >&2
+start uav_sim "${common[@]}" --config "$uav_cfg" --trials "$trials" --seed "$seed"
+start path_generator "${common[@]}" --config "$root/config/components/path_generator.yaml"
+start setpoint_selector "${common[@]}" --config "$root/config/components/setpoint_selector.yaml"
+start position_controller --config "$root/config/components/position_controller.yaml"
+start parameter_handler "${common[@]}" --config "$root/config/components/parameter_handler.yaml"
+start task_manager --config "$root/config/components/task_manager.yaml"
+start feedback_generator --config "$root/config/components/feedback_generator.yaml"
+start operator_sim "${common[@]}" --config "$root/config/components/operator_sim.yaml" \
+  --operator "$operator" --trials "$trials" --seed "$seed"
+monitor_args=("${common[@]}" --trials "$trials" --seed "$seed" --out "$out")
+[ "$operator" = absent ] && monitor_args+=(--expect-blocked)
+"$bin/mission_monitor" --profile "$profile" "${monitor_args[@]}" > "$out/result.json" 2> >(tee "$out/logs/mission_monitor.log" >&2) &
+monitor=$!
+pids+=("$monitor")
+wait "$monitor"
+rc=$?
+# A component that died early is an error worth seeing.
+for log in "$out"/logs/*.log; do
+  if grep -q "error:" "$log"; then echo "run_scenario: errors in $(basename "$log"):" >&2; grep "error:" "$log" | head -3 >&2; fi
+done
+[ "$rc" -eq 0 ] || echo "run_scenario: FAILED (details in $out)" >&2
+cat "$out/result.json"
+exit "$rc"

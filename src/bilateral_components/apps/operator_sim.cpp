@@ -1,0 +1,163 @@
+// operator_sim: a simulated supervisor. It sets the scenario's targets through the same topics
+// a real operator produces (hand position + fingers-spread, or a click), answers a help cue
+// after its reaction time by lowering r_s one level at a time with Myo gestures (hold a fist,
+// roll the arm), and raises r_s again once the UAV is through. Profiles: attentive, slow, absent.
+#include <atomic>
+#include <mutex>
+#include <optional>
+
+#include "bilateral_app/component.hpp"
+#include "bilateral_app/convert.hpp"
+#include "bilateral_app/params.hpp"
+#include "bilateral_app/scenario.hpp"
+#include "bilateral_core/errors.hpp"
+#include "bilateral_core/simulated_operator.hpp"
+#include "bilateral_dds/pubsub.hpp"
+#include "bilateral_io/yaml_access.hpp"
+
+namespace bd = bilateral::dds;
+namespace core = bilateral::core;
+namespace app = bilateral::app;
+namespace WC = bilateral_msgs::msg::Warning_Constants;
+namespace GC = bilateral_msgs::msg::Gesture_Constants;
+
+int main(int argc, char** argv) {
+  bd::NodeOptions opts;
+  opts.name = "operator_sim";
+  std::string config = app::default_config("operator_sim"), scenario_file = app::default_scenario();
+  std::string profile = "attentive";
+  int trials = 1, seed = 1;
+  bd::ArgParser p("operator_sim",
+                  "Simulated supervisor: targets via /operator/right_hand + /operator/gesture (or\n"
+                  "/operator/select_target), r_s via /operator/myo + /operator/gesture, in answer to\n"
+                  "/operator/haptic help cues.");
+  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
+  p.option("--scenario", "FILE", "scenario (default " + scenario_file + ")", &scenario_file);
+  p.option("--operator", "PROFILE", "attentive (default), slow or absent", &profile);
+  p.option("--trials", "N", "number of trials of the plan (default 1)", &trials);
+  p.option("--seed", "N", "seed of the trial plan (default 1)", &seed);
+  p.dds_options(&opts);
+  p.parse(argc, argv);
+  return app::run_component("operator_sim", [&] {
+    const app::Scenario sc = app::load_scenario(scenario_file);
+    const app::OperatorConfig cfg = app::operator_config(bilateral::io::YamlDoc::load(config), sc, profile);
+    const double start_delay = cfg.start_delay;
+    const double next_delay = cfg.next_target_delay;
+    const std::string& input = cfg.target_input;
+    const double myo_rate = cfg.myo_rate_hz;
+    const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
+
+    bd::Node node(opts);
+    bd::Publisher<geometry_msgs::msg::PointStamped> hand_pub(node, "/operator/right_hand", bd::QosClass::StateStream);
+    bd::Publisher<geometry_msgs::msg::PointStamped> click_pub(node, "/operator/select_target", bd::QosClass::Event);
+    bd::Publisher<bilateral_msgs::msg::MyoState> myo_pub(node, "/operator/myo", bd::QosClass::CommandStream);
+    bd::Publisher<bilateral_msgs::msg::Gesture> gesture_pub(node, "/operator/gesture", bd::QosClass::EventKeepAll);
+
+    const auto sim = std::make_unique<core::SimulatedOperator>(cfg.params);
+
+    std::mutex m;
+    // What the operator sees (GUI) and feels (armband).
+    std::optional<core::Vec2> x_c, x_p;
+    int level = sc.levels - 1;
+    bool reached = false;
+    uint8_t pose = GC::REST;
+    uint32_t gesture_number = 0;
+    std::size_t next_target = 0;
+    double next_target_t = app::mono_now() + start_delay;
+    core::Vec2 hand = plan.start.head<2>();
+    double select_t = -1;  // fingers-spread pending at this time
+
+    auto set_pose = [&](uint8_t new_pose) {  // with m held: a pose change is a gesture event
+      if (new_pose == pose) return;
+      bilateral_msgs::msg::Gesture g;
+      g.header(app::header());
+      g.gesture(new_pose);
+      g.previous(pose);
+      g.event_number(++gesture_number);
+      g.source("operator_sim");
+      pose = new_pose;
+      gesture_pub.publish(g);
+    };
+
+    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(
+        node, "/uav/setpoint", bd::QosClass::CommandStream, [&](const bilateral_msgs::msg::Setpoint& s) {
+          std::lock_guard<std::mutex> lock(m);
+          x_c = app::vec2(s.x_c_measured());
+          x_p = app::vec2(s.x_p());
+        });
+    bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(
+        node, "/uav/safety_distance", bd::QosClass::Latched, [&](const bilateral_msgs::msg::SafetyDistance& r) {
+          std::lock_guard<std::mutex> lock(m);
+          level = r.level();
+        });
+    bd::Subscriber<bilateral_msgs::msg::HapticCue> cue_sub(
+        node, "/operator/haptic", bd::QosClass::Event, [&](const bilateral_msgs::msg::HapticCue& c) {
+          std::lock_guard<std::mutex> lock(m);
+          if (c.warning_code() == WC::HELP_REQUESTED_BLOCKED) sim->on_help_cue(app::mono_now());
+        });
+    bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(
+        node, "/uav/warning", bd::QosClass::Event, [&](const bilateral_msgs::msg::Warning& w) {
+          std::lock_guard<std::mutex> lock(m);
+          if (w.code() == WC::TARGET_REACHED && w.active()) reached = true;
+        });
+
+    LOG_INFO("profile '" << profile << "', " << plan.targets.size() << " target(s), input " << input);
+    double last_myo_t = 0;
+    app::run_periodic(std::chrono::milliseconds(10), [&] {
+      std::lock_guard<std::mutex> lock(m);
+      const double t = app::mono_now();
+      // Targets, one after the other: the next one once the UAV reports the last reached.
+      if (reached) {
+        reached = false;
+        if (next_target < plan.targets.size()) next_target_t = t + next_delay;
+      }
+      if (next_target < plan.targets.size() && t >= next_target_t && select_t < 0) {
+        const core::Vec2 target = plan.targets[next_target];
+        if (input == "click") {
+          geometry_msgs::msg::PointStamped ps;
+          ps.header(app::header());
+          ps.point(app::point(target));
+          click_pub.publish(ps);
+          ++next_target;
+          next_target_t = 1e300;
+          LOG_INFO("clicked target (" << target.x() << ", " << target.y() << ")");
+        } else {
+          hand = target;  // point at it, then spread the fingers
+          select_t = t + 0.3;
+        }
+      }
+      if (select_t >= 0 && t >= select_t) {
+        set_pose(GC::FINGERS_SPREAD);
+        set_pose(GC::REST);
+        select_t = -1;
+        ++next_target;
+        next_target_t = 1e300;
+        LOG_INFO("selected target (" << hand.x() << ", " << hand.y() << ") with fingers-spread");
+      }
+      // Help: the simulated supervisor decides; its Myo inputs go out as a real Myo's would.
+      const int before = sim->interventions();
+      const core::OperatorInputs in = sim->update(t, x_c, x_p, x_c ? sc.map.d_obs(*x_c) : 0.0, level);
+      for (core::Pose g : in.gesture_events) set_pose(static_cast<uint8_t>(g));
+      if (sim->interventions() > before) LOG_INFO("fist: adjusting r_s from level " << level);
+      const int roll = in.roll;
+      // The devices stream continuously: hand at 100 Hz, Myo at its rate.
+      geometry_msgs::msg::PointStamped h;
+      h.header(app::header());
+      h.point(app::point(hand, 1.2));
+      hand_pub.publish(h);
+      if (t - last_myo_t >= 1.0 / myo_rate) {
+        last_myo_t = t;
+        bilateral_msgs::msg::MyoState s;
+        s.header(app::header());
+        s.pose(pose);
+        s.arm(bilateral_msgs::msg::MyoState_Constants::ARM_RIGHT);
+        s.unlocked(true);
+        s.roll(static_cast<uint8_t>(roll));
+        s.pitch(9);
+        s.yaw(9);
+        myo_pub.publish(s);
+      }
+    });
+    return 0;
+  });
+}

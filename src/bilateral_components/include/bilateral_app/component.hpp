@@ -1,0 +1,27 @@
+// What every component executable shares: --help, the DDS options, --config/--scenario, the
+// exit codes (0 ok, 1 runtime failure, 2 bad arguments/config/DDS setup) and the loop helper.
+#pragma once
+#include <chrono>
+#include <functional>
+#include <string>
+
+#include "bilateral_dds/args.hpp"
+#include "bilateral_dds/log.hpp"
+#include "bilateral_dds/node.hpp"
+#include "bilateral_dds/shutdown.hpp"
+
+namespace bilateral::app {
+
+/// Default path of a component's config file (config/components/NAME.yaml, installed).
+std::string default_config(const std::string& component);
+/// Default scenario (config/scenarios/door.yaml, installed).
+std::string default_scenario();
+
+/// Runs body() with the error handling every component needs: configuration and DDS setup
+/// errors print one clear line and return 2; anything else returns 1.
+int run_component(const std::string& name, const std::function<int()>& body);
+
+/// Calls tick() every period until shutdown is requested (drift-free schedule).
+void run_periodic(std::chrono::microseconds period, const std::function<void()>& tick);
+
+}  // namespace bilateral::app

@@ -1,0 +1,60 @@
+// Reading each component's parameter file (config/components/*.yaml) into the core's parameter
+// structs, in one place: the DDS components and the Monte Carlo runner use the same files and
+// therefore the same numbers. Unknown keys and out-of-range values are ConfigErrors naming the
+// file and the key.
+#pragma once
+#include <string>
+
+#include "bilateral_app/scenario.hpp"
+#include "bilateral_core/astar.hpp"
+#include "bilateral_core/position_controller.hpp"
+#include "bilateral_core/quadrotor_model.hpp"
+#include "bilateral_core/setpoint_selector.hpp"
+#include "bilateral_core/simulated_operator.hpp"
+#include "bilateral_io/yaml_access.hpp"
+
+namespace bilateral::app {
+
+struct PlannerConfig {
+  core::TravelWeightParams weights;  // r_i, r_o from the scenario
+  core::AStarOptions astar;
+  core::RsMode mode = core::RsMode::AwareOfLimits;
+  double flight_height = 1.0;
+};
+PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc);
+
+struct SelectorConfig {
+  core::SetpointSelectorParams params;
+  double rate_hz = 50;
+  double state_timeout = 0.2;
+  bool breach_warnings = true;
+};
+SelectorConfig selector_config(const io::YamlDoc& doc);
+
+struct ControllerConfig {
+  core::PositionControllerParams params;
+  double timeout = 0.2;
+  double watchdog_hz = 50;
+};
+ControllerConfig controller_config(const io::YamlDoc& doc);
+
+struct SimConfig {
+  core::QuadrotorParams model;  // uav_radius from the scenario
+  double state_rate_hz = 100;
+  double physics_rate_hz = 200;
+  double cmd_timeout = 0.3;
+};
+SimConfig sim_config(const io::YamlDoc& doc, const Scenario& sc);
+
+struct OperatorConfig {
+  core::SimulatedOperatorParams params;  // reaction_time for the chosen profile
+  double start_delay = 1.5;
+  double next_target_delay = 1.0;
+  std::string target_input = "gesture";
+  double myo_rate_hz = 10;
+  double hand_rate_hz = 100;
+};
+/// profile: attentive, slow or absent (absent: reaction_time < 0).
+OperatorConfig operator_config(const io::YamlDoc& doc, const Scenario& sc, const std::string& profile);
+
+}  // namespace bilateral::app

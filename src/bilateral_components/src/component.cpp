@@ -1,0 +1,50 @@
+#include "bilateral_app/component.hpp"
+
+#include <thread>
+
+#include "bilateral_core/errors.hpp"
+#include "bilateral_io/config_error.hpp"
+
+#ifndef BILATERAL_CONFIG_DIR
+#define BILATERAL_CONFIG_DIR "config"
+#endif
+
+namespace bilateral::app {
+
+std::string default_config(const std::string& component) {
+  return std::string(BILATERAL_CONFIG_DIR) + "/components/" + component + ".yaml";
+}
+std::string default_scenario() { return std::string(BILATERAL_CONFIG_DIR) + "/scenarios/door.yaml"; }
+
+int run_component(const std::string& name, const std::function<int()>& body) {
+  dds::set_log_identity(name);
+  dds::install_shutdown_handlers();
+  try {
+    return body();
+  } catch (const io::ConfigError& e) {
+    LOG_ERROR("configuration error: " << e.what());
+    return 2;
+  } catch (const core::ParameterError& e) {
+    LOG_ERROR("invalid parameter: " << e.what());
+    return 2;
+  } catch (const dds::DdsSetupError& e) {
+    LOG_ERROR(e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    LOG_ERROR("fatal: " << e.what());
+    return 1;
+  }
+}
+
+void run_periodic(std::chrono::microseconds period, const std::function<void()>& tick) {
+  auto next = std::chrono::steady_clock::now();
+  while (!dds::shutdown_requested()) {
+    tick();
+    next += period;
+    const auto now = std::chrono::steady_clock::now();
+    if (next < now - 10 * period) next = now;  // fell far behind (suspended): do not burst
+    std::this_thread::sleep_until(next);
+  }
+}
+
+}  // namespace bilateral::app

@@ -1,0 +1,76 @@
+#include "bilateral_app/scenario.hpp"
+
+#include <random>
+
+#include "bilateral_io/map_io.hpp"
+
+namespace bilateral::app {
+
+Scenario load_scenario(const std::string& path) {
+  const io::YamlDoc doc = io::YamlDoc::load(path);
+  doc.reject_unknown("", {"name", "map", "start", "targets", "safety_distance", "uav_radius", "trial_timeout_s",
+                          "trial_regions"});
+  Scenario s;
+  s.file = path;
+  s.name = doc.get_string("name", "unnamed");
+  if (!doc.has("map")) doc.fail("map", "missing (required)");
+  s.map = io::map_from_yaml(doc, "map");
+  const YAML::Node start = doc.at("start");
+  if (!start || !start.IsSequence() || start.size() != 3) doc.fail("start", "expected [x, y, z]");
+  const core::Vec2 xy = doc.vec2(start, "start");
+  s.start = Eigen::Vector3d(xy.x(), xy.y(), start[2].as<double>());
+  const YAML::Node targets = doc.at("targets");
+  if (!targets || !targets.IsSequence() || targets.size() == 0) doc.fail("targets", "expected a non-empty list of [x, y]");
+  for (std::size_t k = 0; k < targets.size(); ++k) s.targets.push_back(doc.vec2(targets[k], "targets[" + std::to_string(k) + "]"));
+  doc.reject_unknown("safety_distance", {"r_i", "r_o", "levels"});
+  s.r_i = doc.get_double("safety_distance.r_i", 0.31);
+  s.r_o = doc.get_double("safety_distance.r_o", 0.62);
+  s.levels = doc.get_int("safety_distance.levels", 12);
+  if (!(s.r_i > 0)) doc.fail("safety_distance.r_i", "must be positive");
+  if (!(s.r_o > s.r_i)) doc.fail("safety_distance.r_o", "must be greater than r_i");
+  if (s.levels < 2 || s.levels > 255) doc.fail("safety_distance.levels", "must be in 2..255");
+  s.uav_radius = doc.get_double("uav_radius", 0.26);
+  if (!(s.uav_radius > 0 && s.uav_radius < s.r_i)) doc.fail("uav_radius", "must be positive and below r_i");
+  s.trial_timeout_s = doc.get_double("trial_timeout_s", 60);
+  if (!(s.trial_timeout_s > 0)) doc.fail("trial_timeout_s", "must be positive");
+  if (!s.map.bounds().contains(xy)) doc.fail("start", "outside the map bounds");
+  for (std::size_t k = 0; k < s.targets.size(); ++k) {
+    if (!s.map.bounds().contains(s.targets[k])) doc.fail("targets[" + std::to_string(k) + "]", "outside the map bounds");
+  }
+  const YAML::Node regions = doc.at("trial_regions");
+  if (regions) {
+    if (!regions.IsSequence() || regions.size() != 2) doc.fail("trial_regions", "expected two regions {min, max}");
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::string key = "trial_regions[" + std::to_string(k) + "]";
+      TrialRegion r{doc.vec2(regions[k]["min"], key + ".min"), doc.vec2(regions[k]["max"], key + ".max")};
+      if (!(r.max.x() >= r.min.x() && r.max.y() >= r.min.y())) doc.fail(key, "max must not be below min");
+      s.regions.push_back(r);
+    }
+  }
+  return s;
+}
+
+TrialPlan make_trial_plan(const Scenario& s, int trials, uint64_t seed) {
+  TrialPlan plan;
+  if (trials <= 1) {
+    plan.start = s.start;
+    plan.targets = {s.targets.front()};
+    return plan;
+  }
+  if (s.regions.size() != 2) throw io::ConfigError(s.file, "trial_regions", "needed for --trials > 1");
+  std::mt19937_64 rng(seed);
+  auto draw = [&](const TrialRegion& r) {
+    std::uniform_real_distribution<double> ux(r.min.x(), r.max.x()), uy(r.min.y(), r.max.y());
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      const core::Vec2 p(ux(rng), uy(rng));
+      if (s.map.d_obs(p) > s.r_o + 0.1) return p;
+    }
+    throw io::ConfigError(s.file, "trial_regions", "no point with clearance r_o + 0.1 m in a region");
+  };
+  const core::Vec2 start = draw(s.regions[0]);
+  plan.start = Eigen::Vector3d(start.x(), start.y(), s.start.z());
+  for (int k = 0; k < trials; ++k) plan.targets.push_back(draw(s.regions[(k + 1) % 2]));
+  return plan;
+}
+
+}  // namespace bilateral::app
