@@ -16,6 +16,7 @@
 #   --domain ID          ROS_DOMAIN_ID for this run (default $ROS_DOMAIN_ID or 0)
 #   --profile NAME       DDS profile (default localhost)
 #   --disturbance X      disturbance intensity of the simulated UAV (default 1.0)
+#   --trial-timeout S    per-trial limit in seconds (default: the scenario's trial_timeout_s)
 #   --record, --gui, --xsens, --myo, --arduino
 #                        the thesis's launch switches for recording, the GUI and real devices;
 #                        they need the recorder/GUI and drivers, which this build does not have yet
@@ -23,7 +24,7 @@
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/install/bin"
-env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
+trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
 usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
@@ -38,6 +39,7 @@ while [ $# -gt 0 ]; do
     --domain) domain="${2:?}"; shift ;;
     --profile) profile="${2:?}"; shift ;;
     --disturbance) disturbance="${2:?}"; shift ;;
+    --trial-timeout) trial_timeout="${2:?}"; shift ;;
     --record|--gui|--xsens|--myo|--arduino)
       die "$1 needs components this build does not have yet (recorder/GUI: issue 7; device drivers: issues 5 and 6); run without it" ;;
     -h|--help) usage; exit 0 ;;
@@ -94,7 +96,7 @@ start feedback_generator --config "$root/config/components/feedback_generator.ya
 start operator_sim "${common[@]}" --config "$root/config/components/operator_sim.yaml" \
   --operator "$operator" --trials "$trials" --seed "$seed"
 monitor_args=("${common[@]}" --trials "$trials" --seed "$seed" --out "$out")
-[ "$operator" = absent ] && monitor_args+=(--expect-blocked)
+[ -n "$trial_timeout" ] && monitor_args+=(--trial-timeout "$trial_timeout")
 "$bin/mission_monitor" --profile "$profile" "${monitor_args[@]}" > "$out/result.json" 2> >(tee "$out/logs/mission_monitor.log" >&2) &
 monitor=$!
 pids+=("$monitor")

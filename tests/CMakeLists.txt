@@ -15,6 +15,7 @@ endif()
 find_package(bilateral_msgs REQUIRED)
 find_package(bilateral_dds REQUIRED)
 find_package(bilateral_core REQUIRED)
+find_package(bilateral_components REQUIRED)
 find_package(GTest REQUIRED)
 
 enable_testing()
@@ -60,3 +61,14 @@ bilateral_add_test(test_door_room_planning SOURCES core/test_door_room_planning.
 bilateral_add_test(test_setpoint_selector SOURCES core/test_setpoint_selector.cpp LIBS bilateral_core::bilateral_core)
 bilateral_add_test(test_controller_and_model SOURCES core/test_controller_and_model.cpp LIBS bilateral_core::bilateral_core)
 bilateral_add_test(test_operator_logic SOURCES core/test_operator_logic.cpp LIBS bilateral_core::bilateral_core)
+
+# Components and the whole system.
+set(INSTALL_BIN "${CMAKE_INSTALL_PREFIX}/bin")
+get_target_property(_monitor bilateral_components::mission_monitor IMPORTED_LOCATION_RELEASE)
+get_filename_component(INSTALL_BIN "${_monitor}" DIRECTORY)
+get_filename_component(REPO_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
+set(SYSTEM_DEFINES INSTALL_BIN="${INSTALL_BIN}" CONFIG_DIR="${REPO_ROOT}/config"
+  LAUNCH_SCRIPTS="${REPO_ROOT}/launch_scripts")
+bilateral_add_test(test_lockstep SOURCES components/test_lockstep.cpp
+  LIBS bilateral_components::bilateral_app DEFINES CONFIG_DIR="${REPO_ROOT}/config")
+bilateral_add_test(test_door_system SOURCES system/test_door_system.cpp DEFINES ${SYSTEM_DEFINES})

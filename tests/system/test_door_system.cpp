@@ -1,0 +1,163 @@
+// The full process set on loopback for the door scenario, through the launch script and with
+// components killed and restarted mid-run. Every process is stopped by PID.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "child_process.hpp"
+#include "json_line.hpp"
+
+using bilateral::test::ChildProcess;
+using bilateral::test::json_number;
+using bilateral::test::last_json_line;
+using bilateral::test::temp_path;
+using namespace std::chrono_literals;
+
+namespace {
+const std::string kBin = INSTALL_BIN;
+const std::string kConfig = CONFIG_DIR;
+const std::string kScript = LAUNCH_SCRIPTS "/run_scenario.sh";
+const std::string kScenario = kConfig + "/scenarios/door.yaml";
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct ScriptRun {
+  int rc;
+  std::string json;
+  std::string out_dir;
+};
+ScriptRun run_script(const std::vector<std::string>& extra, double timeout_s) {
+  const std::string out = temp_path("run");
+  std::vector<std::string> argv = {"/bin/bash", kScript, "--environment", "door", "--out", out};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  ChildProcess p(argv, out + ".log");
+  const int rc = p.wait(timeout_s);
+  if (rc == -1) p.stop(10);  // the script's own trap stops its children
+  return {rc, last_json_line(p.log()), out};
+}
+
+// The component set started one by one, so single components can be killed and restarted.
+class ProcessSet {
+ public:
+  explicit ProcessSet(std::string dir) : dir_(std::move(dir)) {}
+  void start(const std::string& name, std::vector<std::string> args = {}) {
+    std::vector<std::string> argv = {kBin + "/" + name};
+    if (name != "position_controller" && name != "task_manager" && name != "feedback_generator") {
+      argv.push_back("--scenario");
+      argv.push_back(kScenario);
+    }
+    argv.push_back("--config");
+    argv.push_back(kConfig + "/components/" + name + ".yaml");
+    argv.insert(argv.end(), args.begin(), args.end());
+    procs_[name] = std::make_unique<ChildProcess>(argv, dir_ + "/" + name + "." + std::to_string(++starts_) + ".log");
+  }
+  int stop(const std::string& name) { return procs_.at(name)->stop(); }
+  bool running(const std::string& name) { return procs_.at(name)->running(); }
+  ~ProcessSet() {
+    for (auto& [name, p] : procs_) p->stop();
+  }
+
+ private:
+  std::string dir_;
+  int starts_ = 0;
+  std::map<std::string, std::unique_ptr<ChildProcess>> procs_;
+};
+}  // namespace
+
+TEST(DoorSystem, AttentiveOperatorBringsTheUavThroughTheDoorWithoutCollision) {
+  const auto r = run_script({}, 120);
+  ASSERT_FALSE(r.json.empty()) << "no JSON line";
+  EXPECT_EQ(r.rc, 0) << r.json;
+  EXPECT_EQ(json_number(r.json, "trials"), 1);
+  EXPECT_EQ(json_number(r.json, "reached"), 1);
+  EXPECT_EQ(json_number(r.json, "collisions"), 0);
+  EXPECT_GT(json_number(r.json, "min_clearance_m"), 0.26) << "closest approach stays outside the UAV's radius";
+  EXPECT_DOUBLE_EQ(json_number(r.json, "uav_radius_m"), 0.26);
+  EXPECT_GE(json_number(r.json, "help_requests"), 1) << "r_o = 0.62 m cannot pass a 0.7 m door: help is needed";
+  EXPECT_GE(json_number(r.json, "operator_interventions"), 2) << "lower, then raise again";
+  EXPECT_GT(json_number(r.json, "mean_time_to_target_s"), 5);
+  EXPECT_LT(json_number(r.json, "mean_time_to_target_s"), 60);
+  const std::string csv = read_file(r.out_dir + "/trials.csv");
+  EXPECT_NE(csv.find("trial,start_x"), std::string::npos);
+  EXPECT_EQ(read_file(r.out_dir + "/summary.json"), r.json + "\n");
+}
+
+TEST(DoorSystem, AbsentOperatorStopsInFrontOfTheDoorAndKeepsAskingForHelp) {
+  const auto r = run_script({"--operator", "absent", "--trial-timeout", "18"}, 120);
+  ASSERT_FALSE(r.json.empty()) << "no JSON line";
+  EXPECT_EQ(r.rc, 1) << "the trial fails: the target is not reached";
+  EXPECT_EQ(json_number(r.json, "reached"), 0);
+  EXPECT_EQ(json_number(r.json, "collisions"), 0);
+  EXPECT_GE(json_number(r.json, "min_clearance_m"), 0.5) << "it stops before the r_s = 0.62 m band of the walls";
+  // Blocked after about 7 s, then asked again every 3 s until 18 s.
+  EXPECT_GE(json_number(r.json, "help_requests"), 3);
+  EXPECT_EQ(json_number(r.json, "operator_interventions"), 0);
+}
+
+TEST(DoorSystem, RestartingPathGeneratorAndSetpointSelectorMidRunRecoversFromLatchedTopics) {
+  const std::string dir = temp_path("restart");
+  std::filesystem::create_directories(dir);
+  ProcessSet set(dir);
+  for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "position_controller", "parameter_handler",
+                        "task_manager", "feedback_generator", "operator_sim"}) {
+    set.start(c);
+  }
+  ChildProcess monitor({kBin + "/mission_monitor", "--scenario", kScenario, "--out", dir}, dir + "/monitor.log");
+  std::this_thread::sleep_for(4s);  // target set at 1.5 s; flying towards the door
+  EXPECT_EQ(set.stop("path_generator"), 0) << "clean exit on SIGTERM";
+  set.start("path_generator");  // replans from the latched target and the current state
+  std::this_thread::sleep_for(2s);
+  EXPECT_EQ(set.stop("setpoint_selector"), 0);
+  std::this_thread::sleep_for(300ms);  // the controller hovers meanwhile
+  set.start("setpoint_selector");      // latched path and r_s, then on as before
+  const int rc = monitor.wait(90);
+  const std::string json = last_json_line(monitor.log());
+  ASSERT_FALSE(json.empty()) << monitor.log();
+  EXPECT_EQ(rc, 0) << json;
+  EXPECT_EQ(json_number(json, "reached"), 1);
+  EXPECT_EQ(json_number(json, "collisions"), 0);
+  for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "operator_sim"}) EXPECT_TRUE(set.running(c)) << c;
+}
+
+TEST(DoorSystem, InvalidConfigNamesFileKeyAndReasonAndExitsNonZero) {
+  const std::string bad = temp_path("bad_selector.yaml");
+  std::ofstream(bad) << "r_max: -1\n";
+  ChildProcess p({kBin + "/setpoint_selector", "--scenario", kScenario, "--config", bad}, temp_path("bad.log"));
+  EXPECT_EQ(p.wait(15), 2);
+  EXPECT_NE(p.log().find(bad + ": r_max: "), std::string::npos) << p.log();
+  EXPECT_NE(p.log().find("must be a positive finite number"), std::string::npos) << p.log();
+
+  const std::string typo = temp_path("typo.yaml");
+  std::ofstream(typo) << "alpha: 49\nbetaa: 50\n";
+  ChildProcess q({kBin + "/path_generator", "--scenario", kScenario, "--config", typo}, temp_path("typo.log"));
+  EXPECT_EQ(q.wait(15), 2);
+  EXPECT_NE(q.log().find(typo + ": betaa: unknown key"), std::string::npos) << q.log();
+
+  const std::string scen = temp_path("scen.yaml");
+  std::ofstream(scen) << "name: x\nmap: {bounds: {min: [0, 0], max: [5, 6]}, obstacles: [[[0, 1], [1]]]}\n"
+                         "start: [1, 1, 1]\ntargets: [[2, 2]]\n";
+  ChildProcess s({kBin + "/uav_sim", "--scenario", scen}, temp_path("scen.log"));
+  EXPECT_EQ(s.wait(15), 2);
+  EXPECT_NE(s.log().find(scen + ": map.obstacles[0]: expected a point [x, y]"), std::string::npos) << s.log();
+}
+
+TEST(DoorSystem, EveryExecutableHasHelp) {
+  for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "position_controller", "parameter_handler",
+                        "task_manager", "feedback_generator", "operator_sim", "mission_monitor", "monte_carlo",
+                        "bilateral_topic", "bilateral_planner"}) {
+    ChildProcess p({kBin + "/" + std::string(c), "--help"}, temp_path("help.log"));
+    EXPECT_EQ(p.wait(10), 0) << c;
+    EXPECT_NE(p.log().find("usage: "), std::string::npos) << c << ": " << p.log();
+  }
+}
