@@ -83,6 +83,7 @@ start() {  # start NAME ARGS...: one component, logs in $out/logs/NAME.log
   local name="$1"; shift
   "$bin/$name" --profile "$profile" "$@" > "$out/logs/$name.log" 2>&1 &
   pids+=("$!")
+  echo "$name $!" >> "$out/pids.txt"
 }
 common=(--scenario "$scenario")
 echo "run_scenario: $env_name, $trials trial(s), operator $operator, domain $domain, output $out" >&2

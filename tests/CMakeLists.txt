@@ -72,3 +72,22 @@ set(SYSTEM_DEFINES INSTALL_BIN="${INSTALL_BIN}" CONFIG_DIR="${REPO_ROOT}/config"
 bilateral_add_test(test_lockstep SOURCES components/test_lockstep.cpp
   LIBS bilateral_components::bilateral_app DEFINES CONFIG_DIR="${REPO_ROOT}/config")
 bilateral_add_test(test_door_system SOURCES system/test_door_system.cpp DEFINES ${SYSTEM_DEFINES})
+
+# Interop with Cyclone DDS as the foreign (ROS 2 side) peer.
+find_package(CycloneDDS QUIET)
+if(CycloneDDS_FOUND)
+  find_program(IDLC idlc REQUIRED)
+  set(INTEROP_GEN "${CMAKE_CURRENT_BINARY_DIR}/interop")
+  add_custom_command(OUTPUT "${INTEROP_GEN}/ros2_dds_types.c" "${INTEROP_GEN}/ros2_dds_types.h"
+    COMMAND ${CMAKE_COMMAND} -E make_directory "${INTEROP_GEN}"
+    COMMAND ${IDLC} -o "${INTEROP_GEN}" "${CMAKE_CURRENT_SOURCE_DIR}/interop/ros2_dds_types.idl"
+    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/interop/ros2_dds_types.idl" VERBATIM)
+  enable_language(C)
+  add_executable(cyclone_peer interop/cyclone_peer.c "${INTEROP_GEN}/ros2_dds_types.c")
+  target_include_directories(cyclone_peer PRIVATE "${INTEROP_GEN}")
+  target_link_libraries(cyclone_peer PRIVATE CycloneDDS::ddsc)
+  bilateral_add_test(test_cyclone_interop SOURCES interop/test_cyclone_interop.cpp DEFINES ${DDS_TOOL_DEFINES}
+    CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>" CYCLONE_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_localhost.xml")
+else()
+  message(WARNING "Cyclone DDS not found: the interop test is not built (launch_scripts/setup.sh installs it)")
+endif()

@@ -1,0 +1,170 @@
+// bench_latency: end-to-end latency through the real processes on loopback.
+//  1. state -> cmd_vel: this process publishes /uav/state at 100 Hz; setpoint_selector and
+//     position_controller (child processes) turn it into /uav/cmd_vel; for every state sample
+//     that makes a setpoint due, the time until its cmd_vel arrives here.
+//  2. target -> path: /uav/target published here -> path_generator (child) -> /uav/path here.
+//   bench_latency [--samples N] [--bin DIR]    (the children are stopped by PID at the end)
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "bilateral_app/convert.hpp"
+#include "bilateral_dds/pubsub.hpp"
+#include "bilateral_dds/shutdown.hpp"
+
+extern char** environ;
+namespace bd = bilateral::dds;
+namespace app = bilateral::app;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+pid_t spawn(const std::vector<std::string>& argv) {
+  std::vector<char*> a;
+  for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
+  a.push_back(nullptr);
+  pid_t pid = -1;
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  if (posix_spawn(&pid, a[0], &fa, nullptr, a.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
+void stop(pid_t pid) {
+  if (pid <= 0) return;
+  kill(pid, SIGTERM);
+  for (int k = 0; k < 50; ++k) {
+    if (waitpid(pid, nullptr, WNOHANG) == pid) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+}
+double pct(std::vector<double> v, double p) {
+  if (v.empty()) return -1;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(p * v.size()))];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  int samples = 2000;
+  std::string bin = BILATERAL_BIN_DIR, config = BILATERAL_CONFIG_DIR;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--samples" && i + 1 < argc) samples = std::stoi(argv[++i]);
+    else if (a == "--bin" && i + 1 < argc) bin = argv[++i];
+    else {
+      std::printf("usage: bench_latency [--samples N] [--bin DIR]\n\nEnd-to-end latency state -> cmd_vel and target -> path through the component processes.\n");
+      return a == "-h" || a == "--help" ? 0 : 2;
+    }
+  }
+  bd::install_shutdown_handlers();
+  const std::string scen = config + "/scenarios/door.yaml";
+  std::vector<pid_t> kids = {
+      spawn({bin + "/path_generator", "--scenario", scen, "--config", config + "/components/path_generator.yaml"}),
+      spawn({bin + "/setpoint_selector", "--scenario", scen, "--config", config + "/components/setpoint_selector.yaml"}),
+      spawn({bin + "/position_controller", "--config", config + "/components/position_controller.yaml"})};
+  int rc = 0;
+  {
+    bd::NodeOptions o;
+    o.name = "bench_latency";
+    bd::Node node(o);
+    bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, "/uav/state", bd::QosClass::StateStream);
+    bd::Publisher<geometry_msgs::msg::PointStamped> target_pub(node, "/uav/target", bd::QosClass::Latched);
+    bd::Publisher<bilateral_msgs::msg::SafetyDistance> rs_pub(node, "/uav/safety_distance", bd::QosClass::Latched);
+    std::mutex m;
+    std::condition_variable cv;
+    Clock::time_point last_cmd{}, last_path{};
+    uint64_t cmds = 0, paths = 0;
+    bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(node, "/uav/cmd_vel", bd::QosClass::CommandStream,
+                                                      [&](const geometry_msgs::msg::Twist&) {
+                                                        std::lock_guard<std::mutex> l(m);
+                                                        last_cmd = Clock::now();
+                                                        ++cmds;
+                                                        cv.notify_all();
+                                                      });
+    bd::Subscriber<nav_msgs::msg::Path> path_sub(node, "/uav/path", bd::QosClass::Latched, [&](const nav_msgs::msg::Path&) {
+      std::lock_guard<std::mutex> l(m);
+      last_path = Clock::now();
+      ++paths;
+      cv.notify_all();
+    });
+    bilateral::core::UavState s;
+    s.position = {1.0, 1.0, 1.0};
+    auto send_state = [&] { state_pub.publish(app::to_odometry(s, app::stamp_now())); };
+    bilateral_msgs::msg::SafetyDistance rs;
+    rs.r_s(0.62);
+    rs.r_i(0.31);
+    rs.r_o(0.62);
+    rs.level(11);
+    rs.level_count(12);
+    rs_pub.publish(rs);
+    // Wait for every endpoint to match (bounded), feeding state so path_generator knows x_c.
+    const auto deadline = Clock::now() + std::chrono::seconds(10);
+    while ((state_pub.counters().matched < 3 || cmd_sub.counters().matched < 1 || path_sub.counters().matched < 1) &&
+           Clock::now() < deadline) {
+      send_state();
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    // 2. target -> path
+    std::vector<double> plan_ms;
+    for (int k = 0; k < 40 && !bd::shutdown_requested(); ++k) {
+      geometry_msgs::msg::PointStamped t;
+      t.point(app::point(k % 2 ? bilateral::core::Vec2(4.0, 5.0) : bilateral::core::Vec2(1.5, 4.8)));
+      uint64_t before;
+      {
+        std::lock_guard<std::mutex> l(m);
+        before = paths;
+      }
+      const auto t0 = Clock::now();
+      target_pub.publish(t);
+      std::unique_lock<std::mutex> l(m);
+      if (cv.wait_for(l, std::chrono::seconds(2), [&] { return paths > before; })) {
+        plan_ms.push_back(std::chrono::duration<double, std::milli>(last_path - t0).count());
+      }
+      l.unlock();
+      send_state();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    // 1. state -> cmd_vel, at 100 Hz
+    std::vector<double> lat_us;
+    auto next = Clock::now();
+    for (int k = 0; k < samples && !bd::shutdown_requested(); ++k) {
+      s.position.x() = 1.0 + 0.0001 * (k % 100);
+      uint64_t before;
+      {
+        std::lock_guard<std::mutex> l(m);
+        before = cmds;
+      }
+      const auto t0 = Clock::now();
+      send_state();
+      std::unique_lock<std::mutex> l(m);
+      if (cv.wait_for(l, std::chrono::milliseconds(8), [&] { return cmds > before; })) {
+        lat_us.push_back(std::chrono::duration<double, std::micro>(last_cmd - t0).count());
+      }
+      l.unlock();
+      next += std::chrono::milliseconds(10);
+      std::this_thread::sleep_until(next);
+    }
+    std::printf("{\"state_samples\":%d,\"cmd_vel_responses\":%zu,\"state_to_cmd_vel_p50_us\":%.1f,"
+                "\"state_to_cmd_vel_p99_us\":%.1f,\"state_to_cmd_vel_max_us\":%.1f,\"target_to_path_p50_ms\":%.3f,"
+                "\"target_to_path_p99_ms\":%.3f,\"plans\":%zu}\n",
+                samples, lat_us.size(), pct(lat_us, 0.5), pct(lat_us, 0.99), pct(lat_us, 1.0), pct(plan_ms, 0.5),
+                pct(plan_ms, 0.99), plan_ms.size());
+    if (lat_us.empty() || plan_ms.empty()) rc = 1;
+  }
+  for (pid_t p : kids) stop(p);
+  return rc;
+}

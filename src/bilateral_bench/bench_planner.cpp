@@ -1,0 +1,218 @@
+// bench_planner: the planner's performance figures of docs/performance.md, with Boost Graph's
+// astar_search on the identical graph and movement rule as the baseline in the same run.
+//   bench_planner [--movingai DIR] [--queries N] [--seed N]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/astar_search.hpp>
+
+#include "bilateral_core/astar.hpp"
+#include "bilateral_core/setpoint_selector.hpp"
+#include "bilateral_io/map_io.hpp"
+
+namespace core = bilateral::core;
+namespace io = bilateral::io;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+double us_since(Clock::time_point t0) { return std::chrono::duration<double, std::micro>(Clock::now() - t0).count(); }
+
+using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property,
+                                    boost::property<boost::edge_weight_t, double>>;
+using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
+
+// The same graph as the planner's: 8-connected, lateral cost w(x), diagonal eq. (1), no corner cutting.
+Graph build_boost_graph(const core::WeightGrid& wg) {
+  const auto& g = wg.grid();
+  Graph graph(static_cast<size_t>(g.nx) * g.ny);
+  auto free = [&](int i, int j) { return i >= 0 && j >= 0 && i < g.nx && j < g.ny && wg.traversable(g.index(i, j)); };
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      if (!free(i, j)) continue;
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          if ((di == 0 && dj == 0) || !free(i + di, j + dj)) continue;
+          const double w = wg.w(g.index(i + di, j + dj));
+          double c = w;
+          if (di != 0 && dj != 0) {
+            if (!free(i + di, j) || !free(i, j + dj)) continue;
+            const double side = 0.5 * (wg.w(g.index(i + di, j)) + wg.w(g.index(i, j + dj)));
+            c = std::sqrt(w * w + side * side);
+          }
+          boost::add_edge(g.index(i, j), g.index(i + di, j + dj), c, graph);
+        }
+      }
+    }
+  }
+  return graph;
+}
+
+struct FoundGoal {};
+struct GoalVisitor : boost::default_astar_visitor {
+  Vertex goal;
+  explicit GoalVisitor(Vertex g) : goal(g) {}
+  void examine_vertex(Vertex u, const Graph&) const {
+    if (u == goal) throw FoundGoal{};
+  }
+};
+struct Octile : boost::astar_heuristic<Graph, double> {
+  int nx, gi, gj;
+  Octile(int nx_, int goal) : nx(nx_), gi(goal % nx_), gj(goal / nx_) {}
+  double operator()(Vertex v) const {
+    const double dx = std::abs(static_cast<int>(v) % nx - gi), dy = std::abs(static_cast<int>(v) / nx - gj);
+    return (std::sqrt(2.0) - 1.0) * std::min(dx, dy) + std::max(dx, dy);
+  }
+};
+
+// One Boost query with preallocated maps (the fairest use of the library); returns the cost.
+double boost_query(const Graph& graph, int nx, int s, int t, std::vector<double>& dist, std::vector<double>& cost,
+                   std::vector<Vertex>& pred) {
+  std::fill(dist.begin(), dist.end(), std::numeric_limits<double>::infinity());
+  try {
+    boost::astar_search(graph, s, Octile(nx, t),
+                        boost::visitor(GoalVisitor(t))
+                            .distance_map(boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, graph)))
+                            .rank_map(boost::make_iterator_property_map(cost.begin(), boost::get(boost::vertex_index, graph)))
+                            .predecessor_map(boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, graph))));
+  } catch (const FoundGoal&) {
+  }
+  return dist[t];
+}
+
+struct Compare {
+  double ours_us = 0, boost_us = 0;
+  int queries = 0, equal = 0;
+};
+
+Compare compare(const core::WeightGrid& wg, const std::vector<std::pair<core::Cell, core::Cell>>& queries) {
+  const Graph graph = build_boost_graph(wg);
+  const int nx = wg.grid().nx;
+  std::vector<double> dist(boost::num_vertices(graph)), cost(dist.size());
+  std::vector<Vertex> pred(dist.size());
+  core::AStarPlanner planner(wg);
+  core::AStarOptions opt;
+  opt.chi = 1.0;  // the same (exact, admissible) heuristic as the Boost run
+  Compare c;
+  for (const auto& [s, t] : queries) {
+    auto t0 = Clock::now();
+    const auto r = planner.plan(s, t, opt);
+    c.ours_us += us_since(t0);
+    t0 = Clock::now();
+    const double b = boost_query(graph, nx, wg.grid().index(s.i, s.j), wg.grid().index(t.i, t.j), dist, cost, pred);
+    c.boost_us += us_since(t0);
+    ++c.queries;
+    const bool both_unreachable = r.status != core::PlanStatus::Reached && std::isinf(b);
+    c.equal += both_unreachable || (r.status == core::PlanStatus::Reached && std::abs(r.cost - b) < 1e-6 * std::max(1.0, b));
+  }
+  return c;
+}
+
+void print_compare(const char* name, const Compare& c) {
+  std::printf("%-28s queries %4d  equal costs %4d  ours %10.1f us/query  boost %10.1f us/query  speed-up %.2fx\n", name,
+              c.queries, c.equal, c.ours_us / c.queries, c.boost_us / c.queries, c.boost_us / c.ours_us);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string movingai = BILATERAL_MOVINGAI_DIR;
+  int queries = 100, seed = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if ((a == "--movingai" || a == "--queries" || a == "--seed") && i + 1 < argc) {
+      const std::string v = argv[++i];
+      if (a == "--movingai") movingai = v;
+      else if (a == "--queries") queries = std::stoi(v);
+      else seed = std::stoi(v);
+    } else {
+      std::printf("usage: bench_planner [--movingai DIR] [--queries N] [--seed N]\n\n"
+                  "Planner benchmarks of docs/performance.md; Boost Graph astar_search as the baseline.\n");
+      return a == "-h" || a == "--help" ? 0 : 2;
+    }
+  }
+  // 1. Fig. 4 right: 51 x 51 grid, unreachable target, the whole reachable grid explored.
+  {
+    const auto m = core::ObstacleMap::from_segments(
+        {{{3.5, 3.5}, {4.5, 3.5}}, {{4.5, 3.5}, {4.5, 4.5}}, {{4.5, 4.5}, {3.5, 4.5}}, {{3.5, 4.5}, {3.5, 3.5}}},
+        core::Bounds{{0, 0}, {5, 5}}, 0.1, true);
+    const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
+    core::AStarPlanner p(wg);
+    std::vector<double> times;
+    std::size_t exp = 0;
+    for (int k = 0; k < 2000; ++k) {
+      const auto t0 = Clock::now();
+      const auto r = p.plan(core::Vec2(0.5, 0.5), core::Vec2(4.0, 4.0));
+      times.push_back(us_since(t0));
+      exp = r.expansions;
+    }
+    std::sort(times.begin(), times.end());
+    std::printf("fig4_worst_case_51x51        expansions %zu  p50 %.1f us  p99 %.1f us  (thesis: 0.53 s)\n", exp,
+                times[times.size() / 2], times[times.size() * 99 / 100]);
+  }
+  // 2. 1000 x 1000, 20 % random obstacles, uniform weights, random queries.
+  {
+    std::mt19937_64 rng(seed);
+    core::Grid g;
+    g.nx = g.ny = 1000;
+    g.resolution = 1.0;
+    std::vector<uint8_t> free(1000000);
+    std::bernoulli_distribution obstacle(0.2);
+    for (auto& f : free) f = obstacle(rng) ? 0 : 1;
+    const core::WeightGrid wg(g, free);
+    std::uniform_int_distribution<int> u(0, 999);
+    std::vector<std::pair<core::Cell, core::Cell>> q;
+    while (static_cast<int>(q.size()) < queries) {
+      const core::Cell s{u(rng), u(rng)}, t{u(rng), u(rng)};
+      if (free[s.j * 1000 + s.i] && free[t.j * 1000 + t.i]) q.push_back({s, t});
+    }
+    print_compare("random_1000x1000_20pct", compare(wg, q));
+  }
+  // 3. The Moving AI maps with their scenarios.
+  for (const char* name : {"arena", "den312d", "Berlin_0_256", "maze-32-32-2", "room-32-32-4", "random-32-32-10"}) {
+    const std::string base = movingai + "/" + name;
+    const std::string scen = std::string(name).find("32-32") != std::string::npos ? base + "-random-1.scen" : base + ".map.scen";
+    const auto map = io::load_movingai_map(base + ".map");
+    const core::WeightGrid wg(map, core::TravelWeightParams{}, core::RsMode::IgnoringRs, 0.0, true);
+    std::vector<std::pair<core::Cell, core::Cell>> q;
+    const int h = map.raster()->height;
+    for (const auto& s : io::load_movingai_scenarios(scen)) q.push_back({{s.start_x, h - 1 - s.start_y}, {s.goal_x, h - 1 - s.goal_y}});
+    print_compare(("movingai_" + std::string(name)).c_str(), compare(wg, q));
+  }
+  // 4. The door room at 5 cm and 1 cm: plan time and setpoint selection per tick.
+  for (double res : {0.05, 0.01}) {
+    const auto m = core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}}, core::Bounds{{0, 0}, {5, 6}},
+                                                    res, true);
+    const auto tb = Clock::now();
+    const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
+    const double build_ms = us_since(tb) / 1e3;
+    core::AStarPlanner p(wg);
+    std::vector<double> times;
+    core::PlanResult r;
+    for (int k = 0; k < 20; ++k) {
+      const auto t0 = Clock::now();
+      r = p.plan(core::Vec2(1.0, 1.0), core::Vec2(4.0, 5.0));
+      times.push_back(us_since(t0));
+    }
+    std::sort(times.begin(), times.end());
+    core::SetpointSelector sel(m, {}, 0.338);
+    sel.set_path(r.points, 0.0);
+    const int ticks = 2000;
+    const auto ts = Clock::now();
+    double acc = 0;
+    for (int k = 0; k < ticks; ++k) {
+      const core::Vec2 x(1.0 + 1.5 * k / ticks, 1.0 + 1.4 * k / ticks);  // along the approach to the door
+      acc += sel.update(x, k * 0.02).x_sp.x();
+    }
+    const double tick_us = us_since(ts) / ticks;
+    std::printf("door_room_%gcm  nodes %dx%d  weight grid %.1f ms  plan p50 %.1f us (%zu expansions, %zu points)  "
+                "setpoint tick %.1f us%s\n",
+                res * 100, wg.grid().nx, wg.grid().ny, build_ms, times[times.size() / 2], r.expansions, r.points.size(),
+                tick_us, acc == 0 ? " " : "");
+  }
+  return 0;
+}

@@ -1,0 +1,93 @@
+/* cyclone_peer: a Cyclone DDS participant speaking the ROS 2 wire conventions (rt/ topics,
+ * pkg::msg::dds_::Name_ types), as a ROS 2 Jazzy node on rmw_cyclonedds would.
+ *   cyclone_peer sub-safety-distance TIMEOUT_S   late-joins rt/uav/safety_distance (reliable,
+ *                                                transient-local) and prints the first sample
+ *   cyclone_peer pub-point X Y COUNT              publishes PointStamped on rt/interop/point
+ * Discovery: unicast on 127.0.0.1 only (CYCLONEDDS_URI set by the test), no multicast. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dds/dds.h"
+#include "ros2_dds_types.h"
+
+/* The domain is ROS_DOMAIN_ID, as rmw_cyclonedds_cpp does it. */
+static dds_domainid_t ros_domain(void) {
+  const char* env = getenv("ROS_DOMAIN_ID");
+  return env && *env ? (dds_domainid_t)atoi(env) : 0;
+}
+
+static int sub_safety_distance(double timeout_s) {
+  dds_entity_t p = dds_create_participant(ros_domain(), NULL, NULL);
+  if (p < 0) { fprintf(stderr, "cyclone_peer: participant: %s\n", dds_strretcode(-p)); return 2; }
+  dds_entity_t t = dds_create_topic(p, &bilateral_msgs_msg_dds__SafetyDistance__desc, "rt/uav/safety_distance", NULL, NULL);
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_entity_t r = dds_create_reader(p, t, q, NULL);
+  dds_delete_qos(q);
+  if (r < 0) { fprintf(stderr, "cyclone_peer: reader: %s\n", dds_strretcode(-r)); return 2; }
+  void* samples[1];
+  samples[0] = bilateral_msgs_msg_dds__SafetyDistance___alloc();  /* the macro ends in ';' */
+  dds_sample_info_t info[1];
+  const dds_time_t end = dds_time() + (dds_duration_t)(timeout_s * 1e9);
+  int rc = 1;
+  while (dds_time() < end) {
+    const int n = dds_take(r, samples, info, 1, 1);
+    if (n > 0 && info[0].valid_data) {
+      const bilateral_msgs_msg_dds__SafetyDistance_* s = samples[0];
+      printf("{\"r_s\":%.17g,\"r_i\":%.17g,\"r_o\":%.17g,\"level\":%u,\"level_count\":%u,\"source\":%u,"
+             "\"set_by\":\"%s\",\"frame_id\":\"%s\",\"sec\":%d}\n",
+             s->r_s, s->r_i, s->r_o, s->level, s->level_count, s->source, s->set_by, s->header.frame_id,
+             s->header.stamp.sec);
+      fflush(stdout);
+      rc = 0;
+      break;
+    }
+    dds_sleepfor(DDS_MSECS(10));
+  }
+  bilateral_msgs_msg_dds__SafetyDistance__free(samples[0], DDS_FREE_ALL);
+  dds_delete(p);
+  if (rc) fprintf(stderr, "cyclone_peer: no sample within %.1f s\n", timeout_s);
+  return rc;
+}
+
+static int pub_point(double x, double y, int count) {
+  dds_entity_t p = dds_create_participant(ros_domain(), NULL, NULL);
+  if (p < 0) { fprintf(stderr, "cyclone_peer: participant: %s\n", dds_strretcode(-p)); return 2; }
+  dds_entity_t t = dds_create_topic(p, &geometry_msgs_msg_dds__PointStamped__desc, "rt/interop/point", NULL, NULL);
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_entity_t w = dds_create_writer(p, t, q, NULL);
+  dds_delete_qos(q);
+  if (w < 0) { fprintf(stderr, "cyclone_peer: writer: %s\n", dds_strretcode(-w)); return 2; }
+  /* Wait (bounded) for a matched reader, then publish. */
+  for (int k = 0; k < 500; ++k) {
+    dds_publication_matched_status_t st;
+    dds_get_publication_matched_status(w, &st);
+    if (st.current_count > 0) break;
+    dds_sleepfor(DDS_MSECS(10));
+  }
+  geometry_msgs_msg_dds__PointStamped_ m;
+  memset(&m, 0, sizeof m);
+  m.header.frame_id = "map";
+  m.header.stamp.sec = 42;
+  m.point.x = x;
+  m.point.y = y;
+  m.point.z = 1.25;
+  for (int k = 0; k < count; ++k) {
+    dds_write(w, &m);
+    dds_sleepfor(DDS_MSECS(100));
+  }
+  dds_sleepfor(DDS_MSECS(500));
+  dds_delete(p);
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  if (argc == 3 && strcmp(argv[1], "sub-safety-distance") == 0) return sub_safety_distance(atof(argv[2]));
+  if (argc == 5 && strcmp(argv[1], "pub-point") == 0) return pub_point(atof(argv[2]), atof(argv[3]), atoi(argv[4]));
+  fprintf(stderr, "usage: cyclone_peer sub-safety-distance TIMEOUT_S | pub-point X Y COUNT\n");
+  return 2;
+}

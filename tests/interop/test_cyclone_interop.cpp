@@ -1,0 +1,53 @@
+// Interop with a foreign DDS vendor using the ROS 2 definitions: Cyclone DDS (the ROS 2 rmw
+// most often used besides Fast DDS) late-joins our latched /uav/safety_distance and decodes it
+// exactly; our bilateral_topic decodes a PointStamped that Cyclone publishes. Loopback only.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "child_process.hpp"
+#include "json_line.hpp"
+
+using bilateral::test::ChildProcess;
+using bilateral::test::json_number;
+using bilateral::test::last_json_line;
+using bilateral::test::temp_path;
+
+namespace {
+const std::string kCycloneUri = std::string("CYCLONEDDS_URI=file://") + CYCLONE_CONFIG;
+}
+
+TEST(CycloneInterop, CycloneLateJoinerDecodesOurLatchedSafetyDistance) {
+  ChildProcess ours({BILATERAL_TOPIC, "pub", "/uav/safety_distance",
+                     "{header: {stamp: {sec: 1234}, frame_id: map}, r_s: 0.33818181818181819, r_i: 0.31, r_o: 0.62, "
+                     "level: 1, level_count: 12, source: 1, set_by: myo}",
+                     "--wait-match", "0", "--keep-alive", "20"},
+                    temp_path("fast_pub.log"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // written before Cyclone exists
+  ChildProcess peer({CYCLONE_PEER, "sub-safety-distance", "10"}, temp_path("cyclone_sub.log"), {kCycloneUri});
+  ASSERT_EQ(peer.wait(20), 0) << peer.log();
+  const std::string json = last_json_line(peer.log());
+  EXPECT_DOUBLE_EQ(json_number(json, "r_s"), 0.33818181818181819);
+  EXPECT_DOUBLE_EQ(json_number(json, "r_i"), 0.31);
+  EXPECT_DOUBLE_EQ(json_number(json, "r_o"), 0.62);
+  EXPECT_EQ(json_number(json, "level"), 1);
+  EXPECT_EQ(json_number(json, "level_count"), 12);
+  EXPECT_EQ(json_number(json, "source"), 1);
+  EXPECT_EQ(json_number(json, "sec"), 1234);
+  EXPECT_NE(json.find("\"set_by\":\"myo\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"frame_id\":\"map\""), std::string::npos) << json;
+  ours.stop();
+}
+
+TEST(CycloneInterop, WeDecodeWhatCyclonePublishes) {
+  ChildProcess echo({BILATERAL_TOPIC, "echo", "/interop/point", "--type", "geometry_msgs/msg/PointStamped", "--qos",
+                     "event", "--json", "--count", "1", "--timeout", "15"},
+                    temp_path("fast_echo.log"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ChildProcess peer({CYCLONE_PEER, "pub-point", "2.5", "-1.75", "20"}, temp_path("cyclone_pub.log"), {kCycloneUri});
+  ASSERT_EQ(echo.wait(20), 0) << echo.log() << peer.log();
+  const std::string json = last_json_line(echo.log());
+  EXPECT_EQ(json, "{\"header\":{\"stamp\":{\"sec\":42,\"nanosec\":0},\"frame_id\":\"map\"},"
+                  "\"point\":{\"x\":2.5,\"y\":-1.75,\"z\":1.25}}");
+  peer.stop();
+}
