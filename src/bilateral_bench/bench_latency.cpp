@@ -60,33 +60,38 @@ double pct(std::vector<double> v, double p) {
 
 int main(int argc, char** argv) {
   int samples = 2000;
-  std::string bin = BILATERAL_BIN_DIR, config = BILATERAL_CONFIG_DIR;
+  std::string bin = BILATERAL_BIN_DIR, config = BILATERAL_CONFIG_DIR, profile = "localhost";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--samples" && i + 1 < argc) samples = std::stoi(argv[++i]);
     else if (a == "--bin" && i + 1 < argc) bin = argv[++i];
+    else if (a == "--profile" && i + 1 < argc) profile = argv[++i];
     else {
-      std::printf("usage: bench_latency [--samples N] [--bin DIR]\n\nEnd-to-end latency state -> cmd_vel and target -> path through the component processes.\n");
+      std::printf("usage: bench_latency [--samples N] [--bin DIR] [--profile NAME]\n\nEnd-to-end latency state -> cmd_vel and target -> path through the component processes.\n");
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }
   bd::install_shutdown_handlers();
   const std::string scen = config + "/scenarios/door.yaml";
   std::vector<pid_t> kids = {
-      spawn({bin + "/path_generator", "--scenario", scen, "--config", config + "/components/path_generator.yaml"}),
-      spawn({bin + "/setpoint_selector", "--scenario", scen, "--config", config + "/components/setpoint_selector.yaml"}),
-      spawn({bin + "/position_controller", "--config", config + "/components/position_controller.yaml"})};
+      spawn({bin + "/path_generator", "--profile", profile, "--scenario", scen, "--config",
+             config + "/components/path_generator.yaml"}),
+      spawn({bin + "/setpoint_selector", "--profile", profile, "--scenario", scen, "--config",
+             config + "/components/setpoint_selector.yaml"}),
+      spawn({bin + "/position_controller", "--profile", profile, "--config",
+             config + "/components/position_controller.yaml"})};
   int rc = 0;
   {
     bd::NodeOptions o;
     o.name = "bench_latency";
+    o.profile = profile;
     bd::Node node(o);
     bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, "/uav/state", bd::QosClass::StateStream);
     bd::Publisher<geometry_msgs::msg::PointStamped> target_pub(node, "/uav/target", bd::QosClass::Latched);
     bd::Publisher<bilateral_msgs::msg::SafetyDistance> rs_pub(node, "/uav/safety_distance", bd::QosClass::Latched);
     std::mutex m;
     std::condition_variable cv;
-    Clock::time_point last_cmd{}, last_path{};
+    Clock::time_point last_cmd{}, last_path{}, last_setpoint{};
     uint64_t cmds = 0, paths = 0;
     bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(node, "/uav/cmd_vel", bd::QosClass::CommandStream,
                                                       [&](const geometry_msgs::msg::Twist&) {
@@ -95,6 +100,11 @@ int main(int argc, char** argv) {
                                                         ++cmds;
                                                         cv.notify_all();
                                                       });
+    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(node, "/uav/setpoint", bd::QosClass::CommandStream,
+                                                         [&](const bilateral_msgs::msg::Setpoint&) {
+                                                           std::lock_guard<std::mutex> l(m);
+                                                           last_setpoint = Clock::now();
+                                                         });
     bd::Subscriber<nav_msgs::msg::Path> path_sub(node, "/uav/path", bd::QosClass::Latched, [&](const nav_msgs::msg::Path&) {
       std::lock_guard<std::mutex> l(m);
       last_path = Clock::now();
@@ -138,8 +148,11 @@ int main(int argc, char** argv) {
       send_state();
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    // 1. state -> cmd_vel, at 100 Hz
-    std::vector<double> lat_us;
+    // 1. state -> cmd_vel, at 100 Hz. path_generator is no longer needed (the latched path stays
+    // with the selector): stopping it leaves the two processes under test a core each.
+    stop(kids[0]);
+    kids[0] = -1;
+    std::vector<double> lat_us, sp_us;
     auto next = Clock::now();
     for (int k = 0; k < samples && !bd::shutdown_requested(); ++k) {
       s.position.x() = 1.0 + 0.0001 * (k % 100);
@@ -153,6 +166,7 @@ int main(int argc, char** argv) {
       std::unique_lock<std::mutex> l(m);
       if (cv.wait_for(l, std::chrono::milliseconds(8), [&] { return cmds > before; })) {
         lat_us.push_back(std::chrono::duration<double, std::micro>(last_cmd - t0).count());
+        if (last_setpoint > t0) sp_us.push_back(std::chrono::duration<double, std::micro>(last_setpoint - t0).count());
       }
       l.unlock();
       next += std::chrono::milliseconds(10);
@@ -160,9 +174,10 @@ int main(int argc, char** argv) {
     }
     std::printf("{\"state_samples\":%d,\"cmd_vel_responses\":%zu,\"state_to_cmd_vel_p50_us\":%.1f,"
                 "\"state_to_cmd_vel_p99_us\":%.1f,\"state_to_cmd_vel_max_us\":%.1f,\"target_to_path_p50_ms\":%.3f,"
-                "\"target_to_path_p99_ms\":%.3f,\"plans\":%zu}\n",
+                "\"target_to_path_p99_ms\":%.3f,\"plans\":%zu,\"state_to_setpoint_p50_us\":%.1f,"
+                "\"state_to_setpoint_p99_us\":%.1f,\"profile\":\"%s\"}\n",
                 samples, lat_us.size(), pct(lat_us, 0.5), pct(lat_us, 0.99), pct(lat_us, 1.0), pct(plan_ms, 0.5),
-                pct(plan_ms, 0.99), plan_ms.size());
+                pct(plan_ms, 0.99), plan_ms.size(), pct(sp_us, 0.5), pct(sp_us, 0.99), profile.c_str());
     if (lat_us.empty() || plan_ms.empty()) rc = 1;
   }
   for (pid_t p : kids) stop(p);

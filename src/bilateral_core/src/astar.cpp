@@ -24,6 +24,18 @@ const char* to_string(PlanStatus s) {
   return "?";
 }
 
+namespace {
+// Neighbour directions: 4 lateral, then 4 diagonal with the two lateral neighbours x11, x22
+// that a diagonal step passes (eq. (1)).
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+constexpr double kInf = std::numeric_limits<double>::infinity();
+template <class E>
+bool heap_less(const E& a, const E& b) {
+  return a.f > b.f || (a.f == b.f && a.h > b.h);
+}
+}  // namespace
+
 AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
   const Grid& g = weights.grid();
   pw_ = g.nx + 2;
@@ -38,27 +50,62 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
       free_[padded({i, j})] = weights.traversable(k) ? 1 : 0;
     }
   }
-  g_.assign(n, 0.0);
-  parent_.assign(n, -1);
-  seen_.assign(n, 0);
-  closed_.assign(n, 0);
+  lat_cost_.assign(n, kInf);
+  diag_cost_.assign(4 * n, kInf);
+  for (size_t k = 0; k < n; ++k) {
+    if (free_[k]) lat_cost_[k] = w_[k];
+  }
+  for (int y = 1; y < ph_ - 1; ++y) {
+    for (int x = 1; x < pw_ - 1; ++x) {
+      const int k = y * pw_ + x;
+      for (int d = 0; d < 4; ++d) {
+        const int dx = kDx[4 + d], dy = kDy[4 + d];
+        const int to = k + dx + dy * pw_, x11 = k + dx, x22 = k + dy * pw_;
+        if (!free_[to] || !free_[x11] || !free_[x22]) continue;
+        const double wy = w_[to], side = 0.5 * (static_cast<double>(w_[x11]) + w_[x22]);
+        diag_cost_[4 * static_cast<size_t>(k) + d] = std::sqrt(wy * wy + side * side);
+      }
+    }
+  }
+  state_.assign(n, NodeState{0.0, -1, 0});
 }
 
-void AStarPlanner::push(double f, double h, int32_t node) {
-  heap_.push_back({f, h, node});
-  // Min-heap on f; ties broken towards lower h (closer to the target: fewer expansions).
-  std::push_heap(heap_.begin(), heap_.end(), [](const HeapEntry& a, const HeapEntry& b) {
-    return a.f > b.f || (a.f == b.f && a.h > b.h);
-  });
+// A 4-ary min-heap: half the depth of a binary heap, and the four children of a node share a
+// cache line (16-byte entries), which is what dominates A* on grids.
+void AStarPlanner::push(double f, float h, int32_t node) {
+  const HeapEntry e{f, h, node};
+  std::size_t i = heap_.size();
+  heap_.push_back(e);
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 4;
+    if (!heap_less(heap_[parent], e)) break;
+    heap_[i] = heap_[parent];
+    i = parent;
+  }
+  heap_[i] = e;
 }
 
 AStarPlanner::HeapEntry AStarPlanner::pop() {
-  std::pop_heap(heap_.begin(), heap_.end(), [](const HeapEntry& a, const HeapEntry& b) {
-    return a.f > b.f || (a.f == b.f && a.h > b.h);
-  });
-  const HeapEntry e = heap_.back();
+  const HeapEntry top = heap_.front();
+  const HeapEntry last = heap_.back();
   heap_.pop_back();
-  return e;
+  const std::size_t n = heap_.size();
+  if (n == 0) return top;
+  std::size_t i = 0;
+  while (true) {
+    const std::size_t first = 4 * i + 1;
+    if (first >= n) break;
+    std::size_t best = first;
+    const std::size_t end = std::min(first + 4, n);
+    for (std::size_t c = first + 1; c < end; ++c) {
+      if (heap_less(heap_[best], heap_[c])) best = c;
+    }
+    if (!heap_less(last, heap_[best])) break;
+    heap_[i] = heap_[best];
+    i = best;
+  }
+  heap_[i] = last;
+  return top;
 }
 
 double AStarPlanner::h(Cell c, Cell t, double chi) const {
@@ -67,12 +114,12 @@ double AStarPlanner::h(Cell c, Cell t, double chi) const {
   return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
 }
 
-bool AStarPlanner::closed(Cell c) const { return closed_[padded(c)] == gen_; }
-bool AStarPlanner::opened(Cell c) const { return seen_[padded(c)] == gen_; }
+bool AStarPlanner::closed(Cell c) const { return state_[padded(c)].stamp == gen_ + 1; }
+bool AStarPlanner::opened(Cell c) const { return state_[padded(c)].stamp >= gen_; }
 double AStarPlanner::g(Cell c) const {
-  return seen_[padded(c)] == gen_ ? g_[padded(c)] : std::numeric_limits<double>::infinity();
+  const NodeState& s = state_[padded(c)];
+  return s.stamp >= gen_ ? s.g : kInf;
 }
-
 PlanResult AStarPlanner::plan(const Vec2& start, const Vec2& target, const AStarOptions& options) {
   const Grid& grid = weights_.grid();
   const auto s = grid.nearest(start);
@@ -107,82 +154,99 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
     throw ParameterError("start/target", "cell outside the grid");
   }
   PlanResult result;
-  if (++gen_ == 0) {  // stamp wrap-around: clear once every 2^32 queries
-    std::fill(seen_.begin(), seen_.end(), 0);
-    std::fill(closed_.begin(), closed_.end(), 0);
-    gen_ = 1;
+  gen_ += 2;  // stamps: gen_ = opened, gen_ + 1 = closed; older values are stale
+  if (gen_ < 2) {  // wrapped around after 2^31 queries: clear once
+    for (auto& st : state_) st.stamp = 0;
+    gen_ = 2;
   }
   heap_.clear();
+  ties_.clear();
   const int s = padded(start);
   const int t = padded(target);
   if (!free_[s]) return result;
 
   const double chi = options.chi;
   const int tx = target.i + 1, ty = target.j + 1;
-  auto heuristic = [&](int k) {
-    const double dx = std::abs(k % pw_ - tx), dy = std::abs(k / pw_ - ty);
+  auto heuristic = [&](int x, int y) {
+    const double dx = std::abs(x - tx), dy = std::abs(y - ty);
     return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
   };
-  // Neighbour offsets: 4 lateral, then 4 diagonal with their two lateral neighbours x11, x22.
-  const int lat[4] = {1, -1, pw_, -pw_};
-  const int diag[4][3] = {{1 + pw_, 1, pw_}, {1 - pw_, 1, -pw_}, {-1 + pw_, -1, pw_}, {-1 - pw_, -1, -pw_}};
+  const int offset[8] = {1, -1, pw_, -pw_, 1 + pw_, 1 - pw_, -1 + pw_, -1 - pw_};
+  const uint32_t open_stamp = gen_, closed_stamp = gen_ + 1;
 
-  g_[s] = 0.0;
-  parent_[s] = -1;
-  seen_[s] = gen_;
-  const double hs = heuristic(s);
-  push(hs, hs, s);
+  state_[s] = {0.0, -1, open_stamp};
+  const double hs = heuristic(s % pw_, s / pw_);
+  push(hs, static_cast<float>(hs), s);
   int best_h_node = s;
   double best_h = hs, best_h_g = 0.0;
   bool reached = false;
 
-  while (!heap_.empty()) {
-    const HeapEntry e = pop();
+  while (!ties_.empty() || !heap_.empty()) {
+    HeapEntry e;
+    if (!ties_.empty()) {
+      e = ties_.back();
+      ties_.pop_back();
+    } else {
+      e = pop();
+    }
     const int x = e.node;
-    if (closed_[x] == gen_) continue;  // stale entry (lazy deletion)
-    closed_[x] = gen_;
+    NodeState& sx = state_[x];
+    if (sx.stamp == closed_stamp) continue;  // stale entry (lazy deletion)
+    sx.stamp = closed_stamp;
     ++result.expansions;
-    if (e.h < best_h || (e.h == best_h && g_[x] < best_h_g)) {
-      best_h = e.h;
-      best_h_g = g_[x];
+    const int xx = x % pw_, xy = x / pw_;
+    const double hx = heuristic(xx, xy);
+    if (hx < best_h || (hx == best_h && sx.g < best_h_g)) {
+      best_h = hx;
+      best_h_g = sx.g;
       best_h_node = x;
     }
     if (x == t) {
       reached = true;
       break;
     }
-    const double gx = g_[x];
-    auto relax = [&](int y, double c) {
-      const double gy = gx + c;
-      if (seen_[y] != gen_ || gy < g_[y]) {
-        seen_[y] = gen_;
-        g_[y] = gy;
-        parent_[y] = x;
-        const double hy = heuristic(y);
-        push(gy + hy, hy, y);
+    const double gx = sx.g;
+    for (int d = 0; d < 8; ++d) {
+      const int y = x + offset[d];
+      double c;
+      if (d < 4) {
+        c = lat_cost_[y];  // eq. (1), lateral: w(x); +inf if blocked
+      } else if (!options.allow_corner_cutting) {
+        c = diag_cost_[4 * static_cast<size_t>(x) + (d - 4)];  // eq. (1), diagonal
+      } else {
+        if (!free_[y]) continue;
+        const double wy = w_[y];
+        const double side = 0.5 * (static_cast<double>(w_[x + kDx[d]]) + w_[x + kDy[d] * pw_]);
+        c = std::sqrt(wy * wy + side * side);
       }
-    };
-    for (int d : lat) {
-      const int y = x + d;
-      if (!free_[y] || closed_[y] == gen_) continue;
-      relax(y, w_[y]);  // eq. (1), lateral: w(x)
-    }
-    for (const auto& d : diag) {
-      const int y = x + d[0];
-      if (!free_[y] || closed_[y] == gen_) continue;
-      const int x11 = x + d[1], x22 = x + d[2];
-      if (!options.allow_corner_cutting && (!free_[x11] || !free_[x22])) continue;
-      const double wy = w_[y];
-      const double side = 0.5 * (static_cast<double>(w_[x11]) + w_[x22]);
-      relax(y, std::sqrt(wy * wy + side * side));  // eq. (1), diagonal
+      if (c == kInf) continue;
+      NodeState& sy = state_[y];
+      const double gy = gx + c;
+      if (sy.stamp < open_stamp) {
+        sy = {gy, x, open_stamp};
+      } else if (sy.stamp == open_stamp && gy < sy.g) {
+        sy.g = gy;
+        sy.parent = x;
+      } else {
+        continue;  // closed, or no better
+      }
+      const double hy = heuristic(xx + kDx[d], xy + kDy[d]);
+      const double fy = gy + hy;
+      // Equal up to rounding (g sums steps, h is computed directly): a relative 1e-12 slack
+      // changes the order among ties only, never the cost beyond 1e-12 per step.
+      if (fy <= e.f + 1e-12 * e.f) {
+        ties_.push_back({fy, static_cast<float>(hy), y});
+      } else {
+        push(fy, static_cast<float>(hy), y);
+      }
     }
   }
 
   const int end = reached ? t : best_h_node;
   result.status = reached ? PlanStatus::Reached : PlanStatus::TargetRedefined;
   result.target = unpadded(end);
-  result.cost = g_[end];
-  for (int k = end; k != -1; k = parent_[k]) result.cells.push_back(unpadded(k));
+  result.cost = state_[end].g;
+  for (int k = end; k != -1; k = state_[k].parent) result.cells.push_back(unpadded(k));
   std::reverse(result.cells.begin(), result.cells.end());
   result.points.reserve(result.cells.size());
   for (const Cell& c : result.cells) result.points.push_back(grid.point(c.i, c.j));

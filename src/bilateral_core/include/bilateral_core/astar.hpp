@@ -59,24 +59,35 @@ class AStarPlanner {
  private:
   struct HeapEntry {
     double f;
-    double h;
+    float h;  // tie-break: equal f -> lower h first (fewer expansions)
     int32_t node;
+  };
+  // g, parent and the search stamp of a node side by side: one cache line per visit.
+  struct NodeState {
+    double g;
+    int32_t parent;
+    uint32_t stamp;  // == gen_: opened in this query; == gen_ + 1: closed
   };
   int padded(Cell c) const { return (c.j + 1) * pw_ + (c.i + 1); }
   Cell unpadded(int k) const { return {k % pw_ - 1, k / pw_ - 1}; }
-  void push(double f, double h, int32_t node);
+  void push(double f, float h, int32_t node);
   HeapEntry pop();
 
   const WeightGrid& weights_;
   int pw_ = 0;  // padded width
   int ph_ = 0;
-  std::vector<float> w_;         // padded weights
-  std::vector<uint8_t> free_;    // padded traversability
-  std::vector<double> g_;
-  std::vector<int32_t> parent_;
-  std::vector<uint32_t> seen_;   // == gen_: g_ and parent_ valid
-  std::vector<uint32_t> closed_; // == gen_: closed
+  std::vector<float> w_;          // padded weights
+  std::vector<uint8_t> free_;     // padded traversability
+  std::vector<double> lat_cost_;  // cost of entering node k laterally: w(k), or +inf if blocked
+  // Cost of the diagonal step from node k in direction d (eq. (1)), +inf where not allowed
+  // without corner cutting; precomputed so the inner loop does no sqrt and no extra checks.
+  std::vector<double> diag_cost_;
+  std::vector<NodeState> state_;
   std::vector<HeapEntry> heap_;
+  // Successors whose f equals the f being expanded are the heap's minimum anyway (the heuristic
+  // is consistent, so f never decreases along a path): they skip the heap and are expanded
+  // next, depth-first. On grids most successors tie, so most heap traffic disappears.
+  std::vector<HeapEntry> ties_;
   uint32_t gen_ = 0;
 };
 
