@@ -88,28 +88,48 @@ TEST(DoorRoom, IgnoringRsTakesTheShortestPathAlongTheWallEnd) {
   EXPECT_GE(min_a, 0.35 - 1e-9);
 }
 
-TEST(DoorRoom, UnreachableTargetIsRedefinedAfterExploringTheWholeGrid) {
-  // Fig. 4 right: 51 x 51 grid, target enclosed by a box; everything reachable is explored.
+TEST(DoorRoom, UnreachableTargetIsRedefinedAsTheReachableNodeOfLeastH) {
+  // Fig. 4 right: 51 x 51 grid, target enclosed by a box. The thesis's A* explores every
+  // reachable node to find out; ours knows it from the connected components and plans to
+  // x_{h,min} directly, with the same x_{h,min}.
   const core::Bounds b{{0, 0}, {5, 5}};
   const auto m = core::ObstacleMap::from_segments(
       {{{3.5, 3.5}, {4.5, 3.5}}, {{4.5, 3.5}, {4.5, 4.5}}, {{4.5, 4.5}, {3.5, 4.5}}, {{3.5, 4.5}, {3.5, 3.5}}}, b, 0.1,
       true);
   const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
   core::AStarPlanner p(wg);
-  const auto r = p.plan(Vec2(0.5, 0.5), Vec2(4.0, 4.0));
+  core::AStarOptions opt;
+  const auto r = p.plan(Vec2(0.5, 0.5), Vec2(4.0, 4.0), opt);
   ASSERT_EQ(r.status, core::PlanStatus::TargetRedefined);
+  // Reference: least h over the nodes reachable from the start (outside the box), by brute force.
   std::size_t reachable = 0;
-  for (int k = 0; k < 51 * 51; ++k) reachable += wg.traversable(k) ? 1 : 0;
-  // Reachable = all traversable nodes outside the box (those inside are cut off).
-  std::size_t inside = 0;
-  for (int j = 0; j < 51; ++j)
-    for (int i = 0; i < 51; ++i)
-      if (i > 35 && i < 45 && j > 35 && j < 45 && wg.traversable(j * 51 + i)) ++inside;
-  EXPECT_EQ(r.expansions, reachable - inside);
-  // x_t := x_{h,min}: the reachable node of least h, next to the box.
+  double best_h = 1e9;
+  for (int j = 0; j < 51; ++j) {
+    for (int i = 0; i < 51; ++i) {
+      const bool inside = i > 35 && i < 45 && j > 35 && j < 45;
+      if (!wg.traversable(j * 51 + i) || inside) continue;
+      ++reachable;
+      best_h = std::min(best_h, p.h(core::Cell{i, j}, core::Cell{40, 40}, opt.chi));
+    }
+  }
+  EXPECT_NEAR(p.h(r.target, core::Cell{40, 40}, opt.chi), best_h, 1e-12);
+  EXPECT_EQ(r.cells.back(), r.target);
   const Vec2 end = r.points.back();
-  EXPECT_LT(m.d_obs(end), 0.2);
+  EXPECT_LT(m.d_obs(end), 0.2) << "next to the box";
   EXPECT_LT((end - Vec2(4.0, 4.0)).norm(), 0.75);
+  // On uniform weights the direct search for x_{h,min} is short; with eq. (2) weights the
+  // nodes next to the box cost 100 to enter, so A* still explores most of the cheap grid.
+  const core::WeightGrid uniform(m, core::TravelWeightParams{}, core::RsMode::IgnoringRs);
+  core::AStarPlanner pu(uniform);
+  const auto ru = pu.plan(Vec2(0.5, 0.5), Vec2(4.0, 4.0), opt);
+  ASSERT_EQ(ru.status, core::PlanStatus::TargetRedefined);
+  EXPECT_LT(ru.expansions, reachable / 4) << "no exhaustive search";
+  // With corner cutting (no component shortcut) the thesis's exhaustive search finds the same h.
+  opt.allow_corner_cutting = true;
+  const auto rc = p.plan(Vec2(0.5, 0.5), Vec2(4.0, 4.0), opt);
+  ASSERT_EQ(rc.status, core::PlanStatus::TargetRedefined);
+  EXPECT_NEAR(p.h(rc.target, core::Cell{40, 40}, opt.chi), best_h, 1e-12);
+  EXPECT_GE(rc.expansions, reachable - 4 * 9) << "the whole reachable grid explored";
 }
 
 TEST(DoorRoom, ParametersOutsideTheirRangesAreRejectedByName) {

@@ -68,6 +68,33 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
     }
   }
   state_.assign(n, NodeState{0.0, -1, 0});
+
+  // Connected components by breadth-first flood fill.
+  component_.assign(n, -1);
+  std::vector<int32_t> queue;
+  queue.reserve(n);
+  int32_t label = 0;
+  const int lat[4] = {1, -1, pw_, -pw_};
+  for (size_t k0 = 0; k0 < n; ++k0) {
+    if (!free_[k0] || component_[k0] != -1) continue;
+    component_begin_.push_back(static_cast<int32_t>(component_nodes_.size()));
+    queue.clear();
+    queue.push_back(static_cast<int32_t>(k0));
+    component_[k0] = label;
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int32_t k = queue[q];
+      component_nodes_.push_back(k);
+      for (int d : lat) {
+        const int32_t y = k + d;
+        if (free_[y] && component_[y] == -1) {
+          component_[y] = label;
+          queue.push_back(y);
+        }
+      }
+    }
+    ++label;
+  }
+  component_begin_.push_back(static_cast<int32_t>(component_nodes_.size()));
 }
 
 // A 4-ary min-heap: half the depth of a binary heap, and the four children of a node share a
@@ -166,7 +193,23 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
   if (!free_[s]) return result;
 
   const double chi = options.chi;
-  const int tx = target.i + 1, ty = target.j + 1;
+  int t_eff = t;
+  if (!options.allow_corner_cutting && component_[t] != component_[s]) {
+    // Unreachable (III-C): x_t := x_{h,min} over the start's component, then search for it.
+    const int tx0 = target.i + 1, ty0 = target.j + 1;
+    const int32_t c = component_[s];
+    double best = kInf;
+    for (int32_t q = component_begin_[c]; q < component_begin_[c + 1]; ++q) {
+      const int32_t k = component_nodes_[q];
+      const double dx = std::abs(k % pw_ - tx0), dy = std::abs(k / pw_ - ty0);
+      const double hk = chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
+      if (hk < best || (hk == best && k < t_eff)) {
+        best = hk;
+        t_eff = k;
+      }
+    }
+  }
+  const int tx = t_eff % pw_, ty = t_eff / pw_;
   auto heuristic = [&](int x, int y) {
     const double dx = std::abs(x - tx), dy = std::abs(y - ty);
     return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
@@ -201,7 +244,7 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
       best_h_g = sx.g;
       best_h_node = x;
     }
-    if (x == t) {
+    if (x == t_eff) {
       reached = true;
       break;
     }
@@ -242,8 +285,10 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
     }
   }
 
-  const int end = reached ? t : best_h_node;
-  result.status = reached ? PlanStatus::Reached : PlanStatus::TargetRedefined;
+  // Searching for the real target can only fail with corner cutting (no component shortcut):
+  // then x_{h,min} is the explored node of least h, as in the thesis.
+  const int end = reached ? t_eff : best_h_node;
+  result.status = (reached && t_eff == t) ? PlanStatus::Reached : PlanStatus::TargetRedefined;
   result.target = unpadded(end);
   result.cost = state_[end].g;
   for (int k = end; k != -1; k = state_[k].parent) result.cells.push_back(unpadded(k));

@@ -34,6 +34,9 @@ struct Cell {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::StartBlocked;
+  // TargetRedefined: without corner cutting the target's unreachability is known from the
+  // connected components before searching, and x_{h,min} (least h over every node reachable
+  // from the start, ties to the lowest node index) is searched for directly.
   std::vector<Cell> cells;     // from start to (possibly redefined) target
   std::vector<Vec2> points;    // the same in world coordinates
   Cell target;                 // the target actually used (x_t, or x_{h,min})
@@ -83,6 +86,13 @@ class AStarPlanner {
   // without corner cutting; precomputed so the inner loop does no sqrt and no extra checks.
   std::vector<double> diag_cost_;
   std::vector<NodeState> state_;
+  // Connected components of the traversable nodes (4-connectivity: without corner cutting a
+  // diagonal step needs both lateral neighbours free, so it never joins two components).
+  // An unreachable target is known before searching, and x_{h,min} is found by scanning the
+  // start's component instead of exhausting it with A* (the thesis's worst case, Fig. 4).
+  std::vector<int32_t> component_;        // per padded node, -1 if blocked
+  std::vector<int32_t> component_nodes_;  // nodes grouped by component ...
+  std::vector<int32_t> component_begin_;  // ... component c is [begin[c], begin[c + 1])
   std::vector<HeapEntry> heap_;
   // Successors whose f equals the f being expanded are the heap's minimum anyway (the heuristic
   // is consistent, so f never decreases along a path): they skip the heap and are expanded
