@@ -17,14 +17,15 @@
 #   --profile NAME       DDS profile (default localhost)
 #   --disturbance X      disturbance intensity of the simulated UAV (default 1.0)
 #   --trial-timeout S    per-trial limit in seconds (default: the scenario's trial_timeout_s)
-#   --record, --gui, --xsens, --myo, --arduino
-#                        the thesis's launch switches for recording, the GUI and real devices;
-#                        they need the recorder/GUI and drivers, which this build does not have yet
+#   --record             record every contract topic into DIR/recording.mcap (ros2 profile)
+#   --gui, --xsens, --myo, --arduino
+#                        the thesis's launch switches for the GUI and real devices; they need the
+#                        GUI and the drivers, which this build does not have yet
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/install/bin"
-trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
+record=0 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
 usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
@@ -40,8 +41,9 @@ while [ $# -gt 0 ]; do
     --profile) profile="${2:?}"; shift ;;
     --disturbance) disturbance="${2:?}"; shift ;;
     --trial-timeout) trial_timeout="${2:?}"; shift ;;
-    --record|--gui|--xsens|--myo|--arduino)
-      die "$1 needs components this build does not have yet (recorder/GUI: issue 7; device drivers: issues 5 and 6); run without it" ;;
+    --record) record=1 ;;
+    --gui|--xsens|--myo|--arduino)
+      die "$1 needs components this build does not have yet (GUI: issue 7; device drivers: issues 5 and 6); run without it" ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
@@ -86,6 +88,10 @@ start() {  # start NAME ARGS...: one component, logs in $out/logs/NAME.log
   echo "$name $!" >> "$out/pids.txt"
 }
 common=(--scenario "$scenario")
+if [ "$record" = 1 ]; then
+  start recorder --out "$out/recording.mcap"
+  sleep 0.5  # let it join before the latched map and first samples appear
+fi
 echo "run_scenario: $env_name, $trials trial(s), operator $operator, domain $domain, output $out" >&2
 start uav_sim "${common[@]}" --config "$uav_cfg" --trials "$trials" --seed "$seed"
 start path_generator "${common[@]}" --config "$root/config/components/path_generator.yaml"

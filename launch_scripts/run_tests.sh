@@ -4,6 +4,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 launch_scripts/setup.sh "$@"
+# Foxglove's MCAP/ROS 2 libraries from npm for the recording check (skipped without npm).
+if command -v npm >/dev/null; then
+  npm ci --prefix tests/mcap_js --no-audit --no-fund --loglevel=error || echo "run_tests: npm ci failed: the Foxglove check will be skipped" >&2
+fi
 # Tests must never see a user's discovery server or profile overrides (FACTS.md traps 5, 7).
 unset ROS_DISCOVERY_SERVER FASTRTPS_DEFAULT_PROFILES_FILE BILATERAL_DDS_PROFILES
 rc=0

@@ -16,6 +16,7 @@ find_package(bilateral_msgs REQUIRED)
 find_package(bilateral_dds REQUIRED)
 find_package(bilateral_core REQUIRED)
 find_package(bilateral_components REQUIRED)
+find_package(bilateral_record REQUIRED)
 find_package(GTest REQUIRED)
 
 enable_testing()
@@ -91,3 +92,13 @@ if(CycloneDDS_FOUND)
 else()
   message(WARNING "Cyclone DDS not found: the interop test is not built (launch_scripts/setup.sh installs it)")
 endif()
+
+# Recording.
+bilateral_add_test(test_mcap SOURCES record/test_mcap.cpp LIBS bilateral_record::bilateral_mcap)
+bilateral_add_test(test_recorder SOURCES record/test_recorder.cpp
+  LIBS bilateral_record::bilateral_mcap bilateral_dds::bilateral_dds
+  DEFINES ${DDS_TOOL_DEFINES} RECORDER="$<TARGET_FILE:bilateral_record::recorder>")
+add_test(NAME test_mcap_foxglove COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mcap_js/foxglove_check.sh"
+  "$<TARGET_FILE:bilateral_record::recorder>" "$<TARGET_FILE:bilateral_dds::bilateral_topic>")
+set_tests_properties(test_mcap_foxglove PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
+  ENVIRONMENT "ROS_DOMAIN_ID=${BILATERAL_NEXT_DOMAIN};BILATERAL_LOG_LEVEL=warn")

@@ -1,0 +1,193 @@
+// recorder: records all or selected contract topics into MCAP files with the ros2 profile
+// (ros2msg schemas with dependencies, cdr messages, offered_qos_profiles metadata; chunked,
+// indexed, with a summary), which `ros2 bag info/play` and Foxglove open. Ctrl-C/SIGTERM
+// closes the file properly; a killed recorder leaves a file readable up to its last chunk.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "bilateral_dds/args.hpp"
+#include "bilateral_dds/contract.hpp"
+#include "bilateral_dds/message_text.hpp"
+#include "bilateral_dds/pubsub.hpp"
+#include "bilateral_dds/shutdown.hpp"
+#include "bilateral_mcap/mcap.hpp"
+
+namespace bd = bilateral::dds;
+namespace mcap = bilateral::mcap;
+
+namespace {
+uint64_t now_ns() {
+  return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                   std::chrono::system_clock::now().time_since_epoch()).count());
+}
+template <class T, class = void>
+struct HasHeader : std::false_type {};
+template <class T>
+struct HasHeader<T, std::void_t<decltype(std::declval<const T&>().header().stamp().sec())>> : std::true_type {};
+
+// The QoS a rosbag2 recording lists for a writer of this class (Jazzy's YAML form).
+std::string offered_qos(bd::QosClass q) {
+  const bool reliable = q == bd::QosClass::Latched || q == bd::QosClass::Event || q == bd::QosClass::EventKeepAll;
+  const bool latched = q == bd::QosClass::Latched;
+  std::ostringstream os;
+  os << "- history: " << (q == bd::QosClass::EventKeepAll ? "keep_all" : "keep_last") << "\n"
+     << "  depth: " << (q == bd::QosClass::Event ? 32 : q == bd::QosClass::EventKeepAll ? 256 : 1) << "\n"
+     << "  reliability: " << (reliable ? "reliable" : "best_effort") << "\n"
+     << "  durability: " << (latched ? "transient_local" : "volatile") << "\n"
+     << "  deadline:\n    sec: " << (q == bd::QosClass::StateStream ? 0 : q == bd::QosClass::CommandStream ? 0 : 2147483647)
+     << "\n    nsec: "
+     << (q == bd::QosClass::StateStream ? 100000000 : q == bd::QosClass::CommandStream ? 200000000 : 4294967295u) << "\n"
+     << "  lifespan:\n    sec: 2147483647\n    nsec: 4294967295\n"
+     << "  liveliness: automatic\n"
+     << "  liveliness_lease_duration:\n    sec: " << (q == bd::QosClass::StateStream ? 1 : 2147483647)
+     << "\n    nsec: " << (q == bd::QosClass::StateStream ? 0 : 4294967295u) << "\n"
+     << "  avoid_ros_namespace_conventions: false\n";
+  return os.str();
+}
+
+class Recording {
+ public:
+  Recording(std::string base, mcap::WriterOptions o, double split_mb, double split_s)
+      : base_(std::move(base)), o_(o), split_bytes_(split_mb * 1e6), split_ns_(split_s * 1e9) {
+    open();
+  }
+  struct ChannelSpec {
+    std::string topic, type, schema;
+    bd::QosClass qos;
+  };
+  std::size_t add(const ChannelSpec& c) {
+    specs_.push_back(c);
+    register_channel(specs_.size() - 1);
+    return specs_.size() - 1;
+  }
+  void write(std::size_t channel, uint64_t publish_time, std::vector<uint8_t> data) {
+    std::lock_guard<std::mutex> lock(m_);
+    const uint64_t t = now_ns();
+    if ((split_bytes_ > 0 && writer_->bytes_written() > split_bytes_) ||
+        (split_ns_ > 0 && t - file_start_ > split_ns_)) {
+      writer_->close();
+      ++part_;
+      open();
+      for (std::size_t k = 0; k < specs_.size(); ++k) register_channel(k);
+    }
+    mcap::Message msg;
+    msg.channel_id = ids_[channel];
+    msg.sequence = ++sequence_[channel];
+    msg.log_time = t;
+    msg.publish_time = publish_time ? publish_time : t;
+    msg.data = std::move(data);
+    writer_->write(msg);
+    ++count_;
+  }
+  void close() {
+    std::lock_guard<std::mutex> lock(m_);
+    writer_->close();
+  }
+  uint64_t count() const { return count_; }
+  const std::string& current() const { return path_; }
+
+ private:
+  void open() {
+    path_ = part_ == 0 ? base_ : base_.substr(0, base_.size() - 5) + "_" + std::to_string(part_) + ".mcap";
+    writer_ = std::make_unique<mcap::Writer>(path_, o_);
+    file_start_ = now_ns();
+    ids_.assign(specs_.size(), 0);
+  }
+  void register_channel(std::size_t k) {
+    const auto& c = specs_[k];
+    const uint16_t schema = writer_->add_schema(c.type, "ros2msg", c.schema);
+    if (ids_.size() <= k) ids_.resize(k + 1);
+    ids_[k] = writer_->add_channel(schema, c.topic, "cdr", {{"offered_qos_profiles", offered_qos(c.qos)}});
+    if (sequence_.size() <= k) sequence_.resize(k + 1, 0);
+  }
+  std::string base_, path_;
+  mcap::WriterOptions o_;
+  double split_bytes_, split_ns_;
+  int part_ = 0;
+  uint64_t file_start_ = 0, count_ = 0;
+  std::unique_ptr<mcap::Writer> writer_;
+  std::vector<ChannelSpec> specs_;
+  std::vector<uint16_t> ids_;
+  std::vector<uint32_t> sequence_;
+  std::mutex m_;
+};
+}  // namespace
+
+int main(int argc, char** argv) {
+  bd::set_log_identity("recorder");
+  bd::NodeOptions opts;
+  opts.name = "recorder";
+  std::string out = "recording.mcap", topics;
+  double split_mb = 0, split_s = 0;
+  int chunk_kb = 256;
+  bd::ArgParser p("recorder",
+                  "Records contract topics into MCAP (ros2 profile) for ros2 bag and Foxglove.\n"
+                  "SIGINT/SIGTERM closes the file with its summary.");
+  p.option("--out", "FILE.mcap", "output file (default recording.mcap; split parts get _N)", &out);
+  p.option("--topics", "LIST", "comma-separated ROS topics (default: every contract topic)", &topics);
+  p.option("--split-size", "MB", "start a new file beyond this size (default: never)", &split_mb);
+  p.option("--split-duration", "SECONDS", "start a new file after this long (default: never)", &split_s);
+  p.option("--chunk-size", "KB", "chunk size; a killed recorder loses at most one chunk (default 256)", &chunk_kb);
+  p.dds_options(&opts);
+  p.parse(argc, argv);
+  bd::install_shutdown_handlers();
+  try {
+    if (out.size() < 6 || out.substr(out.size() - 5) != ".mcap") throw std::invalid_argument("--out must end in .mcap");
+    if (chunk_kb < 1) throw std::invalid_argument("--chunk-size must be at least 1 KB");
+    std::vector<const bd::ContractTopic*> selected;
+    if (topics.empty()) {
+      for (const auto& t : bd::contract_topics()) selected.push_back(&t);
+    } else {
+      std::stringstream ss(topics);
+      std::string name;
+      while (std::getline(ss, name, ',')) {
+        const auto* t = bd::find_contract_topic(name);
+        if (t == nullptr) throw std::invalid_argument("'" + name + "' is not a contract topic (see bilateral_topic list)");
+        selected.push_back(t);
+      }
+    }
+    mcap::WriterOptions wo;
+    wo.chunk_size = static_cast<std::size_t>(chunk_kb) * 1024;
+    Recording rec(out, wo, split_mb, split_s);
+    bd::Node node(opts);
+    std::vector<std::shared_ptr<void>> subs;
+    for (const auto* t : selected) {
+      bilateral_msgs_reflection::for_each_message_type([&](auto tag) {
+        using T = typename decltype(tag)::type;
+        using R = bilateral_msgs_reflection::Reflect<T>;
+        if (t->type != R::ros_name) return;
+        const std::size_t ch = rec.add({node.dds_topic(t->name).substr(2), t->type, bd::ros2msg_schema(t->type), t->qos});
+        subs.push_back(std::make_shared<bd::Subscriber<T>>(node, t->name, t->qos, [&rec, ch](const T& msg) {
+          typename R::PubSubType pst;
+          T copy = msg;
+          eprosima::fastrtps::rtps::SerializedPayload_t payload(pst.getSerializedSizeProvider(&copy)());
+          if (!pst.serialize(&copy, &payload)) return;
+          uint64_t stamp = 0;
+          if constexpr (HasHeader<T>::value) {
+            stamp = static_cast<uint64_t>(msg.header().stamp().sec()) * 1000000000ull + msg.header().stamp().nanosec();
+          }
+          rec.write(ch, stamp, std::vector<uint8_t>(payload.data, payload.data + payload.length));
+        }));
+      });
+    }
+    LOG_INFO("recording " << selected.size() << " topic(s) into " << out);
+    while (!bd::wait_for_shutdown(std::chrono::milliseconds(200))) {
+    }
+    subs.clear();
+    rec.close();
+    std::fprintf(stderr, "recorder: %llu message(s) in %s\n", static_cast<unsigned long long>(rec.count()),
+                 rec.current().c_str());
+    return 0;
+  } catch (const bd::DdsSetupError& e) {
+    LOG_ERROR(e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    LOG_ERROR(e.what());
+    return 2;
+  }
+}
