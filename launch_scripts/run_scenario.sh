@@ -17,7 +17,9 @@
 #   --profile NAME       DDS profile (default localhost)
 #   --disturbance X      disturbance intensity of the simulated UAV (default 1.0)
 #   --trial-timeout S    per-trial limit in seconds (default: the scenario's trial_timeout_s)
-#   --record             record every contract topic into DIR/recording.mcap (ros2 profile)
+#   --record             record every contract topic into DIR/recording.mcap (ros2 profile) and
+#                        draw the thesis's Fig. 11/12 from it into DIR (the default)
+#   --no-record          do not record (and draw nothing)
 #   --gui, --xsens, --myo, --arduino
 #                        the thesis's launch switches for the GUI and real devices; they need the
 #                        GUI and the drivers, which this build does not have yet
@@ -25,7 +27,7 @@
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/install/bin"
-record=0 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
+record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
 usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
@@ -42,6 +44,7 @@ while [ $# -gt 0 ]; do
     --disturbance) disturbance="${2:?}"; shift ;;
     --trial-timeout) trial_timeout="${2:?}"; shift ;;
     --record) record=1 ;;
+    --no-record) record=0 ;;
     --gui|--xsens|--myo|--arduino)
       die "$1 needs components this build does not have yet (GUI: issue 7; device drivers: issues 5 and 6); run without it" ;;
     -h|--help) usage; exit 0 ;;
@@ -113,6 +116,16 @@ rc=$?
 for log in "$out"/logs/*.log; do
   if grep -q "error:" "$log"; then echo "run_scenario: errors in $(basename "$log"):" >&2; grep "error:" "$log" | head -3 >&2; fi
 done
+if [ "$record" = 1 ]; then
+  # Stop the recorder first so the file gets its summary, then draw Fig. 11/12.
+  for i in "${!pids[@]}"; do
+    if grep -q "^recorder ${pids[$i]}\$" "$out/pids.txt"; then
+      kill -TERM "${pids[$i]}" 2>/dev/null; wait "${pids[$i]}" 2>/dev/null
+    fi
+  done
+  "$bin/bilateral_plots" "$out/recording.mcap" --scenario "$scenario" --out "$out" > "$out/plots.json" 2> "$out/logs/plots.log" \
+    || echo "run_scenario: plotting failed (see $out/logs/plots.log)" >&2
+fi
 [ "$rc" -eq 0 ] || echo "run_scenario: FAILED (details in $out)" >&2
 cat "$out/result.json"
 exit "$rc"

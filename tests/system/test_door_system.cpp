@@ -91,6 +91,27 @@ TEST(DoorSystem, AttentiveOperatorBringsTheUavThroughTheDoorWithoutCollision) {
   const std::string csv = read_file(r.out_dir + "/trials.csv");
   EXPECT_NE(csv.find("trial,start_x"), std::string::npos);
   EXPECT_EQ(read_file(r.out_dir + "/summary.json"), r.json + "\n");
+  // The main job records the run and draws Fig. 11/12 from the recording.
+  const std::string plots = read_file(r.out_dir + "/plots.json");
+  ASSERT_FALSE(plots.empty()) << "no plots.json";
+  EXPECT_NEAR(json_number(plots, "closest_approach_m"), json_number(r.json, "min_clearance_m"), 0.02)
+      << "the figure's red circle is the monitor's closest approach";
+  EXPECT_GE(json_number(plots, "haptic_cues"), 1);
+  EXPECT_GT(json_number(plots, "states"), 500) << "100 Hz state over the flight";
+  const std::string png = read_file(r.out_dir + "/fig11_trajectory.png");
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_GT(read_file(r.out_dir + "/fig12_time.png").size(), 1000u);
+
+  // Replay: the recorded path comes back onto DDS with its original content.
+  ChildProcess echo({kBin + "/bilateral_topic", "echo", "/uav/path", "--json", "--count", "1", "--timeout", "20"},
+                    temp_path("replay_echo.log"));
+  ChildProcess replay({kBin + "/replay", r.out_dir + "/recording.mcap", "--rate", "10", "--topics", "/uav/target,/uav/path"},
+                      temp_path("replay.log"));
+  EXPECT_EQ(echo.wait(30), 0) << echo.log() << replay.log();
+  EXPECT_EQ(replay.wait(30), 0) << replay.log();
+  EXPECT_NE(echo.log().find("\"frame_id\":\"map\""), std::string::npos) << echo.log();
+  EXPECT_NE(replay.log().find("message(s) published"), std::string::npos) << replay.log();
 }
 
 TEST(DoorSystem, AbsentOperatorStopsInFrontOfTheDoorAndKeepsAskingForHelp) {
@@ -155,7 +176,7 @@ TEST(DoorSystem, InvalidConfigNamesFileKeyAndReasonAndExitsNonZero) {
 TEST(DoorSystem, EveryExecutableHasHelp) {
   for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "position_controller", "parameter_handler",
                         "task_manager", "feedback_generator", "operator_sim", "mission_monitor", "monte_carlo",
-                        "bilateral_topic", "bilateral_planner"}) {
+                        "bilateral_topic", "bilateral_planner", "recorder", "replay", "bilateral_plots"}) {
     ChildProcess p({kBin + "/" + std::string(c), "--help"}, temp_path("help.log"));
     EXPECT_EQ(p.wait(10), 0) << c;
     EXPECT_NE(p.log().find("usage: "), std::string::npos) << c << ": " << p.log();
