@@ -20,14 +20,16 @@
 #   --record             record every contract topic into DIR/recording.mcap (ros2 profile) and
 #                        draw the thesis's Fig. 11/12 from it into DIR (the default)
 #   --no-record          do not record (and draw nothing)
-#   --gui, --xsens, --myo, --arduino
-#                        the thesis's launch switches for the GUI and real devices; they need the
-#                        GUI and the drivers, which this build does not have yet
+#   --gui                the operator GUI: a window when a display is available ($DISPLAY or
+#                        QT_QPA_PLATFORM), otherwise headless frames in DIR/gui/ (5 per second)
+#   --xsens, --myo, --arduino
+#                        the thesis's launch switches for real devices; they need the drivers,
+#                        which this build does not have yet
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/install/bin"
-record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
+gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
 usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
@@ -45,8 +47,9 @@ while [ $# -gt 0 ]; do
     --trial-timeout) trial_timeout="${2:?}"; shift ;;
     --record) record=1 ;;
     --no-record) record=0 ;;
-    --gui|--xsens|--myo|--arduino)
-      die "$1 needs components this build does not have yet (GUI: issue 7; device drivers: issues 5 and 6); run without it" ;;
+    --gui) gui=1 ;;
+    --xsens|--myo|--arduino)
+      die "$1 needs the device drivers, which this build does not have yet (issues 5 and 6); run without it" ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
@@ -105,6 +108,14 @@ start task_manager --config "$root/config/components/task_manager.yaml"
 start feedback_generator --config "$root/config/components/feedback_generator.yaml"
 start operator_sim "${common[@]}" --config "$root/config/components/operator_sim.yaml" \
   --operator "$operator" --trials "$trials" --seed "$seed"
+if [ "$gui" = 1 ]; then
+  if [ -n "${DISPLAY:-}" ] || [ -n "${QT_QPA_PLATFORM:-}" ]; then
+    start gui "${common[@]}" --snapshot "$out/gui_last.png"
+  else
+    mkdir -p "$out/gui"
+    start gui "${common[@]}" --headless --rate 5 --frames-dir "$out/gui" --snapshot "$out/gui_last.png"
+  fi
+fi
 monitor_args=("${common[@]}" --trials "$trials" --seed "$seed" --out "$out")
 [ -n "$trial_timeout" ] && monitor_args+=(--trial-timeout "$trial_timeout")
 "$bin/mission_monitor" --profile "$profile" "${monitor_args[@]}" > "$out/result.json" 2> >(tee "$out/logs/mission_monitor.log" >&2) &

@@ -17,6 +17,7 @@ find_package(bilateral_dds REQUIRED)
 find_package(bilateral_core REQUIRED)
 find_package(bilateral_components REQUIRED)
 find_package(bilateral_record REQUIRED)
+find_package(bilateral_tools REQUIRED)
 find_package(GTest REQUIRED)
 
 enable_testing()
@@ -102,3 +103,9 @@ add_test(NAME test_mcap_foxglove COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mcap_
   "$<TARGET_FILE:bilateral_record::recorder>" "$<TARGET_FILE:bilateral_dds::bilateral_topic>")
 set_tests_properties(test_mcap_foxglove PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
   ENVIRONMENT "ROS_DOMAIN_ID=${BILATERAL_NEXT_DOMAIN};BILATERAL_LOG_LEVEL=warn")
+
+# The operator GUI.
+bilateral_add_test(test_gui SOURCES gui/test_gui.cpp LIBS bilateral_tools::bilateral_gui_render opencv_imgcodecs
+  DEFINES ${DDS_TOOL_DEFINES} GUI="$<TARGET_FILE:bilateral_tools::gui>"
+  SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios/door.yaml"
+  PLANNER_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/components/path_generator.yaml")

@@ -37,6 +37,23 @@ TEST(ParameterHandler, FistEnablesRollAdjustmentAndReleaseKeepsTheLevel) {
   EXPECT_DOUBLE_EQ(ph.r_s(), 0.31);
 }
 
+TEST(ParameterHandler, WaveGesturesStepOneLevel) {
+  core::ParameterHandler ph({});
+  EXPECT_TRUE(ph.on_myo(Pose::WaveIn, 9));
+  EXPECT_EQ(ph.level(), 10);
+  EXPECT_FALSE(ph.on_myo(Pose::WaveIn, 9)) << "held: no repeat";
+  ph.on_myo(Pose::Rest, 9);
+  ph.on_myo(Pose::WaveIn, 9);
+  EXPECT_EQ(ph.level(), 9);
+  ph.on_myo(Pose::WaveOut, 9);
+  EXPECT_EQ(ph.level(), 10);
+  ph.on_myo(Pose::Rest, 9);
+  ph.on_myo(Pose::WaveOut, 9);
+  EXPECT_EQ(ph.level(), 11);
+  EXPECT_FALSE(ph.on_myo(Pose::Rest, 9));
+  EXPECT_FALSE(ph.on_myo(Pose::WaveOut, 9)) << "already at the top";
+}
+
 TEST(ParameterHandler, InvalidParametersAreRejectedByName) {
   core::ParameterHandlerParams p;
   p.levels = 1;

@@ -48,8 +48,8 @@ bool ParameterHandler::on_myo(Pose pose, int roll) {
     const int steps = (roll - roll0_) / p_.roll_steps_per_level;
     changed = set_level(level0_ + (p_.invert_roll ? steps : -steps));
   }
-  if (pose != last_pose_ && adjusting_) {
-    // Discrete nudges while enabled; re-anchor the roll so they are not undone.
+  if (pose != last_pose_) {
+    // Discrete one-level steps (also the GUI's keyboard fallback, sent as these gestures).
     if (pose == Pose::WaveIn) changed = step(-1) || changed;
     if (pose == Pose::WaveOut) changed = step(+1) || changed;
   }

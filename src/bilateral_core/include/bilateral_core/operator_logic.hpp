@@ -26,8 +26,8 @@ struct ParameterHandlerParams {
 
 /// Hold a fist to enable adjustment; while held, rolling the arm moves r_s one level per
 /// roll_steps_per_level quantised roll steps, relative to the roll at the moment the fist
-/// began. Releasing the fist disables adjustment and keeps the level. Wave-in/wave-out step
-/// one level down/up while enabled (the keyboard of the GUI uses step() directly).
+/// began. Releasing the fist disables adjustment and keeps the level. A wave-in / wave-out
+/// gesture steps one level down / up at any time (the GUI's keys send these gestures).
 class ParameterHandler {
  public:
   explicit ParameterHandler(ParameterHandlerParams p);

@@ -1,0 +1,107 @@
+// The operator GUI: known elements appear where the state says they are (pixel checks on the
+// rendered frame), a synthetic click in the headless GUI publishes the clicked target, and the
+// real window runs (Qt offscreen platform) and writes its last frame.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "bilateral_gui/render.hpp"
+#include "child_process.hpp"
+#include "json_line.hpp"
+
+namespace gui = bilateral::gui;
+namespace core = bilateral::core;
+using bilateral::test::ChildProcess;
+using bilateral::test::json_number;
+using bilateral::test::last_json_line;
+using bilateral::test::temp_path;
+
+namespace {
+core::ObstacleMap door() {
+  return core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}}, core::Bounds{{0, 0}, {5, 6}}, 0.05, true);
+}
+bool near_colour(const cv::Mat& img, cv::Point p, const cv::Scalar& c, int radius = 2) {
+  for (int dy = -radius; dy <= radius; ++dy)
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const cv::Vec3b v = img.at<cv::Vec3b>(p.y + dy, p.x + dx);
+      if (std::abs(v[0] - c[0]) < 40 && std::abs(v[1] - c[1]) < 40 && std::abs(v[2] - c[2]) < 40) return true;
+    }
+  return false;
+}
+}  // namespace
+
+TEST(GuiRender, ElementsAppearWhereTheStateSaysTheyAre) {
+  const auto map = door();
+  const core::WeightGrid wg(map, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
+  const gui::View view(map.bounds(), 800);
+  const cv::Mat bg = gui::render_background(map, wg, view);
+  gui::GuiState s;
+  s.x_c = core::Vec2(1.0, 1.0);
+  s.velocity = core::Vec2(0.0, 0.8);
+  s.x_p = core::Vec2(2.0, 2.0);
+  s.x_sp = core::Vec2(1.4, 1.4);
+  s.target = core::Vec2(4.0, 5.0);
+  s.path = {{1.0, 1.0}, {2.5, 2.5}, {2.5, 3.5}, {4.2, 5.2}};
+  s.r_s = 0.5;
+  s.level = 6;
+  s.levels = 12;
+  const cv::Mat f = gui::render_frame(bg, view, s);
+  EXPECT_TRUE(near_colour(f, view.px(*s.x_p), gui::kXpRed)) << "x_p: red cross";
+  EXPECT_TRUE(near_colour(f, view.px(*s.x_sp), gui::kXspOrange)) << "x_sp: orange cross";
+  EXPECT_TRUE(near_colour(f, view.px(*s.target), gui::kTargetMagenta)) << "target: magenta cross";
+  EXPECT_TRUE(near_colour(f, view.px(s.path.back()), gui::kPathGreen)) << "x_t: green cross";
+  EXPECT_TRUE(near_colour(f, view.px(core::Vec2(2.5, 3.0)), gui::kPathGreen)) << "path: green through the door";
+  EXPECT_TRUE(near_colour(f, view.px(core::Vec2(1.5, 1.0)), gui::kRsRed)) << "r_s circle: 0.5 m right of x_c";
+  EXPECT_TRUE(near_colour(f, view.px(core::Vec2(1.0, 0.5)), gui::kRsRed)) << "r_s circle: 0.5 m below x_c";
+  EXPECT_TRUE(near_colour(f, view.px(core::Vec2(1.0, 1.4)), gui::kVelocityYellow)) << "velocity: yellow, up";
+  EXPECT_TRUE(near_colour(f, view.px(core::Vec2(1.0, 3.0)), gui::kObstacleBlack)) << "wall";
+  // Travel weight: blue next to the wall, white in the open.
+  const cv::Vec3b near_wall = bg.at<cv::Vec3b>(view.px(core::Vec2(1.0, 3.4)));
+  const cv::Vec3b open = bg.at<cv::Vec3b>(view.px(core::Vec2(1.0, 1.5)));
+  EXPECT_EQ(near_wall[0], 255);
+  EXPECT_LT(near_wall[2], 200) << "shaded blue";
+  EXPECT_EQ(open, cv::Vec3b(255, 255, 255));
+  // Pixel <-> world round trip.
+  const core::Vec2 q = view.world(view.px(core::Vec2(3.3, 4.4)).x, view.px(core::Vec2(3.3, 4.4)).y);
+  EXPECT_NEAR(q.x(), 3.3, 1.0 / view.scale());
+  EXPECT_NEAR(q.y(), 4.4, 1.0 / view.scale());
+}
+
+TEST(GuiProcess, SyntheticClickPublishesTheClickedTarget) {
+  const gui::View view(door().bounds(), 800);
+  const cv::Point c = view.px(core::Vec2(4.0, 5.0));
+  const std::string snap = temp_path("gui.png");
+  ChildProcess echo({BILATERAL_TOPIC, "echo", "/operator/select_target", "--json", "--count", "1", "--timeout", "15"},
+                    temp_path("click_echo.log"));
+  ChildProcess g({GUI, "--headless", "--scenario", SCENARIO, "--config", PLANNER_CONFIG, "--duration", "4", "--click",
+                  std::to_string(c.x) + "," + std::to_string(c.y), "--click-at", "2", "--snapshot", snap},
+                 temp_path("gui.log"));
+  ASSERT_EQ(echo.wait(20), 0) << echo.log() << g.log();
+  EXPECT_EQ(g.wait(20), 0) << g.log();
+  const std::string json = last_json_line(echo.log());
+  const auto pos = json.find("\"point\":");
+  ASSERT_NE(pos, std::string::npos) << json;
+  const std::string point = json.substr(pos);
+  EXPECT_NEAR(json_number(point, "x"), 4.0, 2.0 / view.scale());
+  EXPECT_NEAR(json_number(point, "y"), 5.0, 2.0 / view.scale());
+  const cv::Mat shot = cv::imread(snap);
+  ASSERT_FALSE(shot.empty());
+  EXPECT_EQ(shot.cols, 800);
+  EXPECT_NE(g.log().find("frame(s)"), std::string::npos);
+}
+
+TEST(GuiProcess, WindowModeRunsOnTheOffscreenPlatform) {
+  const std::string snap = temp_path("gui_window.png");
+  ChildProcess g({GUI, "--scenario", SCENARIO, "--config", PLANNER_CONFIG, "--duration", "2", "--snapshot", snap},
+                 temp_path("gui_window.log"), {"QT_QPA_PLATFORM=offscreen"});
+  ASSERT_EQ(g.wait(30), 0) << g.log();
+  const cv::Mat shot = cv::imread(snap);
+  ASSERT_FALSE(shot.empty());
+  // At 10 Hz for 2 s: about 20 frames (bounds wide: shared machines are slow).
+  const auto p = g.log().find("gui: ");
+  ASSERT_NE(p, std::string::npos) << g.log();
+  EXPECT_GE(std::atoi(g.log().c_str() + p + 5), 10) << g.log();
+}
