@@ -93,6 +93,29 @@ TEST(GuiProcess, SyntheticClickPublishesTheClickedTarget) {
   EXPECT_NE(g.log().find("frame(s)"), std::string::npos);
 }
 
+TEST(GuiProcess, ScreenshotShowsTheLiveStateWhereItIs) {
+  // The headless GUI process draws what arrives on the topics: x_c and r_s, x_p, x_sp.
+  const std::string snap = temp_path("gui_live.png");
+  ChildProcess g({GUI, "--headless", "--scenario", SCENARIO, "--config", PLANNER_CONFIG, "--duration", "5", "--snapshot", snap},
+                 temp_path("gui_live.log"));
+  ChildProcess state({BILATERAL_TOPIC, "pub", "/uav/state", "{pose: {pose: {position: {x: 1.0, y: 1.0, z: 1.0}, orientation: {w: 1.0}}}}",
+                      "--count", "40", "--rate", "20", "--wait-match", "3"},
+                     temp_path("gui_state.log"));
+  ChildProcess sp({BILATERAL_TOPIC, "pub", "/uav/setpoint", "{x_c: {x: 1.0, y: 1.0}, x_p: {x: 2.0, y: 2.0}, x_sp: {x: 1.4, y: 1.4}, r_s: 0.5}",
+                   "--count", "40", "--rate", "20", "--wait-match", "3"},
+                  temp_path("gui_sp.log"));
+  ChildProcess rs({BILATERAL_TOPIC, "pub", "/uav/safety_distance", "{r_s: 0.5, r_i: 0.31, r_o: 0.62, level: 7, level_count: 12}",
+                   "--wait-match", "3", "--keep-alive", "4"},
+                  temp_path("gui_rs.log"));
+  ASSERT_EQ(g.wait(20), 0) << g.log();
+  const cv::Mat shot = cv::imread(snap);
+  ASSERT_FALSE(shot.empty());
+  const gui::View view(door().bounds(), 800);
+  EXPECT_TRUE(near_colour(shot, view.px(core::Vec2(2.0, 2.0)), gui::kXpRed)) << "x_p";
+  EXPECT_TRUE(near_colour(shot, view.px(core::Vec2(1.4, 1.4)), gui::kXspOrange)) << "x_sp";
+  EXPECT_TRUE(near_colour(shot, view.px(core::Vec2(1.5, 1.0)), gui::kRsRed)) << "r_s circle around x_c";
+}
+
 TEST(GuiProcess, WindowModeRunsOnTheOffscreenPlatform) {
   const std::string snap = temp_path("gui_window.png");
   ChildProcess g({GUI, "--scenario", SCENARIO, "--config", PLANNER_CONFIG, "--duration", "2", "--snapshot", snap},

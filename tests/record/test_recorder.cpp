@@ -99,3 +99,25 @@ TEST(Recorder, KilledRecorderLeavesAFileReadableUpToItsLastChunk) {
   EXPECT_LE(r.messages.size(), 300u);
   for (const auto& m : r.messages) EXPECT_EQ(decode<bilateral_msgs::msg::Gesture>(m.data).source(), "kill_test");
 }
+
+TEST(Recorder, SplitsByDurationIntoCompleteFiles) {
+  const std::string base = temp_path("split.mcap");
+  ChildProcess rec({RECORDER, "--out", base, "--topics", "/operator/gesture", "--split-duration", "1"}, temp_path("rec3.log"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+  ChildProcess pub({BILATERAL_TOPIC, "pub", "/operator/gesture", "{gesture: 2, source: split}", "--count", "150", "--rate",
+                    "50", "--wait-match", "5", "--keep-alive", "1"},
+                   temp_path("gestures3.log"));
+  ASSERT_EQ(pub.wait(30), 0) << pub.log();
+  EXPECT_EQ(rec.stop(), 0);
+  std::size_t total = 0, files = 0;
+  for (int part = 0; part < 20; ++part) {
+    const std::string f = part == 0 ? base : base.substr(0, base.size() - 5) + "_" + std::to_string(part) + ".mcap";
+    const auto r = mcap::read_file(f);
+    if (!r.error.empty() && r.error.rfind("cannot open", 0) == 0) break;
+    EXPECT_TRUE(r.complete) << f << ": " << r.error;
+    total += r.messages.size();
+    ++files;
+  }
+  EXPECT_GE(files, 3u) << "3 s of samples in 1 s files";
+  EXPECT_EQ(total, 150u) << "nothing lost across the splits";
+}
