@@ -7,8 +7,8 @@
 
 #include <thread>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
 
+#include "bilateral_dds/cdr.hpp"
 #include "bilateral_mcap/mcap.hpp"
 #include "bilateral_msgs/reflection.hpp"
 #include "child_process.hpp"
@@ -20,12 +20,8 @@ using bilateral::test::temp_path;
 namespace {
 template <class T>
 T decode(const std::vector<uint8_t>& bytes) {
-  typename bilateral_msgs_reflection::Reflect<T>::PubSubType pst;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(bytes.size()));
-  std::copy(bytes.begin(), bytes.end(), payload.data);
-  payload.length = static_cast<uint32_t>(bytes.size());
   T msg;
-  EXPECT_TRUE(pst.deserialize(&payload, &msg));
+  EXPECT_TRUE(bilateral::dds::from_cdr(bytes, msg));
   return msg;
 }
 const mcap::Channel* channel(const mcap::ReadResult& r, const std::string& topic) {

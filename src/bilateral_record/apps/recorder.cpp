@@ -8,9 +8,8 @@
 #include <mutex>
 #include <sstream>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
 #include "bilateral_dds/args.hpp"
+#include "bilateral_dds/cdr.hpp"
 #include "bilateral_dds/contract.hpp"
 #include "bilateral_dds/message_text.hpp"
 #include "bilateral_dds/pubsub.hpp"
@@ -163,15 +162,13 @@ int main(int argc, char** argv) {
         if (t->type != R::ros_name) return;
         const std::size_t ch = rec.add({node.dds_topic(t->name).substr(2), t->type, bd::ros2msg_schema(t->type), t->qos});
         subs.push_back(std::make_shared<bd::Subscriber<T>>(node, t->name, t->qos, [&rec, ch](const T& msg) {
-          typename R::PubSubType pst;
-          T copy = msg;
-          eprosima::fastrtps::rtps::SerializedPayload_t payload(pst.getSerializedSizeProvider(&copy)());
-          if (!pst.serialize(&copy, &payload)) return;
+          std::vector<uint8_t> cdr;
+          if (!bd::to_cdr(msg, cdr)) return;
           uint64_t stamp = 0;
           if constexpr (HasHeader<T>::value) {
             stamp = static_cast<uint64_t>(msg.header().stamp().sec()) * 1000000000ull + msg.header().stamp().nanosec();
           }
-          rec.write(ch, stamp, std::vector<uint8_t>(payload.data, payload.data + payload.length));
+          rec.write(ch, stamp, std::move(cdr));
         }));
       });
     }

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_dds/args.hpp"
+#include "bilateral_dds/cdr.hpp"
 #include "bilateral_mcap/mcap.hpp"
 #include "bilateral_msgs/reflection.hpp"
 
@@ -23,11 +23,7 @@ namespace core = bilateral::core;
 namespace {
 template <class T>
 bool decode(const std::vector<uint8_t>& bytes, T& msg) {
-  typename bilateral_msgs_reflection::Reflect<T>::PubSubType pst;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(bytes.size()));
-  std::copy(bytes.begin(), bytes.end(), payload.data);
-  payload.length = static_cast<uint32_t>(bytes.size());
-  return pst.deserialize(&payload, &msg);
+  return bilateral::dds::from_cdr(bytes, msg);
 }
 
 struct Sample {

@@ -8,9 +8,8 @@
 #include <sstream>
 #include <thread>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
 #include "bilateral_dds/args.hpp"
+#include "bilateral_dds/cdr.hpp"
 #include "bilateral_dds/contract.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_dds/shutdown.hpp"
@@ -28,12 +27,8 @@ template <class T>
 struct TypedSink : Sink {
   TypedSink(bd::Node& n, const std::string& topic, bd::QosClass q) : pub(n, topic, q) {}
   bool publish(const std::vector<uint8_t>& cdr) override {
-    typename bilateral_msgs_reflection::Reflect<T>::PubSubType pst;
-    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(cdr.size()));
-    std::copy(cdr.begin(), cdr.end(), payload.data);
-    payload.length = static_cast<uint32_t>(cdr.size());
     T msg;
-    return pst.deserialize(&payload, &msg) && pub.publish(msg);
+    return bd::from_cdr(cdr, msg) && pub.publish(msg);
   }
   bd::Publisher<T> pub;
 };
