@@ -22,6 +22,8 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools
   # benchmarks only (baseline A*)
   libboost-graph-dev
+  # haptic armband firmware (ATmega328P)
+  gcc-avr avr-libc
 )
 
 build=1

@@ -18,6 +18,7 @@ find_package(bilateral_core REQUIRED)
 find_package(bilateral_components REQUIRED)
 find_package(bilateral_record REQUIRED)
 find_package(bilateral_tools REQUIRED)
+find_package(haptic_firmware REQUIRED)
 find_package(GTest REQUIRED)
 
 enable_testing()
@@ -109,3 +110,6 @@ bilateral_add_test(test_gui SOURCES gui/test_gui.cpp LIBS bilateral_tools::bilat
   DEFINES ${DDS_TOOL_DEFINES} GUI="$<TARGET_FILE:bilateral_tools::gui>"
   SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios/door.yaml"
   PLANNER_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/components/path_generator.yaml")
+
+# The haptic armband's plain-C core (shared with the firmware).
+bilateral_add_test(test_armband SOURCES firmware/test_armband.cpp LIBS haptic_firmware::haptic_common)
