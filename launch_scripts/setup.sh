@@ -23,7 +23,7 @@ PACKAGES=(
   # benchmarks only (baseline A*)
   libboost-graph-dev
   # haptic armband firmware (ATmega328P)
-  gcc-avr avr-libc
+  gcc-avr avr-libc simavr libsimavr-dev libelf-dev
 )
 
 build=1

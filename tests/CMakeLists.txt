@@ -113,3 +113,9 @@ bilateral_add_test(test_gui SOURCES gui/test_gui.cpp LIBS bilateral_tools::bilat
 
 # The haptic armband's plain-C core (shared with the firmware).
 bilateral_add_test(test_armband SOURCES firmware/test_armband.cpp LIBS haptic_firmware::haptic_common)
+if(TARGET haptic_firmware::haptic_sim AND EXISTS "${HAPTIC_FIRMWARE_ELF}")
+  bilateral_add_test(test_firmware_simavr SOURCES firmware/test_firmware_simavr.cpp LIBS haptic_firmware::haptic_common
+    DEFINES HAPTIC_SIM="$<TARGET_FILE:haptic_firmware::haptic_sim>" FIRMWARE_ELF="${HAPTIC_FIRMWARE_ELF}")
+else()
+  message(WARNING "haptic_sim or the firmware ELF missing: the simavr tests are not built")
+endif()

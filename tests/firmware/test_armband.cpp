@@ -104,7 +104,7 @@ TEST(Armband, HandshakeStartAckAndDone) {
   EXPECT_EQ(l.replies[1], (std::vector<uint8_t>{0x82, 42}));
   uint8_t d[4];
   for (uint32_t t = 20; t <= 1030; t += 2) {
-    if (t % 500 == 0) send(a, PROTO_PING, {static_cast<uint8_t>(t / 500)}, t);  // the host stays alive
+    if (t % 200 == 0) send(a, PROTO_PING, {static_cast<uint8_t>(t / 200)}, t);  // the host stays alive
     armband_tick(&a, t, d);
   }
   ASSERT_GE(l.replies.size(), 4u);
@@ -158,12 +158,11 @@ TEST(Armband, WatchdogStopsTheMotorsWhenTheHostGoesSilent) {
   armband a;
   armband_init(&a, on_send, &l, 0);
   send(a, PROTO_START_PATTERN, {1, PE_PATTERN_PULSE, 255}, 0);
-  // A pulse lasts 1 s < watchdog 1.5 s: restart it so it would play on without the watchdog.
+  // The 1 s pulse outlives the 0.5 s watchdog: with the host silent it is cut short.
   uint8_t d[4];
   bool stopped = false;
   uint32_t stop_t = 0;
   for (uint32_t t = 0; t < 3000; t += 2) {
-    if (t == 900) pe_start(&a.engine, PE_PATTERN_PULSE, 255, t);  // still playing at 1.5 s
     armband_tick(&a, t, d);
     if (!stopped && t > 0 && !a.engine.active) {
       stopped = true;
@@ -171,6 +170,7 @@ TEST(Armband, WatchdogStopsTheMotorsWhenTheHostGoesSilent) {
     }
   }
   ASSERT_TRUE(stopped);
-  EXPECT_EQ(stop_t, PROTO_WATCHDOG_MS) << "stopped by the watchdog, 1.5 s after the last frame";
+  EXPECT_EQ(stop_t, PROTO_WATCHDOG_MS) << "stopped by the watchdog, 0.5 s after the last frame";
+  EXPECT_LT(stop_t, pe_duration_ms(PE_PATTERN_PULSE)) << "before the pattern would have ended";
   EXPECT_FALSE(a.host_alive);
 }

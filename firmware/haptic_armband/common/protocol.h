@@ -28,7 +28,7 @@ extern "C" {
 #define PROTO_VERSION 1
 #define PROTO_MAX_LEN 16
 #define PROTO_BYTE_TIMEOUT_MS 50u
-#define PROTO_WATCHDOG_MS 1500u
+#define PROTO_WATCHDOG_MS 500u /* the host pings every 200 ms while it lives */
 
 enum proto_cmd {
   PROTO_HELLO = 0x01,
