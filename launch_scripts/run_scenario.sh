@@ -22,14 +22,17 @@
 #   --no-record          do not record (and draw nothing)
 #   --gui                the operator GUI: a window when a display is available ($DISPLAY or
 #                        QT_QPA_PLATFORM), otherwise headless frames in DIR/gui/ (5 per second)
-#   --xsens, --myo, --arduino
-#                        the thesis's launch switches for real devices; they need the drivers,
-#                        which this build does not have yet
+#   --arduino            the real haptic armband: haptic_driver on --arduino-port (default
+#                        /dev/ttyACM0) turns the haptic cues into vibrations
+#   --armband-sim        the armband's firmware in simavr (haptic_sim) behind haptic_driver;
+#                        the motor trace goes to DIR/armband_motors.csv
+#   --xsens, --myo       the thesis's switches for the XSens suit and the Myo; they need the
+#                        drivers, which this build does not have yet
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/install/bin"
-gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
+armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
 usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
@@ -48,8 +51,11 @@ while [ $# -gt 0 ]; do
     --record) record=1 ;;
     --no-record) record=0 ;;
     --gui) gui=1 ;;
-    --xsens|--myo|--arduino)
-      die "$1 needs the device drivers, which this build does not have yet (issues 5 and 6); run without it" ;;
+    --arduino) armband=real ;;
+    --arduino-port) arduino_port="${2:?}"; shift ;;
+    --armband-sim) armband=sim ;;
+    --xsens|--myo)
+      die "$1 needs the device driver, which this build does not have yet (issue 5); run without it" ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
@@ -108,6 +114,15 @@ start task_manager --config "$root/config/components/task_manager.yaml"
 start feedback_generator --config "$root/config/components/feedback_generator.yaml"
 start operator_sim "${common[@]}" --config "$root/config/components/operator_sim.yaml" \
   --operator "$operator" --trials "$trials" --seed "$seed"
+if [ "$armband" = sim ]; then
+  "$bin/haptic_sim" --elf "$root/install/share/haptic_firmware/haptic_armband.elf" --pty "$out/armband_pty" \
+    --trace "$out/armband_motors.csv" > "$out/logs/haptic_sim.log" 2>&1 &
+  pids+=("$!"); echo "haptic_sim $!" >> "$out/pids.txt"
+  for _ in $(seq 1 50); do [ -e "$out/armband_pty" ] && break; sleep 0.1; done
+  start haptic_driver --port "$out/armband_pty"
+elif [ "$armband" = real ]; then
+  start haptic_driver --port "$arduino_port"
+fi
 if [ "$gui" = 1 ]; then
   if [ -n "${DISPLAY:-}" ] || [ -n "${QT_QPA_PLATFORM:-}" ]; then
     start gui "${common[@]}" --snapshot "$out/gui_last.png"

@@ -19,6 +19,7 @@ find_package(bilateral_components REQUIRED)
 find_package(bilateral_record REQUIRED)
 find_package(bilateral_tools REQUIRED)
 find_package(haptic_firmware REQUIRED)
+find_package(bilateral_drivers REQUIRED)
 find_package(GTest REQUIRED)
 
 enable_testing()
@@ -116,6 +117,11 @@ bilateral_add_test(test_armband SOURCES firmware/test_armband.cpp LIBS haptic_fi
 if(TARGET haptic_firmware::haptic_sim AND EXISTS "${HAPTIC_FIRMWARE_ELF}")
   bilateral_add_test(test_firmware_simavr SOURCES firmware/test_firmware_simavr.cpp LIBS haptic_firmware::haptic_common
     DEFINES HAPTIC_SIM="$<TARGET_FILE:haptic_firmware::haptic_sim>" FIRMWARE_ELF="${HAPTIC_FIRMWARE_ELF}")
+  bilateral_add_test(test_haptic_chain SOURCES firmware/test_haptic_chain.cpp DEFINES ${DDS_TOOL_DEFINES}
+    HAPTIC_SIM="$<TARGET_FILE:haptic_firmware::haptic_sim>" FIRMWARE_ELF="${HAPTIC_FIRMWARE_ELF}"
+    HAPTIC_DRIVER="$<TARGET_FILE:bilateral_drivers::haptic_driver>"
+    FEEDBACK_GENERATOR="$<TARGET_FILE:bilateral_components::feedback_generator>"
+    FEEDBACK_CONFIG="${REPO_ROOT}/config/components/feedback_generator.yaml")
 else()
   message(WARNING "haptic_sim or the firmware ELF missing: the simavr tests are not built")
 endif()

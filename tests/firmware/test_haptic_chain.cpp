@@ -1,0 +1,100 @@
+// The whole chain: a blocked UAV's help request on /uav/warning -> feedback_generator ->
+// /operator/haptic -> haptic_driver -> serial frames -> the firmware in simavr -> the wave on
+// the motor pins, once every 3 s while the request holds; and the driver's reconnection when
+// the armband's port disappears and returns.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <thread>
+
+#include "child_process.hpp"
+
+using bilateral::test::ChildProcess;
+using bilateral::test::temp_path;
+using namespace std::chrono_literals;
+
+namespace {
+bool wait_for_log(ChildProcess& p, const std::string& text, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    if (p.log().find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(50ms);
+  }
+  return false;
+}
+std::vector<std::pair<long, long>> motor_on(const std::string& trace, int motor) {
+  std::ifstream in(trace);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::pair<long, long>> out;
+  long start = -1;
+  while (std::getline(in, line)) {
+    long ms;
+    int d[4];
+    if (std::sscanf(line.c_str(), "%ld,%d,%d,%d,%d", &ms, &d[0], &d[1], &d[2], &d[3]) != 5) continue;
+    if (d[motor] > 0 && start < 0) start = ms;
+    if (d[motor] == 0 && start >= 0) {
+      out.push_back({start, ms});
+      start = -1;
+    }
+  }
+  return out;
+}
+}  // namespace
+
+TEST(HapticChain, HelpRequestBecomesAWaveEveryThreeSecondsOnTheArmband) {
+  const std::string pty = temp_path("chain_pty"), trace = temp_path("chain.csv");
+  ChildProcess sim({HAPTIC_SIM, "--elf", FIRMWARE_ELF, "--pty", pty, "--trace", trace, "--duration", "14"},
+                   temp_path("chain_sim.log"));
+  std::this_thread::sleep_for(300ms);
+  ChildProcess driver({HAPTIC_DRIVER, "--port", pty}, temp_path("chain_driver.log"), {"BILATERAL_LOG_LEVEL=info"});
+  ChildProcess feedback({FEEDBACK_GENERATOR, "--config", FEEDBACK_CONFIG}, temp_path("chain_feedback.log"));
+  ASSERT_TRUE(wait_for_log(driver, "armband connected", 5000ms)) << driver.log() << sim.log();
+  std::this_thread::sleep_for(1000ms);  // discovery between feedback_generator and us
+  ChildProcess help({BILATERAL_TOPIC, "pub", "/uav/warning",
+                     "{code: 1, severity: 1, active: true, source: setpoint_selector, text: blocked}", "--wait-match", "5"},
+                    temp_path("chain_help.log"));
+  ASSERT_EQ(help.wait(15), 0) << help.log();
+  std::this_thread::sleep_for(4500ms);  // cues at about 0 s and 3 s
+  ChildProcess solved({BILATERAL_TOPIC, "pub", "/uav/warning",
+                       "{code: 1, severity: 0, active: false, source: setpoint_selector, text: moving}", "--wait-match", "5"},
+                      temp_path("chain_solved.log"));
+  ASSERT_EQ(solved.wait(15), 0);
+  std::this_thread::sleep_for(3500ms);  // no third cue after the solution
+  EXPECT_EQ(driver.stop(), 0) << driver.log();
+  feedback.stop();
+  sim.stop();
+  const auto m0 = motor_on(trace, 0), m3 = motor_on(trace, 3);
+  ASSERT_EQ(m0.size(), 2u) << driver.log();
+  ASSERT_EQ(m3.size(), 2u);
+  EXPECT_NEAR(m0[1].first - m0[0].first, 3000, 60) << "one cue every 3 s while it holds";
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(m3[k].first - m0[k].first, 666, 5) << "the wave reaches the last motor after 666 ms";
+  }
+  EXPECT_NE(driver.log().find("cue 1: pattern 2"), std::string::npos) << driver.log();
+}
+
+TEST(HapticChain, DriverReportsTheLostArmbandAndReconnects) {
+  const std::string pty = temp_path("reconnect_pty");
+  auto sim = std::make_unique<ChildProcess>(std::vector<std::string>{HAPTIC_SIM, "--elf", FIRMWARE_ELF, "--pty", pty},
+                                            temp_path("rc_sim1.log"));
+  std::this_thread::sleep_for(300ms);
+  ChildProcess echo({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "2", "--timeout", "30"},
+                    temp_path("rc_echo.log"));
+  ChildProcess driver({HAPTIC_DRIVER, "--port", pty}, temp_path("rc_driver.log"), {"BILATERAL_LOG_LEVEL=info"});
+  ASSERT_TRUE(wait_for_log(driver, "armband connected", 5000ms)) << driver.log();
+  std::this_thread::sleep_for(1500ms);  // the driver's warning writer and our reader have matched
+  sim->stop();  // the port disappears (USB unplugged)
+  ASSERT_TRUE(wait_for_log(driver, "lost", 5000ms)) << driver.log();
+  sim = std::make_unique<ChildProcess>(std::vector<std::string>{HAPTIC_SIM, "--elf", FIRMWARE_ELF, "--pty", pty},
+                                       temp_path("rc_sim2.log"));
+  const auto log = driver.log();
+  const auto first = log.find("armband connected");
+  std::this_thread::sleep_for(3000ms);
+  EXPECT_NE(driver.log().find("armband connected", first + 1), std::string::npos) << "reconnected\n" << driver.log();
+  ASSERT_EQ(echo.wait(20), 0) << echo.log();
+  EXPECT_NE(echo.log().find("\"code\":5,\"severity\":2,\"active\":true"), std::string::npos) << echo.log();
+  EXPECT_NE(echo.log().find("\"code\":5,\"severity\":0,\"active\":false"), std::string::npos) << echo.log();
+  driver.stop();
+  sim->stop();
+}
