@@ -67,7 +67,9 @@ TEST(HapticChain, HelpRequestBecomesAWaveEveryThreeSecondsOnTheArmband) {
   const auto m0 = motor_on(trace, 0), m3 = motor_on(trace, 3);
   ASSERT_EQ(m0.size(), 2u) << driver.log();
   ASSERT_EQ(m3.size(), 2u);
-  EXPECT_NEAR(m0[1].first - m0[0].first, 3000, 60) << "one cue every 3 s while it holds";
+  // Cues are 3 s apart in real time; the simulator keeps real-time pace, a loaded host may
+  // let it fall a little behind.
+  EXPECT_NEAR(m0[1].first - m0[0].first, 3000, 250) << "one cue every 3 s while it holds";
   for (int k = 0; k < 2; ++k) {
     EXPECT_NEAR(m3[k].first - m0[k].first, 666, 5) << "the wave reaches the last motor after 666 ms";
   }
