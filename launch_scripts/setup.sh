@@ -24,6 +24,8 @@ PACKAGES=(
   libboost-graph-dev
   # haptic armband firmware (ATmega328P)
   gcc-avr avr-libc simavr libsimavr-dev libelf-dev
+  # libFuzzer targets of the protocol parsers
+  clang libclang-rt-14-dev
 )
 
 build=1

@@ -1,0 +1,104 @@
+// myo_driver: polls the thesis's Myo streamer (UDP "GET DATA" -> 100-byte reply) at 10 Hz and
+// publishes /operator/myo, plus /operator/gesture events (reliable) on pose changes. Malformed,
+// truncated or oversized replies are counted and dropped; a silent streamer (no valid reply for
+// --timeout) raises DEVICE_LOST, cleared when it answers again.
+#include <cstdio>
+
+#include "bilateral_app/component.hpp"
+#include "bilateral_app/convert.hpp"
+#include "bilateral_dds/pubsub.hpp"
+#include "bilateral_protocols/myo_streamer.hpp"
+#include "bilateral_protocols/udp.hpp"
+
+namespace bd = bilateral::dds;
+namespace app = bilateral::app;
+namespace pr = bilateral::protocols;
+namespace WC = bilateral_msgs::msg::Warning_Constants;
+
+int main(int argc, char** argv) {
+  bd::NodeOptions opts;
+  opts.name = "myo_driver";
+  std::string host = "127.0.0.1";
+  int port = pr::kMyoDefaultPort;
+  double rate = 10, timeout = 1.0;
+  bd::ArgParser p("myo_driver",
+                  "Myo streamer client (thesis appendix D): UDP GET DATA at 10 Hz -> /operator/myo and\n"
+                  "/operator/gesture; DEVICE_LOST on /uav/warning while the streamer is silent.");
+  p.option("--host", "IPV4", "streamer address (the Windows PC; default 127.0.0.1)", &host);
+  p.option("--port", "PORT", "streamer UDP port (default 5000)", &port);
+  p.option("--rate", "HZ", "poll rate (default 10)", &rate);
+  p.option("--timeout", "SECONDS", "silence before DEVICE_LOST (default 1)", &timeout);
+  p.dds_options(&opts);
+  p.parse(argc, argv);
+  return app::run_component("myo_driver", [&] {
+    if (port < 1 || port > 65535) throw std::runtime_error("--port must be 1..65535");
+    if (!(rate > 0 && rate <= 100)) throw std::runtime_error("--rate must be in (0, 100]");
+    const sockaddr_in server = pr::UdpSocket::address(host, static_cast<uint16_t>(port));
+    pr::UdpSocket sock("0.0.0.0", 0);
+    bd::Node node(opts);
+    bd::Publisher<bilateral_msgs::msg::MyoState> myo_pub(node, "/operator/myo", bd::QosClass::CommandStream);
+    bd::Publisher<bilateral_msgs::msg::Gesture> gesture_pub(node, "/operator/gesture", bd::QosClass::EventKeepAll);
+    bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, "/uav/warning", bd::QosClass::Event);
+    uint64_t good = 0, malformed = 0, timeouts = 0;
+    uint32_t events = 0;
+    uint8_t last_pose = 0;
+    bool have_pose = false, lost = false;
+    double last_good = app::mono_now();
+    app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(1e6 / rate)), [&] {
+      sock.send_to(server, pr::kMyoRequest, 8);
+      uint8_t buf[512];
+      sockaddr_in from{};
+      const long n = sock.receive(buf, sizeof buf, static_cast<int>(500 / rate), &from);
+      const double t = app::mono_now();
+      if (n < 0) {
+        ++timeouts;
+      } else if (from.sin_addr.s_addr != server.sin_addr.s_addr || from.sin_port != server.sin_port) {
+        ++malformed;  // not from our streamer
+      } else {
+        std::string why;
+        const auto s = pr::parse_myo_reply(buf, static_cast<std::size_t>(std::min<long>(n, sizeof buf)), &why);
+        if (!s || n > static_cast<long>(sizeof buf)) {
+          ++malformed;
+          LOG_WARN("dropped a malformed reply (" << (s ? "oversized" : why) << "); " << malformed << " so far");
+        } else {
+          ++good;
+          last_good = t;
+          if (lost) {
+            lost = false;
+            LOG_INFO("Myo streamer back");
+            warn_pub.publish(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_INFO, false, {0, 0}, "myo_driver",
+                                               "Myo streamer answering again"));
+          }
+          bilateral_msgs::msg::MyoState m;
+          m.header(app::header());
+          m.pose(s->pose);
+          m.arm(s->arm);
+          m.unlocked(s->unlocked);
+          m.roll(s->roll);
+          m.pitch(s->pitch);
+          m.yaw(s->yaw);
+          if (have_pose && s->pose != last_pose) {  // the event first, so no handler misses it
+            bilateral_msgs::msg::Gesture g;
+            g.header(m.header());
+            g.gesture(s->pose);
+            g.previous(last_pose);
+            g.event_number(++events);
+            g.source("myo");
+            gesture_pub.publish(g);
+          }
+          myo_pub.publish(m);
+          last_pose = s->pose;
+          have_pose = true;
+        }
+      }
+      if (!lost && t - last_good > timeout) {
+        lost = true;
+        LOG_WARN("no valid reply from the Myo streamer at " << host << ":" << port << " for " << timeout << " s");
+        warn_pub.publish(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_ERROR, true, {0, 0}, "myo_driver",
+                                           "Myo streamer silent at " + host + ":" + std::to_string(port)));
+      }
+    });
+    LOG_INFO("replies " << good << ", malformed " << malformed << ", timeouts " << timeouts);
+    return 0;
+  });
+}

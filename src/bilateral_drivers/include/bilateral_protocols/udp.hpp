@@ -1,0 +1,28 @@
+// A small non-blocking UDP socket on IPv4 (drivers and emulators), closed by its destructor.
+#pragma once
+#include <netinet/in.h>
+
+#include <cstdint>
+#include <string>
+
+namespace bilateral::protocols {
+
+class UdpSocket {
+ public:
+  /// Binds to bind_address:port (port 0 = any); throws std::runtime_error with the reason.
+  UdpSocket(const std::string& bind_address, uint16_t port);
+  ~UdpSocket();
+  UdpSocket(const UdpSocket&) = delete;
+  UdpSocket& operator=(const UdpSocket&) = delete;
+
+  static sockaddr_in address(const std::string& host, uint16_t port);  // throws on a bad address
+  bool send_to(const sockaddr_in& to, const void* data, std::size_t n);
+  /// Waits up to timeout_ms for one datagram; returns its size (0..cap), or -1 on timeout.
+  long receive(void* buf, std::size_t cap, int timeout_ms, sockaddr_in* from = nullptr);
+  uint16_t local_port() const;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace bilateral::protocols
