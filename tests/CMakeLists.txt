@@ -127,6 +127,7 @@ else()
 endif()
 
 # Device drivers and protocol codecs.
+bilateral_add_test(test_ardrone_protocol SOURCES drivers/test_ardrone_protocol.cpp LIBS bilateral_drivers::bilateral_protocols)
 bilateral_add_test(test_myo SOURCES drivers/test_myo.cpp LIBS bilateral_drivers::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")
@@ -137,16 +138,23 @@ find_program(CLANGXX clang++)
 if(CLANGXX)
   get_target_property(_protocols_lib bilateral_drivers::bilateral_protocols IMPORTED_LOCATION_RELEASE)
   get_target_property(_protocols_inc bilateral_drivers::bilateral_protocols INTERFACE_INCLUDE_DIRECTORIES)
-  set(FUZZ_BIN "${CMAKE_CURRENT_BINARY_DIR}/fuzz_myo_reply")
-  add_custom_command(OUTPUT "${FUZZ_BIN}"
-    COMMAND ${CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -I "${_protocols_inc}"
-            "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_myo_reply.cpp" "${REPO_ROOT}/src/bilateral_drivers/src/myo_streamer.cpp"
-            -o "${FUZZ_BIN}"
-    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_myo_reply.cpp" "${REPO_ROOT}/src/bilateral_drivers/src/myo_streamer.cpp"
-    COMMENT "libFuzzer: fuzz_myo_reply" VERBATIM)
-  add_custom_target(fuzz_targets ALL DEPENDS "${FUZZ_BIN}")
-  add_test(NAME fuzz_myo_reply COMMAND "${FUZZ_BIN}" -runs=200000 -max_len=256)
-  set_tests_properties(fuzz_myo_reply PROPERTIES TIMEOUT 300)
+  set(FUZZ_BINS)
+  foreach(pair "fuzz_myo_reply:myo_streamer" "fuzz_navdata:ardrone")
+    string(REPLACE ":" ";" parts "${pair}")
+    list(GET parts 0 name)
+    list(GET parts 1 codec)
+    set(bin "${CMAKE_CURRENT_BINARY_DIR}/${name}")
+    add_custom_command(OUTPUT "${bin}"
+      COMMAND ${CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -I "${_protocols_inc}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.cpp" "${REPO_ROOT}/src/bilateral_drivers/src/${codec}.cpp"
+              -o "${bin}"
+      DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.cpp" "${REPO_ROOT}/src/bilateral_drivers/src/${codec}.cpp"
+      COMMENT "libFuzzer: ${name}" VERBATIM)
+    list(APPEND FUZZ_BINS "${bin}")
+    add_test(NAME ${name} COMMAND "${bin}" -runs=200000 -max_len=512)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+  endforeach()
+  add_custom_target(fuzz_targets ALL DEPENDS ${FUZZ_BINS})
 else()
   message(WARNING "clang++ not found: the fuzz targets are not built (launch_scripts/setup.sh installs clang)")
 endif()

@@ -12,7 +12,7 @@ find_package(bilateral_components REQUIRED)
 find_package(haptic_firmware REQUIRED)
 
 # Protocol codecs: pure functions, no sockets (tests and fuzzers call them directly).
-add_library(bilateral_protocols SHARED src/myo_streamer.cpp src/udp.cpp)
+add_library(bilateral_protocols SHARED src/myo_streamer.cpp src/ardrone.cpp src/udp.cpp)
 target_include_directories(bilateral_protocols PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_compile_options(bilateral_protocols PRIVATE -Wall -Wextra)
