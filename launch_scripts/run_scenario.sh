@@ -26,8 +26,9 @@
 #                        /dev/ttyACM0) turns the haptic cues into vibrations
 #   --armband-sim        the armband's firmware in simavr (haptic_sim) behind haptic_driver;
 #                        the motor trace goes to DIR/armband_motors.csv
-#   --xsens, --myo       the thesis's switches for the XSens suit and the Myo; they need the
-#                        drivers, which this build does not have yet
+#   --xsens, --myo       the thesis's switches for the XSens suit and the Myo: not wired into
+#                        the launch yet (the XSens driver does not exist yet; install/bin/myo_driver
+#                        does, and runs on its own against a Myo streamer)
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -55,7 +56,7 @@ while [ $# -gt 0 ]; do
     --arduino-port) arduino_port="${2:?}"; shift ;;
     --armband-sim) armband=sim ;;
     --xsens|--myo)
-      die "$1 needs the device driver, which this build does not have yet (issue 5); run without it" ;;
+      die "$1 is not wired into the launch yet (issue 5): run without it (myo_driver runs on its own: install/bin/myo_driver --help)" ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
