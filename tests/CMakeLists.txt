@@ -128,6 +128,9 @@ endif()
 
 # Device drivers and protocol codecs.
 bilateral_add_test(test_ardrone_protocol SOURCES drivers/test_ardrone_protocol.cpp LIBS bilateral_drivers::bilateral_protocols)
+bilateral_add_test(test_ardrone_driver SOURCES drivers/test_ardrone_driver.cpp DEFINES ${DDS_TOOL_DEFINES}
+  ARDRONE_DRIVER="$<TARGET_FILE:bilateral_drivers::ardrone_driver>"
+  ARDRONE_EMULATOR="$<TARGET_FILE:bilateral_drivers::ardrone_emulator>")
 bilateral_add_test(test_myo SOURCES drivers/test_myo.cpp LIBS bilateral_drivers::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")

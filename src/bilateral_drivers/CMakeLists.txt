@@ -17,7 +17,7 @@ target_include_directories(bilateral_protocols PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_compile_options(bilateral_protocols PRIVATE -Wall -Wextra)
 
-foreach(app myo_driver myo_emulator)
+foreach(app myo_driver myo_emulator ardrone_driver ardrone_emulator)
   add_executable(${app} apps/${app}.cpp)
   target_link_libraries(${app} PRIVATE bilateral_protocols bilateral_components::bilateral_app)
   target_compile_options(${app} PRIVATE -Wall -Wextra)
@@ -28,7 +28,7 @@ target_link_libraries(haptic_driver PRIVATE bilateral_components::bilateral_app 
 target_compile_options(haptic_driver PRIVATE -Wall -Wextra)
 
 install(TARGETS bilateral_protocols EXPORT bilateral_driversTargets LIBRARY DESTINATION lib)
-install(TARGETS haptic_driver myo_driver myo_emulator EXPORT bilateral_driversTargets RUNTIME DESTINATION bin)
+install(TARGETS haptic_driver myo_driver myo_emulator ardrone_driver ardrone_emulator EXPORT bilateral_driversTargets RUNTIME DESTINATION bin)
 install(DIRECTORY include/ DESTINATION include)
 install(EXPORT bilateral_driversTargets NAMESPACE bilateral_drivers:: DESTINATION share/bilateral_drivers/cmake)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/bilateral_driversConfig.cmake"

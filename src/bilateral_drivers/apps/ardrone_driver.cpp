@@ -1,0 +1,121 @@
+// ardrone_driver: /uav/cmd_vel (ardrone_autonomy convention) -> AR.Drone 2.0 AT commands on
+// UDP 5556 every 30 ms; navdata (UDP 5554, demo mode, checksum checked) -> /uav/drone_status.
+// Safe behaviour: hover (PCMD flag 0) when cmd_vel stops arriving; land on SIGINT/SIGTERM;
+// DEVICE_LOST while navdata is silent, with the navdata trigger re-sent every second.
+#include <cmath>
+#include <mutex>
+
+#include "bilateral_app/component.hpp"
+#include "bilateral_app/convert.hpp"
+#include "bilateral_dds/pubsub.hpp"
+#include "bilateral_protocols/ardrone.hpp"
+#include "bilateral_protocols/udp.hpp"
+
+namespace bd = bilateral::dds;
+namespace app = bilateral::app;
+namespace pr = bilateral::protocols;
+namespace WC = bilateral_msgs::msg::Warning_Constants;
+
+int main(int argc, char** argv) {
+  bd::NodeOptions opts;
+  opts.name = "ardrone_driver";
+  std::string host = "192.168.1.1";
+  int at_port = pr::kArdroneAtPort, nav_port = pr::kArdroneNavdataPort;
+  double cmd_timeout = 0.3, nav_timeout = 1.0;
+  bool takeoff = false;
+  bd::ArgParser p("ardrone_driver",
+                  "AR.Drone 2.0 driver: /uav/cmd_vel -> AT*PCMD (30 ms), navdata -> /uav/drone_status.\n"
+                  "Hovers when cmd_vel stops; lands on SIGINT/SIGTERM.");
+  p.option("--host", "IPV4", "the drone's address (default 192.168.1.1, the drone's own Wi-Fi)", &host);
+  p.option("--at-port", "PORT", "AT command port (default 5556)", &at_port);
+  p.option("--navdata-port", "PORT", "navdata port (default 5554)", &nav_port);
+  p.option("--cmd-timeout", "SECONDS", "hover when cmd_vel is older (default 0.3)", &cmd_timeout);
+  p.option("--navdata-timeout", "SECONDS", "DEVICE_LOST after this long without navdata (default 1)", &nav_timeout);
+  p.flag("--takeoff", "take off on start (default: stay landed until AT*REF take-off is wanted)", &takeoff);
+  p.dds_options(&opts);
+  p.parse(argc, argv);
+  return app::run_component("ardrone_driver", [&] {
+    const sockaddr_in at_addr = pr::UdpSocket::address(host, static_cast<uint16_t>(at_port));
+    const sockaddr_in nav_addr = pr::UdpSocket::address(host, static_cast<uint16_t>(nav_port));
+    pr::UdpSocket at("0.0.0.0", 0), nav("0.0.0.0", 0);
+    bd::Node node(opts);
+    bd::Publisher<bilateral_msgs::msg::DroneStatus> status_pub(node, "/uav/drone_status", bd::QosClass::CommandStream);
+    bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, "/uav/warning", bd::QosClass::Event);
+    std::mutex m;
+    geometry_msgs::msg::Twist cmd;
+    double cmd_t = -1e9;
+    bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(node, "/uav/cmd_vel", bd::QosClass::CommandStream,
+                                                      [&](const geometry_msgs::msg::Twist& t) {
+                                                        std::lock_guard<std::mutex> l(m);
+                                                        cmd = t;
+                                                        cmd_t = app::mono_now();
+                                                      });
+    uint32_t seq = 0;
+    auto send = [&](const std::string& s) { at.send_to(at_addr, s.data(), s.size()); };
+    const uint8_t trigger[4] = {1, 0, 0, 0};
+    nav.send_to(nav_addr, trigger, 4);
+    send(pr::at_config(++seq, "general:navdata_demo", "TRUE"));
+    send(pr::at_ref(++seq, pr::kRefBase));  // clear a pending emergency state
+    if (takeoff) send(pr::at_ref(++seq, pr::kRefTakeoff));
+    double last_nav = app::mono_now(), last_trigger = last_nav;
+    bool lost = false;
+    uint32_t nav_errors = 0;
+    app::run_periodic(std::chrono::milliseconds(30), [&] {
+      const double t = app::mono_now();
+      {
+        std::lock_guard<std::mutex> l(m);
+        const bool fresh = t - cmd_t <= cmd_timeout;
+        send(fresh ? pr::at_pcmd(++seq, cmd.linear().x(), cmd.linear().y(), cmd.linear().z(), cmd.angular().z())
+                   : pr::at_pcmd(++seq, 0, 0, 0, 0));  // stale cmd_vel: hover
+      }
+      uint8_t buf[4096];
+      long n;
+      while ((n = nav.receive(buf, sizeof buf, 0)) >= 0) {
+        std::string why;
+        const auto d = pr::parse_navdata(buf, static_cast<std::size_t>(std::min<long>(n, sizeof buf)), &why);
+        if (!d || !d->has_demo) {
+          ++nav_errors;
+          LOG_WARN("dropped navdata (" << (d ? "no demo option" : why) << "); " << nav_errors << " so far");
+          continue;
+        }
+        last_nav = t;
+        if (lost) {
+          lost = false;
+          warn_pub.publish(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_INFO, false, {0, 0}, "ardrone_driver",
+                                             "navdata from the AR.Drone again"));
+        }
+        bilateral_msgs::msg::DroneStatus s;
+        s.header(app::header("base_link"));
+        s.state(static_cast<uint8_t>(d->ctrl_state >> 16));
+        s.connected(true);
+        s.emergency((d->state & (1u << 31)) != 0);
+        s.battery_percent(static_cast<float>(d->battery_percent));
+        s.roll_deg(d->phi_mdeg / 1000.0f);
+        s.pitch_deg(d->theta_mdeg / 1000.0f);
+        s.yaw_deg(d->psi_mdeg / 1000.0f);
+        s.altitude_m(d->altitude_mm / 1000.0f);
+        s.vx_m_s(d->vx_mm_s / 1000.0f);
+        s.vy_m_s(d->vy_mm_s / 1000.0f);
+        s.navdata_sequence(d->sequence);
+        s.navdata_errors(nav_errors);
+        status_pub.publish(s);
+      }
+      if (t - last_nav > nav_timeout) {
+        if (!lost) {
+          lost = true;
+          LOG_WARN("no navdata from " << host << " for " << nav_timeout << " s");
+          warn_pub.publish(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_ERROR, true, {0, 0}, "ardrone_driver",
+                                             "no navdata from the AR.Drone at " + host));
+        }
+        if (t - last_trigger > 1.0) {  // ask again: the drone may have rebooted
+          last_trigger = t;
+          nav.send_to(nav_addr, trigger, 4);
+          send(pr::at_config(++seq, "general:navdata_demo", "TRUE"));
+        }
+      }
+    });
+    for (int k = 0; k < 10; ++k) send(pr::at_ref(++seq, pr::kRefBase));  // land (repeated: UDP may drop one)
+    LOG_INFO("landing sent; " << nav_errors << " malformed navdata datagram(s) dropped");
+    return 0;
+  });
+}

@@ -1,0 +1,119 @@
+// ardrone_emulator: an AR.Drone 2.0 on loopback. AT commands in on UDP (default 5556) move the
+// core quadrotor model (REF take-off/land/emergency, PCMD tilt/climb/yaw, hover on flag 0 or
+// after 2 s without commands); navdata out on UDP (default 5554) in demo mode at 15 Hz to
+// whoever sent the navdata trigger. --garbage N makes every Nth navdata datagram corrupt.
+#include <chrono>
+#include <thread>
+#include <cmath>
+#include <cstdio>
+
+#include "bilateral_core/quadrotor_model.hpp"
+#include "bilateral_dds/args.hpp"
+#include "bilateral_dds/shutdown.hpp"
+#include "bilateral_protocols/ardrone.hpp"
+#include "bilateral_protocols/udp.hpp"
+
+namespace pr = bilateral::protocols;
+namespace core = bilateral::core;
+using Clock = std::chrono::steady_clock;
+
+int main(int argc, char** argv) {
+  std::string bind = "127.0.0.1";
+  int at_port = pr::kArdroneAtPort, nav_port = pr::kArdroneNavdataPort, garbage = 0;
+  bilateral::dds::ArgParser p("ardrone_emulator",
+                              "AR.Drone 2.0 emulator: AT commands (UDP) drive the core quadrotor model; navdata (UDP) back.");
+  p.option("--bind", "IPV4", "address to listen on (default 127.0.0.1)", &bind);
+  p.option("--at-port", "PORT", "AT command port (default 5556)", &at_port);
+  p.option("--navdata-port", "PORT", "navdata port (default 5554)", &nav_port);
+  p.option("--garbage", "N", "every Nth navdata datagram is corrupt (default 0: never)", &garbage);
+  p.parse(argc, argv);
+  bilateral::dds::install_shutdown_handlers();
+  try {
+    pr::UdpSocket at(bind, static_cast<uint16_t>(at_port)), nav(bind, static_cast<uint16_t>(nav_port));
+    core::QuadrotorParams qp;
+    qp.disturbance_sigma = 0;  // a calm lab
+    core::QuadrotorModel model(qp, 1);
+    model.reset({0, 0, 0});
+    enum { Landed = 2, Flying = 3, Hovering = 4, TakingOff = 6, Landing = 8 } state = Landed;
+    bool emergency = false, have_client = false;
+    sockaddr_in client{};
+    core::TwistCommand cmd;
+    auto last_at = Clock::now(), next_nav = Clock::now(), next_step = Clock::now();
+    uint32_t seq = 0, last_seq = 0;
+    unsigned long bad_at = 0;
+    double battery = 100;
+    std::fprintf(stderr, "ardrone_emulator: AT on %s:%d, navdata on %s:%d\n", bind.c_str(), at_port, bind.c_str(), nav_port);
+    while (!bilateral::dds::shutdown_requested()) {
+      uint8_t buf[1024];
+      long n;
+      while ((n = at.receive(buf, sizeof buf, 0)) >= 0) {
+        std::size_t errors = 0;
+        for (const auto& c : pr::parse_at(buf, static_cast<std::size_t>(std::min<long>(n, sizeof buf)), &errors)) {
+          if (c.seq != 1 && c.seq <= last_seq) continue;  // the drone ignores old sequence numbers (1 resets)
+          last_seq = c.seq;
+          last_at = Clock::now();
+          if (c.name == "REF" && !c.args.empty()) {
+            const unsigned long bits = std::strtoul(c.args[0].c_str(), nullptr, 10);
+            if (bits & (1u << 8)) {
+              if (!emergency) std::fprintf(stderr, "ardrone_emulator: emergency\n");
+              emergency = true;
+            } else if ((bits & (1u << 9)) && state == Landed && !emergency) {
+              state = TakingOff;
+              std::fprintf(stderr, "ardrone_emulator: taking off\n");
+            } else if (!(bits & (1u << 9)) && (state == Flying || state == Hovering || state == TakingOff)) {
+              state = Landing;
+              std::fprintf(stderr, "ardrone_emulator: landing\n");
+            }
+          } else if (c.name == "PCMD" && c.args.size() == 5) {
+            const bool progressive = c.args[0] == "1";
+            auto f = [&](int k) { return pr::int_as_float(static_cast<int32_t>(std::strtol(c.args[k].c_str(), nullptr, 10))); };
+            cmd = progressive ? core::TwistCommand{-f(2), -f(1), f(3), -f(4)} : core::TwistCommand{};
+          }
+        }
+        bad_at += errors;
+      }
+      if ((n = nav.receive(buf, sizeof buf, 0, &client)) >= 0) have_client = true;  // the navdata trigger
+      const auto now = Clock::now();
+      if (now >= next_step) {  // 200 Hz physics
+        next_step += std::chrono::milliseconds(5);
+        core::TwistCommand c = (now - last_at > std::chrono::seconds(2)) ? core::TwistCommand{} : cmd;
+        if (state == TakingOff) c = core::TwistCommand{0, 0, 1, 0};
+        if (state == Landing) c = core::TwistCommand{0, 0, -1, 0};
+        if (state == Landed || emergency) c = core::TwistCommand{};
+        if (state != Landed && !emergency) model.step(c, 0.005, nullptr);
+        const double z = model.state().position.z();
+        if (state == TakingOff && z >= 0.9) state = Hovering;
+        if (state == Landing && z <= 0.02) state = Landed;
+        if (state == Hovering && !c.is_hover()) state = Flying;
+        if (state == Flying && c.is_hover()) state = Hovering;
+        battery = std::max(0.0, battery - (state == Landed ? 0.0 : 0.005 * 0.005));
+      }
+      if (have_client && now >= next_nav) {  // 15 Hz navdata, demo mode
+        next_nav += std::chrono::microseconds(66667);
+        const auto& s = model.state();
+        const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+        pr::Navdata d;
+        d.state = (state == Landed ? 0u : 1u) | (emergency ? (1u << 31) : 0u);
+        d.sequence = ++seq;
+        d.ctrl_state = static_cast<uint32_t>(emergency ? 0 : state) << 16;
+        d.battery_percent = static_cast<uint32_t>(battery);
+        d.theta_mdeg = static_cast<float>(-model.pitch() * 180.0 / M_PI * 1000.0);  // nose down < 0
+        d.phi_mdeg = static_cast<float>(-model.roll() * 180.0 / M_PI * 1000.0);
+        d.psi_mdeg = static_cast<float>(s.yaw * 180.0 / M_PI * 1000.0);
+        d.altitude_mm = static_cast<int32_t>(s.position.z() * 1000);
+        d.vx_mm_s = static_cast<float>((c * s.velocity.x() + sn * s.velocity.y()) * 1000);
+        d.vy_mm_s = static_cast<float>((-sn * s.velocity.x() + c * s.velocity.y()) * 1000);
+        d.vz_mm_s = static_cast<float>(s.velocity.z() * 1000);
+        auto bytes = pr::encode_navdata(d);
+        if (garbage > 0 && seq % static_cast<uint32_t>(garbage) == 0) bytes[20] ^= 0x5A;
+        nav.send_to(client, bytes.data(), bytes.size());
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    std::fprintf(stderr, "ardrone_emulator: %lu malformed AT command(s)\n", bad_at);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ardrone_emulator: error: %s\n", e.what());
+    return 2;
+  }
+}
