@@ -134,6 +134,9 @@ bilateral_add_test(test_ardrone_driver SOURCES drivers/test_ardrone_driver.cpp D
 bilateral_add_test(test_xsens SOURCES drivers/test_xsens.cpp LIBS bilateral_drivers::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} XSENS_DRIVER="$<TARGET_FILE:bilateral_drivers::xsens_driver>"
   XSENS_EMULATOR="$<TARGET_FILE:bilateral_drivers::xsens_emulator>")
+bilateral_add_test(test_optitrack SOURCES drivers/test_optitrack.cpp LIBS bilateral_drivers::bilateral_protocols
+  DEFINES ${DDS_TOOL_DEFINES} OPTITRACK_DRIVER="$<TARGET_FILE:bilateral_drivers::optitrack_driver>"
+  OPTITRACK_EMULATOR="$<TARGET_FILE:bilateral_drivers::optitrack_emulator>")
 bilateral_add_test(test_myo SOURCES drivers/test_myo.cpp LIBS bilateral_drivers::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")
@@ -145,7 +148,7 @@ if(CLANGXX)
   get_target_property(_protocols_lib bilateral_drivers::bilateral_protocols IMPORTED_LOCATION_RELEASE)
   get_target_property(_protocols_inc bilateral_drivers::bilateral_protocols INTERFACE_INCLUDE_DIRECTORIES)
   set(FUZZ_BINS)
-  foreach(pair "fuzz_myo_reply:myo_streamer" "fuzz_navdata:ardrone" "fuzz_mvn:mvn")
+  foreach(pair "fuzz_myo_reply:myo_streamer" "fuzz_navdata:ardrone" "fuzz_mvn:mvn" "fuzz_natnet:natnet")
     string(REPLACE ":" ";" parts "${pair}")
     list(GET parts 0 name)
     list(GET parts 1 codec)
