@@ -9,6 +9,9 @@
 #   --environment NAME   door (default; the thesis's experiment), corridor (environment 1),
 #                        two_doors (environment 2), unreachable (environment 3), or a .yaml path
 #   --simulation         simulated UAV and operator (default)
+#   --emulated-hardware  instead of uav_sim: the AR.Drone and OptiTrack emulators (one flight-lab
+#                        process on loopback, standard ports 5556/5554/1510/1511) with
+#                        ardrone_driver and optitrack_driver in the loop (one trial)
 #   --trials N           N random start/target pairs on opposite sides (default 1: the scenario's)
 #   --seed N             seed of trial plan and disturbances (default 1)
 #   --operator PROFILE   attentive (default), slow, absent
@@ -33,14 +36,15 @@
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/install/bin"
-armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
+hardware=sim armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
 usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --environment) env_name="${2:?--environment needs a value}"; shift ;;
-    --simulation) ;;
+    --simulation) hardware=sim ;;
+    --emulated-hardware) hardware=emulated ;;
     --trials) trials="${2:?}"; shift ;;
     --seed) seed="${2:?}"; shift ;;
     --operator) operator="${2:?}"; shift ;;
@@ -106,7 +110,18 @@ if [ "$record" = 1 ]; then
   sleep 0.5  # let it join before the latched map and first samples appear
 fi
 echo "run_scenario: $env_name, $trials trial(s), operator $operator, domain $domain, output $out" >&2
-start uav_sim "${common[@]}" --config "$uav_cfg" --trials "$trials" --seed "$seed"
+if [ "$hardware" = emulated ]; then
+  [ "$trials" = 1 ] || die "--emulated-hardware flies one trial (the scenario's start and first target)"
+  read -r sx sy < <(python3 -c "import re,sys; m=re.search(r'^start:\s*\[([^,\]]+),([^,\]]+)', open(sys.argv[1]).read(), re.M); print(m.group(1), m.group(2))" "$scenario") \
+    || die "cannot read start: from $scenario"
+  "$bin/ardrone_emulator" --natnet-command-port 1510 --natnet-data-port 1511 --start-x "$sx" --start-y "$sy" \
+    > "$out/logs/ardrone_emulator.log" 2>&1 &
+  pids+=("$!"); echo "ardrone_emulator $!" >> "$out/pids.txt"
+  start ardrone_driver --host 127.0.0.1 --takeoff
+  start optitrack_driver --server 127.0.0.1 --bind 127.0.0.1
+else
+  start uav_sim "${common[@]}" --config "$uav_cfg" --trials "$trials" --seed "$seed"
+fi
 start path_generator "${common[@]}" --config "$root/config/components/path_generator.yaml"
 start setpoint_selector "${common[@]}" --config "$root/config/components/setpoint_selector.yaml"
 start position_controller --config "$root/config/components/position_controller.yaml"

@@ -114,6 +114,20 @@ TEST(DoorSystem, AttentiveOperatorBringsTheUavThroughTheDoorWithoutCollision) {
   EXPECT_NE(replay.log().find("message(s) published"), std::string::npos) << replay.log();
 }
 
+TEST(DoorSystem, EmulatedHardwareRunWithEveryDroneDriverInTheLoopReachesTheTarget) {
+  // uav_sim replaced by the AR.Drone + OptiTrack flight-lab emulator: cmd_vel -> ardrone_driver
+  // -> AT commands -> emulated drone -> NatNet -> optitrack_driver -> /uav/state.
+  const auto r = run_script({"--emulated-hardware", "--no-record"}, 120);
+  ASSERT_FALSE(r.json.empty()) << "no JSON line";
+  EXPECT_EQ(r.rc, 0) << r.json;
+  EXPECT_EQ(json_number(r.json, "reached"), 1);
+  EXPECT_EQ(json_number(r.json, "collisions"), 0);
+  EXPECT_GT(json_number(r.json, "min_clearance_m"), 0.26);
+  EXPECT_GE(json_number(r.json, "help_requests"), 1);
+  EXPECT_NE(read_file(r.out_dir + "/logs/ardrone_emulator.log").find("taking off"), std::string::npos)
+      << read_file(r.out_dir + "/logs/ardrone_emulator.log");
+}
+
 TEST(DoorSystem, AbsentOperatorStopsInFrontOfTheDoorAndKeepsAskingForHelp) {
   const auto r = run_script({"--operator", "absent", "--trial-timeout", "18"}, 120);
   ASSERT_FALSE(r.json.empty()) << "no JSON line";
@@ -176,7 +190,9 @@ TEST(DoorSystem, InvalidConfigNamesFileKeyAndReasonAndExitsNonZero) {
 TEST(DoorSystem, EveryExecutableHasHelp) {
   for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "position_controller", "parameter_handler",
                         "task_manager", "feedback_generator", "operator_sim", "mission_monitor", "monte_carlo",
-                        "bilateral_topic", "bilateral_planner", "recorder", "replay", "bilateral_plots"}) {
+                        "bilateral_topic", "bilateral_planner", "recorder", "replay", "bilateral_plots", "gui",
+                        "haptic_driver", "myo_driver", "myo_emulator", "xsens_driver", "xsens_emulator",
+                        "ardrone_driver", "ardrone_emulator", "optitrack_driver", "optitrack_emulator"}) {
     ChildProcess p({kBin + "/" + std::string(c), "--help"}, temp_path("help.log"));
     EXPECT_EQ(p.wait(10), 0) << c;
     EXPECT_NE(p.log().find("usage: "), std::string::npos) << c << ": " << p.log();

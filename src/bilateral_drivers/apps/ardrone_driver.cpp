@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     send(pr::at_config(++seq, "general:navdata_demo", "TRUE"));
     send(pr::at_ref(++seq, pr::kRefBase));  // clear a pending emergency state
     if (takeoff) send(pr::at_ref(++seq, pr::kRefTakeoff));
-    double last_nav = app::mono_now(), last_trigger = last_nav;
+    double last_nav = app::mono_now(), last_trigger = last_nav, last_wdg = last_nav;
     bool lost = false;
     uint32_t nav_errors = 0;
     app::run_periodic(std::chrono::milliseconds(30), [&] {
@@ -67,6 +67,10 @@ int main(int argc, char** argv) {
         const bool fresh = t - cmd_t <= cmd_timeout;
         send(fresh ? pr::at_pcmd(++seq, cmd.linear().x(), cmd.linear().y(), cmd.linear().z(), cmd.angular().z())
                    : pr::at_pcmd(++seq, 0, 0, 0, 0));  // stale cmd_vel: hover
+      }
+      if (t - last_wdg >= 1.0) {  // reset the drone's communication watchdog
+        last_wdg = t;
+        send(pr::at_comwdg(++seq));
       }
       uint8_t buf[4096];
       long n;

@@ -10,7 +10,12 @@
 #include "bilateral_core/quadrotor_model.hpp"
 #include "bilateral_dds/args.hpp"
 #include "bilateral_dds/shutdown.hpp"
+#include <arpa/inet.h>
+
+#include <memory>
+
 #include "bilateral_protocols/ardrone.hpp"
+#include "bilateral_protocols/natnet.hpp"
 #include "bilateral_protocols/udp.hpp"
 
 namespace pr = bilateral::protocols;
@@ -26,6 +31,14 @@ int main(int argc, char** argv) {
   p.option("--at-port", "PORT", "AT command port (default 5556)", &at_port);
   p.option("--navdata-port", "PORT", "navdata port (default 5554)", &nav_port);
   p.option("--garbage", "N", "every Nth navdata datagram is corrupt (default 0: never)", &garbage);
+  // The flight-lab mode: the same model also streams itself as an OptiTrack rigid body, so the
+  // whole driver chain (ardrone_driver, optitrack_driver) can fly against one emulated drone.
+  int natnet_cmd = 0, natnet_data = pr::kNatNetDataPort;
+  double start_x = 0, start_y = 0;
+  p.option("--natnet-command-port", "PORT", "also serve NatNet (OptiTrack) on this command port (default: off)", &natnet_cmd);
+  p.option("--natnet-data-port", "PORT", "the NatNet client's data port (default 1511)", &natnet_data);
+  p.option("--start-x", "M", "where the drone stands at start (default 0)", &start_x);
+  p.option("--start-y", "M", "", &start_y);
   p.parse(argc, argv);
   bilateral::dds::install_shutdown_handlers();
   try {
@@ -33,7 +46,13 @@ int main(int argc, char** argv) {
     core::QuadrotorParams qp;
     qp.disturbance_sigma = 0;  // a calm lab
     core::QuadrotorModel model(qp, 1);
-    model.reset({0, 0, 0});
+    model.reset({start_x, start_y, 0});
+    std::unique_ptr<pr::UdpSocket> natnet;
+    if (natnet_cmd > 0) natnet = std::make_unique<pr::UdpSocket>(bind, static_cast<uint16_t>(natnet_cmd));
+    bool natnet_client = false;
+    sockaddr_in natnet_to{};
+    int32_t natnet_frame = 0;
+    auto next_mocap = Clock::now();
     enum { Landed = 2, Flying = 3, Hovering = 4, TakingOff = 6, Landing = 8 } state = Landed;
     bool emergency = false, have_client = false;
     sockaddr_in client{};
@@ -87,6 +106,32 @@ int main(int argc, char** argv) {
         if (state == Hovering && !c.is_hover()) state = Flying;
         if (state == Flying && c.is_hover()) state = Hovering;
         battery = std::max(0.0, battery - (state == Landed ? 0.0 : 0.005 * 0.005));
+      }
+      if (natnet) {  // OptiTrack at 120 Hz: the model's pose as rigid body 1
+        sockaddr_in from{};
+        if (natnet->receive(buf, sizeof buf, 0, &from) >= 4 && (buf[0] | (buf[1] << 8)) == pr::kNatConnect) {
+          const auto info = pr::encode_server_info("Motive (bilateral flight lab)", {3, 0});
+          natnet->send_to(from, info.data(), info.size());
+          natnet_to = from;
+          natnet_to.sin_port = htons(static_cast<uint16_t>(natnet_data));
+          natnet_client = true;
+        }
+        if (natnet_client && now >= next_mocap) {
+          next_mocap += std::chrono::microseconds(8333);
+          const auto& s = model.state();
+          pr::NatNetFrame f;
+          f.frame = ++natnet_frame;
+          pr::NatNetRigidBody b;
+          b.id = 1;
+          b.x = static_cast<float>(s.position.x());
+          b.y = static_cast<float>(s.position.y());
+          b.z = static_cast<float>(s.position.z());
+          b.qz = static_cast<float>(std::sin(0.5 * s.yaw));
+          b.qw = static_cast<float>(std::cos(0.5 * s.yaw));
+          f.bodies.push_back(b);
+          const auto bytes = pr::encode_frame(f, {3, 0});
+          natnet->send_to(natnet_to, bytes.data(), bytes.size());
+        }
       }
       if (have_client && now >= next_nav) {  // 15 Hz navdata, demo mode
         next_nav += std::chrono::microseconds(66667);
