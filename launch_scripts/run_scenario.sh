@@ -9,12 +9,18 @@
 #   --environment NAME   door (default; the thesis's experiment), corridor (environment 1),
 #                        two_doors (environment 2), unreachable (environment 3), or a .yaml path
 #   --simulation         simulated UAV and operator (default)
-#   --emulated-hardware  instead of uav_sim: the AR.Drone and OptiTrack emulators (one flight-lab
-#                        process on loopback, standard ports 5556/5554/1510/1511) with
-#                        ardrone_driver and optitrack_driver in the loop (one trial)
+#   --emulated-hardware  every driver in the loop, on loopback and the devices' standard ports:
+#                        instead of uav_sim the AR.Drone + OptiTrack flight-lab emulator
+#                        (5556/5554/1510/1511) with ardrone_driver and optitrack_driver; the
+#                        simulated operator wears emulated devices (operator_sim --devices: an
+#                        XSens MVN stream on 9763 and a Myo streamer on 5000) read by
+#                        xsens_driver and myo_driver. One trial; the drone lands on request at
+#                        the end (/uav/flight_command)
 #   --trials N           N random start/target pairs on opposite sides (default 1: the scenario's)
 #   --seed N             seed of trial plan and disturbances (default 1)
-#   --operator PROFILE   attentive (default), slow, absent
+#   --operator PROFILE   attentive (default), slow, absent: the simulated supervisor; or human:
+#                        no simulated supervisor, a person uses the devices (--xsens, --myo)
+#                        and/or the GUI (--gui, click a target)
 #   --out DIR            output folder (default runs/<environment>-<date>)
 #   --domain ID          ROS_DOMAIN_ID for this run (default $ROS_DOMAIN_ID or 0)
 #   --profile NAME       DDS profile (default localhost)
@@ -29,16 +35,17 @@
 #                        /dev/ttyACM0) turns the haptic cues into vibrations
 #   --armband-sim        the armband's firmware in simavr (haptic_sim) behind haptic_driver;
 #                        the motor trace goes to DIR/armband_motors.csv
-#   --xsens, --myo       the thesis's switches for the XSens suit and the Myo: not wired into
-#                        the launch yet (the XSens driver does not exist yet; install/bin/myo_driver
-#                        does, and runs on its own against a Myo streamer)
+#   --xsens              the real XSens suit (with --operator human): xsens_driver listens on
+#                        0.0.0.0:--xsens-port (default 9763; the thesis used 25114) for the MVN PC
+#   --myo HOST           the real Myo (with --operator human): myo_driver polls the Myo
+#                        streamer on HOST (the Windows PC) port --myo-port (default 5000)
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/install/bin"
-hardware=sim armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
+hardware=sim xsens=0 xsens_port=9763 myo_host="" myo_port=5000 armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
-usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,42p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -59,8 +66,10 @@ while [ $# -gt 0 ]; do
     --arduino) armband=real ;;
     --arduino-port) arduino_port="${2:?}"; shift ;;
     --armband-sim) armband=sim ;;
-    --xsens|--myo)
-      die "$1 is not wired into the launch yet (issue 5): run without it (myo_driver runs on its own: install/bin/myo_driver --help)" ;;
+    --xsens) xsens=1 ;;
+    --xsens-port) xsens_port="${2:?}"; shift ;;
+    --myo) myo_host="${2:?--myo needs the address of the streamer}"; shift ;;
+    --myo-port) myo_port="${2:?}"; shift ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
@@ -74,7 +83,11 @@ esac
 [ -f "$scenario" ] || die "scenario file '$scenario' not found"
 [[ "$trials" =~ ^[1-9][0-9]*$ ]] || die "--trials needs a positive integer"
 [[ "$seed" =~ ^[0-9]+$ ]] || die "--seed needs a non-negative integer"
-case "$operator" in attentive|slow|absent) ;; *) die "--operator must be attentive, slow or absent" ;; esac
+case "$operator" in attentive|slow|absent|human) ;; *) die "--operator must be attentive, slow, absent or human" ;; esac
+if [ "$xsens" = 1 ] || [ -n "$myo_host" ]; then
+  [ "$operator" = human ] || die "--xsens/--myo are the real devices of a human supervisor: add --operator human (--emulated-hardware emulates them)"
+  [ "$hardware" = sim ] || die "--xsens/--myo and --emulated-hardware exclude each other"
+fi
 [ -x "$bin/mission_monitor" ] || die "components not built: run launch_scripts/setup.sh first"
 [ -n "$out" ] || out="$root/runs/$env_name-$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$out/logs" || die "cannot create $out"
@@ -119,6 +132,8 @@ if [ "$hardware" = emulated ]; then
   pids+=("$!"); echo "ardrone_emulator $!" >> "$out/pids.txt"
   start ardrone_driver --host 127.0.0.1 --takeoff
   start optitrack_driver --server 127.0.0.1 --bind 127.0.0.1
+  start xsens_driver --bind 127.0.0.1 --port 9763
+  start myo_driver --host 127.0.0.1 --port 5000
 else
   start uav_sim "${common[@]}" --config "$uav_cfg" --trials "$trials" --seed "$seed"
 fi
@@ -128,8 +143,18 @@ start position_controller --config "$root/config/components/position_controller.
 start parameter_handler "${common[@]}" --config "$root/config/components/parameter_handler.yaml"
 start task_manager --config "$root/config/components/task_manager.yaml"
 start feedback_generator --config "$root/config/components/feedback_generator.yaml"
-start operator_sim "${common[@]}" --config "$root/config/components/operator_sim.yaml" \
-  --operator "$operator" --trials "$trials" --seed "$seed"
+if [ "$xsens" = 1 ]; then
+  start xsens_driver --bind 0.0.0.0 --port "$xsens_port"
+fi
+if [ -n "$myo_host" ]; then
+  start myo_driver --host "$myo_host" --port "$myo_port"
+fi
+if [ "$operator" != human ]; then
+  device_args=()
+  [ "$hardware" = emulated ] && device_args=(--devices --device-host 127.0.0.1 --mvn-port 9763 --myo-port 5000)
+  start operator_sim "${common[@]}" --config "$root/config/components/operator_sim.yaml" \
+    --operator "$operator" --trials "$trials" --seed "$seed" "${device_args[@]}"
+fi
 if [ "$armband" = sim ]; then
   "$bin/haptic_sim" --elf "$root/install/share/haptic_firmware/haptic_armband.elf" --pty "$out/armband_pty" \
     --trace "$out/armband_motors.csv" > "$out/logs/haptic_sim.log" 2>&1 &
@@ -154,6 +179,19 @@ monitor=$!
 pids+=("$monitor")
 wait "$monitor"
 rc=$?
+if [ "$hardware" = emulated ]; then
+  # Land on request (not by stopping the driver), and confirm it from the drone's navdata.
+  "$bin/bilateral_topic" --profile "$profile" pub /uav/flight_command '{command: 2, source: run_scenario}' \
+    > "$out/logs/land_request.log" 2>&1
+  landed=0
+  for _ in $(seq 1 10); do
+    if "$bin/bilateral_topic" --profile "$profile" echo /uav/drone_status --json --count 1 --timeout 2 2>/dev/null \
+        | grep -q '"state":2,'; then landed=1; break; fi
+    sleep 0.5
+  done
+  if [ "$landed" = 1 ]; then echo "run_scenario: landed on request (drone_status: landed)" >&2
+  else echo "run_scenario: the drone did not report landed within 10 s of the land request" >&2; fi
+fi
 # A component that died early is an error worth seeing.
 for log in "$out"/logs/*.log; do
   if grep -q "error:" "$log"; then echo "run_scenario: errors in $(basename "$log"):" >&2; grep "error:" "$log" | head -3 >&2; fi

@@ -19,6 +19,7 @@ find_package(bilateral_components REQUIRED)
 find_package(bilateral_record REQUIRED)
 find_package(bilateral_tools REQUIRED)
 find_package(haptic_firmware REQUIRED)
+find_package(bilateral_protocols REQUIRED)
 find_package(bilateral_drivers REQUIRED)
 find_package(GTest REQUIRED)
 
@@ -127,17 +128,17 @@ else()
 endif()
 
 # Device drivers and protocol codecs.
-bilateral_add_test(test_ardrone_protocol SOURCES drivers/test_ardrone_protocol.cpp LIBS bilateral_drivers::bilateral_protocols)
+bilateral_add_test(test_ardrone_protocol SOURCES drivers/test_ardrone_protocol.cpp LIBS bilateral_protocols::bilateral_protocols)
 bilateral_add_test(test_ardrone_driver SOURCES drivers/test_ardrone_driver.cpp DEFINES ${DDS_TOOL_DEFINES}
   ARDRONE_DRIVER="$<TARGET_FILE:bilateral_drivers::ardrone_driver>"
   ARDRONE_EMULATOR="$<TARGET_FILE:bilateral_drivers::ardrone_emulator>")
-bilateral_add_test(test_xsens SOURCES drivers/test_xsens.cpp LIBS bilateral_drivers::bilateral_protocols
+bilateral_add_test(test_xsens SOURCES drivers/test_xsens.cpp LIBS bilateral_protocols::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} XSENS_DRIVER="$<TARGET_FILE:bilateral_drivers::xsens_driver>"
   XSENS_EMULATOR="$<TARGET_FILE:bilateral_drivers::xsens_emulator>")
-bilateral_add_test(test_optitrack SOURCES drivers/test_optitrack.cpp LIBS bilateral_drivers::bilateral_protocols
+bilateral_add_test(test_optitrack SOURCES drivers/test_optitrack.cpp LIBS bilateral_protocols::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} OPTITRACK_DRIVER="$<TARGET_FILE:bilateral_drivers::optitrack_driver>"
   OPTITRACK_EMULATOR="$<TARGET_FILE:bilateral_drivers::optitrack_emulator>")
-bilateral_add_test(test_myo SOURCES drivers/test_myo.cpp LIBS bilateral_drivers::bilateral_protocols
+bilateral_add_test(test_myo SOURCES drivers/test_myo.cpp LIBS bilateral_protocols::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")
 
@@ -145,8 +146,8 @@ bilateral_add_test(test_myo SOURCES drivers/test_myo.cpp LIBS bilateral_drivers:
 # them longer by hand, e.g. build/bilateral_tests/fuzz_myo_reply -max_total_time=600.
 find_program(CLANGXX clang++)
 if(CLANGXX)
-  get_target_property(_protocols_lib bilateral_drivers::bilateral_protocols IMPORTED_LOCATION_RELEASE)
-  get_target_property(_protocols_inc bilateral_drivers::bilateral_protocols INTERFACE_INCLUDE_DIRECTORIES)
+  get_target_property(_protocols_lib bilateral_protocols::bilateral_protocols IMPORTED_LOCATION_RELEASE)
+  get_target_property(_protocols_inc bilateral_protocols::bilateral_protocols INTERFACE_INCLUDE_DIRECTORIES)
   set(FUZZ_BINS)
   foreach(pair "fuzz_myo_reply:myo_streamer" "fuzz_navdata:ardrone" "fuzz_mvn:mvn" "fuzz_natnet:natnet")
     string(REPLACE ":" ";" parts "${pair}")
@@ -155,9 +156,9 @@ if(CLANGXX)
     set(bin "${CMAKE_CURRENT_BINARY_DIR}/${name}")
     add_custom_command(OUTPUT "${bin}"
       COMMAND ${CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -I "${_protocols_inc}"
-              "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.cpp" "${REPO_ROOT}/src/bilateral_drivers/src/${codec}.cpp"
+              "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.cpp" "${REPO_ROOT}/src/bilateral_protocols/src/${codec}.cpp"
               -o "${bin}"
-      DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.cpp" "${REPO_ROOT}/src/bilateral_drivers/src/${codec}.cpp"
+      DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.cpp" "${REPO_ROOT}/src/bilateral_protocols/src/${codec}.cpp"
       COMMENT "libFuzzer: ${name}" VERBATIM)
     list(APPEND FUZZ_BINS "${bin}")
     add_test(NAME ${name} COMMAND "${bin}" -runs=200000 -max_len=512)

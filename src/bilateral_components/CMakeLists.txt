@@ -13,6 +13,7 @@ endif()
 
 find_package(bilateral_core REQUIRED)
 find_package(bilateral_dds REQUIRED)
+find_package(bilateral_protocols REQUIRED)
 
 set(CONFIG_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../../config" CACHE PATH "Root of config/")
 get_filename_component(CONFIG_ROOT "${CONFIG_ROOT}" ABSOLUTE)
@@ -31,6 +32,8 @@ foreach(c ${COMPONENTS})
   target_link_libraries(${c} PRIVATE bilateral_app)
   target_compile_options(${c} PRIVATE -Wall -Wextra)
 endforeach()
+# The simulated operator can wear emulated devices (--devices): it speaks their protocols.
+target_link_libraries(operator_sim PRIVATE bilateral_protocols::bilateral_protocols)
 
 include(GNUInstallDirs)
 install(TARGETS bilateral_app EXPORT bilateral_componentsTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

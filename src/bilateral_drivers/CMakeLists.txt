@@ -10,16 +10,11 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 find_package(bilateral_components REQUIRED)
 find_package(haptic_firmware REQUIRED)
-
-# Protocol codecs: pure functions, no sockets (tests and fuzzers call them directly).
-add_library(bilateral_protocols SHARED src/myo_streamer.cpp src/ardrone.cpp src/mvn.cpp src/natnet.cpp src/udp.cpp)
-target_include_directories(bilateral_protocols PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
-target_compile_options(bilateral_protocols PRIVATE -Wall -Wextra)
+find_package(bilateral_protocols REQUIRED)
 
 foreach(app myo_driver myo_emulator ardrone_driver ardrone_emulator xsens_driver xsens_emulator optitrack_driver optitrack_emulator)
   add_executable(${app} apps/${app}.cpp)
-  target_link_libraries(${app} PRIVATE bilateral_protocols bilateral_components::bilateral_app)
+  target_link_libraries(${app} PRIVATE bilateral_protocols::bilateral_protocols bilateral_components::bilateral_app)
   target_compile_options(${app} PRIVATE -Wall -Wextra)
 endforeach()
 
@@ -27,9 +22,7 @@ add_executable(haptic_driver apps/haptic_driver.cpp)
 target_link_libraries(haptic_driver PRIVATE bilateral_components::bilateral_app haptic_firmware::haptic_common)
 target_compile_options(haptic_driver PRIVATE -Wall -Wextra)
 
-install(TARGETS bilateral_protocols EXPORT bilateral_driversTargets LIBRARY DESTINATION lib)
 install(TARGETS haptic_driver myo_driver myo_emulator ardrone_driver ardrone_emulator xsens_driver xsens_emulator optitrack_driver optitrack_emulator EXPORT bilateral_driversTargets RUNTIME DESTINATION bin)
-install(DIRECTORY include/ DESTINATION include)
 install(EXPORT bilateral_driversTargets NAMESPACE bilateral_drivers:: DESTINATION share/bilateral_drivers/cmake)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/bilateral_driversConfig.cmake"
   "include(\"\${CMAKE_CURRENT_LIST_DIR}/bilateral_driversTargets.cmake\")\n")

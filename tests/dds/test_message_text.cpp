@@ -18,7 +18,7 @@ TEST(MessageText, JsonThenYamlRoundTripsEveryTypeExactly) {
     EXPECT_TRUE(parsed == original) << bilateral_msgs_reflection::Reflect<T>::ros_name << ": "
                                     << bd::to_json(original) << " vs " << bd::to_json(parsed);
   });
-  EXPECT_EQ(n, 23);
+  EXPECT_EQ(n, 24);
 }
 
 TEST(MessageText, JsonOfAPointStampedIsExact) {
@@ -63,7 +63,7 @@ TEST(Contract, TopicNamesFollowRos2ConventionUnderANamespace) {
   EXPECT_EQ(bd::dds_topic_name("uav1", "/uav/state"), "rt/uav1/uav/state");
   EXPECT_EQ(bd::dds_topic_name("/team/uav1/", "uav/path"), "rt/team/uav1/uav/path");
   EXPECT_THROW(bd::normalize_namespace("bad ns"), std::invalid_argument);
-  ASSERT_EQ(bd::contract_topics().size(), 14u);
+  ASSERT_EQ(bd::contract_topics().size(), 15u);
   const auto* state = bd::find_contract_topic("uav/state");
   ASSERT_NE(state, nullptr);
   EXPECT_EQ(state->type, "nav_msgs/msg/Odometry");

@@ -36,15 +36,21 @@ struct ScriptRun {
   int rc;
   std::string json;
   std::string out_dir;
+  std::string log;  // the script's own output
 };
-ScriptRun run_script(const std::vector<std::string>& extra, double timeout_s) {
+ScriptRun run_script(const std::vector<std::string>& extra, double timeout_s, const std::vector<std::string>& env = {}) {
   const std::string out = temp_path("run");
   std::vector<std::string> argv = {"/bin/bash", kScript, "--environment", "door", "--out", out};
   argv.insert(argv.end(), extra.begin(), extra.end());
-  ChildProcess p(argv, out + ".log");
+  ChildProcess p(argv, out + ".log", env);
   const int rc = p.wait(timeout_s);
   if (rc == -1) p.stop(10);  // the script's own trap stops its children
-  return {rc, last_json_line(p.log()), out};
+  return {rc, last_json_line(p.log()), out, p.log()};
+}
+// The number after `key` in a log line, e.g. log_count("replies 186, ...", "replies ").
+double log_count(const std::string& log, const std::string& key) {
+  const auto pos = log.rfind(key);
+  return pos == std::string::npos ? -1 : std::strtod(log.c_str() + pos + key.size(), nullptr);
 }
 
 // The component set started one by one, so single components can be killed and restarted.
@@ -114,10 +120,11 @@ TEST(DoorSystem, AttentiveOperatorBringsTheUavThroughTheDoorWithoutCollision) {
   EXPECT_NE(replay.log().find("message(s) published"), std::string::npos) << replay.log();
 }
 
-TEST(DoorSystem, EmulatedHardwareRunWithEveryDroneDriverInTheLoopReachesTheTarget) {
+TEST(DoorSystem, EmulatedHardwareRunWithEveryDriverInTheLoopReachesTheTargetAndLandsOnRequest) {
   // uav_sim replaced by the AR.Drone + OptiTrack flight-lab emulator: cmd_vel -> ardrone_driver
-  // -> AT commands -> emulated drone -> NatNet -> optitrack_driver -> /uav/state.
-  const auto r = run_script({"--emulated-hardware", "--no-record"}, 120);
+  // -> AT commands -> emulated drone -> NatNet -> optitrack_driver -> /uav/state; the operator's
+  // hand and Myo go MVN stream -> xsens_driver and Myo streamer -> myo_driver.
+  const auto r = run_script({"--emulated-hardware", "--no-record"}, 120, {"BILATERAL_LOG_LEVEL=info"});
   ASSERT_FALSE(r.json.empty()) << "no JSON line";
   EXPECT_EQ(r.rc, 0) << r.json;
   EXPECT_EQ(json_number(r.json, "reached"), 1);
@@ -126,6 +133,19 @@ TEST(DoorSystem, EmulatedHardwareRunWithEveryDroneDriverInTheLoopReachesTheTarge
   EXPECT_GE(json_number(r.json, "help_requests"), 1);
   EXPECT_NE(read_file(r.out_dir + "/logs/ardrone_emulator.log").find("taking off"), std::string::npos)
       << read_file(r.out_dir + "/logs/ardrone_emulator.log");
+  // The operator side went through the drivers, not DDS shortcuts.
+  const std::string xsens = read_file(r.out_dir + "/logs/xsens_driver.log");
+  const std::string myo = read_file(r.out_dir + "/logs/myo_driver.log");
+  EXPECT_GT(log_count(xsens, "hand samples "), 500) << "100 Hz over the whole run: " << xsens;
+  EXPECT_EQ(log_count(xsens, "malformed datagrams "), 0) << xsens;
+  EXPECT_GT(log_count(myo, "replies "), 50) << "10 Hz over the whole run: " << myo;
+  EXPECT_EQ(log_count(myo, "malformed "), 0) << myo;
+  EXPECT_NE(read_file(r.out_dir + "/logs/task_manager.log").find("from hand + fingers-spread"), std::string::npos)
+      << "the target came from the MVN hand and the Myo gesture";
+  EXPECT_NE(read_file(r.out_dir + "/logs/operator_sim.log").find("devices: MVN stream"), std::string::npos);
+  // Landed on request (confirmed by navdata), not by stopping the driver.
+  EXPECT_NE(r.log.find("landed on request (drone_status: landed)"), std::string::npos) << r.log;
+  EXPECT_NE(read_file(r.out_dir + "/logs/ardrone_driver.log").find("land requested by run_scenario"), std::string::npos);
 }
 
 TEST(DoorSystem, AbsentOperatorStopsInFrontOfTheDoorAndKeepsAskingForHelp) {

@@ -2,7 +2,11 @@
 // a real operator produces (hand position + fingers-spread, or a click), answers a help cue
 // after its reaction time by lowering r_s one level at a time with Myo gestures (hold a fist,
 // roll the arm), and raises r_s again once the UAV is through. Profiles: attentive, slow, absent.
+// With --devices it wears emulated devices instead of publishing the operator topics itself:
+// its hand goes out as an XSens MVN network stream and its Myo is served as the thesis's Myo
+// streamer, so xsens_driver and myo_driver are in the loop exactly as with the real suit.
 #include <atomic>
+#include <memory>
 #include <mutex>
 #include <optional>
 
@@ -14,10 +18,14 @@
 #include "bilateral_core/simulated_operator.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_io/yaml_access.hpp"
+#include "bilateral_protocols/mvn.hpp"
+#include "bilateral_protocols/myo_streamer.hpp"
+#include "bilateral_protocols/udp.hpp"
 
 namespace bd = bilateral::dds;
 namespace core = bilateral::core;
 namespace app = bilateral::app;
+namespace pr = bilateral::protocols;
 namespace WC = bilateral_msgs::msg::Warning_Constants;
 namespace GC = bilateral_msgs::msg::Gesture_Constants;
 
@@ -27,6 +35,9 @@ int main(int argc, char** argv) {
   std::string config = app::default_config("operator_sim"), scenario_file = app::default_scenario();
   std::string profile = "attentive";
   int trials = 1, seed = 1;
+  bool devices = false;
+  std::string device_host = "127.0.0.1";
+  int mvn_port = pr::kMvnDefaultPort, myo_port = pr::kMyoDefaultPort;
   bd::ArgParser p("operator_sim",
                   "Simulated supervisor: targets via /operator/right_hand + /operator/gesture (or\n"
                   "/operator/select_target), r_s via /operator/myo + /operator/gesture, in answer to\n"
@@ -36,6 +47,12 @@ int main(int argc, char** argv) {
   p.option("--operator", "PROFILE", "attentive (default), slow or absent", &profile);
   p.option("--trials", "N", "number of trials of the plan (default 1)", &trials);
   p.option("--seed", "N", "seed of the trial plan (default 1)", &seed);
+  p.flag("--devices", "wear emulated devices: the hand as an MVN stream, the Myo as a Myo streamer\n"
+         "(run xsens_driver and myo_driver against them) instead of publishing the operator topics", &devices);
+  p.option("--device-host", "IPV4", "--devices: where xsens_driver listens and the Myo streamer binds (default 127.0.0.1)",
+           &device_host);
+  p.option("--mvn-port", "PORT", "--devices: xsens_driver's UDP port (default 9763)", &mvn_port);
+  p.option("--myo-port", "PORT", "--devices: the Myo streamer's UDP port (default 5000)", &myo_port);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("operator_sim", [&] {
@@ -47,11 +64,35 @@ int main(int argc, char** argv) {
     const double myo_rate = cfg.myo_rate_hz;
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
 
+    for (int port : {mvn_port, myo_port})
+      if (port < 1 || port > 65535) throw std::runtime_error("--mvn-port/--myo-port must be 1..65535");
     bd::Node node(opts);
-    bd::Publisher<geometry_msgs::msg::PointStamped> hand_pub(node, "/operator/right_hand", bd::QosClass::StateStream);
     bd::Publisher<geometry_msgs::msg::PointStamped> click_pub(node, "/operator/select_target", bd::QosClass::Event);
-    bd::Publisher<bilateral_msgs::msg::MyoState> myo_pub(node, "/operator/myo", bd::QosClass::CommandStream);
-    bd::Publisher<bilateral_msgs::msg::Gesture> gesture_pub(node, "/operator/gesture", bd::QosClass::EventKeepAll);
+    // The operator topics come either from here or, with --devices, from the drivers.
+    std::unique_ptr<bd::Publisher<geometry_msgs::msg::PointStamped>> hand_pub;
+    std::unique_ptr<bd::Publisher<bilateral_msgs::msg::MyoState>> myo_pub;
+    std::unique_ptr<bd::Publisher<bilateral_msgs::msg::Gesture>> gesture_pub;
+    std::unique_ptr<pr::UdpSocket> mvn_sock, myo_sock;
+    sockaddr_in mvn_to{};
+    if (devices) {
+      mvn_sock = std::make_unique<pr::UdpSocket>("0.0.0.0", 0);
+      mvn_to = pr::UdpSocket::address(device_host, static_cast<uint16_t>(mvn_port));
+      myo_sock = std::make_unique<pr::UdpSocket>(device_host, static_cast<uint16_t>(myo_port));
+      LOG_INFO("devices: MVN stream to " << device_host << ":" << mvn_port << ", Myo streamer on " << device_host << ":"
+                                         << myo_port);
+    } else {
+      hand_pub = std::make_unique<bd::Publisher<geometry_msgs::msg::PointStamped>>(node, "/operator/right_hand",
+                                                                                   bd::QosClass::StateStream);
+      myo_pub = std::make_unique<bd::Publisher<bilateral_msgs::msg::MyoState>>(node, "/operator/myo",
+                                                                               bd::QosClass::CommandStream);
+      gesture_pub = std::make_unique<bd::Publisher<bilateral_msgs::msg::Gesture>>(node, "/operator/gesture",
+                                                                                  bd::QosClass::EventKeepAll);
+    }
+    // A pose must be held long enough for a 10 Hz Myo poll to see it (devices); on DDS an
+    // event is an event.
+    const double spread_hold = devices ? 0.35 : 0.0;
+    int32_t mvn_sample = 0;
+    const double t0 = app::mono_now();
 
     const auto sim = std::make_unique<core::SimulatedOperator>(cfg.params);
 
@@ -65,10 +106,15 @@ int main(int argc, char** argv) {
     std::size_t next_target = 0;
     double next_target_t = app::mono_now() + start_delay;
     core::Vec2 hand = plan.start.head<2>();
-    double select_t = -1;  // fingers-spread pending at this time
+    double select_t = -1;   // fingers-spread pending at this time
+    double release_t = -1;  // back to rest at this time
 
     auto set_pose = [&](uint8_t new_pose) {  // with m held: a pose change is a gesture event
       if (new_pose == pose) return;
+      if (devices) {  // myo_driver sees the change at its next poll and makes the event
+        pose = new_pose;
+        return;
+      }
       bilateral_msgs::msg::Gesture g;
       g.header(app::header());
       g.gesture(new_pose);
@@ -76,7 +122,7 @@ int main(int argc, char** argv) {
       g.event_number(++gesture_number);
       g.source("operator_sim");
       pose = new_pose;
-      gesture_pub.publish(g);
+      gesture_pub->publish(g);
     };
 
     bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(
@@ -126,9 +172,17 @@ int main(int argc, char** argv) {
           select_t = t + 0.3;
         }
       }
+      if (release_t >= 0 && t >= release_t) {
+        set_pose(GC::REST);
+        release_t = -1;
+      }
       if (select_t >= 0 && t >= select_t) {
         set_pose(GC::FINGERS_SPREAD);
-        set_pose(GC::REST);
+        if (spread_hold > 0) {
+          release_t = t + spread_hold;
+        } else {
+          set_pose(GC::REST);
+        }
         select_t = -1;
         ++next_target;
         next_target_t = 1e300;
@@ -137,14 +191,41 @@ int main(int argc, char** argv) {
       // Help: the simulated supervisor decides; its Myo inputs go out as a real Myo's would.
       const int before = sim->interventions();
       const core::OperatorInputs in = sim->update(t, x_c, x_p, x_c ? sc.map.d_obs(*x_c) : 0.0, level);
-      for (core::Pose g : in.gesture_events) set_pose(static_cast<uint8_t>(g));
+      if (release_t < 0)  // not while the fingers are spread
+        for (core::Pose g : in.gesture_events) set_pose(static_cast<uint8_t>(g));
       if (sim->interventions() > before) LOG_INFO("fist: adjusting r_s from level " << level);
       const int roll = in.roll;
+      if (devices) {
+        // The suit: all 23 segments, the right hand where the operator points (the MVN frame
+        // is the map frame here: xsens_driver's default transform).
+        std::vector<pr::MvnItem> segs;
+        for (int32_t id = 1; id <= 23; ++id) segs.push_back({id, 0.0f, 0.0f, 1.0f});
+        segs[pr::kMvnRightHand - 1] = {pr::kMvnRightHand, static_cast<float>(hand.x()), static_cast<float>(hand.y()), 1.2f};
+        const auto bytes = pr::encode_mvn_quaternion(++mvn_sample, static_cast<uint32_t>((t - t0) * 1000), segs);
+        mvn_sock->send_to(mvn_to, bytes.data(), bytes.size());
+        // The Myo streamer: answer every GET DATA waiting with the pose held now.
+        uint8_t buf[64];
+        sockaddr_in from{};
+        long n;
+        while ((n = myo_sock->receive(buf, sizeof buf, 0, &from)) >= 0) {
+          if (!pr::is_myo_request(buf, static_cast<std::size_t>(n))) continue;
+          pr::MyoSample ms;
+          ms.pose = pose;
+          ms.on_arm = true;
+          ms.arm = bilateral_msgs::msg::MyoState_Constants::ARM_RIGHT;
+          ms.unlocked = true;
+          ms.roll = static_cast<uint8_t>(roll);
+          ms.pitch = ms.yaw = 9;
+          const auto reply = pr::encode_myo_reply(ms);
+          myo_sock->send_to(from, reply.data(), reply.size());
+        }
+        return;
+      }
       // The devices stream continuously: hand at 100 Hz, Myo at its rate.
       geometry_msgs::msg::PointStamped h;
       h.header(app::header());
       h.point(app::point(hand, 1.2));
-      hand_pub.publish(h);
+      hand_pub->publish(h);
       if (t - last_myo_t >= 1.0 / myo_rate) {
         last_myo_t = t;
         bilateral_msgs::msg::MyoState s;
@@ -155,7 +236,7 @@ int main(int argc, char** argv) {
         s.roll(static_cast<uint8_t>(roll));
         s.pitch(9);
         s.yaw(9);
-        myo_pub.publish(s);
+        myo_pub->publish(s);
       }
     });
     return 0;

@@ -16,6 +16,7 @@ const std::vector<ContractTopic>& contract_topics() {
       {"/uav/warning", "bilateral_msgs/msg/Warning", QosClass::Event, "event", "any"},
       {"/uav/cmd_vel", "geometry_msgs/msg/Twist", QosClass::CommandStream, "50 Hz", "position_controller"},
       {"/uav/drone_status", "bilateral_msgs/msg/DroneStatus", QosClass::CommandStream, "15 Hz", "ardrone_driver"},
+      {"/uav/flight_command", "bilateral_msgs/msg/FlightCommand", QosClass::EventKeepAll, "event", "gui / operator / any"},
       {"/operator/right_hand", "geometry_msgs/msg/PointStamped", QosClass::StateStream, "100 Hz", "xsens_driver / operator_sim"},
       {"/operator/myo", "bilateral_msgs/msg/MyoState", QosClass::CommandStream, "10 Hz", "myo_driver / operator_sim"},
       {"/operator/gesture", "bilateral_msgs/msg/Gesture", QosClass::EventKeepAll, "event", "myo_driver / operator_sim"},

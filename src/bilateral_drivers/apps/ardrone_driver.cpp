@@ -1,7 +1,9 @@
 // ardrone_driver: /uav/cmd_vel (ardrone_autonomy convention) -> AR.Drone 2.0 AT commands on
 // UDP 5556 every 30 ms; navdata (UDP 5554, demo mode, checksum checked) -> /uav/drone_status.
-// Safe behaviour: hover (PCMD flag 0) when cmd_vel stops arriving; land on SIGINT/SIGTERM;
-// DEVICE_LOST while navdata is silent, with the navdata trigger re-sent every second.
+// /uav/flight_command (reliable) asks for take-off, landing, emergency or its reset.
+// Safe behaviour: hover (PCMD flag 0) when cmd_vel stops arriving and whenever the drone is not
+// meant to fly; land on request and on SIGINT/SIGTERM; DEVICE_LOST while navdata is silent,
+// with the navdata trigger re-sent every second.
 #include <cmath>
 #include <mutex>
 
@@ -15,6 +17,8 @@ namespace bd = bilateral::dds;
 namespace app = bilateral::app;
 namespace pr = bilateral::protocols;
 namespace WC = bilateral_msgs::msg::Warning_Constants;
+namespace FC = bilateral_msgs::msg::FlightCommand_Constants;
+namespace DS = bilateral_msgs::msg::DroneStatus_Constants;
 
 int main(int argc, char** argv) {
   bd::NodeOptions opts;
@@ -25,13 +29,14 @@ int main(int argc, char** argv) {
   bool takeoff = false;
   bd::ArgParser p("ardrone_driver",
                   "AR.Drone 2.0 driver: /uav/cmd_vel -> AT*PCMD (30 ms), navdata -> /uav/drone_status.\n"
-                  "Hovers when cmd_vel stops; lands on SIGINT/SIGTERM.");
+                  "/uav/flight_command: take-off, land, emergency, reset. Hovers when cmd_vel stops; lands\n"
+                  "on request and on SIGINT/SIGTERM.");
   p.option("--host", "IPV4", "the drone's address (default 192.168.1.1, the drone's own Wi-Fi)", &host);
   p.option("--at-port", "PORT", "AT command port (default 5556)", &at_port);
   p.option("--navdata-port", "PORT", "navdata port (default 5554)", &nav_port);
   p.option("--cmd-timeout", "SECONDS", "hover when cmd_vel is older (default 0.3)", &cmd_timeout);
   p.option("--navdata-timeout", "SECONDS", "DEVICE_LOST after this long without navdata (default 1)", &nav_timeout);
-  p.flag("--takeoff", "take off on start (default: stay landed until AT*REF take-off is wanted)", &takeoff);
+  p.flag("--takeoff", "take off on start (default: stay landed until a TAKEOFF flight command)", &takeoff);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("ardrone_driver", [&] {
@@ -50,13 +55,33 @@ int main(int argc, char** argv) {
                                                         cmd = t;
                                                         cmd_t = app::mono_now();
                                                       });
+    // What the drone is meant to do. AT*REF take-off/land are levels, so the wanted one is
+    // repeated every cycle until navdata confirms it (a lost datagram costs 30 ms, not a
+    // flight); the emergency bit is an edge, sent once per request.
+    bool want_flying = takeoff, send_emergency = false;
+    uint8_t reported_state = DS::STATE_UNKNOWN;
+    bd::Subscriber<bilateral_msgs::msg::FlightCommand> fc_sub(
+        node, "/uav/flight_command", bd::QosClass::EventKeepAll, [&](const bilateral_msgs::msg::FlightCommand& c) {
+          std::lock_guard<std::mutex> l(m);
+          const std::string who = c.source().empty() ? "an unnamed source" : c.source();
+          switch (c.command()) {
+            case FC::TAKEOFF: want_flying = true; LOG_INFO("take-off requested by " << who); break;
+            case FC::LAND: want_flying = false; LOG_INFO("land requested by " << who); break;
+            case FC::EMERGENCY:
+              want_flying = false;
+              send_emergency = true;
+              LOG_WARN("EMERGENCY (motors off) requested by " << who);
+              break;
+            case FC::RESET_EMERGENCY: want_flying = false; send_emergency = true; LOG_INFO("emergency reset requested by " << who); break;
+            default: LOG_WARN("ignored flight command " << int(c.command()) << " from " << who << " (1..4 expected)");
+          }
+        });
     uint32_t seq = 0;
     auto send = [&](const std::string& s) { at.send_to(at_addr, s.data(), s.size()); };
     const uint8_t trigger[4] = {1, 0, 0, 0};
     nav.send_to(nav_addr, trigger, 4);
     send(pr::at_config(++seq, "general:navdata_demo", "TRUE"));
-    send(pr::at_ref(++seq, pr::kRefBase));  // clear a pending emergency state
-    if (takeoff) send(pr::at_ref(++seq, pr::kRefTakeoff));
+    send(pr::at_ref(++seq, pr::kRefBase));
     double last_nav = app::mono_now(), last_trigger = last_nav, last_wdg = last_nav;
     bool lost = false;
     uint32_t nav_errors = 0;
@@ -64,9 +89,19 @@ int main(int argc, char** argv) {
       const double t = app::mono_now();
       {
         std::lock_guard<std::mutex> l(m);
-        const bool fresh = t - cmd_t <= cmd_timeout;
+        if (send_emergency) {
+          send_emergency = false;
+          send(pr::at_ref(++seq, pr::kRefEmergency));
+        } else {
+          const bool airborne = reported_state == DS::STATE_FLYING || reported_state == DS::STATE_HOVERING ||
+                                reported_state == DS::STATE_TAKING_OFF;
+          const bool landed = reported_state == DS::STATE_LANDED || reported_state == DS::STATE_UNKNOWN;
+          if (want_flying && !airborne) send(pr::at_ref(++seq, pr::kRefTakeoff));
+          if (!want_flying && !landed) send(pr::at_ref(++seq, pr::kRefBase));
+        }
+        const bool fresh = want_flying && t - cmd_t <= cmd_timeout;
         send(fresh ? pr::at_pcmd(++seq, cmd.linear().x(), cmd.linear().y(), cmd.linear().z(), cmd.angular().z())
-                   : pr::at_pcmd(++seq, 0, 0, 0, 0));  // stale cmd_vel: hover
+                   : pr::at_pcmd(++seq, 0, 0, 0, 0));  // stale cmd_vel or not meant to fly: hover
       }
       if (t - last_wdg >= 1.0) {  // reset the drone's communication watchdog
         last_wdg = t;
@@ -91,6 +126,10 @@ int main(int argc, char** argv) {
         bilateral_msgs::msg::DroneStatus s;
         s.header(app::header("base_link"));
         s.state(static_cast<uint8_t>(d->ctrl_state >> 16));
+        {
+          std::lock_guard<std::mutex> l(m);
+          reported_state = s.state();
+        }
         s.connected(true);
         s.emergency((d->state & (1u << 31)) != 0);
         s.battery_percent(static_cast<float>(d->battery_percent));

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     int32_t natnet_frame = 0;
     auto next_mocap = Clock::now();
     enum { Landed = 2, Flying = 3, Hovering = 4, TakingOff = 6, Landing = 8 } state = Landed;
-    bool emergency = false, have_client = false;
+    bool emergency = false, have_client = false, last_bit8 = false;
     sockaddr_in client{};
     core::TwistCommand cmd;
     auto last_at = Clock::now(), next_nav = Clock::now(), next_step = Clock::now();
@@ -73,9 +73,19 @@ int main(int argc, char** argv) {
           last_at = Clock::now();
           if (c.name == "REF" && !c.args.empty()) {
             const unsigned long bits = std::strtoul(c.args[0].c_str(), nullptr, 10);
-            if (bits & (1u << 8)) {
-              if (!emergency) std::fprintf(stderr, "ardrone_emulator: emergency\n");
-              emergency = true;
+            // The emergency bit acts on its rising edge: it cuts the motors of a drone that
+            // is not in emergency and clears the emergency of one that is (the SDK's reset).
+            const bool bit8 = (bits & (1u << 8)) != 0, edge = bit8 && !last_bit8;
+            last_bit8 = bit8;
+            if (edge) {
+              emergency = !emergency;
+              if (emergency) {  // motors off: it drops where it is
+                state = Landed;
+                model.reset({model.state().position.x(), model.state().position.y(), 0}, model.state().yaw);
+              }
+              std::fprintf(stderr, emergency ? "ardrone_emulator: emergency\n" : "ardrone_emulator: emergency reset\n");
+            } else if (bit8) {
+              // held: no further effect
             } else if ((bits & (1u << 9)) && state == Landed && !emergency) {
               state = TakingOff;
               std::fprintf(stderr, "ardrone_emulator: taking off\n");
@@ -102,7 +112,10 @@ int main(int argc, char** argv) {
         if (state != Landed && !emergency) model.step(c, 0.005, nullptr);
         const double z = model.state().position.z();
         if (state == TakingOff && z >= 0.9) state = Hovering;
-        if (state == Landing && z <= 0.02) state = Landed;
+        if (state == Landing && z <= 0.02) {  // on the ground: standing still
+          state = Landed;
+          model.reset({model.state().position.x(), model.state().position.y(), 0}, model.state().yaw);
+        }
         if (state == Hovering && !c.is_hover()) state = Flying;
         if (state == Flying && c.is_hover()) state = Hovering;
         battery = std::max(0.0, battery - (state == Landed ? 0.0 : 0.005 * 0.005));
