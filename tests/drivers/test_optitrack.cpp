@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "bilateral_protocols/natnet.hpp"
+#include "bilateral_protocols/udp.hpp"
 #include "child_process.hpp"
 #include "json_line.hpp"
 
@@ -65,6 +66,24 @@ TEST(NatNetProtocol, MalformedPacketsAreRejected) {
   EXPECT_FALSE(pr::parse_frame(bad.data(), bad.size(), {3, 0}, &why).has_value());
   EXPECT_EQ(why, "implausible rigid body count");
   EXPECT_FALSE(pr::parse_frame(bytes.data(), 3, {3, 0}, &why).has_value());
+}
+
+// Multicast is a LAN option: tests never send or receive multicast, they only check that a
+// wrong group is refused with its reason, before any traffic.
+TEST(OptitrackDriver, MulticastOptionRefusesAnAddressThatIsNoGroup) {
+  bilateral::protocols::UdpSocket s("127.0.0.1", 0);
+  try {
+    s.join_multicast("10.1.2.3", "127.0.0.1");
+    FAIL() << "10.1.2.3 is not a multicast group";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("is not an IPv4 multicast group"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(s.join_multicast("239.255.42.99", "not-an-address"), std::runtime_error);
+  ChildProcess driver({OPTITRACK_DRIVER, "--server", "127.0.0.1", "--bind", "127.0.0.1", "--data-port", "0",
+                       "--multicast", "10.1.2.3"},
+                      temp_path("ot_mc.log"));
+  EXPECT_NE(driver.wait(10), 0) << driver.log();
+  EXPECT_NE(driver.log().find("is not an IPv4 multicast group"), std::string::npos) << driver.log();
 }
 
 TEST(OptitrackDriver, RigidBodyBecomesUavStateWithItsVelocity) {

@@ -1,4 +1,5 @@
-// optitrack_driver: a NatNet client (unicast; multicast is not used). Connects on the command
+// optitrack_driver: a NatNet client (unicast by default; --multicast GROUP joins Motive's
+// multicast stream instead, a LAN configuration that tests never use). Connects on the command
 // port (1510), learns the stream version from the server info, receives frames of data on the
 // data port (1511), and publishes the configured rigid body as /uav/state at the mocap rate,
 // with the velocity estimated from successive frames (low-pass filtered). Untracked frames are
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   std::string server = "127.0.0.1", bind = "0.0.0.0";
   int command_port = pr::kNatNetCommandPort, data_port = pr::kNatNetDataPort, body = 1;
   double timeout = 1.0, alpha = 0.3;
+  std::string multicast;
   bd::ArgParser p("optitrack_driver", "NatNet client (OptiTrack Motive): a rigid body -> /uav/state.");
   p.option("--server", "IPV4", "the Motive PC (default 127.0.0.1)", &server);
   p.option("--command-port", "PORT", "Motive's command port (default 1510)", &command_port);
@@ -29,13 +31,23 @@ int main(int argc, char** argv) {
   p.option("--bind", "IPV4", "local address for the data port (default 0.0.0.0)", &bind);
   p.option("--rigid-body", "ID", "streaming ID of the UAV's rigid body (default 1)", &body);
   p.option("--timeout", "SECONDS", "silence before DEVICE_LOST and reconnecting (default 1)", &timeout);
+  p.option("--multicast", "GROUP",
+           "receive frames from this multicast group on --data-port, joined on the --bind interface\n"
+           "(Motive's multicast mode; its default group is 239.255.42.99). Default: off (unicast)", &multicast);
   p.option("--velocity-filter", "ALPHA", "low-pass factor of the velocity estimate, (0, 1] (default 0.3)", &alpha);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("optitrack_driver", [&] {
     if (!(alpha > 0 && alpha <= 1)) throw std::runtime_error("--velocity-filter must be in (0, 1]");
     const sockaddr_in cmd_addr = pr::UdpSocket::address(server, static_cast<uint16_t>(command_port));
-    pr::UdpSocket cmd("0.0.0.0", 0), data(bind, static_cast<uint16_t>(data_port));
+    pr::UdpSocket cmd("0.0.0.0", 0);
+    // Multicast: bind the port on every interface (datagrams carry the group as destination),
+    // shared with other NatNet clients on this host, and join the group on --bind.
+    pr::UdpSocket data(multicast.empty() ? bind : "0.0.0.0", static_cast<uint16_t>(data_port), !multicast.empty());
+    if (!multicast.empty()) {
+      data.join_multicast(multicast, bind);
+      LOG_INFO("joined multicast group " << multicast << " on " << bind << " port " << data_port);
+    }
     bd::Node node(opts);
     bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, "/uav/state", bd::QosClass::StateStream);
     bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, "/uav/warning", bd::QosClass::Event);

@@ -19,10 +19,12 @@ sockaddr_in UdpSocket::address(const std::string& host, uint16_t port) {
   return a;
 }
 
-UdpSocket::UdpSocket(const std::string& bind_address, uint16_t port) {
+UdpSocket::UdpSocket(const std::string& bind_address, uint16_t port, bool reuse_address) {
+  const sockaddr_in a = address(bind_address, port);  // validate before owning a descriptor
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw std::runtime_error(std::string("socket: ") + std::strerror(errno));
-  const sockaddr_in a = address(bind_address, port);
+  const int one = 1;
+  if (reuse_address) ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   if (::bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
     const std::string why = std::strerror(errno);
     ::close(fd_);
@@ -54,6 +56,18 @@ uint16_t UdpSocket::local_port() const {
   socklen_t len = sizeof a;
   ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
   return ntohs(a.sin_port);
+}
+
+void UdpSocket::join_multicast(const std::string& group, const std::string& interface_address) {
+  const sockaddr_in g = address(group, 0), i = address(interface_address, 0);
+  if ((ntohl(g.sin_addr.s_addr) >> 28) != 0xE)
+    throw std::runtime_error("'" + group + "' is not an IPv4 multicast group (224.0.0.0 - 239.255.255.255)");
+  ip_mreq m{};
+  m.imr_multiaddr = g.sin_addr;
+  m.imr_interface = i.sin_addr;
+  if (::setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &m, sizeof m) != 0)
+    throw std::runtime_error("cannot join multicast group " + group + " on " + interface_address + ": " +
+                             std::strerror(errno));
 }
 
 }  // namespace bilateral::protocols

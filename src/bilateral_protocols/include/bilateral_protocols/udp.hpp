@@ -10,7 +10,8 @@ namespace bilateral::protocols {
 class UdpSocket {
  public:
   /// Binds to bind_address:port (port 0 = any); throws std::runtime_error with the reason.
-  UdpSocket(const std::string& bind_address, uint16_t port);
+  /// reuse_address lets several receivers share a multicast port (SO_REUSEADDR).
+  UdpSocket(const std::string& bind_address, uint16_t port, bool reuse_address = false);
   ~UdpSocket();
   UdpSocket(const UdpSocket&) = delete;
   UdpSocket& operator=(const UdpSocket&) = delete;
@@ -20,6 +21,10 @@ class UdpSocket {
   /// Waits up to timeout_ms for one datagram; returns its size (0..cap), or -1 on timeout.
   long receive(void* buf, std::size_t cap, int timeout_ms, sockaddr_in* from = nullptr);
   uint16_t local_port() const;
+  /// Joins the IPv4 multicast group (224.0.0.0/4) on the interface with the given address
+  /// ("0.0.0.0": the kernel's choice); throws std::runtime_error with the reason. Only for LAN
+  /// configurations a user picks (e.g. Motive streaming multicast): never by default.
+  void join_multicast(const std::string& group, const std::string& interface_address);
 
  private:
   int fd_ = -1;
