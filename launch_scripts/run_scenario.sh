@@ -16,6 +16,11 @@
 #                        XSens MVN stream on 9763 and a Myo streamer on 5000) read by
 #                        xsens_driver and myo_driver. One trial; the drone lands on request at
 #                        the end (/uav/flight_command)
+#   --real-drone IP      the real AR.Drone at IP (its own Wi-Fi: 192.168.1.1) with ardrone_driver,
+#                        tracked by OptiTrack (optitrack_driver, --motive HOST, rigid body 1),
+#                        instead of uav_sim. One trial; take-off on request once the mocap
+#                        state arrives, land on request at the end (and on Ctrl-C)
+#   --motive HOST        the Motive PC streaming NatNet unicast (with --real-drone)
 #   --trials N           N random start/target pairs on opposite sides (default 1: the scenario's)
 #   --seed N             seed of trial plan and disturbances (default 1)
 #   --operator PROFILE   attentive (default), slow, absent: the simulated supervisor; or human:
@@ -43,15 +48,17 @@
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/install/bin"
-hardware=sim xsens=0 xsens_port=9763 myo_host="" myo_port=5000 armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
+hardware=sim drone_ip="" motive_host="" xsens=0 xsens_port=9763 myo_host="" myo_port=5000 armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
-usage() { sed -n '2,42p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,47p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --environment) env_name="${2:?--environment needs a value}"; shift ;;
     --simulation) hardware=sim ;;
     --emulated-hardware) hardware=emulated ;;
+    --real-drone) hardware=real; drone_ip="${2:?--real-drone needs the address of the drone}"; shift ;;
+    --motive) motive_host="${2:?--motive needs the address of the Motive PC}"; shift ;;
     --trials) trials="${2:?}"; shift ;;
     --seed) seed="${2:?}"; shift ;;
     --operator) operator="${2:?}"; shift ;;
@@ -86,7 +93,11 @@ esac
 case "$operator" in attentive|slow|absent|human) ;; *) die "--operator must be attentive, slow, absent or human" ;; esac
 if [ "$xsens" = 1 ] || [ -n "$myo_host" ]; then
   [ "$operator" = human ] || die "--xsens/--myo are the real devices of a human supervisor: add --operator human (--emulated-hardware emulates them)"
-  [ "$hardware" = sim ] || die "--xsens/--myo and --emulated-hardware exclude each other"
+  [ "$hardware" != emulated ] || die "--xsens/--myo and --emulated-hardware exclude each other"
+fi
+if [ "$hardware" = real ]; then
+  [ -n "$motive_host" ] || die "--real-drone needs --motive HOST (the OptiTrack PC) for the state feedback"
+  [ "$trials" = 1 ] || die "--real-drone flies one trial (the scenario's start and first target)"
 fi
 [ -x "$bin/mission_monitor" ] || die "components not built: run launch_scripts/setup.sh first"
 [ -n "$out" ] || out="$root/runs/$env_name-$(date +%Y%m%d-%H%M%S)-$$"
@@ -134,6 +145,17 @@ if [ "$hardware" = emulated ]; then
   start optitrack_driver --server 127.0.0.1 --bind 127.0.0.1
   start xsens_driver --bind 127.0.0.1 --port 9763
   start myo_driver --host 127.0.0.1 --port 5000
+elif [ "$hardware" = real ]; then
+  # The drone stays landed until the mocap state arrives; then the script asks for take-off.
+  start ardrone_driver --host "$drone_ip"
+  start optitrack_driver --server "$motive_host"
+  if "$bin/bilateral_topic" --profile "$profile" echo /uav/state --count 1 --timeout 10 > /dev/null 2>&1; then
+    "$bin/bilateral_topic" --profile "$profile" pub /uav/flight_command '{command: 1, source: run_scenario}' \
+      > "$out/logs/takeoff_request.log" 2>&1
+    echo "run_scenario: mocap state arriving; take-off requested" >&2
+  else
+    die "no /uav/state from optitrack_driver within 10 s (Motive at $motive_host streaming rigid body 1?): not taking off"
+  fi
 else
   start uav_sim "${common[@]}" --config "$uav_cfg" --trials "$trials" --seed "$seed"
 fi
@@ -179,7 +201,7 @@ monitor=$!
 pids+=("$monitor")
 wait "$monitor"
 rc=$?
-if [ "$hardware" = emulated ]; then
+if [ "$hardware" = emulated ] || [ "$hardware" = real ]; then
   # Land on request (not by stopping the driver), and confirm it from the drone's navdata.
   "$bin/bilateral_topic" --profile "$profile" pub /uav/flight_command '{command: 2, source: run_scenario}' \
     > "$out/logs/land_request.log" 2>&1

@@ -138,6 +138,7 @@ bilateral_add_test(test_xsens SOURCES drivers/test_xsens.cpp LIBS bilateral_prot
 bilateral_add_test(test_optitrack SOURCES drivers/test_optitrack.cpp LIBS bilateral_protocols::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} OPTITRACK_DRIVER="$<TARGET_FILE:bilateral_drivers::optitrack_driver>"
   OPTITRACK_EMULATOR="$<TARGET_FILE:bilateral_drivers::optitrack_emulator>")
+bilateral_add_test(test_sequence_filter SOURCES drivers/test_sequence_filter.cpp LIBS bilateral_protocols::bilateral_protocols)
 bilateral_add_test(test_myo SOURCES drivers/test_myo.cpp LIBS bilateral_protocols::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")

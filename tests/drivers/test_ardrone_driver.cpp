@@ -17,7 +17,7 @@ using namespace std::chrono_literals;
 TEST(ArdroneDriver, TakesOffFliesForwardOnCmdVelReportsNavdataAndLandsOnShutdown) {
   const int base = 30000 + (getpid() % 10000) * 2;
   const std::string at = std::to_string(base), nav = std::to_string(base + 1);
-  ChildProcess emu({ARDRONE_EMULATOR, "--at-port", at, "--navdata-port", nav, "--garbage", "7"}, temp_path("ar_emu.log"));
+  ChildProcess emu({ARDRONE_EMULATOR, "--at-port", at, "--navdata-port", nav, "--garbage", "7", "--stale-every", "5"}, temp_path("ar_emu.log"));
   std::this_thread::sleep_for(200ms);
   ChildProcess driver({ARDRONE_DRIVER, "--host", "127.0.0.1", "--at-port", at, "--navdata-port", nav, "--takeoff"},
                       temp_path("ar_driver.log"));
@@ -42,6 +42,7 @@ TEST(ArdroneDriver, TakesOffFliesForwardOnCmdVelReportsNavdataAndLandsOnShutdown
   EXPECT_NE(emu.log().find("taking off"), std::string::npos) << emu.log();
   EXPECT_NE(emu.log().find("landing"), std::string::npos) << "SIGTERM lands the drone\n" << emu.log();
   EXPECT_NE(driver.log().find("dropped navdata (checksum mismatch)"), std::string::npos) << driver.log();
+  EXPECT_NE(driver.log().find("dropped out-of-order navdata"), std::string::npos) << driver.log();
 }
 
 namespace {

@@ -86,13 +86,13 @@ TEST(OptitrackDriver, MulticastOptionRefusesAnAddressThatIsNoGroup) {
   EXPECT_NE(driver.log().find("is not an IPv4 multicast group"), std::string::npos) << driver.log();
 }
 
-TEST(OptitrackDriver, RigidBodyBecomesUavStateWithItsVelocity) {
+TEST(OptitrackDriver, RigidBodyBecomesUavStateWithItsVelocityLateFramesDropped) {
   const int base = 45000 + (getpid() % 5000) * 2;
   const std::string cmd = std::to_string(base), data = std::to_string(base + 1);
   ChildProcess driver({OPTITRACK_DRIVER, "--command-port", cmd, "--data-port", data, "--bind", "127.0.0.1"},
                       temp_path("ot_driver.log"), {"BILATERAL_LOG_LEVEL=info"});
   ChildProcess emu({OPTITRACK_EMULATOR, "--command-port", cmd, "--data-port", data, "--radius", "1.0", "--period", "6.2832",
-                    "--untracked-every", "50", "--drop-every", "40"},
+                    "--untracked-every", "50", "--drop-every", "40", "--stale-every", "7"},
                    temp_path("ot_emu.log"));
   std::this_thread::sleep_for(2500ms);  // the velocity filter settles
   ChildProcess echo({BILATERAL_TOPIC, "echo", "/uav/state", "--json", "--count", "1", "--timeout", "10"},
@@ -103,7 +103,8 @@ TEST(OptitrackDriver, RigidBodyBecomesUavStateWithItsVelocity) {
   const double x = json_number(pos, "x") - 2.5, y = json_number(pos, "y") - 3.0;
   EXPECT_NEAR(std::hypot(x, y), 1.0, 1e-3) << "on the emulator's circle: " << s;
   EXPECT_NEAR(json_number(pos, "z"), 1.0, 1e-6);
-  // 1 m circle in 2 pi s: 1 m/s, in the body frame (yaw 0): |v| about 1.
+  // 1 m circle in 2 pi s: 1 m/s, in the body frame (yaw 0): |v| about 1. (A late frame taken
+  // as new would jump the position back by 8 mm in no time and wreck this estimate.)
   const std::string lin = s.substr(s.find("\"linear\":"));
   EXPECT_NEAR(std::hypot(json_number(lin, "x"), json_number(lin, "y")), 1.0, 0.25) << s;
   EXPECT_EQ(driver.stop(), 0);
@@ -112,4 +113,6 @@ TEST(OptitrackDriver, RigidBodyBecomesUavStateWithItsVelocity) {
   EXPECT_NE(log.find("NatNet 3.0"), std::string::npos) << log;
   EXPECT_EQ(log.find("gaps 0,"), std::string::npos) << "dropped frame numbers are counted: " << log;
   EXPECT_EQ(log.find("untracked 0"), std::string::npos) << log;
+  EXPECT_EQ(log.find("out of order 0,"), std::string::npos) << "every 7th frame is re-sent late: " << log;
+  EXPECT_NE(log.find("dropped out-of-order frame"), std::string::npos) << log;
 }

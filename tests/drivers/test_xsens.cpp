@@ -62,13 +62,13 @@ TEST(MvnProtocol, MalformedDatagramsAreRejectedWithAReason) {
   EXPECT_EQ(why, "non-finite position");
 }
 
-TEST(XsensDriver, RightHandArrivesInTheMapFrameMalformedDatagramsAreDropped) {
+TEST(XsensDriver, RightHandArrivesInTheMapFrameMalformedAndLateDatagramsAreDropped) {
   const std::string port = std::to_string(42000 + (getpid() % 10000));
   ChildProcess driver({XSENS_DRIVER, "--bind", "127.0.0.1", "--port", port, "--offset-x", "1.0", "--offset-y", "2.0"},
                       temp_path("xs_driver.log"));
   std::this_thread::sleep_for(300ms);
   ChildProcess emu({XSENS_EMULATOR, "--port", port, "--from-x", "0.5", "--from-y", "0.25", "--to-x", "0.5", "--to-y",
-                    "0.25", "--garbage", "10"},
+                    "0.25", "--garbage", "10", "--stale-every", "4"},
                    temp_path("xs_emu.log"));
   ChildProcess echo({BILATERAL_TOPIC, "echo", "/operator/right_hand", "--json", "--count", "3", "--timeout", "15"},
                     temp_path("xs_echo.log"));
@@ -83,4 +83,5 @@ TEST(XsensDriver, RightHandArrivesInTheMapFrameMalformedDatagramsAreDropped) {
   emu.stop();
   EXPECT_EQ(driver.stop(), 0);
   EXPECT_NE(driver.log().find("dropped a malformed MVN datagram"), std::string::npos) << driver.log();
+  EXPECT_NE(driver.log().find("dropped out-of-order MVN sample"), std::string::npos) << driver.log();
 }

@@ -148,6 +148,34 @@ TEST(DoorSystem, EmulatedHardwareRunWithEveryDriverInTheLoopReachesTheTargetAndL
   EXPECT_NE(read_file(r.out_dir + "/logs/ardrone_driver.log").find("land requested by run_scenario"), std::string::npos);
 }
 
+TEST(DoorSystem, RealDroneModeTakesOffOnRequestOnceMocapArrives) {
+  // --real-drone against the flight-lab emulator standing in for the drone (192.168.1.1) and
+  // Motive on loopback: the launch path a user takes with the real drone.
+  ChildProcess lab({kBin + "/ardrone_emulator", "--natnet-command-port", "1510", "--natnet-data-port", "1511",
+                    "--start-x", "2.5", "--start-y", "1.2"},
+                   temp_path("lab.log"));
+  std::this_thread::sleep_for(300ms);
+  const auto r = run_script({"--real-drone", "127.0.0.1", "--motive", "127.0.0.1", "--no-record"}, 120,
+                            {"BILATERAL_LOG_LEVEL=info"});
+  EXPECT_EQ(lab.stop(), 0);
+  ASSERT_FALSE(r.json.empty()) << "no JSON line\n" << r.log;
+  EXPECT_EQ(r.rc, 0) << r.json;
+  EXPECT_EQ(json_number(r.json, "reached"), 1);
+  EXPECT_EQ(json_number(r.json, "collisions"), 0);
+  EXPECT_NE(r.log.find("mocap state arriving; take-off requested"), std::string::npos) << r.log;
+  EXPECT_NE(read_file(r.out_dir + "/logs/ardrone_driver.log").find("take-off requested by run_scenario"),
+            std::string::npos);
+  EXPECT_NE(r.log.find("landed on request (drone_status: landed)"), std::string::npos) << r.log;
+  EXPECT_FALSE(std::filesystem::exists(r.out_dir + "/logs/uav_sim.log")) << "no simulated UAV with --real-drone";
+}
+
+TEST(DoorSystem, RealDroneModeRefusesToTakeOffWithoutMocap) {
+  const auto r = run_script({"--real-drone", "127.0.0.1", "--motive", "127.0.0.1", "--no-record"}, 60);
+  EXPECT_EQ(r.rc, 2) << r.log;
+  EXPECT_NE(r.log.find("no /uav/state from optitrack_driver within 10 s"), std::string::npos) << r.log;
+  EXPECT_EQ(read_file(r.out_dir + "/logs/ardrone_driver.log").find("take-off requested"), std::string::npos);
+}
+
 TEST(DoorSystem, AbsentOperatorStopsInFrontOfTheDoorAndKeepsAskingForHelp) {
   const auto r = run_script({"--operator", "absent", "--trial-timeout", "18"}, 120);
   ASSERT_FALSE(r.json.empty()) << "no JSON line";

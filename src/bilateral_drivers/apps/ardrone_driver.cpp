@@ -11,6 +11,7 @@
 #include "bilateral_app/convert.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_protocols/ardrone.hpp"
+#include "bilateral_protocols/sequence_filter.hpp"
 #include "bilateral_protocols/udp.hpp"
 
 namespace bd = bilateral::dds;
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
     double last_nav = app::mono_now(), last_trigger = last_nav, last_wdg = last_nav;
     bool lost = false;
     uint32_t nav_errors = 0;
+    pr::SequenceFilter nav_order;
     app::run_periodic(std::chrono::milliseconds(30), [&] {
       const double t = app::mono_now();
       {
@@ -117,6 +119,12 @@ int main(int argc, char** argv) {
           LOG_WARN("dropped navdata (" << (d ? "no demo option" : why) << "); " << nav_errors << " so far");
           continue;
         }
+        if (nav_order.check(d->sequence) == pr::SequenceFilter::Verdict::Stale) {
+          if (nav_order.stale() <= 10 || nav_order.stale() % 100 == 0)
+            LOG_WARN("dropped out-of-order navdata " << d->sequence << " (after " << nav_order.last() << "); "
+                                                     << nav_order.stale() << " so far");
+          continue;
+        }
         last_nav = t;
         if (lost) {
           lost = false;
@@ -146,6 +154,7 @@ int main(int argc, char** argv) {
       if (t - last_nav > nav_timeout) {
         if (!lost) {
           lost = true;
+          nav_order.forget();  // it may come back counting from anywhere
           LOG_WARN("no navdata from " << host << " for " << nav_timeout << " s");
           warn_pub.publish(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_ERROR, true, {0, 0}, "ardrone_driver",
                                              "no navdata from the AR.Drone at " + host));
@@ -158,7 +167,8 @@ int main(int argc, char** argv) {
       }
     });
     for (int k = 0; k < 10; ++k) send(pr::at_ref(++seq, pr::kRefBase));  // land (repeated: UDP may drop one)
-    LOG_INFO("landing sent; " << nav_errors << " malformed navdata datagram(s) dropped");
+    LOG_INFO("landing sent; " << nav_errors << " malformed and " << nav_order.stale()
+                              << " out-of-order navdata datagram(s) dropped");
     return 0;
   });
 }

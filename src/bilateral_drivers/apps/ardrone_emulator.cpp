@@ -6,6 +6,7 @@
 #include <thread>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "bilateral_core/quadrotor_model.hpp"
 #include "bilateral_dds/args.hpp"
@@ -24,13 +25,15 @@ using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
   std::string bind = "127.0.0.1";
-  int at_port = pr::kArdroneAtPort, nav_port = pr::kArdroneNavdataPort, garbage = 0;
+  int at_port = pr::kArdroneAtPort, nav_port = pr::kArdroneNavdataPort, garbage = 0, stale_every = 0;
   bilateral::dds::ArgParser p("ardrone_emulator",
                               "AR.Drone 2.0 emulator: AT commands (UDP) drive the core quadrotor model; navdata (UDP) back.");
   p.option("--bind", "IPV4", "address to listen on (default 127.0.0.1)", &bind);
   p.option("--at-port", "PORT", "AT command port (default 5556)", &at_port);
   p.option("--navdata-port", "PORT", "navdata port (default 5554)", &nav_port);
   p.option("--garbage", "N", "every Nth navdata datagram is corrupt (default 0: never)", &garbage);
+  p.option("--stale-every", "N", "after every Nth navdata datagram, send the previous one again (default 0: never)",
+           &stale_every);
   // The flight-lab mode: the same model also streams itself as an OptiTrack rigid body, so the
   // whole driver chain (ardrone_driver, optitrack_driver) can fly against one emulated drone.
   int natnet_cmd = 0, natnet_data = pr::kNatNetDataPort;
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
     auto last_at = Clock::now(), next_nav = Clock::now(), next_step = Clock::now();
     uint32_t seq = 0, last_seq = 0;
     unsigned long bad_at = 0;
+    std::vector<uint8_t> previous_nav;
     double battery = 100;
     std::fprintf(stderr, "ardrone_emulator: AT on %s:%d, navdata on %s:%d\n", bind.c_str(), at_port, bind.c_str(), nav_port);
     while (!bilateral::dds::shutdown_requested()) {
@@ -165,6 +169,9 @@ int main(int argc, char** argv) {
         auto bytes = pr::encode_navdata(d);
         if (garbage > 0 && seq % static_cast<uint32_t>(garbage) == 0) bytes[20] ^= 0x5A;
         nav.send_to(client, bytes.data(), bytes.size());
+        if (stale_every > 0 && seq % static_cast<uint32_t>(stale_every) == 0 && !previous_nav.empty())
+          nav.send_to(client, previous_nav.data(), previous_nav.size());
+        previous_nav = bytes;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }

@@ -10,6 +10,7 @@
 #include "bilateral_app/convert.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_protocols/natnet.hpp"
+#include "bilateral_protocols/sequence_filter.hpp"
 #include "bilateral_protocols/udp.hpp"
 
 namespace bd = bilateral::dds;
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
     double last_frame_t = -1e9, last_connect = -1e9, prev_t = 0;
     int32_t last_frame = 0;
     uint64_t frames = 0, gaps = 0, malformed = 0, untracked = 0;
+    pr::SequenceFilter order;
     Eigen::Vector3d prev_pos(0, 0, 0), vel(0, 0, 0);
     while (!bd::shutdown_requested()) {
       const double t = app::mono_now();
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
         cmd.send_to(cmd_addr, c.data(), c.size());
         if (!lost && frames > 0) {
           lost = true;
+          order.forget();  // it may come back counting from anywhere
           LOG_WARN("no NatNet frames for " << timeout << " s: reconnecting");
           warn_pub.publish(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_ERROR, true, {0, 0}, "optitrack_driver",
                                              "OptiTrack stream silent; state feedback from mocap lost"));
@@ -91,6 +94,16 @@ int main(int argc, char** argv) {
         ++malformed;
         LOG_WARN("dropped a malformed NatNet packet (" << why << "); " << malformed << " so far");
         continue;
+      }
+      const auto verdict = order.check(f->frame);
+      if (verdict == pr::SequenceFilter::Verdict::Stale) {
+        if (order.stale() <= 10 || order.stale() % 100 == 0)
+          LOG_WARN("dropped out-of-order frame " << f->frame << " (after " << last_frame << "); " << order.stale() << " so far");
+        continue;
+      }
+      if (verdict == pr::SequenceFilter::Verdict::Restarted) {
+        LOG_WARN("frame numbers restarted at " << f->frame << " (Motive restarted?)");
+        last_frame = f->frame - 1;
       }
       const double now = app::mono_now();
       if (frames > 0 && f->frame > last_frame + 1) gaps += static_cast<uint64_t>(f->frame - last_frame - 1);
@@ -121,7 +134,8 @@ int main(int argc, char** argv) {
         state_pub.publish(app::to_odometry(s, app::stamp_now()));
       }
     }
-    LOG_INFO("frames " << frames << ", gaps " << gaps << ", malformed " << malformed << ", untracked " << untracked);
+    LOG_INFO("frames " << frames << ", gaps " << gaps << ", malformed " << malformed << ", out of order "
+                       << order.stale() << ", untracked " << untracked);
     return 0;
   });
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 #include <thread>
 
 #include "bilateral_dds/args.hpp"
@@ -18,7 +19,7 @@ namespace pr = bilateral::protocols;
 int main(int argc, char** argv) {
   std::string bind = "127.0.0.1";
   int command_port = pr::kNatNetCommandPort, data_port = pr::kNatNetDataPort, body = 1, major = 3, minor = 0;
-  int untracked_every = 0, drop_every = 0;
+  int untracked_every = 0, drop_every = 0, stale_every = 0;
   double rate = 120, radius = 1.0, period = 10.0, cx = 2.5, cy = 3.0;
   bilateral::dds::ArgParser p("optitrack_emulator", "NatNet server emulator: one rigid body on a circle.");
   p.option("--bind", "IPV4", "address of the command port (default 127.0.0.1)", &bind);
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   p.option("--centre-y", "M", "(default 3.0)", &cy);
   p.option("--untracked-every", "N", "every Nth frame marks the body untracked (default 0: never)", &untracked_every);
   p.option("--drop-every", "N", "skip every Nth frame number (default 0: never)", &drop_every);
+  p.option("--stale-every", "N", "after every Nth frame, send the previous one again (default 0: never)", &stale_every);
   p.parse(argc, argv);
   bilateral::dds::install_shutdown_handlers();
   try {
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     auto next = start;
     int32_t frame = 0;
+    std::vector<uint8_t> previous;
     while (!bilateral::dds::shutdown_requested()) {
       uint8_t buf[1024];
       sockaddr_in from{};
@@ -71,6 +74,9 @@ int main(int argc, char** argv) {
         f.bodies.push_back(b);
         const auto bytes = pr::encode_frame(f, v);
         out.send_to(client, bytes.data(), bytes.size());
+        if (stale_every > 0 && frame % stale_every == 0 && !previous.empty())
+          out.send_to(client, previous.data(), previous.size());  // late, out of order
+        previous = bytes;
       }
       next += std::chrono::microseconds(static_cast<int64_t>(1e6 / rate));
       std::this_thread::sleep_until(next);

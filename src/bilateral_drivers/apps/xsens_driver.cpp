@@ -8,6 +8,7 @@
 #include "bilateral_app/convert.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_protocols/mvn.hpp"
+#include "bilateral_protocols/sequence_filter.hpp"
 #include "bilateral_protocols/udp.hpp"
 
 namespace bd = bilateral::dds;
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     bd::Publisher<geometry_msgs::msg::PointStamped> hand_pub(node, "/operator/right_hand", bd::QosClass::StateStream);
     bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, "/uav/warning", bd::QosClass::Event);
     uint64_t good = 0, malformed = 0;
+    pr::SequenceFilter order;
     double last_good = app::mono_now();
     bool lost = false;
     const double c = std::cos(yaw), s = std::sin(yaw);
@@ -52,6 +54,10 @@ int main(int argc, char** argv) {
         if (!d) {
           ++malformed;
           LOG_WARN("dropped a malformed MVN datagram (" << (why.empty() ? "oversized" : why) << "); " << malformed << " so far");
+        } else if (order.check(d->sample) == pr::SequenceFilter::Verdict::Stale) {
+          if (order.stale() <= 10 || order.stale() % 100 == 0)
+            LOG_WARN("dropped out-of-order MVN sample " << d->sample << " (after " << order.last() << "); "
+                                                        << order.stale() << " so far");
         } else {
           for (const auto& it : d->items) {
             if (it.id != segment) continue;
@@ -72,12 +78,13 @@ int main(int argc, char** argv) {
       }
       if (!lost && t - last_good > timeout) {
         lost = true;
+        order.forget();  // it may come back counting from anywhere
         LOG_WARN("no MVN data on port " << port << " for " << timeout << " s");
         warn_pub.publish(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_ERROR, true, {0, 0}, "xsens_driver",
                                            "XSens MVN stream silent on port " + std::to_string(port)));
       }
     }
-    LOG_INFO("hand samples " << good << ", malformed datagrams " << malformed);
+    LOG_INFO("hand samples " << good << ", malformed datagrams " << malformed << ", out of order " << order.stale());
     return 0;
   });
 }

@@ -1,8 +1,10 @@
 // xsens_emulator: an MVN network streamer sending quaternion datagrams (type 02) of the
 // 23-segment model at 100 Hz, with the right hand moving from --from to --to over --move
-// seconds (then resting there). --garbage N makes every Nth datagram malformed.
+// seconds (then resting there). --garbage N makes every Nth datagram malformed; --stale-every N
+// re-sends the previous datagram after every Nth (late and out of order).
 #include <chrono>
 #include <cstdio>
+#include <vector>
 #include <thread>
 
 #include "bilateral_dds/args.hpp"
@@ -14,7 +16,7 @@ namespace pr = bilateral::protocols;
 
 int main(int argc, char** argv) {
   std::string host = "127.0.0.1";
-  int port = pr::kMvnDefaultPort, garbage = 0;
+  int port = pr::kMvnDefaultPort, garbage = 0, stale_every = 0;
   double fx = 0, fy = 0, tx = 1, ty = 1, move = 2.0, rate = 100;
   bilateral::dds::ArgParser p("xsens_emulator", "MVN network streamer emulator: a right hand moving along a line.");
   p.option("--host", "IPV4", "where to send (default 127.0.0.1)", &host);
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
   p.option("--move", "SECONDS", "duration of the movement (default 2)", &move);
   p.option("--rate", "HZ", "datagrams per second (default 100)", &rate);
   p.option("--garbage", "N", "every Nth datagram is malformed (default 0: never)", &garbage);
+  p.option("--stale-every", "N", "after every Nth datagram, send the previous one again (default 0: never)", &stale_every);
   p.parse(argc, argv);
   bilateral::dds::install_shutdown_handlers();
   try {
@@ -34,6 +37,7 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     auto next = start;
     int32_t sample = 0;
+    std::vector<uint8_t> previous;
     while (!bilateral::dds::shutdown_requested()) {
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const double a = move > 0 ? std::min(1.0, t / move) : 1.0;
@@ -44,6 +48,8 @@ int main(int argc, char** argv) {
       auto bytes = pr::encode_mvn_quaternion(++sample, static_cast<uint32_t>(t * 1000), segs);
       if (garbage > 0 && sample % garbage == 0) bytes.resize(bytes.size() - 5);  // truncated
       sock.send_to(to, bytes.data(), bytes.size());
+      if (stale_every > 0 && sample % stale_every == 0 && !previous.empty()) sock.send_to(to, previous.data(), previous.size());
+      previous = bytes;
       next += std::chrono::microseconds(static_cast<int64_t>(1e6 / rate));
       std::this_thread::sleep_until(next);
     }
