@@ -1,6 +1,6 @@
 // bench_planner: the planner's performance figures of docs/performance.md, with Boost Graph's
 // astar_search on the identical graph and movement rule as the baseline in the same run.
-//   bench_planner [--movingai DIR] [--queries N] [--seed N]
+//   bench_planner [--movingai DIR] [--queries N] [--seed N] [--case SUBSTRING]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -122,21 +122,26 @@ void print_compare(const char* name, const Compare& c) {
 int main(int argc, char** argv) {
   std::string movingai = BILATERAL_MOVINGAI_DIR;
   int queries = 100, seed = 1;
+  std::string only;  // run the cases whose name contains this (profiling one case)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if ((a == "--movingai" || a == "--queries" || a == "--seed") && i + 1 < argc) {
+    if ((a == "--movingai" || a == "--queries" || a == "--seed" || a == "--case") && i + 1 < argc) {
       const std::string v = argv[++i];
       if (a == "--movingai") movingai = v;
+      else if (a == "--case") only = v;
       else if (a == "--queries") queries = std::stoi(v);
       else seed = std::stoi(v);
     } else {
-      std::printf("usage: bench_planner [--movingai DIR] [--queries N] [--seed N]\n\n"
-                  "Planner benchmarks of docs/performance.md; Boost Graph astar_search as the baseline.\n");
+      std::printf("usage: bench_planner [--movingai DIR] [--queries N] [--seed N] [--case SUBSTRING]\n\n"
+                  "Planner benchmarks of docs/performance.md; Boost Graph astar_search as the baseline.\n"
+                  "--case runs only the cases whose name contains SUBSTRING (fig4, random, movingai_den312d,\n"
+                  "door_room, ...).\n");
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }
+  auto want = [&](const std::string& name) { return only.empty() || name.find(only) != std::string::npos; };
   // 1. Fig. 4 right: 51 x 51 grid, unreachable target, the whole reachable grid explored.
-  {
+  if (want("fig4_worst_case_51x51")) {
     const auto m = core::ObstacleMap::from_segments(
         {{{3.5, 3.5}, {4.5, 3.5}}, {{4.5, 3.5}, {4.5, 4.5}}, {{4.5, 4.5}, {3.5, 4.5}}, {{3.5, 4.5}, {3.5, 3.5}}},
         core::Bounds{{0, 0}, {5, 5}}, 0.1, true);
@@ -155,7 +160,7 @@ int main(int argc, char** argv) {
                 times[times.size() / 2], times[times.size() * 99 / 100]);
   }
   // 2. 1000 x 1000, 20 % random obstacles, uniform weights, random queries.
-  {
+  if (want("random_1000x1000_20pct")) {
     std::mt19937_64 rng(seed);
     core::Grid g;
     g.nx = g.ny = 1000;
@@ -174,6 +179,7 @@ int main(int argc, char** argv) {
   }
   // 3. The Moving AI maps with their scenarios.
   for (const char* name : {"arena", "den312d", "Berlin_0_256", "maze-32-32-2", "room-32-32-4", "random-32-32-10"}) {
+    if (!want("movingai_" + std::string(name))) continue;
     const std::string base = movingai + "/" + name;
     const std::string scen = std::string(name).find("32-32") != std::string::npos ? base + "-random-1.scen" : base + ".map.scen";
     const auto map = io::load_movingai_map(base + ".map");
@@ -185,6 +191,7 @@ int main(int argc, char** argv) {
   }
   // 4. The door room at 5 cm and 1 cm: plan time and setpoint selection per tick.
   for (double res : {0.05, 0.01}) {
+    if (!want(res == 0.05 ? "door_room_5cm" : "door_room_1cm")) continue;
     const auto m = core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}}, core::Bounds{{0, 0}, {5, 6}},
                                                     res, true);
     const auto tb = Clock::now();

@@ -50,7 +50,9 @@ TEST(DoorRoom, AwareOfLimitsPlansThroughTheDoorCentred) {
   EXPECT_TRUE(passes_door(r));
   // The alpha term centres the path in the opening.
   for (const auto& q : r.points) {
-    if (std::abs(q.y() - 3.0) < 1e-9) EXPECT_NEAR(q.x(), 2.5, 0.051);
+    if (std::abs(q.y() - 3.0) < 1e-9) {
+      EXPECT_NEAR(q.x(), 2.5, 0.051);
+    }
   }
   EXPECT_NEAR(r.points.front().x(), 1.0, 1e-9);
   EXPECT_NEAR(r.points.back().y(), 5.0, 1e-9);

@@ -30,10 +30,6 @@ namespace {
 constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 constexpr double kInf = std::numeric_limits<double>::infinity();
-template <class E>
-bool heap_less(const E& a, const E& b) {
-  return a.f > b.f || (a.f == b.f && a.h > b.h);
-}
 }  // namespace
 
 AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
@@ -68,6 +64,15 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
     }
   }
   state_.assign(n, NodeState{0.0, -1, 0});
+  float w_lo = std::numeric_limits<float>::infinity(), w_hi = -w_lo;
+  for (size_t k = 0; k < n; ++k) {
+    if (!free_[k]) continue;
+    w_lo = std::min(w_lo, w_[k]);
+    w_hi = std::max(w_hi, w_[k]);
+  }
+  uniform_ = !(w_hi > w_lo);
+  xy_.resize(n);
+  for (size_t k = 0; k < n; ++k) xy_[k] = {static_cast<int32_t>(k % pw_), static_cast<int32_t>(k / pw_)};
 
   // Connected components by breadth-first flood fill.
   component_.assign(n, -1);
@@ -95,44 +100,6 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
     ++label;
   }
   component_begin_.push_back(static_cast<int32_t>(component_nodes_.size()));
-}
-
-// A 4-ary min-heap: half the depth of a binary heap, and the four children of a node share a
-// cache line (16-byte entries), which is what dominates A* on grids.
-void AStarPlanner::push(double f, float h, int32_t node) {
-  const HeapEntry e{f, h, node};
-  std::size_t i = heap_.size();
-  heap_.push_back(e);
-  while (i > 0) {
-    const std::size_t parent = (i - 1) / 4;
-    if (!heap_less(heap_[parent], e)) break;
-    heap_[i] = heap_[parent];
-    i = parent;
-  }
-  heap_[i] = e;
-}
-
-AStarPlanner::HeapEntry AStarPlanner::pop() {
-  const HeapEntry top = heap_.front();
-  const HeapEntry last = heap_.back();
-  heap_.pop_back();
-  const std::size_t n = heap_.size();
-  if (n == 0) return top;
-  std::size_t i = 0;
-  while (true) {
-    const std::size_t first = 4 * i + 1;
-    if (first >= n) break;
-    std::size_t best = first;
-    const std::size_t end = std::min(first + 4, n);
-    for (std::size_t c = first + 1; c < end; ++c) {
-      if (heap_less(heap_[best], heap_[c])) best = c;
-    }
-    if (!heap_less(last, heap_[best])) break;
-    heap_[i] = heap_[best];
-    i = best;
-  }
-  heap_[i] = last;
-  return top;
 }
 
 double AStarPlanner::h(Cell c, Cell t, double chi) const {
@@ -173,87 +140,127 @@ PlanResult AStarPlanner::plan(const Vec2& start, const Vec2& target, const AStar
   return plan(sc, Cell{t.first, t.second}, options);
 }
 
-PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& options) {
-  options.validate();
-  const Grid& grid = weights_.grid();
-  if (start.i < 0 || start.j < 0 || start.i >= grid.nx || start.j >= grid.ny || target.i < 0 || target.j < 0 ||
-      target.i >= grid.nx || target.j >= grid.ny) {
-    throw ParameterError("start/target", "cell outside the grid");
-  }
-  PlanResult result;
-  gen_ += 2;  // stamps: gen_ = opened, gen_ + 1 = closed; older values are stale
-  if (gen_ < 2) {  // wrapped around after 2^31 queries: clear once
-    for (auto& st : state_) st.stamp = 0;
-    gen_ = 2;
-  }
-  heap_.clear();
-  ties_.clear();
-  const int s = padded(start);
-  const int t = padded(target);
-  if (!free_[s]) return result;
-
-  const double chi = options.chi;
-  int t_eff = t;
-  if (!options.allow_corner_cutting && component_[t] != component_[s]) {
-    // Unreachable (III-C): x_t := x_{h,min} over the start's component, then search for it.
-    const int tx0 = target.i + 1, ty0 = target.j + 1;
-    const int32_t c = component_[s];
-    double best = kInf;
-    for (int32_t q = component_begin_[c]; q < component_begin_[c + 1]; ++q) {
-      const int32_t k = component_nodes_[q];
-      const double dx = std::abs(k % pw_ - tx0), dy = std::abs(k / pw_ - ty0);
-      const double hk = chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
-      if (hk < best || (hk == best && k < t_eff)) {
-        best = hk;
-        t_eff = k;
+// A lower bound of the weight still to pay on the way into `to`, by Chebyshev distance D from
+// it. A path from D away enters each ring k < D around `to` (the nodes exactly k away), the
+// first time from ring k + 1. Split every step's cost into its unit length (1 or sqrt 2, whose
+// sum the octile distance bounds) and an excess: entering ring k laterally costs w >= m_k
+// (eq. (1); m_k the least weight in ring k), an excess of m_k - 1; diagonally it costs
+// sqrt(w^2 + side^2) where both side nodes lie in ring k or k + 1, so side >= s_k =
+// min(m_k, m_k+1), an excess of sqrt(m_k^2 + s_k^2) - sqrt 2. premium[D] = sum_{k<D} e_k with e_k
+// the smaller of the two, added to the octile distance, is admissible, and consistent (a step
+// from ring D to ring D - 1 pays at least the term it removes).
+// Why: with eq. (2) weights the target often sits in the high-weight band next to an obstacle
+// (always so for x_{h,min}, thesis Fig. 4); with the octile distance alone A* first expands
+// every cheap node whose g + h is below the band's premium, i.e. most of the grid.
+// Rings are scanned outwards up to the start's distance and stop at the first ring of weight
+// 1 (beyond, the bound stays constant: still admissible and consistent); uniform grids skip
+// it. Returns the last D with its own premium entry.
+int AStarPlanner::ring_premium(int to, int d_start) {
+  premium_.assign(1, 0.0);
+  if (uniform_) return 0;
+  const int cx = xy_[to].x, cy = xy_[to].y;
+  ring_min_.clear();
+  for (int k = 0; k <= d_start; ++k) {
+    float m = std::numeric_limits<float>::infinity();
+    auto visit = [&](int x, int y) {
+      if (x < 1 || y < 1 || x > pw_ - 2 || y > ph_ - 2) return;
+      const int n = y * pw_ + x;
+      if (free_[n] && w_[n] < m) m = w_[n];
+    };
+    if (k == 0) {
+      visit(cx, cy);
+    } else {
+      for (int x = cx - k; x <= cx + k; ++x) {
+        visit(x, cy - k);
+        visit(x, cy + k);
+      }
+      for (int y = cy - k + 1; y <= cy + k - 1; ++y) {
+        visit(cx - k, y);
+        visit(cx + k, y);
       }
     }
+    ring_min_.push_back(m);
+    if (m <= 1.0f) break;  // weight 1 (or less): no more premium from here on
   }
-  const int tx = t_eff % pw_, ty = t_eff / pw_;
-  auto heuristic = [&](int x, int y) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k + 1 < ring_min_.size(); ++k) {
+    const double m = ring_min_[k];
+    if (m == std::numeric_limits<double>::infinity()) {  // no traversable node in this ring
+      premium_.push_back(sum);
+      continue;
+    }
+    // Without corner cutting both side nodes of a diagonal are traversable, in ring k or k + 1.
+    const double side = std::max(1.0, std::min<double>(m, ring_min_[k + 1]));
+    const double e = std::min(m - 1.0, std::sqrt(m * m + side * side) - std::sqrt(2.0));
+    sum += std::max(0.0, e);
+    premium_.push_back(sum);  // premium_[k + 1]: rings 0..k
+  }
+  return static_cast<int>(premium_.size()) - 1;
+}
+
+// One A* run from `from` to `to` over the eq. (1) edges; returns whether `to` was closed.
+template <class Open>
+bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions,
+                          int* best_h_node) {
+  const double chi = options.chi;
+  const int tx = xy_[to].x, ty = xy_[to].y;
+  auto heuristic = [&](int x, int y) {  // the thesis's h (paper III-B), which defines x_{h,min}
     const double dx = std::abs(x - tx), dy = std::abs(y - ty);
     return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
+  };
+  // The search's h adds a lower bound of the weight premium still to pay near `to` (see
+  // ring_premium()); on uniform grids it is 0, and with corner cutting (the thesis's worked
+  // example, whose search order the tests reproduce) it is not used: the thesis's h alone.
+  int d_max = 0;
+  premium_.assign(1, 0.0);
+  if (!options.allow_corner_cutting)
+    d_max = ring_premium(to, std::max(std::abs(xy_[from].x - tx), std::abs(xy_[from].y - ty)));
+  const double* const premium = premium_.data();
+  auto h_search = [&](int x, int y) {
+    const int dx = std::abs(x - tx), dy = std::abs(y - ty);
+    const int d = std::min(std::max(dx, dy), d_max);
+    return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy) + premium[d]);
   };
   const int offset[8] = {1, -1, pw_, -pw_, 1 + pw_, 1 - pw_, -1 + pw_, -1 - pw_};
   const uint32_t open_stamp = gen_, closed_stamp = gen_ + 1;
 
-  state_[s] = {0.0, -1, open_stamp};
-  const double hs = heuristic(s % pw_, s / pw_);
-  push(hs, static_cast<float>(hs), s);
-  int best_h_node = s;
-  double best_h = hs, best_h_g = 0.0;
-  bool reached = false;
+  state_[from] = {0.0, -1, open_stamp};
+  const double hs = h_search(xy_[from].x, xy_[from].y);
+  open.clear();
+  ties_.clear();
+  open.push({hs, from});
+  double best_h = heuristic(xy_[from].x, xy_[from].y), best_h_g = 0.0;
+  *best_h_node = from;
 
-  while (!ties_.empty() || !heap_.empty()) {
-    HeapEntry e;
+  while (!ties_.empty() || !open.empty()) {
+    OpenEntry e;
     if (!ties_.empty()) {
       e = ties_.back();
       ties_.pop_back();
     } else {
-      e = pop();
+      e = open.pop();
     }
     const int x = e.node;
     NodeState& sx = state_[x];
     if (sx.stamp == closed_stamp) continue;  // stale entry (lazy deletion)
     sx.stamp = closed_stamp;
-    ++result.expansions;
-    const int xx = x % pw_, xy = x / pw_;
-    const double hx = heuristic(xx, xy);
-    if (hx < best_h || (hx == best_h && sx.g < best_h_g)) {
-      best_h = hx;
-      best_h_g = sx.g;
-      best_h_node = x;
+    ++*expansions;
+    const int xx = xy_[x].x, xy = xy_[x].y;
+    if (options.allow_corner_cutting) {  // x_{h,min} of the thesis's exhaustive search
+      const double hx = heuristic(xx, xy);
+      if (hx < best_h || (hx == best_h && sx.g < best_h_g)) {
+        best_h = hx;
+        best_h_g = sx.g;
+        *best_h_node = x;
+      }
     }
-    if (x == t_eff) {
-      reached = true;
-      break;
-    }
+    if (x == to) return true;
     const double gx = sx.g;
     for (int d = 0; d < 8; ++d) {
       const int y = x + offset[d];
       double c;
       if (d < 4) {
-        c = lat_cost_[y];  // eq. (1), lateral: w(x); +inf if blocked
+        c = lat_cost_[y];  // eq. (1), lateral: w of the node entered; +inf if blocked
       } else if (!options.allow_corner_cutting) {
         c = diag_cost_[4 * static_cast<size_t>(x) + (d - 4)];  // eq. (1), diagonal
       } else {
@@ -273,17 +280,59 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
       } else {
         continue;  // closed, or no better
       }
-      const double hy = heuristic(xx + kDx[d], xy + kDy[d]);
+      const double hy = h_search(xx + kDx[d], xy + kDy[d]);
       const double fy = gy + hy;
       // Equal up to rounding (g sums steps, h is computed directly): a relative 1e-12 slack
       // changes the order among ties only, never the cost beyond 1e-12 per step.
       if (fy <= e.f + 1e-12 * e.f) {
-        ties_.push_back({fy, static_cast<float>(hy), y});
+        ties_.push_back({fy, y});
       } else {
-        push(fy, static_cast<float>(hy), y);
+        open.push({fy, y});
       }
     }
   }
+  return false;
+}
+
+PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& options) {
+  options.validate();
+  const Grid& grid = weights_.grid();
+  if (start.i < 0 || start.j < 0 || start.i >= grid.nx || start.j >= grid.ny || target.i < 0 || target.j < 0 ||
+      target.i >= grid.nx || target.j >= grid.ny) {
+    throw ParameterError("start/target", "cell outside the grid");
+  }
+  PlanResult result;
+  gen_ += 2;  // stamps: gen_ = opened, gen_ + 1 = closed; older values are stale
+  if (gen_ < 2) {  // wrapped around after 2^31 queries: clear once
+    for (auto& st : state_) st.stamp = 0;
+    gen_ = 2;
+  }
+  const int s = padded(start);
+  const int t = padded(target);
+  if (!free_[s]) return result;
+
+  const double chi = options.chi;
+  int t_eff = t;
+  if (!options.allow_corner_cutting && component_[t] != component_[s]) {
+    // Unreachable (III-C): x_t := x_{h,min} over the start's component, then search for it.
+    const int tx0 = target.i + 1, ty0 = target.j + 1;
+    const int32_t c = component_[s];
+    double best = kInf;
+    for (int32_t q = component_begin_[c]; q < component_begin_[c + 1]; ++q) {
+      const int32_t k = component_nodes_[q];
+      const double dx = std::abs(xy_[k].x - tx0), dy = std::abs(xy_[k].y - ty0);
+      const double hk = chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
+      if (hk < best || (hk == best && k < t_eff)) {
+        best = hk;
+        t_eff = k;
+      }
+    }
+  }
+  int best_h_node = s;
+  // Large searches get the radix heap; small ones are faster on the 4-ary heap.
+  const bool reached = state_.size() >= kRadixHeapMinNodes
+                           ? search(radix_, s, t_eff, options, &result.expansions, &best_h_node)
+                           : search(quaternary_, s, t_eff, options, &result.expansions, &best_h_node);
 
   // Searching for the real target can only fail with corner cutting (no component shortcut):
   // then x_{h,min} is the explored node of least h, as in the thesis.

@@ -4,11 +4,14 @@
 //
 // The search state is the thesis's lookup table M(X, n) (section 3.3.1) as flat arrays over a
 // grid padded with one blocked border node (no bounds checks in the inner loop); generation
-// stamps make a new query O(1) to reset; the open list is a binary heap with lazy deletion.
+// stamps make a new query O(1) to reset; the open list is a 4-ary heap with lazy deletion.
+// On weighted grids the search adds an admissible lower bound of the weight premium around the
+// target to h (ring_premium), so a target inside a high-weight band is not a worst case.
 #pragma once
 #include <cstdint>
 #include <vector>
 
+#include "bilateral_core/open_list.hpp"
 #include "bilateral_core/travel_weight.hpp"
 
 namespace bilateral::core {
@@ -60,11 +63,6 @@ class AStarPlanner {
   double h(Cell c, Cell target, double chi) const;
 
  private:
-  struct HeapEntry {
-    double f;
-    float h;  // tie-break: equal f -> lower h first (fewer expansions)
-    int32_t node;
-  };
   // g, parent and the search stamp of a node side by side: one cache line per visit.
   struct NodeState {
     double g;
@@ -73,8 +71,10 @@ class AStarPlanner {
   };
   int padded(Cell c) const { return (c.j + 1) * pw_ + (c.i + 1); }
   Cell unpadded(int k) const { return {k % pw_ - 1, k / pw_ - 1}; }
-  void push(double f, float h, int32_t node);
-  HeapEntry pop();
+  int ring_premium(int to, int d_start);
+  template <class Open>
+  bool search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions, int* best_h_node);
+  static constexpr std::size_t kRadixHeapMinNodes = 1u << 16;  // measured: bench_planner
 
   const WeightGrid& weights_;
   int pw_ = 0;  // padded width
@@ -86,6 +86,13 @@ class AStarPlanner {
   // without corner cutting; precomputed so the inner loop does no sqrt and no extra checks.
   std::vector<double> diag_cost_;
   std::vector<NodeState> state_;
+  struct XY {
+    int32_t x, y;
+  };
+  std::vector<XY> xy_;  // padded coordinates of each node: no division in the inner loop
+  bool uniform_ = true;  // every traversable node has the same weight
+  std::vector<double> premium_;  // per query: lower bound of the weight premium by ring (ring_premium)
+  std::vector<double> ring_min_;  // per query: least traversable weight of each ring
   // Connected components of the traversable nodes (4-connectivity: without corner cutting a
   // diagonal step needs both lateral neighbours free, so it never joins two components).
   // An unreachable target is known before searching, and x_{h,min} is found by scanning the
@@ -93,11 +100,12 @@ class AStarPlanner {
   std::vector<int32_t> component_;        // per padded node, -1 if blocked
   std::vector<int32_t> component_nodes_;  // nodes grouped by component ...
   std::vector<int32_t> component_begin_;  // ... component c is [begin[c], begin[c + 1])
-  std::vector<HeapEntry> heap_;
+  QuaternaryHeap quaternary_;
+  RadixHeap radix_;
   // Successors whose f equals the f being expanded are the heap's minimum anyway (the heuristic
   // is consistent, so f never decreases along a path): they skip the heap and are expanded
   // next, depth-first. On grids most successors tie, so most heap traffic disappears.
-  std::vector<HeapEntry> ties_;
+  std::vector<OpenEntry> ties_;
   uint32_t gen_ = 0;
 };
 
