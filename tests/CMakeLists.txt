@@ -63,6 +63,8 @@ bilateral_add_test(test_astar_thesis_example SOURCES core/test_astar_thesis_exam
 bilateral_add_test(test_movingai SOURCES core/test_movingai.cpp LIBS bilateral_core::bilateral_io
   DEFINES MOVINGAI_DIR="${MOVINGAI_DIR}")
 bilateral_add_test(test_door_room_planning SOURCES core/test_door_room_planning.cpp LIBS bilateral_core::bilateral_core)
+bilateral_add_test(test_open_list SOURCES core/test_open_list.cpp LIBS bilateral_core::bilateral_core)
+bilateral_add_test(test_astar_optimality SOURCES core/test_astar_optimality.cpp LIBS bilateral_core::bilateral_core)
 bilateral_add_test(test_setpoint_selector SOURCES core/test_setpoint_selector.cpp LIBS bilateral_core::bilateral_core)
 bilateral_add_test(test_controller_and_model SOURCES core/test_controller_and_model.cpp LIBS bilateral_core::bilateral_core)
 bilateral_add_test(test_operator_logic SOURCES core/test_operator_logic.cpp LIBS bilateral_core::bilateral_core)

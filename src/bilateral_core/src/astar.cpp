@@ -71,6 +71,10 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
     w_hi = std::max(w_hi, w_[k]);
   }
   uniform_ = !(w_hi > w_lo);
+  if (uniform_ && w_lo < std::numeric_limits<float>::infinity()) {
+    w0_lat_ = w_lo;
+    w0_diag_ = std::sqrt(2.0 * static_cast<double>(w_lo) * w_lo);  // eq. (1) with all three weights w0
+  }
   xy_.resize(n);
   for (size_t k = 0; k < n; ++k) xy_[k] = {static_cast<int32_t>(k % pw_), static_cast<int32_t>(k / pw_)};
 
@@ -82,13 +86,11 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
   const int lat[4] = {1, -1, pw_, -pw_};
   for (size_t k0 = 0; k0 < n; ++k0) {
     if (!free_[k0] || component_[k0] != -1) continue;
-    component_begin_.push_back(static_cast<int32_t>(component_nodes_.size()));
     queue.clear();
     queue.push_back(static_cast<int32_t>(k0));
     component_[k0] = label;
     for (size_t q = 0; q < queue.size(); ++q) {
       const int32_t k = queue[q];
-      component_nodes_.push_back(k);
       for (int d : lat) {
         const int32_t y = k + d;
         if (free_[y] && component_[y] == -1) {
@@ -99,7 +101,24 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
     }
     ++label;
   }
-  component_begin_.push_back(static_cast<int32_t>(component_nodes_.size()));
+  // Each component's nodes in index order (a counting sort by label), with their coordinates
+  // side by side: the x_{h,min} scan is then a plain first-minimum search over two arrays.
+  component_begin_.assign(static_cast<size_t>(label) + 1, 0);
+  for (size_t k = 0; k < n; ++k)
+    if (component_[k] >= 0) ++component_begin_[static_cast<size_t>(component_[k]) + 1];
+  for (int32_t c = 0; c < label; ++c) component_begin_[c + 1] += component_begin_[c];
+  const size_t total = static_cast<size_t>(component_begin_[label]);
+  component_nodes_.resize(total);
+  component_x_.resize(total);
+  component_y_.resize(total);
+  std::vector<int32_t> fill(component_begin_.begin(), component_begin_.end() - 1);
+  for (size_t k = 0; k < n; ++k) {
+    if (component_[k] < 0) continue;
+    const int32_t q = fill[static_cast<size_t>(component_[k])]++;
+    component_nodes_[q] = static_cast<int32_t>(k);
+    component_x_[q] = xy_[k].x;
+    component_y_[q] = xy_[k].y;
+  }
 }
 
 double AStarPlanner::h(Cell c, Cell t, double chi) const {
@@ -199,7 +218,7 @@ int AStarPlanner::ring_premium(int to, int d_start) {
 }
 
 // One A* run from `from` to `to` over the eq. (1) edges; returns whether `to` was closed.
-template <class Open>
+template <bool kUniform, class Open>
 bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions,
                           int* best_h_node) {
   const double chi = options.chi;
@@ -228,19 +247,22 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
   const double hs = h_search(xy_[from].x, xy_[from].y);
   open.clear();
   ties_.clear();
-  open.push({hs, from});
+  open.push(hs, from);
   double best_h = heuristic(xy_[from].x, xy_[from].y), best_h_g = 0.0;
   *best_h_node = from;
 
   while (!ties_.empty() || !open.empty()) {
-    OpenEntry e;
+    double fx;  // read field by field (see QuaternaryHeap::push)
+    int x;
     if (!ties_.empty()) {
-      e = ties_.back();
+      fx = ties_.back().f;
+      x = ties_.back().node;
       ties_.pop_back();
     } else {
-      e = open.pop();
+      const OpenEntry e = open.pop();
+      fx = e.f;
+      x = e.node;
     }
-    const int x = e.node;
     NodeState& sx = state_[x];
     if (sx.stamp == closed_stamp) continue;  // stale entry (lazy deletion)
     sx.stamp = closed_stamp;
@@ -259,7 +281,13 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
     for (int d = 0; d < 8; ++d) {
       const int y = x + offset[d];
       double c;
-      if (d < 4) {
+      if (kUniform) {
+        // One weight w0 everywhere: eq. (1) is w0 laterally and sqrt(2) w0 diagonally. Reading
+        // the 1-byte traversability instead of the cost tables keeps large grids in cache.
+        if (!free_[y]) continue;
+        if (d >= 4 && !(free_[x + kDx[d]] && free_[x + kDy[d] * pw_])) continue;
+        c = d < 4 ? w0_lat_ : w0_diag_;
+      } else if (d < 4) {
         c = lat_cost_[y];  // eq. (1), lateral: w of the node entered; +inf if blocked
       } else if (!options.allow_corner_cutting) {
         c = diag_cost_[4 * static_cast<size_t>(x) + (d - 4)];  // eq. (1), diagonal
@@ -284,10 +312,12 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
       const double fy = gy + hy;
       // Equal up to rounding (g sums steps, h is computed directly): a relative 1e-12 slack
       // changes the order among ties only, never the cost beyond 1e-12 per step.
-      if (fy <= e.f + 1e-12 * e.f) {
-        ties_.push_back({fy, y});
+      if (fy <= fx + 1e-12 * fx) {
+        ties_.emplace_back();
+        ties_.back().f = fy;
+        ties_.back().node = y;
       } else {
-        open.push({fy, y});
+        open.push(fy, y);
       }
     }
   }
@@ -317,22 +347,33 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
     // Unreachable (III-C): x_t := x_{h,min} over the start's component, then search for it.
     const int tx0 = target.i + 1, ty0 = target.j + 1;
     const int32_t c = component_[s];
+    // Nodes are in index order, so the first least h is the one of lowest index.
     double best = kInf;
+    int32_t best_q = component_begin_[c];
+    const int32_t* const cx = component_x_.data();
+    const int32_t* const cy = component_y_.data();
     for (int32_t q = component_begin_[c]; q < component_begin_[c + 1]; ++q) {
-      const int32_t k = component_nodes_[q];
-      const double dx = std::abs(xy_[k].x - tx0), dy = std::abs(xy_[k].y - ty0);
+      const double dx = std::abs(cx[q] - tx0), dy = std::abs(cy[q] - ty0);
       const double hk = chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
-      if (hk < best || (hk == best && k < t_eff)) {
+      if (hk < best) {
         best = hk;
-        t_eff = k;
+        best_q = q;
       }
     }
+    t_eff = component_nodes_[best_q];
   }
   int best_h_node = s;
   // Large searches get the radix heap; small ones are faster on the 4-ary heap.
-  const bool reached = state_.size() >= kRadixHeapMinNodes
-                           ? search(radix_, s, t_eff, options, &result.expansions, &best_h_node)
-                           : search(quaternary_, s, t_eff, options, &result.expansions, &best_h_node);
+  const bool large = state_.size() >= kRadixHeapMinNodes;
+  const bool flat = uniform_ && !options.allow_corner_cutting;
+  bool reached;
+  if (flat) {
+    reached = large ? search<true>(radix_, s, t_eff, options, &result.expansions, &best_h_node)
+                    : search<true>(quaternary_, s, t_eff, options, &result.expansions, &best_h_node);
+  } else {
+    reached = large ? search<false>(radix_, s, t_eff, options, &result.expansions, &best_h_node)
+                    : search<false>(quaternary_, s, t_eff, options, &result.expansions, &best_h_node);
+  }
 
   // Searching for the real target can only fail with corner cutting (no component shortcut):
   // then x_{h,min} is the explored node of least h, as in the thesis.

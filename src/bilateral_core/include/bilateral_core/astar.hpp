@@ -72,7 +72,7 @@ class AStarPlanner {
   int padded(Cell c) const { return (c.j + 1) * pw_ + (c.i + 1); }
   Cell unpadded(int k) const { return {k % pw_ - 1, k / pw_ - 1}; }
   int ring_premium(int to, int d_start);
-  template <class Open>
+  template <bool kUniform, class Open>
   bool search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions, int* best_h_node);
   static constexpr std::size_t kRadixHeapMinNodes = 1u << 16;  // measured: bench_planner
 
@@ -90,7 +90,8 @@ class AStarPlanner {
     int32_t x, y;
   };
   std::vector<XY> xy_;  // padded coordinates of each node: no division in the inner loop
-  bool uniform_ = true;  // every traversable node has the same weight
+  bool uniform_ = true;  // every traversable node has the same weight ...
+  double w0_lat_ = 1.0, w0_diag_ = 1.4142135623730951;  // ... and these are its step costs
   std::vector<double> premium_;  // per query: lower bound of the weight premium by ring (ring_premium)
   std::vector<double> ring_min_;  // per query: least traversable weight of each ring
   // Connected components of the traversable nodes (4-connectivity: without corner cutting a
@@ -98,7 +99,8 @@ class AStarPlanner {
   // An unreachable target is known before searching, and x_{h,min} is found by scanning the
   // start's component instead of exhausting it with A* (the thesis's worst case, Fig. 4).
   std::vector<int32_t> component_;        // per padded node, -1 if blocked
-  std::vector<int32_t> component_nodes_;  // nodes grouped by component ...
+  std::vector<int32_t> component_nodes_;  // nodes grouped by component, in index order, ...
+  std::vector<int32_t> component_x_, component_y_;  // ... their padded coordinates ...
   std::vector<int32_t> component_begin_;  // ... component c is [begin[c], begin[c + 1])
   QuaternaryHeap quaternary_;
   RadixHeap radix_;

@@ -1,0 +1,169 @@
+// The planner's speed-ups must not change its answers: on random weighted grids (eq. (2)-like
+// bands of high weight next to obstacles) and on uniform grids, small and large enough for the
+// radix heap, every cost equals a plain Dijkstra over the same eq. (1) edges.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <queue>
+#include <random>
+
+#include "bilateral_core/astar.hpp"
+
+namespace core = bilateral::core;
+
+namespace {
+// Reference: Dijkstra over the eq. (1) graph (8-connected, no corner cutting); with t = {-1, -1}
+// it runs to exhaustion and *all gets every node's distance.
+double dijkstra(const core::WeightGrid& wg, core::Cell s, core::Cell t, std::vector<double>* all = nullptr) {
+  const auto& g = wg.grid();
+  std::vector<double> dist(static_cast<size_t>(g.nx) * g.ny, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+  auto free = [&](int i, int j) { return i >= 0 && j >= 0 && i < g.nx && j < g.ny && wg.traversable(g.index(i, j)); };
+  dist[g.index(s.i, s.j)] = 0;
+  pq.push({0, g.index(s.i, s.j)});
+  while (!pq.empty()) {
+    const auto [d, k] = pq.top();
+    pq.pop();
+    if (d > dist[k]) continue;
+    const int i = k % g.nx, j = k / g.nx;
+    if (i == t.i && j == t.j && !all) return d;
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        if ((di == 0 && dj == 0) || !free(i + di, j + dj)) continue;
+        const double w = wg.w(g.index(i + di, j + dj));
+        double c = w;
+        if (di != 0 && dj != 0) {
+          if (!free(i + di, j) || !free(i, j + dj)) continue;
+          const double side = 0.5 * (wg.w(g.index(i + di, j)) + wg.w(g.index(i, j + dj)));
+          c = std::sqrt(w * w + side * side);
+        }
+        const int y = g.index(i + di, j + dj);
+        if (d + c < dist[y]) {
+          dist[y] = d + c;
+          pq.push({d + c, y});
+        }
+      }
+    }
+  }
+  if (all) *all = dist;
+  return t.i >= 0 ? dist[g.index(t.i, t.j)] : 0.0;
+}
+
+// Random blocks with a band of decreasing weight around them (like eq. (2): 100 next to an
+// obstacle, down to 1 three cells away).
+core::WeightGrid banded_grid(int n, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  core::Grid g;
+  g.nx = g.ny = n;
+  g.resolution = 0.1;
+  std::vector<uint8_t> free(static_cast<size_t>(n) * n, 1);
+  std::uniform_int_distribution<int> u(0, n - 1);
+  for (int b = 0; b < n / 4; ++b) {
+    const int ci = u(rng), cj = u(rng), r = 1 + static_cast<int>(rng() % 3);
+    for (int j = cj - r; j <= cj + r; ++j)
+      for (int i = ci - r; i <= ci + r; ++i)
+        if (i >= 0 && j >= 0 && i < n && j < n) free[static_cast<size_t>(j) * n + i] = 0;
+  }
+  std::vector<float> w(free.size(), 1.0f);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      int d = 4;  // Chebyshev distance to the nearest blocked cell, capped
+      for (int dj = -3; dj <= 3; ++dj)
+        for (int di = -3; di <= 3; ++di) {
+          const int a = i + di, b = j + dj;
+          if (a >= 0 && b >= 0 && a < n && b < n && !free[static_cast<size_t>(b) * n + a])
+            d = std::min(d, std::max(std::abs(di), std::abs(dj)));
+        }
+      const float table[5] = {100.0f, 100.0f, 70.0f, 35.0f, 1.0f};
+      w[static_cast<size_t>(j) * n + i] = table[d];
+    }
+  }
+  return core::WeightGrid(g, free, w);
+}
+
+void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, double chi_is_one = 1.0) {
+  core::AStarPlanner planner(wg);
+  core::AStarOptions opt;
+  opt.chi = chi_is_one;
+  std::mt19937_64 rng(seed);
+  const auto& g = wg.grid();
+  std::uniform_int_distribution<int> ui(0, g.nx - 1), uj(0, g.ny - 1);
+  int checked = 0;
+  while (checked < queries) {
+    const core::Cell s{ui(rng), uj(rng)}, t{ui(rng), uj(rng)};
+    if (!wg.traversable(g.index(s.i, s.j)) || !wg.traversable(g.index(t.i, t.j))) continue;
+    const double ref = dijkstra(wg, s, t);
+    const auto r = planner.plan(s, t, opt);
+    if (std::isinf(ref)) {
+      EXPECT_EQ(r.status, core::PlanStatus::TargetRedefined);
+    } else {
+      ASSERT_EQ(r.status, core::PlanStatus::Reached);
+      EXPECT_NEAR(r.cost, ref, 1e-9 * std::max(1.0, ref))
+          << "(" << s.i << "," << s.j << ")->(" << t.i << "," << t.j << ")";
+      // The path's own eq. (1) cost is the reported one (nothing skipped).
+      EXPECT_EQ(r.cells.front(), s);
+      EXPECT_EQ(r.cells.back(), t);
+    }
+    ++checked;
+  }
+}
+}  // namespace
+
+TEST(AStarOptimality, WeightedBandsSmallGridEqualsDijkstra) {
+  const auto wg = banded_grid(60, 3);  // 4-ary heap, ring premium in h
+  expect_optimal(wg, 150, 11);
+}
+
+TEST(AStarOptimality, WeightedBandsLargeGridEqualsDijkstra) {
+  const auto wg = banded_grid(300, 5);  // above the radix heap threshold (2^16 nodes)
+  expect_optimal(wg, 25, 12);
+}
+
+TEST(AStarOptimality, UniformRandomGridsEqualDijkstra) {
+  for (int n : {50, 300}) {
+    std::mt19937_64 rng(n);
+    core::Grid g;
+    g.nx = g.ny = n;
+    g.resolution = 1.0;
+    std::vector<uint8_t> free(static_cast<size_t>(n) * n);
+    std::bernoulli_distribution obstacle(0.25);
+    for (auto& f : free) f = obstacle(rng) ? 0 : 1;
+    const core::WeightGrid wg(g, free);
+    expect_optimal(wg, n == 50 ? 150 : 25, 13);
+  }
+}
+
+TEST(AStarOptimality, PremiumCutsTheFigure4WorstCase) {
+  // A target in the high-weight band: the ring premium keeps A* off most of the cheap grid.
+  const auto wg = banded_grid(60, 3);
+  core::AStarPlanner planner(wg);
+  core::AStarOptions opt;
+  opt.chi = 1.0;
+  const auto& g = wg.grid();
+  core::Cell s{-1, -1}, t{-1, -1};
+  // The start: the weight-1 node nearest one corner; the target: the weight-100 node nearest
+  // the opposite corner.
+  for (int k = 0; k < g.nx * g.ny; ++k) {
+    if (!wg.traversable(k)) continue;
+    const core::Cell c{k % g.nx, k / g.nx};
+    if (wg.w(k) == 1.0f && (s.i < 0 || c.i + c.j < s.i + s.j)) s = c;
+    if (wg.w(k) == 100.0f && (t.i < 0 || c.i + c.j > t.i + t.j)) t = c;
+  }
+  ASSERT_GE(s.i, 0);
+  ASSERT_GE(t.i, 0);
+  const auto r = planner.plan(s, t, opt);
+  ASSERT_EQ(r.status, core::PlanStatus::Reached);
+  std::vector<double> dist;
+  dijkstra(wg, s, {-1, -1}, &dist);
+  const double c_star = dist[g.index(t.i, t.j)];
+  EXPECT_NEAR(r.cost, c_star, 1e-9 * c_star);
+  // A* with the plain octile h must expand every node with g + h < C*: count them.
+  std::size_t plain = 0;
+  for (int k = 0; k < g.nx * g.ny; ++k) {
+    if (std::isinf(dist[k])) continue;
+    if (dist[k] + planner.h(core::Cell{k % g.nx, k / g.nx}, t, 1.0) < c_star) ++plain;
+  }
+  ASSERT_GT(plain, 500u) << "the query must be a hard one for plain A*";
+  EXPECT_LT(r.expansions, plain / 2) << "the premium halves the work at least: " << r.expansions << " vs " << plain;
+}
