@@ -156,8 +156,26 @@ int main(int argc, char** argv) {
       exp = r.expansions;
     }
     std::sort(times.begin(), times.end());
-    std::printf("fig4_worst_case_51x51        expansions %zu  p50 %.1f us  p99 %.1f us  (thesis: 0.53 s)\n", exp,
-                times[times.size() / 2], times[times.size() * 99 / 100]);
+    // A reference for the noise of a shared host: Boost, same run, on the same redefined
+    // query (start -> x_{h,min}, which it is given; it would otherwise exhaust the grid).
+    const auto r = p.plan(core::Vec2(0.5, 0.5), core::Vec2(4.0, 4.0));
+    const Graph graph = build_boost_graph(wg);
+    std::vector<double> dist(boost::num_vertices(graph)), cost(dist.size());
+    std::vector<Vertex> pred(dist.size());
+    const int nx = wg.grid().nx;
+    const int s = wg.grid().index(r.cells.front().i, r.cells.front().j), t = wg.grid().index(r.target.i, r.target.j);
+    std::vector<double> btimes;
+    double bcost = 0;
+    for (int k = 0; k < 500; ++k) {
+      const auto t0 = Clock::now();
+      bcost = boost_query(graph, nx, s, t, dist, cost, pred);
+      btimes.push_back(us_since(t0));
+    }
+    std::sort(btimes.begin(), btimes.end());
+    std::printf("fig4_worst_case_51x51        expansions %zu  p50 %.1f us  p99 %.1f us  (thesis: 0.53 s)  "
+                "boost to x_h,min p50 %.1f us (cost %s)  speed-up %.2fx\n",
+                exp, times[times.size() / 2], times[times.size() * 99 / 100], btimes[btimes.size() / 2],
+                std::abs(bcost - r.cost) < 1e-6 * r.cost ? "equal" : "DIFFERENT", btimes[btimes.size() / 2] / times[times.size() / 2]);
   }
   // 2. 1000 x 1000, 20 % random obstacles, uniform weights, random queries.
   if (want("random_1000x1000_20pct")) {
