@@ -101,24 +101,6 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
     }
     ++label;
   }
-  // Each component's nodes in index order (a counting sort by label), with their coordinates
-  // side by side: the x_{h,min} scan is then a plain first-minimum search over two arrays.
-  component_begin_.assign(static_cast<size_t>(label) + 1, 0);
-  for (size_t k = 0; k < n; ++k)
-    if (component_[k] >= 0) ++component_begin_[static_cast<size_t>(component_[k]) + 1];
-  for (int32_t c = 0; c < label; ++c) component_begin_[c + 1] += component_begin_[c];
-  const size_t total = static_cast<size_t>(component_begin_[label]);
-  component_nodes_.resize(total);
-  component_x_.resize(total);
-  component_y_.resize(total);
-  std::vector<int32_t> fill(component_begin_.begin(), component_begin_.end() - 1);
-  for (size_t k = 0; k < n; ++k) {
-    if (component_[k] < 0) continue;
-    const int32_t q = fill[static_cast<size_t>(component_[k])]++;
-    component_nodes_[q] = static_cast<int32_t>(k);
-    component_x_[q] = xy_[k].x;
-    component_y_[q] = xy_[k].y;
-  }
 }
 
 double AStarPlanner::h(Cell c, Cell t, double chi) const {
@@ -341,26 +323,43 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
   const int t = padded(target);
   if (!free_[s]) return result;
 
-  const double chi = options.chi;
   int t_eff = t;
   if (!options.allow_corner_cutting && component_[t] != component_[s]) {
     // Unreachable (III-C): x_t := x_{h,min} over the start's component, then search for it.
     const int tx0 = target.i + 1, ty0 = target.j + 1;
     const int32_t c = component_[s];
-    // Nodes are in index order, so the first least h is the one of lowest index.
-    double best = kInf;
-    int32_t best_q = component_begin_[c];
-    const int32_t* const cx = component_x_.data();
-    const int32_t* const cy = component_y_.data();
-    for (int32_t q = component_begin_[c]; q < component_begin_[c + 1]; ++q) {
-      const double dx = std::abs(cx[q] - tx0), dy = std::abs(cy[q] - ty0);
-      const double hk = chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
-      if (hk < best) {
-        best = hk;
-        best_q = q;
+    // Scan rings around the target outwards (Chebyshev distance k): the octile distance of a
+    // node k away is at least k, so once a component node at octile distance h* is found,
+    // rings beyond h* cannot hold a better one. O(h*^2) instead of the component's size.
+    double best = kInf;  // octile distance (without chi: same order, no rounding ties)
+    int32_t best_node = -1;
+    const int k_max = std::max(pw_, ph_);
+    for (int k = 0; k <= k_max && static_cast<double>(k) <= best; ++k) {
+      auto visit = [&](int x, int y) {
+        if (x < 1 || y < 1 || x > pw_ - 2 || y > ph_ - 2) return;
+        const int32_t n = y * pw_ + x;
+        if (component_[n] != c) return;
+        const double dx = std::abs(x - tx0), dy = std::abs(y - ty0);
+        const double hk = kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy);
+        if (hk < best || (hk == best && n < best_node)) {
+          best = hk;
+          best_node = n;
+        }
+      };
+      if (k == 0) {
+        visit(tx0, ty0);
+        continue;
+      }
+      for (int x = tx0 - k; x <= tx0 + k; ++x) {
+        visit(x, ty0 - k);
+        visit(x, ty0 + k);
+      }
+      for (int y = ty0 - k + 1; y <= ty0 + k - 1; ++y) {
+        visit(tx0 - k, y);
+        visit(tx0 + k, y);
       }
     }
-    t_eff = component_nodes_[best_q];
+    t_eff = best_node;
   }
   int best_h_node = s;
   // Large searches get the radix heap; small ones are faster on the 4-ary heap.

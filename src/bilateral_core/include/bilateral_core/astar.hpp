@@ -96,12 +96,10 @@ class AStarPlanner {
   std::vector<double> ring_min_;  // per query: least traversable weight of each ring
   // Connected components of the traversable nodes (4-connectivity: without corner cutting a
   // diagonal step needs both lateral neighbours free, so it never joins two components).
-  // An unreachable target is known before searching, and x_{h,min} is found by scanning the
-  // start's component instead of exhausting it with A* (the thesis's worst case, Fig. 4).
+  // An unreachable target is known before searching, and x_{h,min} is found by scanning rings
+  // of nodes around the target instead of exhausting the component with A* (the thesis's
+  // worst case, Fig. 4).
   std::vector<int32_t> component_;        // per padded node, -1 if blocked
-  std::vector<int32_t> component_nodes_;  // nodes grouped by component, in index order, ...
-  std::vector<int32_t> component_x_, component_y_;  // ... their padded coordinates ...
-  std::vector<int32_t> component_begin_;  // ... component c is [begin[c], begin[c + 1])
   QuaternaryHeap quaternary_;
   RadixHeap radix_;
   // Successors whose f equals the f being expanded are the heap's minimum anyway (the heuristic
