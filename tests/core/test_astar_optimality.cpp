@@ -82,10 +82,10 @@ core::WeightGrid banded_grid(int n, uint64_t seed) {
   return core::WeightGrid(g, free, w);
 }
 
-void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, double chi_is_one = 1.0) {
+void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, double chi = 1.0) {
   core::AStarPlanner planner(wg);
   core::AStarOptions opt;
-  opt.chi = chi_is_one;
+  opt.chi = chi;
   std::mt19937_64 rng(seed);
   const auto& g = wg.grid();
   std::uniform_int_distribution<int> ui(0, g.nx - 1), uj(0, g.ny - 1);
@@ -113,6 +113,12 @@ void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, doub
 TEST(AStarOptimality, WeightedBandsSmallGridEqualsDijkstra) {
   const auto wg = banded_grid(60, 3);  // 4-ary heap, ring premium in h
   expect_optimal(wg, 150, 11);
+}
+
+TEST(AStarOptimality, ThesisChiKeepsCostsOptimal) {
+  // chi = 0.99 (the default) scales the distance term; the premium is added unscaled.
+  const auto wg = banded_grid(60, 4);
+  expect_optimal(wg, 100, 15, 0.99);
 }
 
 TEST(AStarOptimality, WeightedBandsLargeGridEqualsDijkstra) {

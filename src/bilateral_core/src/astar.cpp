@@ -212,6 +212,8 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
   // The search's h adds a lower bound of the weight premium still to pay near `to` (see
   // ring_premium()); on uniform grids it is 0, and with corner cutting (the thesis's worked
   // example, whose search order the tests reproduce) it is not used: the thesis's h alone.
+  // chi scales the thesis's distance term only: the premium is a lower bound on its own, and
+  // chi * octile + premium stays admissible and consistent for any chi in (0, 1].
   int d_max = 0;
   premium_.assign(1, 0.0);
   if (!options.allow_corner_cutting)
@@ -220,7 +222,7 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
   auto h_search = [&](int x, int y) {
     const int dx = std::abs(x - tx), dy = std::abs(y - ty);
     const int d = std::min(std::max(dx, dy), d_max);
-    return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy) + premium[d]);
+    return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy)) + premium[d];
   };
   const int offset[8] = {1, -1, pw_, -pw_, 1 + pw_, 1 - pw_, -1 + pw_, -1 - pw_};
   const uint32_t open_stamp = gen_, closed_stamp = gen_ + 1;
