@@ -3,7 +3,10 @@
 //     position_controller (child processes) turn it into /uav/cmd_vel; for every state sample
 //     that makes a setpoint due, the time until its cmd_vel arrives here.
 //  2. target -> path: /uav/target published here -> path_generator (child) -> /uav/path here.
-//   bench_latency [--samples N] [--bin DIR]    (the children are stopped by PID at the end)
+//  3. the floor: a bare round trip (2 hops, the same Odometry sample, the same QoS and rate)
+//     to a copy of this program in --echo mode, which republishes what it receives. On a
+//     quiet host it is about 50 us (FACTS.md); state -> cmd_vel (3 hops) is about 1.5 of it.
+//   bench_latency [--samples N] [--bin DIR] [--profile NAME]   (children stopped by PID)
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -58,20 +61,36 @@ double pct(std::vector<double> v, double p) {
 }
 }  // namespace
 
+// --echo: /bench/ping -> /bench/pong, unchanged, until SIGTERM.
+int run_echo(const std::string& profile) {
+  bd::NodeOptions o;
+  o.name = "bench_latency_echo";
+  o.profile = profile;
+  bd::Node node(o);
+  bd::Publisher<nav_msgs::msg::Odometry> pong(node, "/bench/pong", bd::QosClass::StateStream);
+  bd::Subscriber<nav_msgs::msg::Odometry> ping(node, "/bench/ping", bd::QosClass::StateStream,
+                                               [&](const nav_msgs::msg::Odometry& m) { pong.publish(m); });
+  while (!bd::shutdown_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  return 0;
+}
+
 int main(int argc, char** argv) {
   int samples = 2000;
+  bool echo = false;
   std::string bin = BILATERAL_BIN_DIR, config = BILATERAL_CONFIG_DIR, profile = "localhost";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--samples" && i + 1 < argc) samples = std::stoi(argv[++i]);
     else if (a == "--bin" && i + 1 < argc) bin = argv[++i];
     else if (a == "--profile" && i + 1 < argc) profile = argv[++i];
+    else if (a == "--echo") echo = true;
     else {
-      std::printf("usage: bench_latency [--samples N] [--bin DIR] [--profile NAME]\n\nEnd-to-end latency state -> cmd_vel and target -> path through the component processes.\n");
+      std::printf("usage: bench_latency [--samples N] [--bin DIR] [--profile NAME]\n\nEnd-to-end latency state -> cmd_vel and target -> path through the component processes, and\nthe bare 2-hop round trip of this host as its floor (--echo is the helper it spawns).\n");
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }
   bd::install_shutdown_handlers();
+  if (echo) return run_echo(profile);
   const std::string scen = config + "/scenarios/door.yaml";
   std::vector<pid_t> kids = {
       spawn({bin + "/path_generator", "--profile", profile, "--scenario", scen, "--config",
@@ -79,7 +98,8 @@ int main(int argc, char** argv) {
       spawn({bin + "/setpoint_selector", "--profile", profile, "--scenario", scen, "--config",
              config + "/components/setpoint_selector.yaml"}),
       spawn({bin + "/position_controller", "--profile", profile, "--config",
-             config + "/components/position_controller.yaml"})};
+             config + "/components/position_controller.yaml"}),
+      spawn({"/proc/self/exe", "--echo", "--profile", profile})};
   int rc = 0;
   {
     bd::NodeOptions o;
@@ -172,12 +192,46 @@ int main(int argc, char** argv) {
       next += std::chrono::milliseconds(10);
       std::this_thread::sleep_until(next);
     }
+    // 3. The floor: bare round trips at the same rate.
+    bd::Publisher<nav_msgs::msg::Odometry> ping_pub(node, "/bench/ping", bd::QosClass::StateStream);
+    uint64_t pongs = 0;
+    Clock::time_point last_pong{};
+    bd::Subscriber<nav_msgs::msg::Odometry> pong_sub(node, "/bench/pong", bd::QosClass::StateStream,
+                                                     [&](const nav_msgs::msg::Odometry&) {
+                                                       std::lock_guard<std::mutex> l(m);
+                                                       last_pong = Clock::now();
+                                                       ++pongs;
+                                                       cv.notify_all();
+                                                     });
+    const auto ping_deadline = Clock::now() + std::chrono::seconds(10);
+    while ((ping_pub.counters().matched < 1 || pong_sub.counters().matched < 1) && Clock::now() < ping_deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    std::vector<double> rtt_us;
+    next = Clock::now();
+    for (int k = 0; k < samples && !bd::shutdown_requested(); ++k) {
+      uint64_t before;
+      {
+        std::lock_guard<std::mutex> l(m);
+        before = pongs;
+      }
+      const auto t0 = Clock::now();
+      ping_pub.publish(app::to_odometry(s, app::stamp_now()));
+      std::unique_lock<std::mutex> l(m);
+      if (cv.wait_for(l, std::chrono::milliseconds(8), [&] { return pongs > before; }))
+        rtt_us.push_back(std::chrono::duration<double, std::micro>(last_pong - t0).count());
+      l.unlock();
+      next += std::chrono::milliseconds(10);
+      std::this_thread::sleep_until(next);
+    }
     std::printf("{\"state_samples\":%d,\"cmd_vel_responses\":%zu,\"state_to_cmd_vel_p50_us\":%.1f,"
                 "\"state_to_cmd_vel_p99_us\":%.1f,\"state_to_cmd_vel_max_us\":%.1f,\"target_to_path_p50_ms\":%.3f,"
                 "\"target_to_path_p99_ms\":%.3f,\"plans\":%zu,\"state_to_setpoint_p50_us\":%.1f,"
-                "\"state_to_setpoint_p99_us\":%.1f,\"profile\":\"%s\"}\n",
+                "\"state_to_setpoint_p99_us\":%.1f,\"round_trip_p50_us\":%.1f,\"round_trip_p99_us\":%.1f,"
+                "\"profile\":\"%s\"}\n",
                 samples, lat_us.size(), pct(lat_us, 0.5), pct(lat_us, 0.99), pct(lat_us, 1.0), pct(plan_ms, 0.5),
-                pct(plan_ms, 0.99), plan_ms.size(), pct(sp_us, 0.5), pct(sp_us, 0.99), profile.c_str());
+                pct(plan_ms, 0.99), plan_ms.size(), pct(sp_us, 0.5), pct(sp_us, 0.99), pct(rtt_us, 0.5),
+                pct(rtt_us, 0.99), profile.c_str());
     if (lat_us.empty() || plan_ms.empty()) rc = 1;
   }
   for (pid_t p : kids) stop(p);

@@ -1,6 +1,9 @@
 // position_controller (paper IV): /uav/setpoint + /uav/state -> /uav/cmd_vel (AR.Drone
-// convention, see core/position_controller.hpp). Computed on each setpoint with the latest
-// state (50 Hz); the all-zero hover command when setpoint or state is older than the timeout.
+// convention, see core/position_controller.hpp). The loop closes on the state: cmd_vel is
+// computed in the state callback (at most rate_hz, 50 Hz) with the latest setpoint, so a
+// state sample reaches cmd_vel in one hop, not two through the setpoint selector (the
+// setpoint it uses is at most one selection, 20 ms, old: x_sp moves about 1 cm in that time).
+// The all-zero hover command when setpoint or state is older than the timeout.
 #include <mutex>
 #include <optional>
 
@@ -34,24 +37,26 @@ int main(int argc, char** argv) {
     bd::Publisher<geometry_msgs::msg::Twist> cmd_pub(node, "/uav/cmd_vel", bd::QosClass::CommandStream);
     std::mutex m;
     std::optional<core::UavState> state;
-    double state_t = -1e9, setpoint_t = -1e9;
+    std::optional<core::Vec2> x_sp;
+    double state_t = -1e9, setpoint_t = -1e9, last_cmd_t = -1e9;
+    const double period = 1.0 / cfg.rate_hz;
     bool hovering = true;
-    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, "/uav/state", bd::QosClass::StateStream,
-                                                      [&](const nav_msgs::msg::Odometry& o) {
-                                                        std::lock_guard<std::mutex> lock(m);
-                                                        state = app::from_odometry(o);
-                                                        state_t = app::mono_now();
-                                                      });
     bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(
         node, "/uav/setpoint", bd::QosClass::CommandStream, [&](const bilateral_msgs::msg::Setpoint& s) {
           std::lock_guard<std::mutex> lock(m);
+          setpoint_t = app::mono_now();
+          x_sp = app::vec2(s.x_sp());  // hover = hold x_sp: the selector gives the hold point
+        });
+    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(
+        node, "/uav/state", bd::QosClass::StateStream, [&](const nav_msgs::msg::Odometry& o) {
+          std::lock_guard<std::mutex> lock(m);
           const double t = app::mono_now();
-          setpoint_t = t;
-          core::TwistCommand cmd;  // zeros: hover
-          const bool fresh = state && t - state_t <= timeout;
-          // hover = hold x_sp (the selector gives the hold point); only without fresh state
-          // does the drone get the all-zero command and hover on its own.
-          if (fresh) cmd = pc->compute(app::vec2(s.x_sp()), *state);
+          state = app::from_odometry(o);
+          state_t = t;
+          // A 2 ms slack keeps a 100 Hz stream at exactly every second sample despite jitter.
+          if (!x_sp || t - setpoint_t > timeout || t - last_cmd_t < period - 0.002) return;
+          last_cmd_t = t;
+          const core::TwistCommand cmd = pc->compute(*x_sp, *state);
           hovering = cmd.is_hover();
           cmd_pub.publish(app::to_twist(cmd));
         });

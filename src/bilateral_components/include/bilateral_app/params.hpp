@@ -35,6 +35,7 @@ struct ControllerConfig {
   core::PositionControllerParams params;
   double timeout = 0.2;
   double watchdog_hz = 50;
+  double rate_hz = 50;  // cmd_vel rate: computed on state samples, at most this often
 };
 ControllerConfig controller_config(const io::YamlDoc& doc);
 
