@@ -8,6 +8,9 @@ vz_max: 0.7           # m/s at linear.z = 1
 yaw_ref: 0.0          # rad
 k_yaw: 1.5            # 1/s
 yaw_rate_max: 1.75    # rad/s at angular.z = 1
-rate_hz: 50           # cmd_vel rate: computed on a state sample (the latest setpoint), at most this often
+trigger: setpoint     # setpoint: cmd_vel on each setpoint with the latest state (the thesis's order);
+                      # state: on a state sample with the latest setpoint (one hop fewer; see
+                      # docs/performance.md for why it is not the default on a 2-core host)
+rate_hz: 50           # trigger state: at most this often
 timeout: 0.2          # seconds without setpoint or state before commanding hover
 watchdog_hz: 50

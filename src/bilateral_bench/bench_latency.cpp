@@ -84,8 +84,9 @@ int main(int argc, char** argv) {
     else if (a == "--bin" && i + 1 < argc) bin = argv[++i];
     else if (a == "--profile" && i + 1 < argc) profile = argv[++i];
     else if (a == "--echo") echo = true;
+    else if (a == "--config-dir" && i + 1 < argc) config = argv[++i];
     else {
-      std::printf("usage: bench_latency [--samples N] [--bin DIR] [--profile NAME]\n\nEnd-to-end latency state -> cmd_vel and target -> path through the component processes, and\nthe bare 2-hop round trip of this host as its floor (--echo is the helper it spawns).\n");
+      std::printf("usage: bench_latency [--samples N] [--bin DIR] [--config-dir DIR] [--profile NAME]\n\nEnd-to-end latency state -> cmd_vel and target -> path through the component processes, and\nthe bare 2-hop round trip of this host as its floor (--echo is the helper it spawns).\n");
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }

@@ -57,7 +57,7 @@ double log_count(const std::string& log, const std::string& key) {
 class ProcessSet {
  public:
   explicit ProcessSet(std::string dir) : dir_(std::move(dir)) {}
-  void start(const std::string& name, std::vector<std::string> args = {}) {
+  void start(const std::string& name, std::vector<std::string> args = {}, std::vector<std::string> env = {}) {
     std::vector<std::string> argv = {kBin + "/" + name};
     if (name != "position_controller" && name != "task_manager" && name != "feedback_generator") {
       argv.push_back("--scenario");
@@ -66,10 +66,12 @@ class ProcessSet {
     argv.push_back("--config");
     argv.push_back(kConfig + "/components/" + name + ".yaml");
     argv.insert(argv.end(), args.begin(), args.end());
-    procs_[name] = std::make_unique<ChildProcess>(argv, dir_ + "/" + name + "." + std::to_string(++starts_) + ".log");
+    procs_[name] =
+        std::make_unique<ChildProcess>(argv, dir_ + "/" + name + "." + std::to_string(++starts_) + ".log", env);
   }
   int stop(const std::string& name) { return procs_.at(name)->stop(); }
   bool running(const std::string& name) { return procs_.at(name)->running(); }
+  std::string log(const std::string& name) { return procs_.at(name)->log(); }
   ~ProcessSet() {
     for (auto& [name, p] : procs_) p->stop();
   }
@@ -213,6 +215,36 @@ TEST(DoorSystem, RestartingPathGeneratorAndSetpointSelectorMidRunRecoversFromLat
   for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "operator_sim"}) EXPECT_TRUE(set.running(c)) << c;
 }
 
+TEST(DoorSystem, ControllerTriggeredByStateFliesTheDoorExperimentToo) {
+  // trigger: state (cmd_vel on state samples with the latest setpoint) instead of the default.
+  const std::string dir = temp_path("trigger_state");
+  std::filesystem::create_directories(dir);
+  const std::string cfg = dir + "/position_controller.yaml";
+  {
+    std::string text = read_file(kConfig + "/components/position_controller.yaml");
+    const auto pos = text.find("trigger: setpoint");
+    ASSERT_NE(pos, std::string::npos);
+    text.replace(pos, std::string("trigger: setpoint").size(), "trigger: state   ");
+    std::ofstream(cfg) << text;
+  }
+  ProcessSet set(dir);
+  for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "parameter_handler", "task_manager",
+                        "feedback_generator", "operator_sim"}) {
+    set.start(c);
+  }
+  set.start("position_controller", {"--config", cfg}, {"BILATERAL_LOG_LEVEL=info"});  // the later --config wins
+  ChildProcess monitor({kBin + "/mission_monitor", "--scenario", kScenario, "--out", dir}, dir + "/monitor.log");
+  const int rc = monitor.wait(90);
+  const std::string json = last_json_line(monitor.log());
+  ASSERT_FALSE(json.empty()) << monitor.log();
+  EXPECT_EQ(rc, 0) << json;
+  EXPECT_EQ(json_number(json, "reached"), 1);
+  EXPECT_EQ(json_number(json, "collisions"), 0);
+  EXPECT_GT(json_number(json, "min_clearance_m"), 0.26);
+  EXPECT_NE(set.log("position_controller").find("cmd_vel on state samples"), std::string::npos)
+      << set.log("position_controller");
+}
+
 TEST(DoorSystem, InvalidConfigNamesFileKeyAndReasonAndExitsNonZero) {
   const std::string bad = temp_path("bad_selector.yaml");
   std::ofstream(bad) << "r_max: -1\n";
@@ -226,6 +258,12 @@ TEST(DoorSystem, InvalidConfigNamesFileKeyAndReasonAndExitsNonZero) {
   ChildProcess q({kBin + "/path_generator", "--scenario", kScenario, "--config", typo}, temp_path("typo.log"));
   EXPECT_EQ(q.wait(15), 2);
   EXPECT_NE(q.log().find(typo + ": betaa: unknown key"), std::string::npos) << q.log();
+
+  const std::string trig = temp_path("trigger.yaml");
+  std::ofstream(trig) << "trigger: sometimes\n";
+  ChildProcess c({kBin + "/position_controller", "--config", trig}, temp_path("trig.log"));
+  EXPECT_EQ(c.wait(15), 2);
+  EXPECT_NE(c.log().find(trig + ": trigger: must be 'state' or 'setpoint'"), std::string::npos) << c.log();
 
   const std::string scen = temp_path("scen.yaml");
   std::ofstream(scen) << "name: x\nmap: {bounds: {min: [0, 0], max: [5, 6]}, obstacles: [[[0, 1], [1]]]}\n"

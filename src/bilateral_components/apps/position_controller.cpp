@@ -1,9 +1,10 @@
 // position_controller (paper IV): /uav/setpoint + /uav/state -> /uav/cmd_vel (AR.Drone
-// convention, see core/position_controller.hpp). The loop closes on the state: cmd_vel is
-// computed in the state callback (at most rate_hz, 50 Hz) with the latest setpoint, so a
-// state sample reaches cmd_vel in one hop, not two through the setpoint selector (the
-// setpoint it uses is at most one selection, 20 ms, old: x_sp moves about 1 cm in that time).
-// The all-zero hover command when setpoint or state is older than the timeout.
+// convention, see core/position_controller.hpp). trigger "setpoint" (default, the thesis's
+// order): cmd_vel on each setpoint with the latest state (50 Hz). trigger "state": cmd_vel in
+// the state callback (at most rate_hz) with the latest setpoint, one DDS hop fewer from a
+// state sample to its cmd_vel, at the price of waking selector and controller at the same
+// time (docs/performance.md). The all-zero hover command when setpoint or state is older than
+// the timeout.
 #include <mutex>
 #include <optional>
 
@@ -32,6 +33,11 @@ int main(int argc, char** argv) {
     const double timeout = cfg.timeout;
     const double watchdog_hz = cfg.watchdog_hz;
     const auto pc = std::make_unique<core::PositionController>(cfg.params);
+    if (cfg.on_setpoint) {
+      LOG_INFO("cmd_vel on each setpoint (trigger: setpoint)");
+    } else {
+      LOG_INFO("cmd_vel on state samples, at most " << cfg.rate_hz << " Hz (trigger: state)");
+    }
 
     bd::Node node(opts);
     bd::Publisher<geometry_msgs::msg::Twist> cmd_pub(node, "/uav/cmd_vel", bd::QosClass::CommandStream);
@@ -44,8 +50,13 @@ int main(int argc, char** argv) {
     bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(
         node, "/uav/setpoint", bd::QosClass::CommandStream, [&](const bilateral_msgs::msg::Setpoint& s) {
           std::lock_guard<std::mutex> lock(m);
-          setpoint_t = app::mono_now();
+          const double t = app::mono_now();
+          setpoint_t = t;
           x_sp = app::vec2(s.x_sp());  // hover = hold x_sp: the selector gives the hold point
+          if (!cfg.on_setpoint || !state || t - state_t > timeout) return;
+          const core::TwistCommand cmd = pc->compute(*x_sp, *state);
+          hovering = cmd.is_hover();
+          cmd_pub.publish(app::to_twist(cmd));
         });
     bd::Subscriber<nav_msgs::msg::Odometry> state_sub(
         node, "/uav/state", bd::QosClass::StateStream, [&](const nav_msgs::msg::Odometry& o) {
@@ -54,7 +65,7 @@ int main(int argc, char** argv) {
           state = app::from_odometry(o);
           state_t = t;
           // A 2 ms slack keeps a 100 Hz stream at exactly every second sample despite jitter.
-          if (!x_sp || t - setpoint_t > timeout || t - last_cmd_t < period - 0.002) return;
+          if (cfg.on_setpoint || !x_sp || t - setpoint_t > timeout || t - last_cmd_t < period - 0.002) return;
           last_cmd_t = t;
           const core::TwistCommand cmd = pc->compute(*x_sp, *state);
           hovering = cmd.is_hover();

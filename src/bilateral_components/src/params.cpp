@@ -55,7 +55,7 @@ SelectorConfig selector_config(const io::YamlDoc& doc) {
 
 ControllerConfig controller_config(const io::YamlDoc& doc) {
   doc.reject_unknown("", {"kp", "kd", "euler_angle_max", "altitude", "kz", "vz_max", "yaw_ref", "k_yaw",
-                          "yaw_rate_max", "timeout", "watchdog_hz", "rate_hz"});
+                          "yaw_rate_max", "timeout", "watchdog_hz", "rate_hz", "trigger"});
   ControllerConfig c;
   auto& p = c.params;
   p.kp = doc.get_double("kp", p.kp);
@@ -71,6 +71,9 @@ ControllerConfig controller_config(const io::YamlDoc& doc) {
   c.watchdog_hz = doc.get_double("watchdog_hz", c.watchdog_hz);
   c.rate_hz = doc.get_double("rate_hz", c.rate_hz);
   if (!(c.rate_hz > 0 && c.rate_hz <= 1000)) doc.fail("rate_hz", "must be in (0, 1000]");
+  const std::string trigger = doc.get_string("trigger", "setpoint");
+  if (trigger != "state" && trigger != "setpoint") doc.fail("trigger", "must be 'state' or 'setpoint'");
+  c.on_setpoint = trigger == "setpoint";
   if (!(c.timeout > 0)) doc.fail("timeout", "must be positive");
   if (!(c.watchdog_hz > 0 && c.watchdog_hz <= 1000)) doc.fail("watchdog_hz", "must be in (0, 1000]");
   validated(doc, "", [&] { p.validate(); });

@@ -36,6 +36,7 @@ struct ControllerConfig {
   double timeout = 0.2;
   double watchdog_hz = 50;
   double rate_hz = 50;  // cmd_vel rate: computed on state samples, at most this often
+  bool on_setpoint = true;  // trigger "setpoint" (default) or "state" (compute on state samples)
 };
 ControllerConfig controller_config(const io::YamlDoc& doc);
 
