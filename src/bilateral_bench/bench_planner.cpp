@@ -156,6 +156,23 @@ int main(int argc, char** argv) {
       exp = r.expansions;
     }
     std::sort(times.begin(), times.end());
+    // The thesis's own behaviour for comparison: no component shortcut (corner cutting on, as in
+    // its worked example), so the whole reachable grid is explored before x_{h,min} is known.
+    {
+      core::AStarOptions cut;
+      cut.allow_corner_cutting = true;
+      std::vector<double> tx;
+      std::size_t ex = 0;
+      for (int k = 0; k < 2000; ++k) {
+        const auto t0 = Clock::now();
+        const auto r = p.plan(core::Vec2(0.5, 0.5), core::Vec2(4.0, 4.0), cut);
+        tx.push_back(us_since(t0));
+        ex = r.expansions;
+      }
+      std::sort(tx.begin(), tx.end());
+      std::printf("fig4_exhaustive_51x51        expansions %zu  p50 %.1f us  p99 %.1f us  (the whole reachable grid, as the thesis)\n",
+                  ex, tx[tx.size() / 2], tx[tx.size() * 99 / 100]);
+    }
     // A reference for the noise of a shared host: Boost, same run, on the same redefined
     // query (start -> x_{h,min}, which it is given; it would otherwise exhaust the grid).
     const auto r = p.plan(core::Vec2(0.5, 0.5), core::Vec2(4.0, 4.0));
