@@ -199,6 +199,26 @@ int AStarPlanner::ring_premium(int to, int d_start) {
   return static_cast<int>(premium_.size()) - 1;
 }
 
+// Diagonal costs with corner cutting (the thesis's worked example): allowed whenever the node
+// entered is free, the side nodes count with their weights whatever they are. Built on first use.
+const std::vector<double>& AStarPlanner::corner_cut_diag_cost() {
+  if (!cut_diag_cost_.empty()) return cut_diag_cost_;
+  cut_diag_cost_.assign(diag_cost_.size(), kInf);
+  for (int y = 1; y < ph_ - 1; ++y) {
+    for (int x = 1; x < pw_ - 1; ++x) {
+      const int k = y * pw_ + x;
+      for (int d = 0; d < 4; ++d) {
+        const int dx = kDx[4 + d], dy = kDy[4 + d];
+        const int to = k + dx + dy * pw_;
+        if (!free_[to]) continue;
+        const double wy = w_[to], side = 0.5 * (static_cast<double>(w_[k + dx]) + w_[k + dy * pw_]);
+        cut_diag_cost_[4 * static_cast<size_t>(k) + d] = std::sqrt(wy * wy + side * side);
+      }
+    }
+  }
+  return cut_diag_cost_;
+}
+
 // One A* run from `from` to `to` over the eq. (1) edges; returns whether `to` was closed.
 template <bool kUniform, class Open>
 bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions,
@@ -226,6 +246,7 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
   };
   const int offset[8] = {1, -1, pw_, -pw_, 1 + pw_, 1 - pw_, -1 + pw_, -1 - pw_};
   const uint32_t open_stamp = gen_, closed_stamp = gen_ + 1;
+  const double* const diag = options.allow_corner_cutting ? corner_cut_diag_cost().data() : diag_cost_.data();
 
   state_[from] = {0.0, -1, open_stamp};
   const double hs = h_search(xy_[from].x, xy_[from].y);
@@ -273,13 +294,9 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
         c = d < 4 ? w0_lat_ : w0_diag_;
       } else if (d < 4) {
         c = lat_cost_[y];  // eq. (1), lateral: w of the node entered; +inf if blocked
-      } else if (!options.allow_corner_cutting) {
-        c = diag_cost_[4 * static_cast<size_t>(x) + (d - 4)];  // eq. (1), diagonal
       } else {
-        if (!free_[y]) continue;
-        const double wy = w_[y];
-        const double side = 0.5 * (static_cast<double>(w_[x + kDx[d]]) + w_[x + kDy[d] * pw_]);
-        c = std::sqrt(wy * wy + side * side);
+        // eq. (1), diagonal: precomputed, with or without corner cutting
+        c = diag[4 * static_cast<size_t>(x) + (d - 4)];
       }
       if (c == kInf) continue;
       NodeState& sy = state_[y];

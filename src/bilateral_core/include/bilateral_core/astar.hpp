@@ -85,6 +85,8 @@ class AStarPlanner {
   // Cost of the diagonal step from node k in direction d (eq. (1)), +inf where not allowed
   // without corner cutting; precomputed so the inner loop does no sqrt and no extra checks.
   std::vector<double> diag_cost_;
+  std::vector<double> cut_diag_cost_;  // the same with corner cutting, built on first use
+  const std::vector<double>& corner_cut_diag_cost();
   std::vector<NodeState> state_;
   struct XY {
     int32_t x, y;
