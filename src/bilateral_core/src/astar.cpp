@@ -30,6 +30,27 @@ namespace {
 constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Calls visit(node, x, y) for every node of the padded grid's interior at Chebyshev distance
+// exactly k from (cx, cy) (k = 0: the centre itself), each once.
+template <class Visit>
+void for_each_in_ring(int cx, int cy, int k, int pw, int ph, Visit&& visit) {
+  auto at = [&](int x, int y) {
+    if (x >= 1 && y >= 1 && x <= pw - 2 && y <= ph - 2) visit(y * pw + x, x, y);
+  };
+  if (k == 0) {
+    at(cx, cy);
+    return;
+  }
+  for (int x = cx - k; x <= cx + k; ++x) {
+    at(x, cy - k);
+    at(x, cy + k);
+  }
+  for (int y = cy - k + 1; y <= cy + k - 1; ++y) {
+    at(cx - k, y);
+    at(cx + k, y);
+  }
+}
 }  // namespace
 
 AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
@@ -163,23 +184,9 @@ int AStarPlanner::ring_premium(int to, int d_start) {
   ring_min_.clear();
   for (int k = 0; k <= d_start; ++k) {
     float m = std::numeric_limits<float>::infinity();
-    auto visit = [&](int x, int y) {
-      if (x < 1 || y < 1 || x > pw_ - 2 || y > ph_ - 2) return;
-      const int n = y * pw_ + x;
+    for_each_in_ring(cx, cy, k, pw_, ph_, [&](int n, int, int) {
       if (free_[n] && w_[n] < m) m = w_[n];
-    };
-    if (k == 0) {
-      visit(cx, cy);
-    } else {
-      for (int x = cx - k; x <= cx + k; ++x) {
-        visit(x, cy - k);
-        visit(x, cy + k);
-      }
-      for (int y = cy - k + 1; y <= cy + k - 1; ++y) {
-        visit(cx - k, y);
-        visit(cx + k, y);
-      }
-    }
+    });
     ring_min_.push_back(m);
     if (m <= 1.0f) break;  // weight 1 (or less): no more premium from here on
   }
@@ -354,9 +361,7 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
     int32_t best_node = -1;
     const int k_max = std::max(pw_, ph_);
     for (int k = 0; k <= k_max && static_cast<double>(k) <= best; ++k) {
-      auto visit = [&](int x, int y) {
-        if (x < 1 || y < 1 || x > pw_ - 2 || y > ph_ - 2) return;
-        const int32_t n = y * pw_ + x;
+      for_each_in_ring(tx0, ty0, k, pw_, ph_, [&](int n, int x, int y) {
         if (component_[n] != c) return;
         const double dx = std::abs(x - tx0), dy = std::abs(y - ty0);
         const double hk = kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy);
@@ -364,19 +369,7 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
           best = hk;
           best_node = n;
         }
-      };
-      if (k == 0) {
-        visit(tx0, ty0);
-        continue;
-      }
-      for (int x = tx0 - k; x <= tx0 + k; ++x) {
-        visit(x, ty0 - k);
-        visit(x, ty0 + k);
-      }
-      for (int y = ty0 - k + 1; y <= ty0 + k - 1; ++y) {
-        visit(tx0 - k, y);
-        visit(tx0 + k, y);
-      }
+      });
     }
     t_eff = best_node;
   }
