@@ -171,6 +171,17 @@ TEST(DoorSystem, RealDroneModeTakesOffOnRequestOnceMocapArrives) {
   EXPECT_FALSE(std::filesystem::exists(r.out_dir + "/logs/uav_sim.log")) << "no simulated UAV with --real-drone";
 }
 
+TEST(DoorSystem, RealOperatorDevicesNeedAHumanOperator) {
+  // The real suit and Myo belong to a person: with the simulated supervisor they would fight
+  // over the same topics, so the script refuses before starting anything.
+  const auto r = run_script({"--xsens", "--no-record"}, 30);
+  EXPECT_EQ(r.rc, 2) << r.log;
+  EXPECT_NE(r.log.find("add --operator human"), std::string::npos) << r.log;
+  const auto m = run_script({"--myo", "192.168.1.20", "--emulated-hardware", "--operator", "human", "--no-record"}, 30);
+  EXPECT_EQ(m.rc, 2) << m.log;
+  EXPECT_NE(m.log.find("exclude each other"), std::string::npos) << m.log;
+}
+
 TEST(DoorSystem, RealDroneModeRefusesToTakeOffWithoutMocap) {
   const auto r = run_script({"--real-drone", "127.0.0.1", "--motive", "127.0.0.1", "--no-record"}, 60);
   EXPECT_EQ(r.rc, 2) << r.log;
