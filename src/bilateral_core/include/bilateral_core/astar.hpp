@@ -72,6 +72,7 @@ class AStarPlanner {
   int padded(Cell c) const { return (c.j + 1) * pw_ + (c.i + 1); }
   Cell unpadded(int k) const { return {k % pw_ - 1, k / pw_ - 1}; }
   int ring_premium(int to, int d_start);
+  const std::vector<double>& corner_cut_diag_cost();
   template <bool kUniform, class Open>
   bool search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions, int* best_h_node);
   static constexpr std::size_t kRadixHeapMinNodes = 1u << 16;  // measured: bench_planner
@@ -86,7 +87,6 @@ class AStarPlanner {
   // without corner cutting; precomputed so the inner loop does no sqrt and no extra checks.
   std::vector<double> diag_cost_;
   std::vector<double> cut_diag_cost_;  // the same with corner cutting, built on first use
-  const std::vector<double>& corner_cut_diag_cost();
   std::vector<NodeState> state_;
   struct XY {
     int32_t x, y;
