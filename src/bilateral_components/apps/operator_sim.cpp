@@ -191,8 +191,13 @@ int main(int argc, char** argv) {
       // Help: the simulated supervisor decides; its Myo inputs go out as a real Myo's would.
       const int before = sim->interventions();
       const core::OperatorInputs in = sim->update(t, x_c, x_p, x_c ? sc.map.d_obs(*x_c) : 0.0, level);
-      if (release_t < 0)  // not while the fingers are spread
+      if (!devices) {
         for (core::Pose g : in.gesture_events) set_pose(static_cast<uint8_t>(g));
+      } else if (release_t < 0) {
+        // A Myo streamer reports the pose held now, not events: follow the supervisor's current
+        // pose (after a fingers-spread hold, whatever it decided meanwhile).
+        set_pose(static_cast<uint8_t>(in.pose));
+      }
       if (sim->interventions() > before) LOG_INFO("fist: adjusting r_s from level " << level);
       const int roll = in.roll;
       if (devices) {
