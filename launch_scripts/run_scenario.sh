@@ -2,8 +2,11 @@
 # Runs one scenario with every component as its own process and DDS participant, waits for the
 # outcome, stops everything it started (by PID) on exit or Ctrl-C, and ends with one JSON line:
 #   {"trials":N,"reached":R,"collisions":C,"min_clearance_m":D,"uav_radius_m":0.26,
-#    "help_requests":H,"operator_interventions":I,"mean_time_to_target_s":T}
-# Exit code: 0 when every trial reached its target without collision, 1 otherwise, 2 on usage.
+#    "help_requests":H,"operator_interventions":I,"mean_time_to_target_s":T,"redefined":F,
+#    "blocked":B,"min_gap_m":G,"outcome":"reached","expected":"reached","as_expected":N}
+# (each key in docs/components.md). Exit code: 0 exactly when every trial ended as expected
+# (the scenario's `expect`, or derived from the map) and no trial touched an obstacle; 1
+# otherwise; 2 on a usage or configuration error (reported before anything starts).
 #
 # usage: launch_scripts/run_scenario.sh [options]
 #   --environment NAME   door (default; the thesis's experiment), corridor (environment 1),
@@ -50,7 +53,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/install/bin"
 hardware=sim drone_ip="" motive_host="" xsens=0 xsens_port=9763 myo_host="" myo_port=5000 armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
-usage() { sed -n '2,47p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,51p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -100,38 +103,86 @@ if [ "$hardware" = real ]; then
   [ "$trials" = 1 ] || die "--real-drone flies one trial (the scenario's start and first target)"
 fi
 [ -x "$bin/mission_monitor" ] || die "components not built: run launch_scripts/setup.sh first"
+cfg_dir="$root/config/components"
+export ROS_DOMAIN_ID="$domain"
+# Everything is validated before anything starts, by the components' own loaders (--check:
+# load, validate, exit; no DDS): one line per error naming the file, key and reason, exit 2.
+# The scenario first (through the referee, which also builds the trial plan): when it is
+# wrong, every component would say so again.
+check_failed=0
+check() {  # check NAME ARGS...
+  local msg
+  if ! msg="$("$bin/$1" --check "${@:2}" 2>&1 >/dev/null)"; then
+    echo "${msg:-$1: invalid configuration}" | grep -v '^(see ' | head -3 >&2
+    check_failed=1
+  fi
+}
+monitor_check=(--scenario "$scenario" --trials "$trials" --seed "$seed" --operator "$operator")
+[ -n "$trial_timeout" ] && monitor_check+=(--trial-timeout "$trial_timeout")
+check mission_monitor "${monitor_check[@]}"
+[ "$check_failed" = 0 ] || exit 2
+[ "$hardware" = sim ] && check uav_sim --scenario "$scenario" --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --trials "$trials" --seed "$seed"
+check path_generator --scenario "$scenario" --config "$cfg_dir/path_generator.yaml"
+check setpoint_selector --scenario "$scenario" --config "$cfg_dir/setpoint_selector.yaml"
+check position_controller --config "$cfg_dir/position_controller.yaml"
+check parameter_handler --scenario "$scenario" --config "$cfg_dir/parameter_handler.yaml"
+check task_manager --config "$cfg_dir/task_manager.yaml"
+check feedback_generator --config "$cfg_dir/feedback_generator.yaml"
+[ "$operator" != human ] && check operator_sim --scenario "$scenario" --config "$cfg_dir/operator_sim.yaml" --operator "$operator" --trials "$trials" --seed "$seed"
+[ "$check_failed" = 0 ] || exit 2
 [ -n "$out" ] || out="$root/runs/$env_name-$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$out/logs" || die "cannot create $out"
-export ROS_DOMAIN_ID="$domain"
 unset ROS_DISCOVERY_SERVER
 
 pids=()
+recorder_pid=""
+stop_pid() {  # stop_pid PID GRACE_S: SIGTERM, wait up to GRACE_S, then SIGKILL
+  local pid="$1" grace="$2" i
+  kill -TERM "$pid" 2>/dev/null || { wait "$pid" 2>/dev/null; return 0; }
+  for ((i = 0; i < grace * 10; i++)); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+  kill -KILL "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+}
+# Every component but the recorder, all at once: each reliable writer waits (at most 2 s) for
+# its readers' acknowledgements before it exits, so the grace covers that.
+stop_components() {
+  local pid
+  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null; done
+  for pid in "${pids[@]}"; do stop_pid "$pid" 6; done
+  pids=()
+}
+# The recorder last: nothing is publishing any more, so what it matched is in the file.
+stop_recorder() {
+  [ -n "$recorder_pid" ] || return 0
+  stop_pid "$recorder_pid" 10
+  recorder_pid=""
+}
 cleanup() {
   trap - EXIT INT TERM
-  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null; done
-  for pid in "${pids[@]}"; do
-    for _ in $(seq 1 30); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-    kill -KILL "$pid" 2>/dev/null
-    wait "$pid" 2>/dev/null
-  done
+  stop_components
+  stop_recorder
 }
 trap cleanup EXIT
 trap 'echo "run_scenario: interrupted" >&2; exit 130' INT TERM
 
-# A per-run copy of the simulator's config carries the disturbance intensity.
-uav_cfg="$out/uav_sim.yaml"
-sed "s/^\(  disturbance_intensity:\).*/\1 $disturbance/" "$root/config/components/uav_sim.yaml" > "$uav_cfg"
 
-start() {  # start NAME ARGS...: one component, logs in $out/logs/NAME.log
+mkdir -p "$out/stats"
+start() {  # start NAME ARGS...: one component, logs in $out/logs/NAME.log, exit statistics in $out/stats
   local name="$1"; shift
-  "$bin/$name" --profile "$profile" "$@" > "$out/logs/$name.log" 2>&1 &
+  "$bin/$name" --profile "$profile" --stats "$out/stats/$name.json" "$@" > "$out/logs/$name.log" 2>&1 &
   pids+=("$!")
   echo "$name $!" >> "$out/pids.txt"
 }
 common=(--scenario "$scenario")
 if [ "$record" = 1 ]; then
-  start recorder --out "$out/recording.mcap"
-  sleep 0.5  # let it join before the latched map and first samples appear
+  # Started first and stopped last; SIGINT (a terminal's Ctrl-C) does not reach it, SIGTERM does.
+  "$bin/recorder" --profile "$profile" --stats "$out/stats/recorder.json" --term-only --out "$out/recording.mcap" \
+    > "$out/logs/recorder.log" 2>&1 &
+  recorder_pid=$!
+  echo "recorder $recorder_pid" >> "$out/pids.txt"
+  # Its participant and readers exist once it logs "recording": every later writer matches it.
+  for _ in $(seq 1 100); do grep -q "recording " "$out/logs/recorder.log" 2>/dev/null && break; sleep 0.05; done
+  kill -0 "$recorder_pid" 2>/dev/null || die "the recorder did not start (see $out/logs/recorder.log)"
 fi
 echo "run_scenario: $env_name, $trials trial(s), operator $operator, domain $domain, output $out" >&2
 if [ "$hardware" = emulated ]; then
@@ -157,14 +208,14 @@ elif [ "$hardware" = real ]; then
     die "no /uav/state from optitrack_driver within 10 s (Motive at $motive_host streaming rigid body 1?): not taking off"
   fi
 else
-  start uav_sim "${common[@]}" --config "$uav_cfg" --trials "$trials" --seed "$seed"
+  start uav_sim "${common[@]}" --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --trials "$trials" --seed "$seed"
 fi
-start path_generator "${common[@]}" --config "$root/config/components/path_generator.yaml"
-start setpoint_selector "${common[@]}" --config "$root/config/components/setpoint_selector.yaml"
-start position_controller --config "$root/config/components/position_controller.yaml"
-start parameter_handler "${common[@]}" --config "$root/config/components/parameter_handler.yaml"
-start task_manager --config "$root/config/components/task_manager.yaml"
-start feedback_generator --config "$root/config/components/feedback_generator.yaml"
+start path_generator "${common[@]}" --config "$cfg_dir/path_generator.yaml"
+start setpoint_selector "${common[@]}" --config "$cfg_dir/setpoint_selector.yaml"
+start position_controller --config "$cfg_dir/position_controller.yaml"
+start parameter_handler "${common[@]}" --config "$cfg_dir/parameter_handler.yaml"
+start task_manager --config "$cfg_dir/task_manager.yaml"
+start feedback_generator --config "$cfg_dir/feedback_generator.yaml"
 if [ "$xsens" = 1 ]; then
   start xsens_driver --bind 0.0.0.0 --port "$xsens_port"
 fi
@@ -174,7 +225,7 @@ fi
 if [ "$operator" != human ]; then
   device_args=()
   [ "$hardware" = emulated ] && device_args=(--devices --device-host 127.0.0.1 --mvn-port 9763 --myo-port 5000)
-  start operator_sim "${common[@]}" --config "$root/config/components/operator_sim.yaml" \
+  start operator_sim "${common[@]}" --config "$cfg_dir/operator_sim.yaml" \
     --operator "$operator" --trials "$trials" --seed "$seed" "${device_args[@]}"
 fi
 if [ "$armband" = sim ]; then
@@ -194,9 +245,9 @@ if [ "$gui" = 1 ]; then
     start gui "${common[@]}" --headless --rate 5 --frames-dir "$out/gui" --snapshot "$out/gui_last.png"
   fi
 fi
-monitor_args=("${common[@]}" --trials "$trials" --seed "$seed" --out "$out")
+monitor_args=("${common[@]}" --trials "$trials" --seed "$seed" --operator "$operator" --out "$out")
 [ -n "$trial_timeout" ] && monitor_args+=(--trial-timeout "$trial_timeout")
-"$bin/mission_monitor" --profile "$profile" "${monitor_args[@]}" > "$out/result.json" 2> >(tee "$out/logs/mission_monitor.log" >&2) &
+"$bin/mission_monitor" --profile "$profile" --stats "$out/stats/mission_monitor.json" "${monitor_args[@]}" > "$out/result.json" 2> >(trap "" INT; exec tee "$out/logs/mission_monitor.log" >&2) &
 monitor=$!
 pids+=("$monitor")
 wait "$monitor"
@@ -218,15 +269,16 @@ fi
 for log in "$out"/logs/*.log; do
   if grep -q "error:" "$log"; then echo "run_scenario: errors in $(basename "$log"):" >&2; grep "error:" "$log" | head -3 >&2; fi
 done
+# Everything but the recorder stops first, then the recorder (the order of the recording's
+# completeness: the last TARGET_REACHED is in the file).
+stop_components
+stop_recorder
 if [ "$record" = 1 ]; then
-  # Stop the recorder first so the file gets its summary, then draw Fig. 11/12.
-  for i in "${!pids[@]}"; do
-    if grep -q "^recorder ${pids[$i]}\$" "$out/pids.txt"; then
-      kill -TERM "${pids[$i]}" 2>/dev/null; wait "${pids[$i]}" 2>/dev/null
-    fi
-  done
   "$bin/bilateral_plots" "$out/recording.mcap" --scenario "$scenario" --out "$out" > "$out/plots.json" 2> "$out/logs/plots.log" \
     || echo "run_scenario: plotting failed (see $out/logs/plots.log)" >&2
+  if grep -q '"lost_reliable":[1-9]' "$out/recording.summary.json" 2>/dev/null; then
+    echo "run_scenario: the recording misses samples of reliable topics (see $out/recording.summary.json)" >&2
+  fi
 fi
 [ "$rc" -eq 0 ] || echo "run_scenario: FAILED (details in $out)" >&2
 cat "$out/result.json"

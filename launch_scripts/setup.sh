@@ -24,6 +24,8 @@ PACKAGES=(
   libboost-graph-dev
   # haptic armband firmware (ATmega328P)
   gcc-avr avr-libc simavr libsimavr-dev libelf-dev
+  # Monte Carlo across processes and machines (mpirun -n N monte_carlo ...)
+  libopenmpi-dev openmpi-bin
   # libFuzzer targets of the protocol parsers
   clang libclang-rt-14-dev
 )

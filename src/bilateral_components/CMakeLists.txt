@@ -18,7 +18,8 @@ find_package(bilateral_protocols REQUIRED)
 set(CONFIG_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../../config" CACHE PATH "Root of config/")
 get_filename_component(CONFIG_ROOT "${CONFIG_ROOT}" ABSOLUTE)
 
-add_library(bilateral_app SHARED src/scenario.cpp src/convert.cpp src/component.cpp src/params.cpp src/lockstep.cpp)
+add_library(bilateral_app SHARED src/scenario.cpp src/convert.cpp src/component.cpp src/params.cpp src/lockstep.cpp
+  src/target_analysis.cpp src/trial_referee.cpp src/run_summary.cpp)
 target_include_directories(bilateral_app PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(bilateral_app PUBLIC bilateral_core::bilateral_io bilateral_dds::bilateral_dds)
@@ -32,6 +33,17 @@ foreach(c ${COMPONENTS})
   target_link_libraries(${c} PRIVATE bilateral_app)
   target_compile_options(${c} PRIVATE -Wall -Wextra)
 endforeach()
+# monte_carlo shards its trials over MPI ranks when started by mpirun (Open MPI from Debian).
+option(BILATERAL_WITH_MPI "monte_carlo with MPI (mpirun -n N monte_carlo ...)" ON)
+if(BILATERAL_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(monte_carlo PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(monte_carlo PRIVATE BILATERAL_WITH_MPI)
+  else()
+    message(WARNING "MPI not found: monte_carlo runs on threads only (launch_scripts/setup.sh installs Open MPI)")
+  endif()
+endif()
 # The simulated operator can wear emulated devices (--devices): it speaks their protocols.
 target_link_libraries(operator_sim PRIVATE bilateral_protocols::bilateral_protocols)
 

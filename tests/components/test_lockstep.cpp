@@ -10,25 +10,15 @@ namespace core = bilateral::core;
 
 namespace {
 struct Fixture {
-  app::Scenario sc = app::load_scenario(std::string(CONFIG_DIR) + "/scenarios/door.yaml");
-  app::LockstepConfig cfg;
-  std::unique_ptr<core::WeightGrid> grid;
-  explicit Fixture(const std::string& profile) {
-    const std::string d = std::string(CONFIG_DIR) + "/components/";
-    const auto planner = app::planner_config(bilateral::io::YamlDoc::load(d + "path_generator.yaml"), sc);
-    cfg.weights = planner.weights;
-    cfg.astar = planner.astar;
-    cfg.selector = app::selector_config(bilateral::io::YamlDoc::load(d + "setpoint_selector.yaml")).params;
-    cfg.controller = app::controller_config(bilateral::io::YamlDoc::load(d + "position_controller.yaml")).params;
-    cfg.model = app::sim_config(bilateral::io::YamlDoc::load(d + "uav_sim.yaml"), sc).model;
-    cfg.op = app::operator_config(bilateral::io::YamlDoc::load(d + "operator_sim.yaml"), sc, profile).params;
-    cfg.timeout = sc.trial_timeout_s;
-    grid = std::make_unique<core::WeightGrid>(sc.map, cfg.weights, planner.mode, sc.r_o);
-  }
-  app::TrialResult trial(int k, uint64_t seed) {
-    const app::TrialPlan plan = app::make_trial_plan(sc, 2, seed * 1000003ull + k);
-    return app::run_lockstep_trial(sc, *grid, cfg, plan.start, plan.targets[0], seed * 7919ull + k);
-  }
+  app::Scenario sc;
+  std::unique_ptr<app::LockstepRunner> runner;
+  app::LockstepConfig& cfg;
+  explicit Fixture(const std::string& profile, const std::string& scenario = "door")
+      : sc(app::load_scenario(std::string(CONFIG_DIR) + "/scenarios/" + scenario + ".yaml")),
+        runner(std::make_unique<app::LockstepRunner>(
+            sc, app::load_lockstep_config(sc, std::string(CONFIG_DIR) + "/components", profile))),
+        cfg(runner->config()) {}
+  app::TrialVerdict trial(int k, uint64_t seed) { return runner->run_trial(k, seed); }
 };
 }  // namespace
 
@@ -38,10 +28,10 @@ TEST(Lockstep, AttentiveOperatorFixedSeedStatistics) {
   double worst = 1e9;
   for (int k = 0; k < 60; ++k) {
     const auto r = f.trial(k, 11);
-    reached += r.reached;
-    collisions += r.collisions;
+    reached += r.outcome == app::Outcome::Reached;
+    collisions += r.collided();
     help += r.help_requests;
-    passages += r.passed;
+    passages += app::passed(f.sc, r);
     worst = std::min(worst, r.min_clearance);
     EXPECT_GE(r.help_requests, 1) << "trial " << k << ": the door always needs the operator";
     EXPECT_GE(r.interventions, 2) << "trial " << k;
@@ -58,9 +48,9 @@ TEST(Lockstep, AbsentOperatorStopsAndAsksForHelpRepeatedlyWithoutCollision) {
   f.cfg.timeout = 30;
   for (int k = 0; k < 10; ++k) {
     const auto r = f.trial(k, 5);
-    EXPECT_FALSE(r.reached);
-    EXPECT_FALSE(r.passed);
-    EXPECT_EQ(r.collisions, 0);
+    EXPECT_EQ(r.outcome, app::Outcome::Blocked) << "stopped and asking for help";
+    EXPECT_TRUE(r.as_expected()) << "an absent operator where the door needs help: blocked is expected";
+    EXPECT_FALSE(app::passed(f.sc, r));
     EXPECT_GE(r.min_clearance, 0.5) << "it never comes close to the walls at r_s = 0.62";
     EXPECT_GE(r.help_requests, 5) << "every 3 s after the first request";
     EXPECT_EQ(r.interventions, 0);
@@ -70,7 +60,7 @@ TEST(Lockstep, AbsentOperatorStopsAndAsksForHelpRepeatedlyWithoutCollision) {
 TEST(Lockstep, SameSeedSameOutcome) {
   Fixture f("attentive");
   const auto a = f.trial(3, 99), b = f.trial(3, 99);
-  EXPECT_EQ(a.time_to_target, b.time_to_target);
+  EXPECT_EQ(a.time_to_goal(), b.time_to_goal());
   EXPECT_EQ(a.min_clearance, b.min_clearance);
   EXPECT_EQ(a.help_requests, b.help_requests);
   const auto c = f.trial(3, 100);

@@ -107,6 +107,50 @@ TEST(QuadrotorModel, CollisionWhenCloserThanTheRadius) {
   EXPECT_GT(m.min_clearance(), 0.2);
 }
 
+TEST(QuadrotorModel, AContactIsACrashTheUavStopsAtTheWallAndStaysThere) {
+  // The thesis's door room; full tilt at the wall y = 3 from (1.0, 1.2): without crash physics
+  // the model was at y = 3.9 after 2 s and y = 11.4 after 4 s (through the wall, out of the room).
+  const auto map = core::ObstacleMap::from_segments({{{0.0, 3.0}, {2.15, 3.0}}, {{2.85, 3.0}, {5.0, 3.0}}},
+                                                    core::Bounds{{0, 0}, {5, 6}}, 0.05, true);
+  core::QuadrotorParams qp;
+  core::QuadrotorModel m(qp, 7);
+  m.reset({1.0, 1.2, 1});
+  core::TwistCommand at_wall;
+  at_wall.linear_y = 1;  // for yaw 0 the body's left (+linear.y) is map +y
+  double crash_t = -1;
+  for (int k = 0; k < 800; ++k) {  // 4 s at 200 Hz
+    m.step(at_wall, 0.005, &map);
+    if (m.crashed() && crash_t < 0) crash_t = k * 0.005;
+  }
+  ASSERT_TRUE(m.crashed());
+  EXPECT_GT(crash_t, 0.5);
+  EXPECT_LT(crash_t, 3.0);
+  EXPECT_NEAR(m.state().position.y(), 3.0 - qp.uav_radius, 1e-3) << "stopped where the disc touches the wall";
+  EXPECT_NEAR(m.impact_position().y(), 3.0 - qp.uav_radius, 1e-3);
+  EXPECT_GT(m.impact_speed(), 0.5) << "full tilt: it hits the wall fast";
+  EXPECT_EQ(m.state().velocity.norm(), 0.0);
+  EXPECT_EQ(m.collision_count(), 1);
+  const Eigen::Vector3d held = m.state().position;
+  core::TwistCommand away;
+  away.linear_y = -1;
+  for (int k = 0; k < 400; ++k) m.step(away, 0.005, &map);
+  EXPECT_EQ(m.state().position, held) << "motors off: no command moves a crashed UAV";
+  m.reset({1.0, 1.2, 1});
+  EXPECT_FALSE(m.crashed()) << "until the trial is reset";
+  m.step(away, 0.005, &map);
+  EXPECT_FALSE(m.crashed());
+}
+
+TEST(QuadrotorModel, AStartInsideAWallIsACrashAtOnce) {
+  const auto map = core::ObstacleMap::from_segments({{{0.0, 3.0}, {5.0, 3.0}}}, core::Bounds{{0, 0}, {5, 6}}, 0.05, true);
+  core::QuadrotorModel m(core::QuadrotorParams{}, 1);
+  m.reset({2.5, 2.9, 1});  // 0.10 m from the wall: the 0.26 m disc overlaps it
+  m.step({}, 0.005, &map);
+  EXPECT_TRUE(m.crashed());
+  EXPECT_EQ(m.state().position.y(), 2.9);
+  EXPECT_EQ(m.impact_speed(), 0.0);
+}
+
 TEST(QuadrotorModel, ParametersAreValidatedByName) {
   core::QuadrotorParams p;
   p.tau_tilt = -1;

@@ -16,12 +16,14 @@
 namespace bilateral::test {
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& log_path,
-                           const std::vector<std::string>& extra_env)
-    : log_path_(log_path) {
+                           const std::vector<std::string>& extra_env, bool own_group)
+    : own_group_(own_group), log_path_(log_path) {
   if (argv.empty()) throw std::invalid_argument("ChildProcess: empty argv");
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
+  if (pid_ > 0 && own_group) setpgid(pid_, pid_);  // also here: no race with interrupt_group()
   if (pid_ == 0) {
+    if (own_group) setpgid(0, 0);
     if (!log_path.empty()) {
       const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       if (fd >= 0) {
@@ -73,6 +75,11 @@ int ChildProcess::stop(double grace_s) {
     rc = wait(5.0);
   }
   return rc;
+}
+
+void ChildProcess::interrupt_group() {
+  if (!own_group_) throw std::logic_error("interrupt_group needs a child started with own_group");
+  if (!reaped_) kill(-pid_, SIGINT);
 }
 
 std::string ChildProcess::log() const {

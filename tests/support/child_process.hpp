@@ -9,8 +9,10 @@ namespace bilateral::test {
 class ChildProcess {
  public:
   /// Starts argv[0] with the given arguments; stdout/stderr go to log_path ("" = inherit).
+  /// own_group: the child leads a process group of its own (as a terminal's foreground job), so
+  /// interrupt_group() reaches it and every process it starts, as Ctrl-C would.
   ChildProcess(const std::vector<std::string>& argv, const std::string& log_path = "",
-               const std::vector<std::string>& extra_env = {});
+               const std::vector<std::string>& extra_env = {}, bool own_group = false);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -22,8 +24,11 @@ class ChildProcess {
   /// SIGTERM, wait up to grace_s, then SIGKILL. Returns the exit status as wait() does.
   int stop(double grace_s = 3.0);
   std::string log() const;
+  /// SIGINT to the child's process group (needs own_group): what Ctrl-C in a terminal does.
+  void interrupt_group();
 
  private:
+  bool own_group_ = false;
   int pid_ = -1;
   int status_ = -1;
   bool reaped_ = false;

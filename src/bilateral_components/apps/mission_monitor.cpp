@@ -1,7 +1,10 @@
-// mission_monitor: the experiment's referee. Watches the contract topics, judges each trial
-// (target reached, collisions, closest approach, help requests, operator interventions, time
-// to target), prints progress, writes trials.csv and summary.json to --out, prints one JSON
-// line and exits 0 only when every trial reached its target without a collision.
+// mission_monitor: the experiment's referee. Watches the contract topics and judges each trial
+// with the TrialReferee (the same class the Monte Carlo runner uses): the verdict is measured
+// from every state sample against the map and from uav_sim's reliable crash reports, and
+// compared with what the trial should end as (the scenario's `expect`, or derived from the map
+// for random trials; an absent operator implies `blocked` where the target needs help).
+// Prints progress, writes trials.csv and summary.json to --out, prints one JSON line, and exits
+// 0 exactly when every trial ended as expected and no trial had a contact. A crash ends the run.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,8 +14,11 @@
 
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
+#include "bilateral_app/run_summary.hpp"
 #include "bilateral_app/scenario.hpp"
+#include "bilateral_app/trial_referee.hpp"
 #include "bilateral_dds/pubsub.hpp"
+#include "bilateral_io/config_error.hpp"
 
 namespace bd = bilateral::dds;
 namespace core = bilateral::core;
@@ -20,64 +26,69 @@ namespace app = bilateral::app;
 namespace WC = bilateral_msgs::msg::Warning_Constants;
 namespace GC = bilateral_msgs::msg::Gesture_Constants;
 
-namespace {
-struct Trial {
-  core::Vec2 start{0, 0}, target{0, 0};
-  double t_start = -1, t_end = -1;
-  bool reached = false;
-  int help = 0, interventions = 0, collisions = 0;
-  double min_clearance = std::numeric_limits<double>::infinity();
-};
-}  // namespace
-
 int main(int argc, char** argv) {
   bd::NodeOptions opts;
   opts.name = "mission_monitor";
-  std::string scenario_file = app::default_scenario(), out_dir;
+  std::string scenario_file = app::default_scenario(), out_dir, profile = "attentive";
   int trials = 1, seed = 1;
-  double timeout = -1, reach_tolerance = 0.15, start_timeout = 20;
-  bool expect_blocked = false;
+  double timeout = -1, start_timeout = 20;
   bd::ArgParser p("mission_monitor",
-                  "Judges the trials of a run from the topics and prints one JSON line:\n"
-                  "{\"trials\":N,\"reached\":R,\"collisions\":C,\"min_clearance_m\":D,\"uav_radius_m\":0.26,\n"
-                  " \"help_requests\":H,\"operator_interventions\":I,\"mean_time_to_target_s\":T}");
+                  "Judges the trials of a run from the topics and the map, and prints one JSON line\n"
+                  "(keys in docs/components.md). Exit 0 when every trial ended as expected without contact.");
   p.option("--scenario", "FILE", "scenario (default " + scenario_file + ")", &scenario_file);
   p.option("--trials", "N", "number of trials (default 1)", &trials);
   p.option("--seed", "N", "seed of the trial plan (default 1)", &seed);
+  p.option("--operator", "PROFILE", "attentive (default), slow, absent or human: absent expects 'blocked' where "
+                                    "a target needs help", &profile);
   p.option("--out", "DIR", "write trials.csv and summary.json here", &out_dir);
   p.option("--trial-timeout", "SECONDS", "per-trial limit (default: the scenario's trial_timeout_s)", &timeout);
   p.option("--start-timeout", "SECONDS", "limit for the first target to appear (default 20)", &start_timeout);
-  p.option("--reach-tolerance", "METRES", "distance that counts as reached (default 0.15)", &reach_tolerance);
-  p.flag("--expect-blocked", "an absent operator: success = no collision and repeated help requests at timeout",
-         &expect_blocked);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("mission_monitor", [&] {
+    if (profile != "attentive" && profile != "slow" && profile != "absent" && profile != "human") {
+      throw bilateral::io::ConfigError("--operator", "", "'" + profile + "' is not attentive, slow, absent or human");
+    }
+    if (trials < 1) throw bilateral::io::ConfigError("--trials", "", "must be at least 1");
+    if (timeout != -1 && !(timeout > 0)) throw bilateral::io::ConfigError("--trial-timeout", "", "must be positive");
     const app::Scenario sc = app::load_scenario(scenario_file);
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
-    if (timeout <= 0) timeout = sc.trial_timeout_s;
-    std::vector<Trial> ts(plan.targets.size());
-    for (std::size_t k = 0; k < ts.size(); ++k) ts[k].target = plan.targets[k];
+    const bool absent = profile == "absent";
+    app::TargetAnalyser analyser(sc);
+    app::TrialReferee referee(sc, app::RefereeParams::from(sc, timeout));
+    std::vector<app::TrialVerdict> verdicts(plan.targets.size());
+    for (std::size_t k = 0; k < verdicts.size(); ++k) verdicts[k].target = plan.targets[k];
 
     bd::Node node(opts);
     std::mutex m;
-    int current = -1;  // trial in progress
+    int current = -1;  // trial in progress (or last begun)
+    int judged = -1;   // last trial whose verdict was stored
+    int selector_reached = 0;  // TARGET_REACHED warnings (the executor's own end of a trial)
+    int settle_from = 0;       // ... their count when the current trial began
     std::optional<core::Vec2> x_c;
     double r_s = sc.r_o;
-    bool in_contact = false;
-    int selector_reached = 0;
     const double t0 = app::mono_now();
 
     bd::Subscriber<geometry_msgs::msg::PointStamped> target_sub(
         node, "/uav/target", bd::QosClass::Latched, [&](const geometry_msgs::msg::PointStamped& tp) {
           std::lock_guard<std::mutex> lock(m);
           const core::Vec2 t = app::vec2(tp.point());
-          for (std::size_t k = 0; k < ts.size(); ++k) {
-            if (static_cast<int>(k) > current && (t - ts[k].target).norm() < 0.05) {
+          for (std::size_t k = 0; k < verdicts.size(); ++k) {
+            if (static_cast<int>(k) > current && (t - verdicts[k].target).norm() < 0.05) {
+              if (referee.active()) {  // the operator moved on before this trial ended
+                referee.abort(app::mono_now());
+                verdicts[current] = referee.verdict();
+                judged = current;
+              }
               current = static_cast<int>(k);
-              ts[k].t_start = app::mono_now();
-              ts[k].start = x_c.value_or(plan.start.head<2>());
-              std::fprintf(stderr, "[mission_monitor] trial %zu/%zu: target (%.2f, %.2f)\n", k + 1, ts.size(), t.x(), t.y());
+              const core::Vec2 start = x_c.value_or(plan.start.head<2>());
+              const app::TargetAnalysis a = analyser.analyse(start, t);
+              const app::Outcome expected = app::expected_outcome(sc, trials <= 1, a, absent, analyser);
+              referee.begin(app::mono_now(), start, t, a, expected);
+              settle_from = selector_reached;
+              std::fprintf(stderr, "[mission_monitor] trial %zu/%zu: target (%.2f, %.2f), expected %s%s\n", k + 1,
+                           verdicts.size(), t.x(), t.y(), app::to_string(expected),
+                           a.reachable ? "" : " (unreachable: redefined by the map)");
               break;
             }
           }
@@ -86,102 +97,103 @@ int main(int argc, char** argv) {
         node, "/uav/state", bd::QosClass::StateStream, [&](const nav_msgs::msg::Odometry& o) {
           std::lock_guard<std::mutex> lock(m);
           x_c = app::vec2(o.pose().pose().position());
-          if (current < 0) return;
-          Trial& tr = ts[current];
-          const double d = sc.map.d_obs(*x_c);
-          tr.min_clearance = std::min(tr.min_clearance, d);
-          const bool contact = d < sc.uav_radius;
-          if (contact && !in_contact) ++tr.collisions;  // independent of uav_sim's own report
-          in_contact = contact;
-          if (!tr.reached && tr.t_end < 0 && (*x_c - tr.target).norm() < reach_tolerance) {
-            tr.reached = true;
-            tr.t_end = app::mono_now();
-            std::fprintf(stderr, "[mission_monitor] trial %d reached in %.1f s\n", current + 1, tr.t_end - tr.t_start);
-          }
+          const auto& v = o.twist().twist().linear();
+          referee.on_state(app::mono_now(), *x_c, std::hypot(v.x(), v.y()));
         });
     bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(
         node, "/uav/warning", bd::QosClass::Event, [&](const bilateral_msgs::msg::Warning& w) {
           std::lock_guard<std::mutex> lock(m);
-          if (w.code() == WC::TARGET_REACHED) ++selector_reached;
-          if (current < 0) return;
-          if (w.code() == WC::HELP_REQUESTED_BLOCKED && w.active()) ++ts[current].help;
+          if (w.code() == WC::HELP_REQUESTED_BLOCKED) referee.on_help(app::mono_now(), w.active());
+          if (w.code() == WC::TARGET_REACHED && w.active()) ++selector_reached;
+          if (w.code() == WC::COLLISION && w.active()) {
+            double speed = 0;
+            const auto at = w.text().find(" at ");
+            if (at != std::string::npos) speed = std::strtod(w.text().c_str() + at + 4, nullptr);
+            referee.on_collision_report(app::mono_now(), app::vec2(w.position()), speed);
+          }
         });
     bd::Subscriber<bilateral_msgs::msg::Gesture> gesture_sub(
         node, "/operator/gesture", bd::QosClass::EventKeepAll, [&](const bilateral_msgs::msg::Gesture& g) {
           std::lock_guard<std::mutex> lock(m);
-          if (current >= 0 && g.gesture() == GC::FIST) ++ts[current].interventions;
+          if (referee.active() && g.gesture() == GC::FIST) referee.on_intervention();
         });
     bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(
-        node, "/uav/safety_distance", bd::QosClass::Latched,
-        [&](const bilateral_msgs::msg::SafetyDistance& s) {
+        node, "/uav/safety_distance", bd::QosClass::Latched, [&](const bilateral_msgs::msg::SafetyDistance& s) {
           std::lock_guard<std::mutex> lock(m);
           r_s = s.r_s();
+          referee.on_r_s(r_s);
         });
 
-    bool failed = false;
+    bool no_start = false, interrupted = false;
     double last_progress = 0;
-    while (!bd::wait_for_shutdown(std::chrono::milliseconds(50))) {
+    double settle_until = -1;
+    while (true) {
+      const bool stop = bd::wait_for_shutdown(std::chrono::milliseconds(20));
       std::lock_guard<std::mutex> lock(m);
       const double t = app::mono_now();
-      if (current < 0) {
-        if (t - t0 > start_timeout) {
-          std::fprintf(stderr, "[mission_monitor] no target within %.0f s: are the components running?\n", start_timeout);
-          failed = true;
+      if (stop) {
+        interrupted = true;
+        referee.abort(t);
+      }
+      referee.tick(t);
+      if (current >= 0 && current > judged && referee.finished()) {
+        verdicts[current] = referee.verdict();
+        judged = current;
+        const auto& v = verdicts[current];
+        std::fprintf(stderr, "[mission_monitor] trial %d: %s after %.1f s (expected %s)\n", current + 1,
+                     app::to_string(v.outcome), v.time_to_goal(), app::to_string(v.expected));
+        if (v.collided()) {
+          std::fprintf(stderr, "[mission_monitor] crash: the run ends here\n");
+          break;
+        }
+        if (current + 1 == static_cast<int>(verdicts.size())) {
+          // The verdict is ours; the run still ends after the executor's own end-of-trial
+          // event (its target tolerance is tighter than the reach tolerance), so the recording
+          // holds it. Bounded: 3 s.
+          if (v.outcome == app::Outcome::Reached || v.outcome == app::Outcome::Redefined) {
+            settle_until = t + 3.0;
+          } else {
+            break;
+          }
+        }
+      }
+      if (settle_until > 0) {
+        if (selector_reached > settle_from) break;
+        if (t > settle_until) {
+          std::fprintf(stderr, "[mission_monitor] no TARGET_REACHED from the executor within 3 s of the arrival\n");
           break;
         }
         continue;
       }
-      Trial& tr = ts[current];
-      if (tr.t_end < 0 && t - tr.t_start > timeout) {
-        tr.t_end = t;
-        std::fprintf(stderr, "[mission_monitor] trial %d: not reached after %.0f s\n", current + 1, timeout);
-        failed = true;
-        break;
+      if (stop) break;
+      if (current < 0) {
+        if (t - t0 > start_timeout) {
+          std::fprintf(stderr, "[mission_monitor] no target within %.0f s: are the components running?\n", start_timeout);
+          no_start = true;
+          break;
+        }
+        continue;
       }
-      if (t - last_progress >= 1.0 && x_c) {
+      if (referee.active() && t - last_progress >= 1.0 && x_c) {
         last_progress = t;
         std::fprintf(stderr, "[mission_monitor] trial %d/%zu t=%5.1f s x_c=(%.2f, %.2f) d_obs=%.2f r_s=%.3f help=%d\n",
-                     current + 1, ts.size(), t - tr.t_start, x_c->x(), x_c->y(), sc.map.d_obs(*x_c), r_s, tr.help);
+                     current + 1, verdicts.size(), t - referee.verdict().t_start, x_c->x(), x_c->y(),
+                     sc.map.d_obs(*x_c), r_s, referee.verdict().help_requests);
       }
-      if (tr.reached && current + 1 == static_cast<int>(ts.size())) break;
     }
 
     std::lock_guard<std::mutex> lock(m);
-    int reached = 0, collisions = 0, help = 0, interventions = 0;
-    double min_clear = std::numeric_limits<double>::infinity(), time_sum = 0;
-    for (const auto& tr : ts) {
-      reached += tr.reached;
-      collisions += tr.collisions;
-      help += tr.help;
-      interventions += tr.interventions;
-      min_clear = std::min(min_clear, tr.min_clearance);
-      if (tr.reached) time_sum += tr.t_end - tr.t_start;
-    }
-    char json[512];
-    std::snprintf(json, sizeof json,
-                  "{\"trials\":%zu,\"reached\":%d,\"collisions\":%d,\"min_clearance_m\":%.3f,\"uav_radius_m\":%.2f,"
-                  "\"help_requests\":%d,\"operator_interventions\":%d,\"mean_time_to_target_s\":%.2f}",
-                  ts.size(), reached, collisions, std::isfinite(min_clear) ? min_clear : -1.0, sc.uav_radius, help,
-                  interventions, reached ? time_sum / reached : 0.0);
+    const app::RunSummary s = app::summarise(verdicts);
+    const std::string json = app::summary_json(s, sc.uav_radius);
     if (!out_dir.empty()) {
       std::filesystem::create_directories(out_dir);
       std::ofstream csv(out_dir + "/trials.csv");
-      csv << "trial,start_x,start_y,target_x,target_y,reached,time_to_target_s,help_requests,operator_interventions,"
-             "collisions,min_clearance_m\n";
-      for (std::size_t k = 0; k < ts.size(); ++k) {
-        const auto& tr = ts[k];
-        char row[256];
-        std::snprintf(row, sizeof row, "%zu,%.3f,%.3f,%.3f,%.3f,%d,%.2f,%d,%d,%d,%.3f\n", k + 1, tr.start.x(),
-                      tr.start.y(), tr.target.x(), tr.target.y(), tr.reached ? 1 : 0,
-                      tr.reached ? tr.t_end - tr.t_start : -1.0, tr.help, tr.interventions, tr.collisions,
-                      std::isfinite(tr.min_clearance) ? tr.min_clearance : -1.0);
-        csv << row;
-      }
+      app::write_trials_csv(csv, verdicts, sc.uav_radius);
       std::ofstream(out_dir + "/summary.json") << json << "\n";
     }
-    std::printf("%s\n", json);
+    std::printf("%s\n", json.c_str());
     std::fflush(stdout);
-    if (expect_blocked) return (collisions == 0 && reached == 0 && help >= 2) ? 0 : 1;
-    return (!failed && collisions == 0 && reached == static_cast<int>(ts.size())) ? 0 : 1;
+    if (no_start || interrupted) return 1;
+    return s.success() ? 0 : 1;
   });
 }

@@ -1,97 +1,148 @@
-// monte_carlo: many trials of a scenario in lockstep simulated time with the same core classes
-// and the same parameter files as the DDS components, far faster than real time. Reports the
-// launch scripts' JSON line plus passages and help requests per trial; --sweep repeats it over
-// disturbance intensities and reports the collision rate and deepest r_s-band incursion of each.
+// monte_carlo: many trials of a scenario in lockstep simulated time with the same core classes,
+// the same parameter files and the same referee as the DDS components, far faster than real
+// time. Reports the launch scripts' JSON line plus the crash rate with its 95 % Wilson
+// interval, passages and help requests per trial; --sweep repeats it over disturbance
+// intensities. Runs on every core (--threads) and, started by mpirun, shards the trials over
+// the ranks and prints one merged table. Every trial is seeded by (seed, trial index) only, so
+// the table is the same for any number of threads or ranks.
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/lockstep.hpp"
 #include "bilateral_app/params.hpp"
+#include "bilateral_app/run_summary.hpp"
+
+#ifdef BILATERAL_WITH_MPI
+#include <mpi.h>
+#endif
 
 namespace bd = bilateral::dds;
 namespace core = bilateral::core;
 namespace app = bilateral::app;
 
 namespace {
-struct Summary {
-  int trials = 0, reached = 0, collisions = 0, collided_trials = 0, passages = 0, help = 0, interventions = 0;
-  double min_clearance = 1e9, max_incursion = 0, time_sum = 0;
-};
+// A verdict as numbers, so ranks can merge theirs with one reduction (each trial has one owner;
+// the others contribute zeros).
+constexpr int kFields = 20;
+void pack(const app::TrialVerdict& v, double* f) {
+  const double vals[kFields] = {1.0, static_cast<double>(v.outcome), static_cast<double>(v.expected), v.start.x(),
+                                v.start.y(), v.target.x(), v.target.y(), v.goal.x(), v.goal.y(), v.end.x(), v.end.y(),
+                                v.t_start, v.t_end, static_cast<double>(v.help_requests),
+                                static_cast<double>(v.interventions), v.crash_reported ? 1.0 : 0.0, v.impact_speed,
+                                v.min_clearance, v.max_incursion, 0.0};
+  std::copy(vals, vals + kFields, f);
+}
+app::TrialVerdict unpack(const double* f) {
+  app::TrialVerdict v;
+  v.outcome = static_cast<app::Outcome>(static_cast<int>(f[1]));
+  v.expected = static_cast<app::Outcome>(static_cast<int>(f[2]));
+  v.start = {f[3], f[4]};
+  v.target = {f[5], f[6]};
+  v.goal = {f[7], f[8]};
+  v.end = {f[9], f[10]};
+  v.t_start = f[11];
+  v.t_end = f[12];
+  v.help_requests = static_cast<int>(f[13]);
+  v.interventions = static_cast<int>(f[14]);
+  v.crash_reported = f[15] != 0;
+  v.impact_speed = f[16];
+  v.min_clearance = f[17];
+  v.max_incursion = f[18];
+  return v;
+}
 
-Summary run(const app::Scenario& sc, const core::WeightGrid& grid, const app::LockstepConfig& cfg, int trials,
-            uint64_t seed, std::ofstream* csv, double intensity) {
-  Summary s;
-  for (int k = 0; k < trials; ++k) {
-    // Each trial: a random start/target pair on opposite sides, alternating direction.
-    const app::TrialPlan plan = app::make_trial_plan(sc, 2, seed * 1000003ull + static_cast<uint64_t>(k));
-    Eigen::Vector3d start = plan.start;
-    core::Vec2 target = plan.targets[0];
-    if (k % 2 == 1) {
-      start.head<2>() = plan.targets[0];
-      target = plan.targets[1];
-    }
-    const app::TrialResult r = app::run_lockstep_trial(sc, grid, cfg, start, target, seed * 7919ull + k);
-    ++s.trials;
-    s.reached += r.reached;
-    s.collisions += r.collisions;
-    s.collided_trials += r.collisions > 0;
-    s.passages += r.passed;
-    s.help += r.help_requests;
-    s.interventions += r.interventions;
-    s.min_clearance = std::min(s.min_clearance, r.min_clearance);
-    s.max_incursion = std::max(s.max_incursion, r.max_incursion);
-    if (r.reached) s.time_sum += r.time_to_target;
-    if (csv) {
-      *csv << intensity << ',' << k + 1 << ',' << start.x() << ',' << start.y() << ',' << target.x() << ',' << target.y()
-           << ',' << r.reached << ',' << r.passed << ',' << r.time_to_target << ',' << r.collisions << ','
-           << r.help_requests << ',' << r.interventions << ',' << r.min_clearance << ',' << r.max_incursion << '\n';
-    }
+// Trials k = rank, rank + ranks, ... of this process, on `threads` threads; verdicts by index.
+std::vector<double> run_shard(const app::Scenario& sc, const app::LockstepConfig& cfg, int trials, uint64_t seed,
+                              int rank, int ranks, int threads) {
+  std::vector<double> packed(static_cast<std::size_t>(trials) * kFields, 0.0);
+  std::atomic<int> next{rank};
+  std::vector<std::thread> pool;
+  std::exception_ptr failure;
+  std::mutex failure_m;
+  for (int w = 0; w < threads; ++w) {
+    pool.emplace_back([&] {
+      try {
+        app::LockstepRunner runner(sc, cfg);
+        for (int k = next.fetch_add(ranks); k < trials; k = next.fetch_add(ranks)) {
+          pack(runner.run_trial(k, seed), &packed[static_cast<std::size_t>(k) * kFields]);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_m);
+        failure = std::current_exception();
+      }
+    });
   }
-  return s;
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return packed;
+}
+
+int env_int(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::atoi(v) : fallback;
 }
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string scenario_file = app::default_scenario(), config_dir, profile = "attentive", sweep, csv_path;
-  int trials = 1000, seed = 1;
-  double intensity = -1, timeout = -1;
+  std::string intensity;
+  int trials = 1000, seed = 1, threads = 0;
+  double timeout = -1;
   bd::ArgParser p("monte_carlo",
-                  "Lockstep Monte Carlo runner (no DDS): N random trials of a scenario with the core classes\n"
-                  "and the parameter files of the components. Ends with one JSON line.");
-  p.option("--scenario", "FILE", "scenario (default " + scenario_file + ")", &scenario_file);
+                  "Lockstep Monte Carlo runner (no DDS): N random trials of a scenario with the core classes,\n"
+                  "the parameter files and the referee of the components. One JSON line per intensity.\n"
+                  "Under mpirun the trials are sharded over the ranks; rank 0 prints the merged table.");
+  p.option("--scenario", "FILE", "any scenario file with trial_regions (default " + scenario_file + ")", &scenario_file);
   p.option("--config-dir", "DIR", "component parameter files (default: the installed config/components)", &config_dir);
   p.option("--trials", "N", "number of trials (default 1000)", &trials);
   p.option("--seed", "N", "seed (default 1)", &seed);
   p.option("--operator", "PROFILE", "attentive (default), slow or absent", &profile);
   p.option("--intensity", "X", "disturbance intensity (default: uav_sim.yaml's)", &intensity);
+  p.option("--disturbance", "X", "the same as --intensity (the launch scripts' name)", &intensity);
   p.option("--timeout", "SECONDS", "per-trial limit in simulated time (default: the scenario's)", &timeout);
   p.option("--sweep", "X,Y,...", "run once per disturbance intensity, e.g. 0,0.5,1,2,4", &sweep);
+  p.option("--threads", "N", "worker threads per process (default 0: every core, shared by the ranks of a host)",
+           &threads);
   p.option("--csv", "FILE", "per-trial table", &csv_path);
-  bool trace = false;
-  p.flag("--trace", "print the events and the state once per simulated second of every trial", &trace);
+  bool trace = false, hold = false;
+  p.flag("--hold", "every trial lasts its whole timeout: after arriving the UAV must hold its goal (a later contact "
+                   "still counts)", &hold);
+  p.flag("--trace", "print the events and the state once per simulated second of every trial (use --threads 1)", &trace);
   p.parse(argc, argv);
-  return app::run_component("monte_carlo", [&] {
+
+  int rank = 0, ranks = 1;
+#ifdef BILATERAL_WITH_MPI
+  // Only under an MPI launcher: a plain start needs no MPI runtime at all.
+  const bool mpi = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+  if (mpi) {
+    MPI_Init(&argc, &argv);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  }
+#endif
+  const int rc = app::run_component("monte_carlo", [&] {
     if (trials < 1) throw bilateral::io::ConfigError("--trials", "", "must be at least 1");
+    if (threads < 0 || threads > 1024) throw bilateral::io::ConfigError("--threads", "", "must be in 0..1024");
+    if (threads == 0) {
+      const int local = env_int("OMPI_COMM_WORLD_LOCAL_SIZE", 1);
+      threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / std::max(1, local));
+    }
     const app::Scenario sc = app::load_scenario(scenario_file);
-    auto cfg_file = [&](const std::string& c) {
-      return config_dir.empty() ? app::default_config(c) : config_dir + "/" + c + ".yaml";
-    };
-    const app::PlannerConfig planner = app::planner_config(bilateral::io::YamlDoc::load(cfg_file("path_generator")), sc);
-    app::LockstepConfig cfg;
-    cfg.weights = planner.weights;
-    cfg.astar = planner.astar;
-    cfg.selector = app::selector_config(bilateral::io::YamlDoc::load(cfg_file("setpoint_selector"))).params;
-    cfg.controller = app::controller_config(bilateral::io::YamlDoc::load(cfg_file("position_controller"))).params;
-    cfg.model = app::sim_config(bilateral::io::YamlDoc::load(cfg_file("uav_sim")), sc).model;
-    cfg.op = app::operator_config(bilateral::io::YamlDoc::load(cfg_file("operator_sim")), sc, profile).params;
-    cfg.timeout = timeout > 0 ? timeout : sc.trial_timeout_s;
-    if (intensity >= 0) cfg.model.disturbance_intensity = intensity;
+    if (sc.regions.size() != 2) throw bilateral::io::ConfigError(sc.file, "trial_regions", "needed by monte_carlo");
+    app::LockstepConfig cfg = app::load_lockstep_config(sc, config_dir, profile);
+    if (timeout != -1 && !(timeout > 0)) throw bilateral::io::ConfigError("--timeout", "", "must be positive");
+    if (timeout > 0) cfg.timeout = timeout;
+    cfg.run_to_timeout = hold;
+    if (!intensity.empty()) cfg.model.disturbance_intensity = app::parse_disturbance(intensity);
     if (trace) cfg.trace = &std::cerr;
-    const core::WeightGrid grid(sc.map, cfg.weights, planner.mode, sc.r_o);
 
     std::vector<double> intensities;
     if (sweep.empty()) {
@@ -99,40 +150,69 @@ int main(int argc, char** argv) {
     } else {
       std::stringstream ss(sweep);
       std::string item;
-      while (std::getline(ss, item, ',')) {
-        char* end = nullptr;
-        const double v = std::strtod(item.c_str(), &end);
-        if (end == item.c_str() || *end != '\0' || v < 0) throw bilateral::io::ConfigError("--sweep", "", "bad intensity '" + item + "'");
-        intensities.push_back(v);
-      }
+      while (std::getline(ss, item, ',')) intensities.push_back(app::parse_disturbance(item));
     }
     std::ofstream csv;
-    if (!csv_path.empty()) {
+    if (!csv_path.empty() && rank == 0) {
       csv.open(csv_path);
-      csv << "intensity,trial,start_x,start_y,target_x,target_y,reached,passed,time_to_target_s,collisions,"
-             "help_requests,operator_interventions,min_clearance_m,max_incursion_m\n";
+      if (!csv) throw bilateral::io::ConfigError("--csv", "", "cannot write '" + csv_path + "'");
+      csv << "intensity,";
+      std::ostringstream header;
+      app::write_trials_csv(header, {}, sc.uav_radius);
+      csv << header.str();
     }
-    int rc = 0;
+    int result = 0;
     for (double x : intensities) {
       cfg.model.disturbance_intensity = x;
       const auto t0 = std::chrono::steady_clock::now();
-      const Summary s = run(sc, grid, cfg, trials, static_cast<uint64_t>(seed), csv_path.empty() ? nullptr : &csv, x);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::printf(
-          "{\"trials\":%d,\"reached\":%d,\"collisions\":%d,\"min_clearance_m\":%.3f,\"uav_radius_m\":%.2f,"
-          "\"help_requests\":%d,\"operator_interventions\":%d,\"mean_time_to_target_s\":%.2f,"
-          "\"intensity\":%.2f,\"collision_free_trials\":%d,\"collision_rate\":%.4f,\"passages\":%d,"
-          "\"help_requests_per_trial\":%.2f,\"max_incursion_m\":%.3f,\"trials_per_s\":%.1f,\"operator\":\"%s\"}\n",
-          s.trials, s.reached, s.collisions, s.min_clearance, sc.uav_radius, s.help, s.interventions,
-          s.reached ? s.time_sum / s.reached : 0.0, x, s.trials - s.collided_trials,
-          static_cast<double>(s.collided_trials) / s.trials, s.passages, static_cast<double>(s.help) / s.trials,
-          s.max_incursion, s.trials / wall, profile.c_str());
-      std::fflush(stdout);
-      if (sweep.empty()) {
-        const bool ok = profile == "absent" ? (s.collisions == 0) : (s.collisions == 0 && s.reached == s.trials);
-        rc = ok ? 0 : 1;
+      std::vector<double> packed = run_shard(sc, cfg, trials, static_cast<uint64_t>(seed), rank, ranks, threads);
+#ifdef BILATERAL_WITH_MPI
+      if (ranks > 1) {
+        std::vector<double> merged(packed.size(), 0.0);
+        MPI_Reduce(packed.data(), merged.data(), static_cast<int>(packed.size()), MPI_DOUBLE, MPI_SUM, 0,
+                   MPI_COMM_WORLD);
+        packed.swap(merged);
       }
+#endif
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (rank != 0) continue;
+      std::vector<app::TrialVerdict> verdicts;
+      int passages = 0;
+      for (int k = 0; k < trials; ++k) {
+        const double* f = &packed[static_cast<std::size_t>(k) * kFields];
+        if (f[0] != 1.0) throw std::runtime_error("trial " + std::to_string(k) + " was run by no rank");
+        verdicts.push_back(unpack(f));
+        passages += app::passed(sc, verdicts.back());
+      }
+      const app::RunSummary s = app::summarise(verdicts);
+      const app::Interval ci = app::wilson_interval(s.collisions, s.trials);
+      char extra[512];
+      std::snprintf(extra, sizeof extra,
+                    ",\"intensity\":%.2f,\"collision_free_trials\":%d,\"collision_rate\":%.4f,"
+                    "\"collision_rate_ci95\":[%.4f,%.4f],\"timed_out\":%d,\"passages\":%d,"
+                    "\"help_requests_per_trial\":%.2f,\"max_incursion_m\":%.3f,\"operator\":\"%s\","
+                    "\"trials_per_s\":%.1f,\"threads\":%d,\"ranks\":%d",
+                    x, s.trials - s.collisions, static_cast<double>(s.collisions) / s.trials, ci.lo, ci.hi, s.timed_out,
+                    passages, static_cast<double>(s.help_requests) / s.trials, s.max_incursion, profile.c_str(),
+                    s.trials / wall, threads, ranks);
+      std::printf("%s\n", app::summary_json(s, sc.uav_radius, extra).c_str());
+      std::fflush(stdout);
+      if (csv.is_open()) {
+        std::ostringstream rows;
+        app::write_trials_csv(rows, verdicts, sc.uav_radius);
+        std::string line;
+        std::istringstream in(rows.str());
+        std::getline(in, line);  // header
+        char lead[32];
+        std::snprintf(lead, sizeof lead, "%.2f,", x);
+        while (std::getline(in, line)) csv << lead << line << "\n";
+      }
+      if (!s.success()) result = 1;
     }
-    return rc;
+    return result;
   });
+#ifdef BILATERAL_WITH_MPI
+  if (ranks > 1 || mpi) MPI_Finalize();
+#endif
+  return rc;
 }

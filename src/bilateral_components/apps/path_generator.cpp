@@ -33,7 +33,6 @@ int main(int argc, char** argv) {
   return app::run_component("path_generator", [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
     const app::PlannerConfig pc = app::planner_config(bilateral::io::YamlDoc::load(config), sc);
-    const core::TravelWeightParams& twp = pc.weights;
     const core::AStarOptions& aopt = pc.astar;
     const core::RsMode mode = pc.mode;
     const double z = pc.flight_height;
@@ -51,7 +50,7 @@ int main(int argc, char** argv) {
     std::unique_ptr<core::WeightGrid> grid;
     std::unique_ptr<core::AStarPlanner> planner;
     auto rebuild = [&] {  // the weight table depends on r_s only in the "influenced" mode
-      grid = std::make_unique<core::WeightGrid>(sc.map, twp, mode, mode == core::RsMode::InfluencedByRs ? r_s : 0.0);
+      grid = std::make_unique<core::WeightGrid>(app::make_weight_grid(sc, pc, r_s));
       planner = std::make_unique<core::AStarPlanner>(*grid);
     };
     rebuild();
@@ -63,10 +62,12 @@ int main(int argc, char** argv) {
       }
       pending = false;
       const core::Vec2 t = *target;
-      if (!sc.map.bounds().contains(t) || sc.map.d_obs(t) <= grid->blocked_radius()) {
-        LOG_WARN("target (" << t.x() << ", " << t.y() << ") rejected: outside the map or inside an obstacle");
+      if (!sc.map.bounds().contains(t) || !grid->clear_enough(sc.map.d_obs(t))) {
+        LOG_WARN("target (" << t.x() << ", " << t.y() << ") rejected: outside the map or closer than the hard clearance "
+                            << sc.hard_clearance << " m to an obstacle");
         warn_pub.publish(app::make_warning(WC::TARGET_REJECTED, WC::SEVERITY_WARNING, true, t, "path_generator",
-                                           "target outside the map or inside an obstacle: ignored, previous path kept"));
+                                           "target outside the map or within the hard clearance of an obstacle: "
+                                           "ignored, previous path kept"));
         return;
       }
       const double t0 = app::mono_now();

@@ -1,6 +1,9 @@
 // uav_sim: the slave robot in simulation. /uav/cmd_vel -> core quadrotor model -> /uav/state
 // at 100 Hz (the model steps at 200 Hz in real time). Hovers when cmd_vel stops arriving, as
-// the AR.Drone does; reports collisions (d_obs < UAV radius) as COLLISION warnings.
+// the AR.Drone does. A contact (d_obs < UAV radius) is a crash: the model stops at the wall
+// with its motors off, uav_sim reports it once as a reliable COLLISION warning (position and
+// speed at impact) and keeps publishing the crashed state until it is restarted.
+#include <cstdio>
 #include <mutex>
 
 #include "bilateral_app/component.hpp"
@@ -22,16 +25,19 @@ int main(int argc, char** argv) {
   opts.name = "uav_sim";
   std::string config = app::default_config("uav_sim"), scenario_file = app::default_scenario();
   int trials = 1, seed = 1;
+  std::string disturbance;
   bd::ArgParser p("uav_sim", "Simulated AR.Drone: /uav/cmd_vel -> /uav/state (100 Hz); collision warnings.");
   p.option("--config", "FILE", "parameters (default " + config + ")", &config);
   p.option("--scenario", "FILE", "scenario: map and start (default " + scenario_file + ")", &scenario_file);
   p.option("--trials", "N", "trial plan the start is taken from (default 1: the scenario's start)", &trials);
   p.option("--seed", "N", "seed of the trial plan and of the disturbances (default 1)", &seed);
+  p.option("--disturbance", "X", "disturbance intensity, overrides model.disturbance_intensity (0..100)", &disturbance);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("uav_sim", [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
-    const app::SimConfig cfg = app::sim_config(bilateral::io::YamlDoc::load(config), sc);
+    app::SimConfig cfg = app::sim_config(bilateral::io::YamlDoc::load(config), sc);
+    if (!disturbance.empty()) cfg.model.disturbance_intensity = app::parse_disturbance(disturbance);
     const core::QuadrotorParams& qp = cfg.model;
     const double state_rate = cfg.state_rate_hz;
     const double physics_rate = cfg.physics_rate_hz;
@@ -56,7 +62,7 @@ int main(int argc, char** argv) {
                         << "', disturbance x" << qp.disturbance_intensity);
     const int substeps = static_cast<int>(std::lround(physics_rate / state_rate));
     const double dt = 1.0 / (state_rate * substeps);
-    int collisions = 0;
+    bool crash_reported = false;
     app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(1e6 / state_rate)), [&] {
       core::TwistCommand c;
       {
@@ -65,12 +71,14 @@ int main(int argc, char** argv) {
       }
       for (int k = 0; k < substeps; ++k) model->step(c, dt, &sc.map);
       state_pub.publish(app::to_odometry(model->state(), app::stamp_now()));
-      if (model->collision_count() > collisions) {
-        collisions = model->collision_count();
-        const core::Vec2 where = model->state().position.head<2>();
-        LOG_ERROR("COLLISION at (" << where.x() << ", " << where.y() << "), d_obs " << sc.map.d_obs(where) << " m");
-        warn_pub.publish(app::make_warning(WC::COLLISION, WC::SEVERITY_ERROR, true, where, "uav_sim",
-                                           "collision: d_obs below the UAV radius"));
+      if (model->crashed() && !crash_reported) {
+        crash_reported = true;
+        const core::Vec2 where = model->impact_position();
+        char text[160];
+        std::snprintf(text, sizeof text, "crash: the UAV touched an obstacle at %.2f m/s; motors off", model->impact_speed());
+        LOG_ERROR("COLLISION at (" << where.x() << ", " << where.y() << ") at " << model->impact_speed()
+                                   << " m/s: crashed, motors off");
+        warn_pub.publish(app::make_warning(WC::COLLISION, WC::SEVERITY_ERROR, true, where, "uav_sim", text));
       }
     });
     return 0;

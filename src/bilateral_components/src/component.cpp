@@ -21,6 +21,8 @@ int run_component(const std::string& name, const std::function<int()>& body) {
   dds::install_shutdown_handlers();
   try {
     return body();
+  } catch (const dds::CheckOnlyDone&) {
+    return 0;  // --check: everything the component reads is valid
   } catch (const io::ConfigError& e) {
     LOG_ERROR("configuration error: " << e.what());
     return 2;

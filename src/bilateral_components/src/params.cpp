@@ -1,5 +1,8 @@
 #include "bilateral_app/params.hpp"
 
+#include <algorithm>
+#include <cstdlib>
+
 #include "bilateral_core/errors.hpp"
 
 namespace bilateral::app {
@@ -25,12 +28,19 @@ PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc) {
   c.astar.chi = doc.get_double("chi", c.astar.chi);
   c.astar.allow_corner_cutting = doc.get_bool("allow_corner_cutting", false);
   c.flight_height = doc.get_double("flight_height", 1.0);
+  c.hard_clearance = sc.hard_clearance;
+  c.astar.redefined_clearance = sc.hold_clearance;
   validated(doc, "", [&] {
     c.mode = core::rs_mode_from_string(doc.get_string("rs_mode", "aware"));
     c.weights.validate();
     c.astar.validate();
   });
   return c;
+}
+
+core::WeightGrid make_weight_grid(const Scenario& sc, const PlannerConfig& c, double r_s) {
+  const double rs = c.mode == core::RsMode::InfluencedByRs ? std::clamp(r_s, sc.r_i, sc.r_o) : 0.0;
+  return core::WeightGrid(sc.map, c.weights, c.mode, rs, false, c.hard_clearance);
 }
 
 SelectorConfig selector_config(const io::YamlDoc& doc) {
@@ -111,6 +121,15 @@ SimConfig sim_config(const io::YamlDoc& doc, const Scenario& sc) {
   if (!(c.cmd_timeout > 0)) doc.fail("cmd_timeout", "must be positive");
   validated(doc, "model.", [&] { q.validate(); });
   return c;
+}
+
+double parse_disturbance(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !(v >= 0 && v <= 100)) {
+    throw io::ConfigError("--disturbance", "", "'" + text + "' is not a disturbance intensity in [0, 100]");
+  }
+  return v;
 }
 
 OperatorConfig operator_config(const io::YamlDoc& doc, const Scenario& sc, const std::string& profile) {

@@ -1,15 +1,36 @@
 #include "bilateral_app/scenario.hpp"
 
+#include <cstdio>
 #include <random>
+#include <stdexcept>
 
 #include "bilateral_io/map_io.hpp"
 
 namespace bilateral::app {
 
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::Reached: return "reached";
+    case Outcome::Redefined: return "redefined";
+    case Outcome::Blocked: return "blocked";
+    case Outcome::Collided: return "collided";
+    case Outcome::TimedOut: return "timed_out";
+    case Outcome::NotRun: return "not_run";
+  }
+  return "?";
+}
+
+Outcome expectable_outcome_from_string(const std::string& s) {
+  if (s == "reached") return Outcome::Reached;
+  if (s == "redefined") return Outcome::Redefined;
+  if (s == "blocked") return Outcome::Blocked;
+  throw std::invalid_argument("'" + s + "' is not one of reached, redefined, blocked");
+}
+
 Scenario load_scenario(const std::string& path) {
   const io::YamlDoc doc = io::YamlDoc::load(path);
   doc.reject_unknown("", {"name", "map", "start", "targets", "safety_distance", "uav_radius", "trial_timeout_s",
-                          "trial_regions"});
+                          "trial_regions", "reach_tolerance", "expect"});
   Scenario s;
   s.file = path;
   s.name = doc.get_string("name", "unnamed");
@@ -22,7 +43,7 @@ Scenario load_scenario(const std::string& path) {
   const YAML::Node targets = doc.at("targets");
   if (!targets || !targets.IsSequence() || targets.size() == 0) doc.fail("targets", "expected a non-empty list of [x, y]");
   for (std::size_t k = 0; k < targets.size(); ++k) s.targets.push_back(doc.vec2(targets[k], "targets[" + std::to_string(k) + "]"));
-  doc.reject_unknown("safety_distance", {"r_i", "r_o", "levels"});
+  doc.reject_unknown("safety_distance", {"r_i", "r_o", "levels", "hard_clearance", "hold_clearance"});
   s.r_i = doc.get_double("safety_distance.r_i", 0.31);
   s.r_o = doc.get_double("safety_distance.r_o", 0.62);
   s.levels = doc.get_int("safety_distance.levels", 12);
@@ -31,12 +52,41 @@ Scenario load_scenario(const std::string& path) {
   if (s.levels < 2 || s.levels > 255) doc.fail("safety_distance.levels", "must be in 2..255");
   s.uav_radius = doc.get_double("uav_radius", 0.26);
   if (!(s.uav_radius > 0 && s.uav_radius < s.r_i)) doc.fail("uav_radius", "must be positive and below r_i");
+  s.hard_clearance = doc.get_double("safety_distance.hard_clearance", s.r_i);
+  if (!(s.hard_clearance >= s.uav_radius && s.hard_clearance <= s.r_i)) {
+    doc.fail("safety_distance.hard_clearance", "must be in [uav_radius, r_i] = [" + std::to_string(s.uav_radius) +
+                                                   ", " + std::to_string(s.r_i) + "] m");
+  }
+  s.hold_clearance = doc.get_double("safety_distance.hold_clearance", s.r_o);
+  if (!(s.hold_clearance >= s.hard_clearance && s.hold_clearance <= 10.0)) {
+    doc.fail("safety_distance.hold_clearance", "must be at least hard_clearance (and at most 10 m)");
+  }
+  s.reach_tolerance = doc.get_double("reach_tolerance", s.reach_tolerance);
+  if (!(s.reach_tolerance > 0 && s.reach_tolerance <= 1.0)) doc.fail("reach_tolerance", "must be in (0, 1] m");
   s.trial_timeout_s = doc.get_double("trial_timeout_s", 60);
   if (!(s.trial_timeout_s > 0)) doc.fail("trial_timeout_s", "must be positive");
-  if (!s.map.bounds().contains(xy)) doc.fail("start", "outside the map bounds");
-  for (std::size_t k = 0; k < s.targets.size(); ++k) {
-    if (!s.map.bounds().contains(s.targets[k])) doc.fail("targets[" + std::to_string(k) + "]", "outside the map bounds");
+  if (doc.has("expect")) {
+    try {
+      s.expect = expectable_outcome_from_string(doc.get_string("expect", "reached"));
+      s.expect_given = true;
+    } catch (const std::invalid_argument& e) {
+      doc.fail("expect", e.what());
+    }
   }
+  // Start and targets: inside the map and at least the hard clearance from every obstacle
+  // (closer, the planner has no node there; touching, the UAV has crashed before it starts).
+  auto check_point = [&](const core::Vec2& p, const std::string& key) {
+    if (!s.map.bounds().contains(p)) doc.fail(key, "outside the map bounds");
+    const double d = s.map.d_obs(p);
+    if (d < s.hard_clearance) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "(%.2f, %.2f) is %.3f m from an obstacle, closer than the hard clearance %.2f m%s",
+                    p.x(), p.y(), d, s.hard_clearance, d < s.uav_radius ? " (the UAV would touch it)" : "");
+      doc.fail(key, buf);
+    }
+  };
+  check_point(xy, "start");
+  for (std::size_t k = 0; k < s.targets.size(); ++k) check_point(s.targets[k], "targets[" + std::to_string(k) + "]");
   const YAML::Node regions = doc.at("trial_regions");
   if (regions) {
     if (!regions.IsSequence() || regions.size() != 2) doc.fail("trial_regions", "expected two regions {min, max}");
@@ -61,11 +111,14 @@ TrialPlan make_trial_plan(const Scenario& s, int trials, uint64_t seed) {
   std::mt19937_64 rng(seed);
   auto draw = [&](const TrialRegion& r) {
     std::uniform_real_distribution<double> ux(r.min.x(), r.max.x()), uy(r.min.y(), r.max.y());
-    for (int attempt = 0; attempt < 1000; ++attempt) {
+    const double clearance = s.trial_point_clearance();
+    for (int attempt = 0; attempt < 10000; ++attempt) {
       const core::Vec2 p(ux(rng), uy(rng));
-      if (s.map.d_obs(p) > s.r_o + 0.1) return p;
+      if (s.map.d_obs(p) >= clearance) return p;
     }
-    throw io::ConfigError(s.file, "trial_regions", "no point with clearance r_o + 0.1 m in a region");
+    throw io::ConfigError(s.file, "trial_regions",
+                          "no point with clearance hard_clearance + reach_tolerance = " + std::to_string(clearance) +
+                              " m in a region");
   };
   const core::Vec2 start = draw(s.regions[0]);
   plan.start = Eigen::Vector3d(start.x(), start.y(), s.start.z());

@@ -13,6 +13,9 @@ constexpr double kSqrt2m1 = 0.41421356237309504880;
 
 void AStarOptions::validate() const {
   if (!(chi > 0.0 && chi <= 1.0)) throw ParameterError("chi", "must be in (0, 1] (an admissible factor)");
+  if (!(redefined_clearance >= 0.0 && redefined_clearance <= 100.0)) {
+    throw ParameterError("redefined_clearance", "must be in [0, 100] m");
+  }
 }
 
 const char* to_string(PlanStatus s) {
@@ -141,13 +144,15 @@ PlanResult AStarPlanner::plan(const Vec2& start, const Vec2& target, const AStar
   const auto s = grid.nearest(start);
   const auto t = grid.nearest(target);
   Cell sc{s.first, s.second};
-  // The UAV may hover closer to a wall than the blocked radius: start from the nearest
-  // traversable node within 3 steps instead.
+  // The UAV may hover closer to a wall than the blocked radius or the hard clearance: start
+  // from the nearest traversable node within reach of that band instead.
   if (!free_[padded(sc)]) {
     double best = std::numeric_limits<double>::infinity();
     Cell found = sc;
-    for (int dj = -3; dj <= 3; ++dj) {
-      for (int di = -3; di <= 3; ++di) {
+    const int reach =
+        std::max(3, static_cast<int>(std::ceil((weights_.hard_clearance() + grid.resolution) / grid.resolution)));
+    for (int dj = -reach; dj <= reach; ++dj) {
+      for (int di = -reach; di <= reach; ++di) {
         const Cell c{sc.i + di, sc.j + dj};
         if (c.i < 0 || c.j < 0 || c.i >= grid.nx || c.j >= grid.ny || !free_[padded(c)]) continue;
         const double d = (grid.point(c.i, c.j) - start).norm();
@@ -357,20 +362,29 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
     // Scan rings around the target outwards (Chebyshev distance k): the octile distance of a
     // node k away is at least k, so once a component node at octile distance h* is found,
     // rings beyond h* cannot hold a better one. O(h*^2) instead of the component's size.
-    double best = kInf;  // octile distance (without chi: same order, no rounding ties)
-    int32_t best_node = -1;
-    const int k_max = std::max(pw_, ph_);
-    for (int k = 0; k <= k_max && static_cast<double>(k) <= best; ++k) {
-      for_each_in_ring(tx0, ty0, k, pw_, ph_, [&](int n, int x, int y) {
-        if (component_[n] != c) return;
-        const double dx = std::abs(x - tx0), dy = std::abs(y - ty0);
-        const double hk = kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy);
-        if (hk < best || (hk == best && n < best_node)) {
-          best = hk;
-          best_node = n;
-        }
-      });
-    }
+    // Candidates first need the redefined clearance (a point the UAV can hold); without any
+    // such node in the component, every component node is a candidate (the thesis's rule).
+    const Grid& g = weights_.grid();
+    auto scan = [&](double min_clearance) {
+      double best = kInf;  // octile distance (without chi: same order, no rounding ties)
+      int32_t best_node = -1;
+      const int k_max = std::max(pw_, ph_);
+      for (int k = 0; k <= k_max && static_cast<double>(k) <= best; ++k) {
+        for_each_in_ring(tx0, ty0, k, pw_, ph_, [&](int n, int x, int y) {
+          if (component_[n] != c) return;
+          if (min_clearance > 0 && weights_.d_obs(g.index(x - 1, y - 1)) < min_clearance) return;
+          const double dx = std::abs(x - tx0), dy = std::abs(y - ty0);
+          const double hk = kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy);
+          if (hk < best || (hk == best && n < best_node)) {
+            best = hk;
+            best_node = n;
+          }
+        });
+      }
+      return best_node;
+    };
+    int32_t best_node = options.redefined_clearance > 0 ? scan(options.redefined_clearance) : -1;
+    if (best_node < 0) best_node = scan(0.0);
     t_eff = best_node;
   }
   int best_h_node = s;

@@ -32,13 +32,21 @@ void QuadrotorModel::reset(const Eigen::Vector3d& position, double yaw) {
   s_.yaw = yaw;
   pitch_ = roll_ = 0.0;
   disturbance_.setZero();
-  collisions_ = 0;
-  in_contact_ = false;
+  crashed_ = false;
+  impact_speed_ = 0.0;
+  impact_position_.setZero();
   min_clearance_ = std::numeric_limits<double>::infinity();
 }
 
 void QuadrotorModel::step(const TwistCommand& cmd, double dt, const ObstacleMap* map) {
   require_positive("dt", dt);
+  if (crashed_) return;  // motors off until reset()
+  const Vec2 before = s_.position.head<2>();
+  if (map && map->d_obs(before) < p_.uav_radius) {  // reset into contact (e.g. a start in a wall)
+    min_clearance_ = std::min(min_clearance_, map->d_obs(before));
+    crash(before, 0.0);
+    return;
+  }
   auto clamp1 = [](double v) { return std::clamp(std::isfinite(v) ? v : 0.0, -1.0, 1.0); };
   const double a_lag = dt / (p_.tau_tilt + dt);  // exact-enough discrete first-order lag
   double pitch_cmd = clamp1(cmd.linear_x) * p_.euler_angle_max;
@@ -77,12 +85,31 @@ void QuadrotorModel::step(const TwistCommand& cmd, double dt, const ObstacleMap*
   s_.yaw = std::remainder(s_.yaw + s_.yaw_rate * dt, 2.0 * M_PI);
 
   if (map) {
-    const double d = map->d_obs(s_.position.head<2>());
+    const Vec2 after = s_.position.head<2>();
+    const double d = map->d_obs(after);
     min_clearance_ = std::min(min_clearance_, d);
-    const bool contact = d < p_.uav_radius;
-    if (contact && !in_contact_) ++collisions_;
-    in_contact_ = contact;
+    if (d < p_.uav_radius) {
+      // The point of contact on this step's segment: bisection on d_obs(p) = uav_radius
+      // (d_obs is continuous; `before` is outside the radius, `after` inside).
+      Vec2 out = before, in = after;
+      for (int k = 0; k < 30; ++k) {
+        const Vec2 mid = 0.5 * (out + in);
+        (map->d_obs(mid) < p_.uav_radius ? in : out) = mid;
+      }
+      crash(out, s_.velocity.head<2>().norm());
+    }
   }
+}
+
+void QuadrotorModel::crash(const Vec2& contact, double speed) {
+  crashed_ = true;
+  impact_speed_ = speed;
+  impact_position_ = contact;
+  s_.position.head<2>() = contact;
+  s_.velocity.setZero();
+  s_.yaw_rate = 0.0;
+  pitch_ = roll_ = 0.0;
+  disturbance_.setZero();
 }
 
 }  // namespace bilateral::core

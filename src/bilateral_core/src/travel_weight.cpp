@@ -62,9 +62,10 @@ Grid grid_for(const ObstacleMap& map) {
 }
 
 WeightGrid::WeightGrid(const ObstacleMap& map, const TravelWeightParams& params, RsMode mode, double r_s,
-                       bool uniform)
-    : grid_(grid_for(map)) {
+                       bool uniform, double hard_clearance)
+    : grid_(grid_for(map)), hard_clearance_(hard_clearance) {
   params.validate();
+  require_range("hard_clearance", hard_clearance, 0.0, 100.0);
   if (mode == RsMode::InfluencedByRs) require_range("r_s", r_s, params.r_i, params.r_o);
   const int n = grid_.nx * grid_.ny;
   w_.resize(n);
@@ -87,6 +88,7 @@ WeightGrid::WeightGrid(const ObstacleMap& map, const TravelWeightParams& params,
         d = map.d_obs(p);
         free = d > blocked_radius_;
       }
+      if (d < hard_clearance_) free = false;
       if (mode == RsMode::InfluencedByRs && d <= r_s) free = false;
       d_obs_[k] = static_cast<float>(d);
       traversable_[k] = free ? 1 : 0;

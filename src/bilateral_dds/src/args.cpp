@@ -57,6 +57,14 @@ void ArgParser::dds_options(NodeOptions* o) {
   option("--domain", "ID", "DDS domain id 0..232 (default: $ROS_DOMAIN_ID or 0)", &o->domain_id);
   option("--ns", "NAMESPACE", "ROS namespace prepended to every topic (default: none)", &o->ns);
   option("--name", "NAME", "participant name (default: " + o->name + ")", &o->name);
+  option("--stats", "FILE",
+         "write the exit statistics here as JSON: samples written and received per topic, losses "
+         "detected from writer sequence numbers (default: none)",
+         &o->stats_file);
+  flag("--check",
+       "load and validate the configuration (files, scenario, options) and exit: 0 when valid, 2 with one line "
+       "naming the file, key and reason; joins no DDS domain",
+       &o->check_only);
 }
 
 std::string ArgParser::usage() const {

@@ -1,6 +1,9 @@
 #include "bilateral_dds/node.hpp"
 
 #include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -43,6 +46,10 @@ int resolve_domain_id(int requested) {
 Node::Node(NodeOptions options) : options_(std::move(options)) {
   options_.ns = normalize_namespace(options_.ns);
   domain_id_ = resolve_domain_id(options_.domain_id);
+  if (options_.check_only) {
+    options_.stats_file.clear();  // nothing ran: no statistics
+    throw CheckOnlyDone{};
+  }
   const std::string file = options_.profiles_file.empty() ? default_profiles_file()
                                                           : options_.profiles_file;
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -73,10 +80,53 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
 }
 
 Node::~Node() {
+  if (!options_.stats_file.empty()) {
+    std::ofstream out(options_.stats_file);
+    out << exit_stats_json() << "\n";
+    if (!out) LOG_WARN("cannot write the exit statistics to '" << options_.stats_file << "'");
+  }
   if (participant_ != nullptr) {
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
+}
+
+void Node::record_endpoint(EndpointRecord r) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  records_.push_back(std::move(r));
+}
+
+std::string Node::exit_stats_json() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::map<std::string, EndpointRecord> written, received;
+  for (const auto& r : records_) {
+    auto& sum = (r.writer ? written : received)[r.topic];
+    sum.topic = r.topic;
+    sum.reliable = r.reliable;
+    sum.samples += r.samples;
+    sum.rejected += r.rejected;
+    sum.lost += r.lost;
+    sum.writers_seen += r.writers_seen;
+    sum.unacknowledged += r.unacknowledged;
+  }
+  std::ostringstream os;
+  os << "{\"node\":\"" << options_.name << "\",\"written\":{";
+  bool first = true;
+  for (const auto& [topic, r] : written) {
+    os << (first ? "" : ",") << "\"" << topic << "\":{\"reliable\":" << (r.reliable ? "true" : "false")
+       << ",\"samples\":" << r.samples << ",\"unacknowledged\":" << r.unacknowledged << "}";
+    first = false;
+  }
+  os << "},\"received\":{";
+  first = true;
+  for (const auto& [topic, r] : received) {
+    os << (first ? "" : ",") << "\"" << topic << "\":{\"reliable\":" << (r.reliable ? "true" : "false")
+       << ",\"samples\":" << r.samples << ",\"rejected\":" << r.rejected << ",\"lost\":" << r.lost
+       << ",\"writers\":" << r.writers_seen << "}";
+    first = false;
+  }
+  os << "}}";
+  return os.str();
 }
 
 std::string Node::dds_topic(const std::string& ros_topic) const {

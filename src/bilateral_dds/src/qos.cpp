@@ -64,6 +64,10 @@ const char* to_string(QosClass q) {
   return "?";
 }
 
+bool is_reliable(QosClass q) {
+  return q == QosClass::Latched || q == QosClass::Event || q == QosClass::EventKeepAll;
+}
+
 QosClass qos_class_from_string(const std::string& name) {
   for (QosClass q : {QosClass::StateStream, QosClass::CommandStream, QosClass::Latched,
                      QosClass::Event, QosClass::EventKeepAll}) {

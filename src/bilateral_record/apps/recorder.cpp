@@ -2,7 +2,11 @@
 // (ros2msg schemas with dependencies, cdr messages, offered_qos_profiles metadata; chunked,
 // indexed, with a summary), which `ros2 bag info/play` and Foxglove open. Ctrl-C/SIGTERM
 // closes the file properly; a killed recorder leaves a file readable up to its last chunk.
+// At exit it writes <name>.summary.json beside the file: per topic the samples received, the
+// samples in the file and, from the writers' sequence numbers, the samples lost while matched.
 #include <chrono>
+#include <csignal>
+#include <fstream>
 #include <cstdio>
 #include <memory>
 #include <mutex>
@@ -82,6 +86,12 @@ class Recording {
     msg.data = std::move(data);
     writer_->write(msg);
     ++count_;
+    if (per_channel_.size() <= channel) per_channel_.resize(channel + 1, 0);
+    ++per_channel_[channel];
+  }
+  uint64_t in_file(std::size_t channel) const {
+    std::lock_guard<std::mutex> lock(m_);
+    return channel < per_channel_.size() ? per_channel_[channel] : 0;
   }
   void close() {
     std::lock_guard<std::mutex> lock(m_);
@@ -113,7 +123,8 @@ class Recording {
   std::vector<ChannelSpec> specs_;
   std::vector<uint16_t> ids_;
   std::vector<uint32_t> sequence_;
-  std::mutex m_;
+  std::vector<uint64_t> per_channel_;
+  mutable std::mutex m_;
 };
 }  // namespace
 
@@ -132,9 +143,15 @@ int main(int argc, char** argv) {
   p.option("--split-size", "MB", "start a new file beyond this size (default: never)", &split_mb);
   p.option("--split-duration", "SECONDS", "start a new file after this long (default: never)", &split_s);
   p.option("--chunk-size", "KB", "chunk size; a killed recorder loses at most one chunk (default 256)", &chunk_kb);
+  bool term_only = false;
+  p.flag("--term-only",
+         "stop on SIGTERM only and ignore SIGINT, so a Ctrl-C in the terminal stops the other components "
+         "first and the launch script ends the recording after they have published their last samples",
+         &term_only);
   p.dds_options(&opts);
   p.parse(argc, argv);
   bd::install_shutdown_handlers();
+  if (term_only) std::signal(SIGINT, SIG_IGN);
   try {
     if (out.size() < 6 || out.substr(out.size() - 5) != ".mcap") throw std::invalid_argument("--out must end in .mcap");
     if (chunk_kb < 1) throw std::invalid_argument("--chunk-size must be at least 1 KB");
@@ -155,13 +172,20 @@ int main(int argc, char** argv) {
     Recording rec(out, wo, split_mb, split_s);
     bd::Node node(opts);
     std::vector<std::shared_ptr<void>> subs;
+    struct Recorded {
+      std::string topic;
+      bool reliable;
+      std::size_t channel;
+      const bd::EndpointCounters* counters;
+    };
+    std::vector<Recorded> recorded;
     for (const auto* t : selected) {
       bilateral_msgs_reflection::for_each_message_type([&](auto tag) {
         using T = typename decltype(tag)::type;
         using R = bilateral_msgs_reflection::Reflect<T>;
         if (t->type != R::ros_name) return;
         const std::size_t ch = rec.add({node.dds_topic(t->name).substr(2), t->type, bd::ros2msg_schema(t->type), t->qos});
-        subs.push_back(std::make_shared<bd::Subscriber<T>>(node, t->name, t->qos, [&rec, ch](const T& msg) {
+        auto sub = std::make_shared<bd::Subscriber<T>>(node, t->name, t->qos, [&rec, ch](const T& msg) {
           std::vector<uint8_t> cdr;
           if (!bd::to_cdr(msg, cdr)) return;
           uint64_t stamp = 0;
@@ -169,16 +193,37 @@ int main(int argc, char** argv) {
             stamp = static_cast<uint64_t>(msg.header().stamp().sec()) * 1000000000ull + msg.header().stamp().nanosec();
           }
           rec.write(ch, stamp, std::move(cdr));
-        }));
+        });
+        recorded.push_back({t->name, bd::is_reliable(t->qos), ch, &sub->counters()});
+        subs.push_back(sub);
       });
     }
     LOG_INFO("recording " << selected.size() << " topic(s) into " << out);
     while (!bd::wait_for_shutdown(std::chrono::milliseconds(200))) {
     }
+    // Every writer still alive has had its chance to deliver: the launch scripts stop the
+    // recorder last, after the other components (whose reliable writers wait for our
+    // acknowledgements before they exit). Read the counts before the readers go away.
+    std::ostringstream summary;
+    uint64_t lost_reliable = 0;
+    summary << "{\"file\":\"" << out << "\",\"messages\":" << rec.count() << ",\"topics\":{";
+    for (std::size_t k = 0; k < recorded.size(); ++k) {
+      const auto& r = recorded[k];
+      const uint64_t lost = r.counters->lost;
+      if (r.reliable) lost_reliable += lost;
+      summary << (k ? "," : "") << "\"" << r.topic << "\":{\"reliable\":" << (r.reliable ? "true" : "false")
+              << ",\"received\":" << r.counters->samples.load() << ",\"in_file\":" << rec.in_file(r.channel)
+              << ",\"rejected\":" << r.counters->rejected.load() << ",\"writers\":" << r.counters->writers_seen.load()
+              << ",\"lost\":" << lost << "}";
+    }
+    summary << "},\"lost_reliable\":" << lost_reliable << "}";
     subs.clear();
     rec.close();
-    std::fprintf(stderr, "recorder: %llu message(s) in %s\n", static_cast<unsigned long long>(rec.count()),
-                 rec.current().c_str());
+    const std::string summary_path = out.substr(0, out.size() - 5) + ".summary.json";
+    std::ofstream(summary_path) << summary.str() << "\n";
+    std::fprintf(stderr, "recorder: %llu message(s) in %s; lost on reliable topics: %llu (summary: %s)\n",
+                 static_cast<unsigned long long>(rec.count()), rec.current().c_str(),
+                 static_cast<unsigned long long>(lost_reliable), summary_path.c_str());
     return 0;
   } catch (const bd::DdsSetupError& e) {
     LOG_ERROR(e.what());

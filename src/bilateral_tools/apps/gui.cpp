@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     }
     const app::Scenario sc = app::load_scenario(scenario_file);
     const app::PlannerConfig pc = app::planner_config(bilateral::io::YamlDoc::load(config), sc);
-    const core::WeightGrid weights(sc.map, pc.weights, pc.mode, sc.r_o);
+    const core::WeightGrid weights = app::make_weight_grid(sc, pc, sc.r_o);
     const gui::View view(sc.map.bounds(), width);
     const cv::Mat background = gui::render_background(sc.map, weights, view);
 

@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     }
     if (t0 < 0) t0 = rec.messages.front().log_time * 1e-9;
     double t_end = 0;
-    std::vector<double> cues;
+    std::vector<double> cues, reached;
     for (const auto& m : rec.messages) {
       const double t = m.log_time * 1e-9 - t0;
       const std::string& tp = topic[m.channel_id];
@@ -152,6 +152,11 @@ int main(int argc, char** argv) {
         if (decode(m.data, s)) rs.s.push_back({t, s.r_s()});
       } else if (tp == "/operator/haptic") {
         cues.push_back(t);
+      } else if (tp == "/uav/warning") {
+        bilateral_msgs::msg::Warning w;
+        if (decode(m.data, w) && w.active() && w.code() == bilateral_msgs::msg::Warning_Constants::TARGET_REACHED) {
+          reached.push_back(t);
+        }
       }
     }
     if (traj.empty()) throw std::runtime_error("no /uav/state in '" + recording + "'");
@@ -200,12 +205,20 @@ int main(int argc, char** argv) {
     panel(t12, cv::Rect(left, 260, w, h), "y", {y, ysp}, t_end, "m");
     panel(t12, cv::Rect(left, 500, w, h), "d_obs(x_c) and r_s", {dobs, rs}, t_end, "m");
     panel(t12, cv::Rect(left, 740, w, h), "feedback signal", {fb}, t_end, "on/off");
+    // The reach events (TARGET_REACHED on /uav/warning) as vertical lines through every panel.
+    for (double tr : reached) {
+      const int xr = left + static_cast<int>(std::min(1.0, tr / std::max(1e-9, t_end)) * w);
+      for (int y0 = 20; y0 < 940; y0 += 12) cv::line(t12, cv::Point(xr, y0), cv::Point(xr, y0 + 6), kGreen, 2);
+      cv::putText(t12, "target reached", cv::Point(std::max(left, xr - 130), 955), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                  kGreen, 1, cv::LINE_AA);
+    }
     cv::putText(t12, "t [s] since the target was set", cv::Point(left + w / 2 - 120, 990), cv::FONT_HERSHEY_SIMPLEX, 0.5,
                 kBlack, 1, cv::LINE_AA);
     if (!cv::imwrite(f12, t12)) throw std::runtime_error("cannot write " + f12);
     std::printf("{\"fig11\":\"%s\",\"fig12\":\"%s\",\"states\":%zu,\"closest_approach_m\":%.3f,\"haptic_cues\":%zu,"
-                "\"duration_s\":%.2f}\n",
-                f11.c_str(), f12.c_str(), traj.size(), d_min, cues.size(), t_end);
+                "\"duration_s\":%.2f,\"reach_events\":%zu,\"first_reach_s\":%.2f}\n",
+                f11.c_str(), f12.c_str(), traj.size(), d_min, cues.size(), t_end, reached.size(),
+                reached.empty() ? -1.0 : reached.front());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bilateral_plots: error: %s\n", e.what());

@@ -17,11 +17,15 @@ namespace bilateral::app {
 
 struct PlannerConfig {
   core::TravelWeightParams weights;  // r_i, r_o from the scenario
-  core::AStarOptions astar;
+  core::AStarOptions astar;          // redefined_clearance = the scenario's hold_clearance
   core::RsMode mode = core::RsMode::AwareOfLimits;
   double flight_height = 1.0;
+  double hard_clearance = 0.31;      // the scenario's
 };
 PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc);
+/// The planning grid of the path generator (and of everything that must plan as it does):
+/// eq. (2) weights, the hard clearance, and r_s where the mode uses it.
+core::WeightGrid make_weight_grid(const Scenario& sc, const PlannerConfig& c, double r_s);
 
 struct SelectorConfig {
   core::SetpointSelectorParams params;
@@ -47,6 +51,9 @@ struct SimConfig {
   double cmd_timeout = 0.3;
 };
 SimConfig sim_config(const io::YamlDoc& doc, const Scenario& sc);
+/// The --disturbance option of uav_sim, the flight-lab emulator, the launch scripts and
+/// monte_carlo: a number in [0, 100]; ConfigError("--disturbance") otherwise.
+double parse_disturbance(const std::string& text);
 
 struct OperatorConfig {
   core::SimulatedOperatorParams params;  // reaction_time for the chosen profile

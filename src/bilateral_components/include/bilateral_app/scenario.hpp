@@ -16,6 +16,19 @@ struct TrialRegion {
   core::Vec2 min, max;
 };
 
+/// What a trial should end as (the scenario's `expect`, or derived from the map per trial).
+enum class Outcome {
+  Reached,    // arrived at its original target without contact
+  Redefined,  // the target was unreachable; arrived at the redefined target (thesis III-C)
+  Blocked,    // stopped and asking for help when the trial ended
+  Collided,   // touched an obstacle: a crash
+  TimedOut,   // none of the above when the trial ended
+  NotRun,     // the run ended (crash, Ctrl-C) before this trial started
+};
+const char* to_string(Outcome o);
+/// "reached", "redefined" or "blocked" (what a scenario may expect); invalid_argument otherwise.
+Outcome expectable_outcome_from_string(const std::string& s);
+
 struct Scenario {
   std::string name;
   std::string file;
@@ -25,8 +38,21 @@ struct Scenario {
   double r_i = 0.31, r_o = 0.62;
   int levels = 12;
   double uav_radius = 0.26;
+  // Grid nodes closer to an obstacle than this are not traversable in every r_s mode: a gap
+  // narrower than 2 hard_clearance is a wall to the planner. Default r_i; never below the UAV
+  // radius.
+  double hard_clearance = 0.31;
+  // A redefined target (unreachable x_t) is the closest reachable point at least this far from
+  // every obstacle, so the UAV can hold it under the disturbance without help. Default r_o.
+  double hold_clearance = 0.62;
+  double reach_tolerance = 0.15;  // metres from a target that count as arrived
   double trial_timeout_s = 60;
+  Outcome expect = Outcome::Reached;  // of the scenario's own targets
+  bool expect_given = false;
   std::vector<TrialRegion> regions;
+  /// The clearance of a random start or target: the hard clearance plus the reach tolerance,
+  /// so that every point within the tolerance of it (where the UAV may hold) is traversable.
+  double trial_point_clearance() const { return hard_clearance + reach_tolerance; }
 };
 
 /// Loads and validates a scenario; ConfigError names the file, key and reason.
@@ -34,7 +60,8 @@ Scenario load_scenario(const std::string& path);
 
 /// Start and per-trial targets. trials == 1 without a seed override: the scenario's start and
 /// first target. trials > 1: a random start in region 0, then targets alternating between the
-/// regions (1, 0, 1, ...), each with clearance above r_o + 0.1 m; deterministic in the seed.
+/// regions (1, 0, 1, ...), each with clearance of at least trial_point_clearance(); deterministic
+/// in the seed.
 struct TrialPlan {
   Eigen::Vector3d start{0, 0, 1};
   std::vector<core::Vec2> targets;

@@ -19,6 +19,10 @@ namespace bilateral::core {
 struct AStarOptions {
   double chi = 0.99;                 // admissibility factor, (0, 1]
   bool allow_corner_cutting = false;  // the thesis's worked example cuts corners; we do not by default
+  // x_{h,min} of an unreachable target is chosen among the reachable nodes at least this far
+  // from every obstacle (a point the UAV can hold); if none is, among all of them (the thesis's
+  // rule). 0 = the thesis's rule.
+  double redefined_clearance = 0.0;
   void validate() const;
 };
 
@@ -52,7 +56,9 @@ class AStarPlanner {
  public:
   explicit AStarPlanner(const WeightGrid& weights);
 
-  /// Plans from the node nearest `start` to the node nearest `target`.
+  /// Plans from the node nearest `start` to the node nearest `target`. A start on a
+  /// non-traversable node (e.g. pushed into the hard-clearance band) plans from the nearest
+  /// traversable node within 0.5 m instead, so the UAV is led back out.
   PlanResult plan(const Vec2& start, const Vec2& target, const AStarOptions& options = {});
   PlanResult plan(Cell start, Cell target, const AStarOptions& options = {});
 

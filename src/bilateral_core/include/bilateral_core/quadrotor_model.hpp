@@ -2,6 +2,9 @@
 // followed with a first-order lag, horizontal acceleration from tilt, linear drag, a vertical
 // speed loop, seeded coloured disturbances that grow near walls (the turbulence the thesis
 // blames for overshoot, section 3.3.5), and a collision check of the UAV's radius.
+// A contact is a crash: the moment the UAV's disc touches an obstacle the model puts it at the
+// point of contact, zeroes its velocity, turns the motors off and ignores every command until
+// reset() (a real quadrotor's propellers hit the wall; it does not bounce or fly on).
 // Deterministic for a given seed and time step.
 #pragma once
 #include <cstdint>
@@ -45,21 +48,27 @@ class QuadrotorModel {
   const UavState& state() const { return s_; }
   double pitch() const { return pitch_; }
   double roll() const { return roll_; }
-  /// Collision: d_obs(position) < uav_radius at any step so far.
-  bool collided() const { return collisions_ > 0; }
-  int collision_count() const { return collisions_; }  // separate contact episodes
+  /// Crash: d_obs(position) < uav_radius was reached at some step since reset(). The model is
+  /// then frozen at the contact point: position held, velocity zero, motors off.
+  bool crashed() const { return crashed_; }
+  bool collided() const { return crashed_; }
+  int collision_count() const { return crashed_ ? 1 : 0; }  // a crash ends the flight: 0 or 1
+  double impact_speed() const { return impact_speed_; }        // m/s, horizontal, just before contact
+  const Vec2& impact_position() const { return impact_position_; }
   double min_clearance() const { return min_clearance_; }  // min d_obs(position) so far
   const QuadrotorParams& params() const { return p_; }
 
  private:
+  void crash(const Vec2& contact, double speed);
   QuadrotorParams p_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   UavState s_;
   double pitch_ = 0.0, roll_ = 0.0;
   Vec2 disturbance_{0, 0};
-  int collisions_ = 0;
-  bool in_contact_ = false;
+  bool crashed_ = false;
+  double impact_speed_ = 0.0;
+  Vec2 impact_position_{0, 0};
   double min_clearance_ = std::numeric_limits<double>::infinity();
 };
 

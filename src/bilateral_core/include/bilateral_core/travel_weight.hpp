@@ -47,11 +47,13 @@ Grid grid_for(const ObstacleMap& map);
 
 /// Per-node d_obs, w(x) and traversability. Not traversable: inside an obstacle, i.e.
 /// d_obs <= blocked_radius (for segment maps at least half a diagonal step, so that no grid edge
-/// can cross a wall), or an occupied raster cell; in InfluencedByRs mode also d_obs <= r_s.
+/// can cross a wall), or an occupied raster cell; closer than hard_clearance to an obstacle in
+/// every mode (a gap narrower than 2 hard_clearance is a wall: the UAV cannot pass it); in
+/// InfluencedByRs mode also d_obs <= r_s.
 class WeightGrid {
  public:
   WeightGrid(const ObstacleMap& map, const TravelWeightParams& params, RsMode mode, double r_s = 0.0,
-             bool uniform = false);
+             bool uniform = false, double hard_clearance = 0.0);
   /// A uniform-cost grid (w = 1) from explicit traversability, for benchmarks and tests.
   WeightGrid(Grid grid, const std::vector<uint8_t>& traversable, std::vector<float> weights = {});
 
@@ -60,6 +62,9 @@ class WeightGrid {
   bool traversable(int idx) const { return traversable_[idx] != 0; }
   float d_obs(int idx) const { return d_obs_.empty() ? 0.f : d_obs_[idx]; }
   double blocked_radius() const { return blocked_radius_; }
+  double hard_clearance() const { return hard_clearance_; }
+  /// A node at d_obs = d is traversable as far as clearance goes (not the raster occupancy).
+  bool clear_enough(double d) const { return d > blocked_radius_ && d >= hard_clearance_; }
   const std::vector<float>& weights() const { return w_; }
 
  private:
@@ -68,6 +73,7 @@ class WeightGrid {
   std::vector<float> d_obs_;
   std::vector<uint8_t> traversable_;
   double blocked_radius_ = 0.0;
+  double hard_clearance_ = 0.0;
 };
 
 }  // namespace bilateral::core

@@ -6,6 +6,8 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
+#include <chrono>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -24,6 +26,10 @@ class DdsSetupError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown by Node's constructor under --check: the component loaded and validated everything it
+/// reads before it would join DDS; run_component turns this into exit 0.
+struct CheckOnlyDone {};
+
 struct NodeOptions {
   std::string name;               // participant name, e.g. "path_generator"
   std::string profile = "localhost";
@@ -31,6 +37,11 @@ struct NodeOptions {
   int domain_id = -1;             // -1 = $ROS_DOMAIN_ID or 0
   std::string ns;                 // ROS namespace prepended to every topic
   QosTiming timing;
+  std::string stats_file;         // "" = none; else the exit statistics are written here (JSON)
+  bool check_only = false;        // --check: validate the configuration, then stop before DDS
+  // Bound on the wait of a reliable writer for its readers' acknowledgements when it is
+  // destroyed, so a clean exit loses nothing a live reader was matched for.
+  std::chrono::milliseconds ack_timeout{2000};
 };
 
 /// The installed default profiles file (config/dds/profiles.xml).
@@ -49,6 +60,19 @@ struct EndpointCounters {
   std::atomic<uint64_t> samples{0};             // written or received
   std::atomic<uint64_t> rejected{0};            // received samples failing validation
   std::atomic<int> last_incompatible_policy{-1};
+  // Reader side: samples skipped in a writer's sequence numbers after its first received one.
+  std::atomic<uint64_t> lost{0};
+  std::atomic<uint64_t> writers_seen{0};  // distinct writers a sample was received from
+  // Writer side: 1 when the acknowledgement wait at destruction ran out (a reader may miss data).
+  std::atomic<uint64_t> unacknowledged{0};
+};
+
+/// The final counts of one endpoint, kept by its Node for the exit statistics.
+struct EndpointRecord {
+  std::string topic;     // ROS name
+  bool writer = false;
+  bool reliable = false;
+  uint64_t samples = 0, rejected = 0, lost = 0, writers_seen = 0, unacknowledged = 0;
 };
 
 class Node {
@@ -71,13 +95,20 @@ class Node {
   eprosima::fastdds::dds::Topic* topic(const std::string& ros_topic,
                                        eprosima::fastdds::dds::TypeSupport type);
 
+  /// Called by a Publisher/Subscriber when it is destroyed: its counts join the exit statistics.
+  void record_endpoint(EndpointRecord r);
+  /// The exit statistics as one JSON object: {"node":..., "written":{topic:{...}}, "received":{...}}.
+  /// Counts of endpoints on the same topic are summed.
+  std::string exit_stats_json() const;
+
  private:
   NodeOptions options_;
   int domain_id_ = 0;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
+  std::vector<EndpointRecord> records_;
 };
 
 }  // namespace bilateral::dds

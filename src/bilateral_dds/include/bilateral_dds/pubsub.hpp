@@ -2,6 +2,8 @@
 // Modelled on the Fast DDS examples: one type, one writer or reader, nothing else.
 #pragma once
 #include <functional>
+#include <map>
+#include <mutex>
 #include <memory>
 #include <string>
 
@@ -20,6 +22,27 @@
 namespace bilateral::dds {
 
 namespace detail {
+/// Per-writer sequence numbers of received samples: a jump after a writer's first sample counts
+/// the skipped numbers as lost (the first sample itself may legitimately be late: volatile
+/// writers publish before matching, keep-last 1 transient-local history holds only the last).
+class SequenceGaps {
+ public:
+  void on_sample(const eprosima::fastrtps::rtps::SampleIdentity& id, EndpointCounters& c) {
+    const uint64_t seq = id.sequence_number().to64long();
+    auto it = last_.find(id.writer_guid());
+    if (it == last_.end()) {
+      last_.emplace(id.writer_guid(), seq);
+      ++c.writers_seen;
+      return;
+    }
+    if (seq > it->second + 1) c.lost += seq - it->second - 1;
+    if (seq > it->second) it->second = seq;
+  }
+
+ private:
+  std::map<eprosima::fastrtps::rtps::GUID_t, uint64_t> last_;
+};
+
 class WriterEvents : public eprosima::fastdds::dds::DataWriterListener {
  public:
   WriterEvents(std::string topic, EndpointCounters& c) : topic_(std::move(topic)), c_(c) {}
@@ -66,17 +89,37 @@ class Publisher {
   using PubSubType = typename bilateral_msgs_reflection::Reflect<T>::PubSubType;
 
   Publisher(Node& node, const std::string& ros_topic, QosClass qos)
-      : node_(node), name_(node.dds_topic(ros_topic)), events_(name_, counters_) {
+      : node_(node), ros_topic_(ros_topic), name_(node.dds_topic(ros_topic)), reliable_(is_reliable(qos)),
+        events_(name_, counters_) {
     auto* topic = node.topic(ros_topic, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
     writer_ = node.dds_publisher()->create_datawriter(topic, writer_qos(qos, node.options().timing),
                                                       &events_);
     if (writer_ == nullptr) throw DdsSetupError("cannot create writer on '" + name_ + "'");
   }
+  /// A reliable writer waits (bounded by NodeOptions::ack_timeout) until its matched readers
+  /// have acknowledged every sample, so a clean exit does not lose the last events.
   ~Publisher() {
-    if (writer_ != nullptr) {
-      writer_->set_listener(nullptr);
-      node_.dds_publisher()->delete_datawriter(writer_);
+    if (writer_ == nullptr) return;
+    if (reliable_ && counters_.samples > 0 && counters_.matched > 0) {
+      const auto ms = node_.options().ack_timeout.count();
+      const eprosima::fastrtps::Duration_t timeout(static_cast<int32_t>(ms / 1000),
+                                                   static_cast<uint32_t>((ms % 1000) * 1000000));
+      if (writer_->wait_for_acknowledgments(timeout) != ReturnCode_t::RETCODE_OK) {
+        counters_.unacknowledged = 1;
+        LOG_WARN("writer '" << name_ << "': " << counters_.matched.load()
+                            << " matched reader(s) did not acknowledge every sample within " << ms
+                            << " ms (a reader may have stopped or be unreachable)");
+      }
     }
+    writer_->set_listener(nullptr);
+    node_.dds_publisher()->delete_datawriter(writer_);
+    EndpointRecord r;
+    r.topic = ros_topic_;
+    r.writer = true;
+    r.reliable = reliable_;
+    r.samples = counters_.samples;
+    r.unacknowledged = counters_.unacknowledged;
+    node_.record_endpoint(r);
   }
   Publisher(const Publisher&) = delete;
   Publisher& operator=(const Publisher&) = delete;
@@ -97,7 +140,9 @@ class Publisher {
 
  private:
   Node& node_;
+  std::string ros_topic_;
   std::string name_;
+  bool reliable_ = false;
   EndpointCounters counters_;
   detail::WriterEvents events_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
@@ -112,7 +157,9 @@ class Subscriber {
   /// callback runs on the DDS listener thread; keep it short and thread-safe.
   Subscriber(Node& node, const std::string& ros_topic, QosClass qos, Callback callback)
       : node_(node),
+        ros_topic_(ros_topic),
         name_(node.dds_topic(ros_topic)),
+        reliable_(is_reliable(qos)),
         callback_(std::move(callback)),
         events_(name_, counters_, [this] { drain(); }) {
     auto* topic = node.topic(ros_topic, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
@@ -121,10 +168,21 @@ class Subscriber {
     if (reader_ == nullptr) throw DdsSetupError("cannot create reader on '" + name_ + "'");
   }
   ~Subscriber() {
-    if (reader_ != nullptr) {
-      reader_->set_listener(nullptr);
+    if (reader_ == nullptr) return;
+    reader_->set_listener(nullptr);
+    {
+      std::lock_guard<std::mutex> lock(drain_mutex_);  // a drain in progress finishes first
       node_.dds_subscriber()->delete_datareader(reader_);
+      reader_ = nullptr;
     }
+    EndpointRecord r;
+    r.topic = ros_topic_;
+    r.reliable = reliable_;
+    r.samples = counters_.samples;
+    r.rejected = counters_.rejected;
+    r.lost = counters_.lost;
+    r.writers_seen = counters_.writers_seen;
+    node_.record_endpoint(r);
   }
   Subscriber(const Subscriber&) = delete;
   Subscriber& operator=(const Subscriber&) = delete;
@@ -137,11 +195,13 @@ class Subscriber {
 
  private:
   void drain() {
+    std::lock_guard<std::mutex> lock(drain_mutex_);
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_ != nullptr &&
            reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      sequence_.on_sample(info.sample_identity, counters_);
       const std::string bad = find_non_finite(sample);
       if (!bad.empty()) {
         ++counters_.rejected;
@@ -155,7 +215,11 @@ class Subscriber {
   }
 
   Node& node_;
+  std::string ros_topic_;
   std::string name_;
+  bool reliable_ = false;
+  std::mutex drain_mutex_;
+  detail::SequenceGaps sequence_;
   Callback callback_;
   EndpointCounters counters_;
   detail::ReaderEvents events_;

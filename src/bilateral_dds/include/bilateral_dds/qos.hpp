@@ -20,6 +20,8 @@ enum class QosClass {
 };
 
 const char* to_string(QosClass q);
+/// Reliable classes: every sample a matched reader misses is a loss, not an expected drop.
+bool is_reliable(QosClass q);
 /// Parses "state", "command", "latched", "event", "event_keep_all"; throws std::invalid_argument.
 QosClass qos_class_from_string(const std::string& name);
 
