@@ -10,7 +10,9 @@
 #
 # usage: launch_scripts/run_scenario.sh [options]
 #   --environment NAME   door (default; the thesis's experiment), corridor (environment 1),
-#                        two_doors (environment 2), unreachable (environment 3), or a .yaml path
+#                        two_doors (environment 2), unreachable (environment 3), narrow_gap
+#                        (a 0.50 m opening: redefined), corridor_1m, any config/scenarios/NAME.yaml,
+#                        or a .yaml path
 #   --simulation         simulated UAV and operator (default)
 #   --emulated-hardware  every driver in the loop, on loopback and the devices' standard ports:
 #                        instead of uav_sim the AR.Drone + OptiTrack flight-lab emulator
@@ -53,7 +55,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/install/bin"
 hardware=sim drone_ip="" motive_host="" xsens=0 xsens_port=9763 myo_host="" myo_port=5000 armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
-usage() { sed -n '2,51p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,52p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -86,9 +88,9 @@ while [ $# -gt 0 ]; do
   shift
 done
 case "$env_name" in
-  door|corridor|two_doors|unreachable) scenario="$root/config/scenarios/$env_name.yaml" ;;
   *.yaml) scenario="$env_name"; env_name="$(basename "$env_name" .yaml)" ;;
-  *) die "unknown environment '$env_name' (door, corridor, two_doors, unreachable or a .yaml file)" ;;
+  *) scenario="$root/config/scenarios/$env_name.yaml"
+     [ -f "$scenario" ] || die "unknown environment '$env_name' (one of: $(cd "$root/config/scenarios" && ls *.yaml | sed 's/\.yaml$//' | tr '\n' ' ')or a .yaml file)" ;;
 esac
 [ -f "$scenario" ] || die "scenario file '$scenario' not found"
 [[ "$trials" =~ ^[1-9][0-9]*$ ]] || die "--trials needs a positive integer"
@@ -97,6 +99,9 @@ case "$operator" in attentive|slow|absent|human) ;; *) die "--operator must be a
 if [ "$xsens" = 1 ] || [ -n "$myo_host" ]; then
   [ "$operator" = human ] || die "--xsens/--myo are the real devices of a human supervisor: add --operator human (--emulated-hardware emulates them)"
   [ "$hardware" != emulated ] || die "--xsens/--myo and --emulated-hardware exclude each other"
+fi
+if [ "$hardware" = emulated ]; then
+  [ "$trials" = 1 ] || die "--emulated-hardware flies one trial (the scenario's start and first target)"
 fi
 if [ "$hardware" = real ]; then
   [ -n "$motive_host" ] || die "--real-drone needs --motive HOST (the OptiTrack PC) for the state feedback"
@@ -186,11 +191,11 @@ if [ "$record" = 1 ]; then
 fi
 echo "run_scenario: $env_name, $trials trial(s), operator $operator, domain $domain, output $out" >&2
 if [ "$hardware" = emulated ]; then
-  [ "$trials" = 1 ] || die "--emulated-hardware flies one trial (the scenario's start and first target)"
-  read -r sx sy < <(python3 -c "import re,sys; m=re.search(r'^start:\s*\[([^,\]]+),([^,\]]+)', open(sys.argv[1]).read(), re.M); print(m.group(1), m.group(2))" "$scenario") \
-    || die "cannot read start: from $scenario"
-  "$bin/ardrone_emulator" --natnet-command-port 1510 --natnet-data-port 1511 --start-x "$sx" --start-y "$sy" \
-    > "$out/logs/ardrone_emulator.log" 2>&1 &
+
+  # The flight lab flies the scenario's room with uav_sim's model and disturbance: it crashes
+  # into the same walls.
+  "$bin/ardrone_emulator" --natnet-command-port 1510 --natnet-data-port 1511 --scenario "$scenario" \
+    --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --seed "$seed" > "$out/logs/ardrone_emulator.log" 2>&1 &
   pids+=("$!"); echo "ardrone_emulator $!" >> "$out/pids.txt"
   start ardrone_driver --host 127.0.0.1 --takeoff
   start optitrack_driver --server 127.0.0.1 --bind 127.0.0.1

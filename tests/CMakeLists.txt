@@ -79,6 +79,8 @@ set(SYSTEM_DEFINES INSTALL_BIN="${INSTALL_BIN}" CONFIG_DIR="${REPO_ROOT}/config"
 bilateral_add_test(test_lockstep SOURCES components/test_lockstep.cpp
   LIBS bilateral_components::bilateral_app DEFINES CONFIG_DIR="${REPO_ROOT}/config")
 bilateral_add_test(test_door_system SOURCES system/test_door_system.cpp DEFINES ${SYSTEM_DEFINES})
+bilateral_add_test(test_trial_referee SOURCES components/test_trial_referee.cpp LIBS bilateral_components::bilateral_app)
+bilateral_add_test(test_honest_flight SOURCES system/test_honest_flight.cpp LIBS yaml-cpp DEFINES ${SYSTEM_DEFINES})
 bilateral_add_test(test_recording_complete SOURCES system/test_recording_complete.cpp
   LIBS bilateral_record::bilateral_mcap bilateral_dds::bilateral_dds yaml-cpp DEFINES ${SYSTEM_DEFINES})
 

@@ -80,3 +80,26 @@ TEST(Lockstep, StrongerDisturbanceBreachesTheSafetyBandDeeper) {
   EXPECT_GT(nominal, none);
   EXPECT_GT(strong, nominal);
 }
+
+TEST(Lockstep, WaitingIsSafeFiveHundredMinutesInFrontOfAHalfMetreGap) {
+  // The room with a 0.50 m opening: every target behind it is unreachable and redefined to a
+  // point the UAV can hold. 500 trials of 60 s each, the whole minute held, for the attentive
+  // and the absent operator: no contact at the default disturbance.
+  for (const char* profile : {"attentive", "absent"}) {
+    Fixture f(profile, "narrow_gap");
+    f.cfg.timeout = 60;
+    f.cfg.run_to_timeout = true;
+    int contacts = 0, redefined = 0;
+    double worst = 1e9;
+    for (int k = 0; k < 500; ++k) {
+      const auto r = f.trial(k, 21);
+      contacts += r.collided();
+      redefined += r.outcome == app::Outcome::Redefined;
+      worst = std::min(worst, r.min_clearance);
+      EXPECT_EQ(r.end.y() < 3.0, r.start.y() < 3.0) << "trial " << k << ": never on the other side";
+    }
+    EXPECT_EQ(contacts, 0) << profile;
+    EXPECT_EQ(redefined, 500) << profile;
+    EXPECT_GT(worst, 0.26 + 0.2) << profile << ": it holds well away from the gap's edges";
+  }
+}

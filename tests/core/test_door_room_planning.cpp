@@ -173,3 +173,56 @@ TEST(TravelWeight, Equation2) {
   EXPECT_DOUBLE_EQ(core::travel_weight(0.31, p), 100.0);
   EXPECT_DOUBLE_EQ(core::travel_weight(0.0, p), 100.0);
 }
+
+namespace {
+core::ObstacleMap gap_room(double gap, double res = 0.05) {
+  core::Bounds b{{0, 0}, {5, 6}};
+  return core::ObstacleMap::from_segments({{{0, 3}, {2.5 - gap / 2, 3}}, {{2.5 + gap / 2, 3}, {5, 3}}}, b, res, true);
+}
+}  // namespace
+
+TEST(HardClearance, AGapNarrowerThanTwiceTheHardClearanceIsAWallInEveryMode) {
+  // 0.50 m: narrower than the 0.52 m UAV and than 2 x 0.31 m. Before the hard clearance the
+  // planner blocked only nodes within 3.5 cm of a wall and planned through it.
+  const auto m = gap_room(0.50);
+  for (const auto mode : {core::RsMode::AwareOfLimits, core::RsMode::IgnoringRs, core::RsMode::InfluencedByRs}) {
+    const core::WeightGrid wg(m, core::TravelWeightParams{}, mode, 0.31, false, 0.31);
+    core::AStarPlanner p(wg);
+    core::AStarOptions o;
+    o.redefined_clearance = 0.62;
+    const auto r = p.plan(Vec2(2.5, 1.2), Vec2(2.5, 4.8), o);
+    EXPECT_EQ(r.status, core::PlanStatus::TargetRedefined) << core::to_string(mode);
+    EXPECT_FALSE(passes_door(r)) << core::to_string(mode);
+    const Vec2 end = r.points.back();
+    EXPECT_GE(m.d_obs(end), 0.62) << "the redefined target is a point the UAV can hold";
+    EXPECT_NEAR(end.x(), 2.5, 0.051);
+    // The closest grid row at least r_o from the gap's ends (2.25, 3) and (2.75, 3):
+    // sqrt(0.25^2 + (3 - y)^2) >= 0.62 for y <= 2.433, so y = 2.40.
+    EXPECT_NEAR(end.y(), 2.40, 0.001);
+    if (mode == core::RsMode::InfluencedByRs) continue;  // r_s = 0.31 blocks the gap there anyway
+    const core::WeightGrid loose(m, core::TravelWeightParams{}, mode, 0.31);
+    core::AStarPlanner q(loose);
+    EXPECT_EQ(q.plan(Vec2(2.5, 1.2), Vec2(2.5, 4.8)).status, core::PlanStatus::Reached)
+        << core::to_string(mode) << ": without the hard clearance the gap was planned through (the defect)";
+  }
+}
+
+TEST(HardClearance, TheThesisDoorStillGetsAPathThroughItsCentre) {
+  const auto m = gap_room(0.70);
+  const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits, 0.0, false, 0.31);
+  core::AStarPlanner p(wg);
+  const auto r = p.plan(Vec2(2.5, 1.2), Vec2(2.5, 4.8));
+  ASSERT_EQ(r.status, core::PlanStatus::Reached);
+  EXPECT_TRUE(passes_door(r));
+  for (const auto& q : r.points) EXPECT_GE(m.d_obs(q), 0.31 - 1e-9) << q.transpose();
+}
+
+TEST(HardClearance, AStartInsideTheBandPlansFromTheNearestTraversableNode) {
+  const auto m = gap_room(0.70);
+  const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits, 0.0, false, 0.31);
+  core::AStarPlanner p(wg);
+  const auto r = p.plan(Vec2(1.0, 2.75), Vec2(4.0, 1.0));  // 0.25 m from the wall: pushed by the disturbance
+  ASSERT_EQ(r.status, core::PlanStatus::Reached);
+  EXPECT_GE(m.d_obs(r.points.front()), 0.31);
+  EXPECT_LT((r.points.front() - Vec2(1.0, 2.75)).norm(), 0.1);
+}

@@ -192,8 +192,10 @@ TEST(DoorSystem, RealDroneModeRefusesToTakeOffWithoutMocap) {
 TEST(DoorSystem, AbsentOperatorStopsInFrontOfTheDoorAndKeepsAskingForHelp) {
   const auto r = run_script({"--operator", "absent", "--trial-timeout", "18"}, 120);
   ASSERT_FALSE(r.json.empty()) << "no JSON line";
-  EXPECT_EQ(r.rc, 1) << "the trial fails: the target is not reached";
+  EXPECT_EQ(r.rc, 0) << "a safe stop in front of the door is what an absent operator should get: " << r.json;
   EXPECT_EQ(json_number(r.json, "reached"), 0);
+  EXPECT_EQ(json_number(r.json, "blocked"), 1) << "stopped and asking for help when the trial ended";
+  EXPECT_NE(r.json.find("\"outcome\":\"blocked\",\"expected\":\"blocked\""), std::string::npos) << r.json;
   EXPECT_EQ(json_number(r.json, "collisions"), 0);
   EXPECT_GE(json_number(r.json, "min_clearance_m"), 0.5) << "it stops before the r_s = 0.62 m band of the walls";
   // Blocked after about 7 s, then asked again every 3 s until 18 s.

@@ -47,14 +47,15 @@ std::string summary_json(const RunSummary& s, double uav_radius, const std::stri
 }
 
 void write_trials_csv(std::ostream& out, const std::vector<TrialVerdict>& verdicts, double uav_radius) {
-  out << "trial,start_x,start_y,target_x,target_y,goal_x,goal_y,outcome,expected,time_s,help_requests,"
+  out << "trial,start_x,start_y,target_x,target_y,goal_x,goal_y,end_x,end_y,outcome,expected,time_s,help_requests,"
          "operator_interventions,collided,impact_speed_m_s,min_clearance_m,min_gap_m,max_incursion_m\n";
   for (std::size_t k = 0; k < verdicts.size(); ++k) {
     const auto& v = verdicts[k];
     const bool ran = v.outcome != Outcome::NotRun;
     char row[400];
-    std::snprintf(row, sizeof row, "%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%s,%s,%.2f,%d,%d,%d,%.2f,%.3f,%.3f,%.3f\n", k + 1,
-                  v.start.x(), v.start.y(), v.target.x(), v.target.y(), v.goal.x(), v.goal.y(), to_string(v.outcome),
+    std::snprintf(row, sizeof row, "%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%s,%s,%.2f,%d,%d,%d,%.2f,%.3f,%.3f,%.3f\n",
+                  k + 1, v.start.x(), v.start.y(), v.target.x(), v.target.y(), v.goal.x(), v.goal.y(), v.end.x(),
+                  v.end.y(), to_string(v.outcome),
                   to_string(v.expected), ran ? v.time_to_goal() : -1.0, v.help_requests, v.interventions,
                   v.collided() ? 1 : 0, v.impact_speed, std::isfinite(v.min_clearance) ? v.min_clearance : -1.0,
                   std::isfinite(v.min_clearance) ? v.min_clearance - uav_radius : -1.0, v.max_incursion);

@@ -8,6 +8,9 @@
 #include <cstdio>
 #include <vector>
 
+#include "bilateral_app/component.hpp"
+#include "bilateral_app/params.hpp"
+#include "bilateral_app/scenario.hpp"
 #include "bilateral_core/quadrotor_model.hpp"
 #include "bilateral_dds/args.hpp"
 #include "bilateral_dds/shutdown.hpp"
@@ -40,15 +43,33 @@ int main(int argc, char** argv) {
   double start_x = 0, start_y = 0;
   p.option("--natnet-command-port", "PORT", "also serve NatNet (OptiTrack) on this command port (default: off)", &natnet_cmd);
   p.option("--natnet-data-port", "PORT", "the NatNet client's data port (default 1511)", &natnet_data);
-  p.option("--start-x", "M", "where the drone stands at start (default 0)", &start_x);
+  std::string scenario_file = bilateral::app::default_scenario(), sim_config = bilateral::app::default_config("uav_sim");
+  std::string disturbance;
+  int seed = 1;
+  bool start_given = false;
+  p.option("--scenario", "FILE", "the room: the model crashes into its walls as uav_sim's does, and the drone stands "
+                                 "at its start (default " + scenario_file + ")", &scenario_file);
+  p.option("--config", "FILE", "the model's parameters and disturbance, as uav_sim (default " + sim_config + ")",
+           &sim_config);
+  p.option("--disturbance", "X", "disturbance intensity, overrides the config's (0..100)", &disturbance);
+  p.option("--seed", "N", "seed of the disturbance (default 1)", &seed);
+  p.option("--start-x", "M", "where the drone stands at start (default: the scenario's start)", &start_x);
   p.option("--start-y", "M", "", &start_y);
   p.parse(argc, argv);
+  for (int k = 1; k < argc; ++k) start_given |= std::string(argv[k]).rfind("--start-", 0) == 0;
   bilateral::dds::install_shutdown_handlers();
   try {
+    // The same room, model and disturbance as uav_sim: a contact is a crash (emergency, motors
+    // off) and the mocap stream shows the drone where it hit the wall.
+    const bilateral::app::Scenario sc = bilateral::app::load_scenario(scenario_file);
+    bilateral::app::SimConfig sim = bilateral::app::sim_config(bilateral::io::YamlDoc::load(sim_config), sc);
+    if (!disturbance.empty()) sim.model.disturbance_intensity = bilateral::app::parse_disturbance(disturbance);
+    if (!start_given) {
+      start_x = sc.start.x();
+      start_y = sc.start.y();
+    }
     pr::UdpSocket at(bind, static_cast<uint16_t>(at_port)), nav(bind, static_cast<uint16_t>(nav_port));
-    core::QuadrotorParams qp;
-    qp.disturbance_sigma = 0;  // a calm lab
-    core::QuadrotorModel model(qp, 1);
+    core::QuadrotorModel model(sim.model, static_cast<uint64_t>(seed) * 7919 + 17);
     model.reset({start_x, start_y, 0});
     std::unique_ptr<pr::UdpSocket> natnet;
     if (natnet_cmd > 0) natnet = std::make_unique<pr::UdpSocket>(bind, static_cast<uint16_t>(natnet_cmd));
@@ -65,7 +86,8 @@ int main(int argc, char** argv) {
     unsigned long bad_at = 0;
     std::vector<uint8_t> previous_nav;
     double battery = 100;
-    std::fprintf(stderr, "ardrone_emulator: AT on %s:%d, navdata on %s:%d\n", bind.c_str(), at_port, bind.c_str(), nav_port);
+    std::fprintf(stderr, "ardrone_emulator: AT on %s:%d, navdata on %s:%d; room '%s', disturbance x%.2f\n", bind.c_str(),
+                 at_port, bind.c_str(), nav_port, sc.name.c_str(), sim.model.disturbance_intensity);
     while (!bilateral::dds::shutdown_requested()) {
       uint8_t buf[1024];
       long n;
@@ -113,7 +135,14 @@ int main(int argc, char** argv) {
         if (state == TakingOff) c = core::TwistCommand{0, 0, 1, 0};
         if (state == Landing) c = core::TwistCommand{0, 0, -1, 0};
         if (state == Landed || emergency) c = core::TwistCommand{};
-        if (state != Landed && !emergency) model.step(c, 0.005, nullptr);
+        if (state != Landed && !emergency) model.step(c, 0.005, &sc.map);
+        if (model.crashed() && !emergency) {  // the propellers hit the wall: the drone's own emergency
+          emergency = true;
+          state = Landed;
+          std::fprintf(stderr, "ardrone_emulator: crash at (%.2f, %.2f) at %.2f m/s: emergency, motors off\n",
+                       model.impact_position().x(), model.impact_position().y(), model.impact_speed());
+          model.reset({model.impact_position().x(), model.impact_position().y(), 0}, model.state().yaw);
+        }
         const double z = model.state().position.z();
         if (state == TakingOff && z >= 0.9) state = Hovering;
         if (state == Landing && z <= 0.02) {  // on the ground: standing still

@@ -1,0 +1,237 @@
+// Honest flight through the launch scripts and the processes: a contact is a crash, an
+// impassable gap is a wall, every run ends with the verdict the map implies, bad input is
+// refused before anything starts, random trials fit narrow rooms, and the Monte Carlo table is
+// the same for any number of threads and MPI ranks.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "child_process.hpp"
+#include "json_line.hpp"
+#include "wait_until.hpp"
+
+using bilateral::test::ChildProcess;
+using bilateral::test::json_number;
+using bilateral::test::last_json_line;
+using bilateral::test::temp_path;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kBin = INSTALL_BIN;
+const std::string kConfig = CONFIG_DIR;
+const std::string kScript = LAUNCH_SCRIPTS "/run_scenario.sh";
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+std::string json_string(const std::string& json, const std::string& key) {
+  const std::string k = "\"" + key + "\":\"";
+  const auto pos = json.find(k);
+  if (pos == std::string::npos) return "";
+  return json.substr(pos + k.size(), json.find('"', pos + k.size()) - pos - k.size());
+}
+struct ScriptRun {
+  int rc;
+  std::string json, out, log;
+  double seconds;
+};
+ScriptRun run_script(const std::vector<std::string>& extra, double timeout_s) {
+  const std::string out = temp_path("honest");
+  std::vector<std::string> argv = {"/bin/bash", kScript, "--out", out, "--no-record"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  const auto t0 = std::chrono::steady_clock::now();
+  ChildProcess p(argv, out + ".log");
+  int rc = p.wait(timeout_s);
+  if (rc == -1) rc = p.stop(15);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {rc, last_json_line(p.log()), out, p.log(), s};
+}
+std::string scenario_with_start(const std::string& start) {
+  std::string text = read_file(kConfig + "/scenarios/door.yaml");
+  const auto pos = text.find("start: [2.5, 1.2, 1.0]");
+  text.replace(pos, std::string("start: [2.5, 1.2, 1.0]").size(), "start: " + start);
+  const std::string path = temp_path("start.yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) {
+    if (!l.empty()) out.push_back(l);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(HonestFlight, FlownIntoAWallTheUavStopsThereCrashedAndTheTrialFails) {
+  // No controller: a pilot holds full tilt towards the wall y = 3 (cmd_vel linear.y = 1 is
+  // map +y at yaw 0) from (1.0, 1.2); the target lies behind the wall.
+  const std::string dir = temp_path("crash");
+  fs::create_directories(dir);
+  std::string text = read_file(kConfig + "/scenarios/door.yaml");
+  text.replace(text.find("start: [2.5, 1.2, 1.0]"), 22, "start: [1.0, 1.2, 1.0]");
+  text.replace(text.find("  - [2.5, 4.8]"), 14, "  - [1.0, 4.8]");
+  const std::string scen = dir + "/crash.yaml";
+  std::ofstream(scen) << text;
+  ChildProcess sim({kBin + "/uav_sim", "--scenario", scen, "--stats", dir + "/uav_sim.json"}, dir + "/uav_sim.log");
+  ChildProcess monitor({kBin + "/mission_monitor", "--scenario", scen, "--out", dir}, dir + "/monitor.log");
+  ChildProcess target({kBin + "/bilateral_topic", "pub", "/uav/target", "{header: {frame_id: map}, point: {x: 1.0, y: 4.8}}"},
+                      dir + "/target.log");
+  ASSERT_EQ(target.wait(20), 0) << target.log();
+  ChildProcess pilot({kBin + "/bilateral_topic", "pub", "/uav/cmd_vel", "{linear: {y: 1.0}}", "--count", "400", "--rate",
+                      "50"},
+                     dir + "/pilot.log");
+  const int rc = monitor.wait(60);
+  const std::string json = last_json_line(monitor.log());
+  ASSERT_FALSE(json.empty()) << monitor.log();
+  EXPECT_EQ(rc, 1) << json;
+  EXPECT_EQ(json_number(json, "reached"), 0);
+  EXPECT_EQ(json_number(json, "collisions"), 1);
+  EXPECT_EQ(json_string(json, "outcome"), "collided");
+  EXPECT_NEAR(json_number(json, "min_gap_m"), 0.0, 0.002) << "it touched the wall and went no further";
+  // The state keeps coming, frozen at the wall with zero velocity, while full tilt is still commanded.
+  ChildProcess echo({kBin + "/bilateral_topic", "echo", "/uav/state", "--json", "--count", "1", "--timeout", "10"},
+                    dir + "/echo.log");
+  ASSERT_EQ(echo.wait(20), 0) << echo.log();
+  const YAML::Node state = YAML::Load(last_json_line(echo.log()));
+  EXPECT_NEAR(state["pose"]["pose"]["position"]["y"].as<double>(), 3.0 - 0.26, 0.002);
+  EXPECT_NEAR(state["pose"]["pose"]["position"]["x"].as<double>(), 1.0, 0.3);
+  EXPECT_EQ(state["twist"]["twist"]["linear"]["y"].as<double>(), 0.0);
+  EXPECT_TRUE(pilot.running()) << "the pilot was still commanding when the state was read";
+  pilot.stop();
+  EXPECT_EQ(sim.stop(10), 0);
+  const YAML::Node stats = YAML::LoadFile(dir + "/uav_sim.json");
+  EXPECT_EQ(stats["written"]["/uav/warning"]["samples"].as<int>(), 1) << "the crash is reported once";
+}
+
+TEST(HonestFlight, ANarrowGapIsAWallTheTargetIsRedefinedAndNeverPassed) {
+  const auto r = run_script({"--environment", "narrow_gap"}, 120);
+  ASSERT_FALSE(r.json.empty()) << r.log;
+  EXPECT_EQ(r.rc, 0) << r.json;
+  EXPECT_EQ(json_number(r.json, "redefined"), 1);
+  EXPECT_EQ(json_number(r.json, "reached"), 0);
+  EXPECT_EQ(json_number(r.json, "collisions"), 0);
+  EXPECT_EQ(json_string(r.json, "outcome"), "redefined");
+  EXPECT_EQ(json_string(r.json, "expected"), "redefined");
+  EXPECT_GE(json_number(r.json, "min_clearance_m"), 0.5) << "it holds r_o from the walls: no help needed";
+  const auto rows = lines_of(read_file(r.out + "/trials.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  std::stringstream row(rows[1]);
+  std::vector<std::string> f;
+  for (std::string c; std::getline(row, c, ',');) f.push_back(c);
+  EXPECT_LT(std::stod(f[8]), 3.0 - 0.6) << "end_y: on the start's side of the wall";
+}
+
+TEST(HonestFlight, EnvironmentThreePassesWithRedefined) {
+  const std::string out = temp_path("env3");
+  ChildProcess p({"/bin/bash", LAUNCH_SCRIPTS "/environment3.sh", "--out", out, "--no-record"}, out + ".log");
+  ASSERT_EQ(p.wait(120), 0) << p.log();
+  const std::string json = last_json_line(p.log());
+  EXPECT_EQ(json_string(json, "outcome"), "redefined") << json;
+  EXPECT_EQ(json_number(json, "collisions"), 0);
+}
+
+TEST(HonestFlight, AStartInsideOrTouchingAWallIsRefusedAtOnceWithOneLine) {
+  for (const std::string start : {"[1.0, 3.0, 1.0]", "[1.0, 2.9, 1.0]"}) {
+    const std::string scen = scenario_with_start(start);
+    const std::string out = temp_path("refused");
+    ChildProcess p({"/bin/bash", kScript, "--environment", scen, "--out", out}, out + ".log");
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_EQ(p.wait(30), 2) << p.log();
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0) << "at once";
+    const auto lines = lines_of(p.log());
+    ASSERT_EQ(lines.size(), 1u) << p.log();
+    EXPECT_NE(lines[0].find(scen + ": start: "), std::string::npos) << lines[0];
+    EXPECT_NE(lines[0].find("hard clearance"), std::string::npos) << lines[0];
+    EXPECT_FALSE(fs::exists(out)) << "nothing started, nothing written";
+  }
+}
+
+TEST(HonestFlight, BadOptionsAndTargetsInWallsAreRefusedBeforeAnythingStarts) {
+  const auto d = run_script({"--disturbance", "abc"}, 30);
+  EXPECT_EQ(d.rc, 2);
+  const auto dl = lines_of(d.log);
+  ASSERT_EQ(dl.size(), 1u) << d.log;
+  EXPECT_NE(dl[0].find("--disturbance: 'abc'"), std::string::npos) << dl[0];
+  EXPECT_FALSE(fs::exists(d.out));
+
+  std::string text = read_file(kConfig + "/scenarios/door.yaml");
+  text.replace(text.find("  - [2.5, 4.8]"), 14, "  - [4.0, 3.0]");  // inside the wall
+  const std::string scen = temp_path("target_in_wall.yaml");
+  std::ofstream(scen) << text;
+  const auto t = run_script({"--environment", scen}, 30);
+  EXPECT_EQ(t.rc, 2);
+  EXPECT_LT(t.seconds, 10.0) << "not after a whole trial timeout";
+  const auto tl = lines_of(t.log);
+  ASSERT_EQ(tl.size(), 1u) << t.log;
+  EXPECT_NE(tl[0].find(scen + ": targets[0]: "), std::string::npos) << tl[0];
+
+  const auto o = run_script({"--trial-timeout", "-3"}, 30);
+  EXPECT_EQ(o.rc, 2) << o.log;
+  EXPECT_EQ(lines_of(o.log).size(), 1u) << o.log;
+}
+
+TEST(HonestFlight, RandomTrialsFitAOneMetreCorridor) {
+  const auto r = run_script({"--environment", kConfig + "/scenarios/corridor_1m.yaml", "--trials", "3"}, 300);
+  ASSERT_FALSE(r.json.empty()) << r.log;
+  EXPECT_EQ(r.rc, 0) << r.json;
+  EXPECT_EQ(json_number(r.json, "trials"), 3);
+  EXPECT_EQ(json_number(r.json, "reached"), 3);
+  EXPECT_EQ(json_number(r.json, "collisions"), 0);
+  EXPECT_GT(json_number(r.json, "min_gap_m"), 0.0);
+}
+
+namespace {
+struct McRun {
+  std::string json, csv;
+};
+McRun monte_carlo(const std::vector<std::string>& prefix, const std::vector<std::string>& args) {
+  const std::string csv = temp_path("mc.csv");
+  std::vector<std::string> argv = prefix;
+  argv.push_back(kBin + "/monte_carlo");
+  for (const auto& a : {std::string("--scenario"), kConfig + "/scenarios/door.yaml", std::string("--config-dir"),
+                        kConfig + "/components", std::string("--trials"), std::string("24"), std::string("--seed"),
+                        std::string("7"), std::string("--sweep"), std::string("1,6"), std::string("--csv"), csv}) {
+    argv.push_back(a);
+  }
+  argv.insert(argv.end(), args.begin(), args.end());
+  ChildProcess p(argv, csv + ".log");
+  const int rc = p.wait(120);
+  EXPECT_TRUE(rc == 0 || rc == 1) << p.log();
+  // The table without the timing and the worker counts.
+  std::string table;
+  for (const auto& l : lines_of(p.log())) {
+    if (l[0] != '{') continue;
+    table += l.substr(0, l.find(",\"trials_per_s\"")) + "\n";
+  }
+  return {table, read_file(csv)};
+}
+}  // namespace
+
+TEST(HonestFlight, MonteCarloTableIsTheSameForAnyNumberOfThreads) {
+  const auto one = monte_carlo({}, {"--threads", "1"}), two = monte_carlo({}, {"--threads", "2"});
+  ASSERT_EQ(lines_of(one.json).size(), 2u) << one.json;
+  EXPECT_EQ(one.json, two.json);
+  EXPECT_EQ(one.csv, two.csv);
+  EXPECT_EQ(lines_of(one.csv).size(), 1u + 2 * 24);
+  EXPECT_NE(one.json.find("\"collision_rate_ci95\":["), std::string::npos);
+}
+
+TEST(HonestFlight, MonteCarloTableIsTheSameOnTwoMpiRanks) {
+  ASSERT_TRUE(fs::exists("/usr/bin/mpirun")) << "Open MPI (launch_scripts/setup.sh installs openmpi-bin)";
+  // Shared memory between the ranks, the launcher's own traffic on loopback only.
+  const std::vector<std::string> mpi = {"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "--mca", "btl",
+                                        "self,vader", "--mca", "oob_tcp_if_include", "lo", "-n", "2"};
+  const auto single = monte_carlo({}, {"--threads", "1"}), ranks = monte_carlo(mpi, {"--threads", "1"});
+  ASSERT_EQ(lines_of(ranks.json).size(), 2u) << "rank 0 alone prints the merged table: " << ranks.json;
+  EXPECT_EQ(single.json, ranks.json);
+  EXPECT_EQ(single.csv, ranks.csv);
+}
