@@ -97,7 +97,9 @@ if(CycloneDDS_FOUND)
   add_executable(cyclone_peer interop/cyclone_peer.c "${INTEROP_GEN}/ros2_dds_types.c")
   target_include_directories(cyclone_peer PRIVATE "${INTEROP_GEN}")
   target_link_libraries(cyclone_peer PRIVATE CycloneDDS::ddsc)
-  bilateral_add_test(test_cyclone_interop SOURCES interop/test_cyclone_interop.cpp DEFINES ${DDS_TOOL_DEFINES}
+  bilateral_add_test(test_cyclone_interop SOURCES interop/test_cyclone_interop.cpp
+    LIBS bilateral_record::bilateral_mcap bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES}
+    RUN_SCENARIO="${REPO_ROOT}/launch_scripts/run_scenario.sh"
     CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>" CYCLONE_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_localhost.xml")
 else()
   message(WARNING "Cyclone DDS not found: the interop test is not built (launch_scripts/setup.sh installs it)")

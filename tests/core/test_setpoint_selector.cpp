@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
+#include "bilateral_core/errors.hpp"
 #include "bilateral_core/setpoint_selector.hpp"
 
 namespace core = bilateral::core;
+const core::RsLimits kLimits{0.31, 0.62};  // the experiment's r_i, r_o
 using core::Vec2;
 
 namespace {
@@ -26,7 +29,7 @@ std::vector<Vec2> line(Vec2 a, Vec2 b, int n) {
 
 TEST(SetpointSelector, LineOfSightPicksTheFurthestVisiblePoint) {
   const auto map = wall_room();
-  core::SetpointSelector sel(map, {}, 0.5);
+  core::SetpointSelector sel(map, {}, 0.5, kLimits);
   // Path up along x = 4, over the wall's end at (5, 6), down along x = 6.
   std::vector<Vec2> path = line(Vec2(4, 1), Vec2(4, 6), 50);
   auto over = line(Vec2(4, 6), Vec2(6, 6), 20);
@@ -61,7 +64,7 @@ TEST(SetpointSelector, RMaxLimitPlacesTheSetpointOnTheSegmentAtRMax) {
 TEST(SetpointSelector, SingleRelocationMovesXcOntoTheBorder) {
   const auto map = wall_room();
   core::SetpointSelectorParams p;
-  core::SetpointSelector sel(map, p, 0.5);
+  core::SetpointSelector sel(map, p, 0.5, kLimits);
   const auto [x, steps] = sel.relocate(Vec2(4.8, 2.0));  // 0.2 m from the wall x = 5
   EXPECT_EQ(steps, 1);
   EXPECT_NEAR(x.x(), 5.0 - 0.5 - p.relocation_margin, 1e-12);
@@ -73,7 +76,7 @@ TEST(SetpointSelector, DoubleRelocationInACorner) {
   // Corner of the room at (0, 0): 0.2 m from both walls.
   const auto map = open_room();
   core::SetpointSelectorParams p;
-  core::SetpointSelector sel(map, p, 0.5);
+  core::SetpointSelector sel(map, p, 0.5, kLimits);
   const auto [x, steps] = sel.relocate(Vec2(0.2, 0.3));
   EXPECT_GE(steps, 2);
   EXPECT_GE(map.d_obs(x), 0.5);
@@ -94,7 +97,7 @@ TEST(SetpointSelector, ReachesTheTargetAndReportsItOnce) {
   const auto map = open_room();
   core::SetpointSelectorParams p;
   p.r_max = 0.5;
-  core::SetpointSelector sel(map, p, 0.5);
+  core::SetpointSelector sel(map, p, 0.5, kLimits);
   sel.set_path(line(Vec2(2, 2), Vec2(6, 2), 40), 0.0);
   auto out = sel.update(Vec2(2, 2), 0.0);
   EXPECT_FALSE(out.target_reached);
@@ -114,7 +117,7 @@ TEST(SetpointSelector, BlockedInFrontOfANarrowDoorRequestsHelpRepeatedlyUntilRsI
   const auto map = core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}},
                                                     core::Bounds{{0, 0}, {5, 6}}, 0.1, true);
   core::SetpointSelectorParams p;  // blocked after 2 s, repeated every 3 s
-  core::SetpointSelector sel(map, p, 0.62);
+  core::SetpointSelector sel(map, p, 0.62, kLimits);
   sel.set_path(line(Vec2(2.5, 1.0), Vec2(2.5, 5.0), 40), 0.0);
   // The UAV sits where the setpoint holds it: in front of the door, x_p stuck before it.
   Vec2 x_c(2.5, 1.0);
@@ -153,7 +156,7 @@ TEST(SetpointSelector, BlockedInFrontOfANarrowDoorRequestsHelpRepeatedlyUntilRsI
 
 TEST(SetpointSelector, NoPathMeansHoldingThePositionWhereItBegan) {
   const auto map = open_room();
-  core::SetpointSelector sel(map, {}, 0.5);
+  core::SetpointSelector sel(map, {}, 0.5, kLimits);
   auto out = sel.update(Vec2(3, 3), 0.0);
   EXPECT_TRUE(out.hover);
   EXPECT_EQ(out.x_sp, Vec2(3, 3));
@@ -163,4 +166,21 @@ TEST(SetpointSelector, NoPathMeansHoldingThePositionWhereItBegan) {
   sel.set_path({}, 2.0);  // path withdrawn: hold where it is now
   out = sel.update(Vec2(4, 3), 2.0);
   EXPECT_EQ(out.x_sp, Vec2(4, 3));
+}
+
+TEST(SetpointSelector, RefusesAnRsOutsideItsLimitsAndKeepsTheLastValidOne) {
+  // A foreign participant's r_s = 0.05 m would drive the executor to a 5 cm band, below the
+  // UAV's 0.26 m radius: it must never reach the executor.
+  const auto map = wall_room();
+  core::SetpointSelector sel(map, {}, 0.62, kLimits);
+  EXPECT_TRUE(sel.set_r_s(0.338, 1.0));
+  EXPECT_FALSE(sel.set_r_s(0.05, 2.0));
+  EXPECT_DOUBLE_EQ(sel.r_s(), 0.338);
+  EXPECT_NE(sel.last_refusal().find("outside [r_i, r_o]"), std::string::npos) << sel.last_refusal();
+  EXPECT_FALSE(sel.set_r_s(0.9, 3.0));
+  EXPECT_FALSE(sel.set_r_s(std::nan(""), 4.0));
+  EXPECT_FALSE(sel.set_r_s(std::numeric_limits<double>::infinity(), 5.0));
+  EXPECT_DOUBLE_EQ(sel.r_s(), 0.338);
+  EXPECT_TRUE(sel.set_r_s(0.31, 6.0)) << "the limits themselves are valid";
+  EXPECT_THROW(core::SetpointSelector(map, {}, 0.2, kLimits), core::ParameterError) << "nor is it a valid start";
 }

@@ -17,7 +17,9 @@ using namespace std::chrono_literals;
 TEST(ArdroneDriver, TakesOffFliesForwardOnCmdVelReportsNavdataAndLandsOnShutdown) {
   const int base = 30000 + (getpid() % 10000) * 2;
   const std::string at = std::to_string(base), nav = std::to_string(base + 1);
-  ChildProcess emu({ARDRONE_EMULATOR, "--at-port", at, "--navdata-port", nav, "--garbage", "7", "--stale-every", "5"}, temp_path("ar_emu.log"));
+  ChildProcess emu({ARDRONE_EMULATOR, "--no-room", "--at-port", at, "--navdata-port", nav, "--garbage", "7", "--stale-every",
+                    "5"},
+                   temp_path("ar_emu.log"));
   std::this_thread::sleep_for(200ms);
   ChildProcess driver({ARDRONE_DRIVER, "--host", "127.0.0.1", "--at-port", at, "--navdata-port", nav, "--takeoff"},
                       temp_path("ar_driver.log"));
@@ -64,7 +66,7 @@ int flight_command(int command) {
 TEST(ArdroneDriver, TakesOffAndLandsOnFlightCommandsAndIgnoresCmdVelWhileLanded) {
   const int base = 30000 + (getpid() % 10000) * 2 + 1;  // not the ports of the test above
   const std::string at = std::to_string(base + 2), nav = std::to_string(base + 3);
-  ChildProcess emu({ARDRONE_EMULATOR, "--at-port", at, "--navdata-port", nav}, temp_path("ar2_emu.log"));
+  ChildProcess emu({ARDRONE_EMULATOR, "--no-room", "--at-port", at, "--navdata-port", nav}, temp_path("ar2_emu.log"));
   std::this_thread::sleep_for(200ms);
   ChildProcess driver({ARDRONE_DRIVER, "--host", "127.0.0.1", "--at-port", at, "--navdata-port", nav},
                       temp_path("ar2_driver.log"), {"BILATERAL_LOG_LEVEL=info"});

@@ -3,6 +3,9 @@
  *   cyclone_peer sub-safety-distance TIMEOUT_S   late-joins rt/uav/safety_distance (reliable,
  *                                                transient-local) and prints the first sample
  *   cyclone_peer pub-point X Y COUNT              publishes PointStamped on rt/interop/point
+ *   cyclone_peer pub-safety-distance R_S HOLD_S   publishes SafetyDistance on rt/uav/safety_distance
+ *                                                with the latched QoS (as `ros2 topic pub --qos-durability
+ *                                                transient_local` would) once matched, keeps it HOLD_S
  * Discovery: unicast on 127.0.0.1 only (CYCLONEDDS_URI set by the test), no multicast. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -85,9 +88,47 @@ static int pub_point(double x, double y, int count) {
   return 0;
 }
 
+static int pub_safety_distance(double r_s, double hold_s) {
+  dds_entity_t p = dds_create_participant(ros_domain(), NULL, NULL);
+  if (p < 0) { fprintf(stderr, "cyclone_peer: participant: %s\n", dds_strretcode(-p)); return 2; }
+  dds_entity_t t = dds_create_topic(p, &bilateral_msgs_msg_dds__SafetyDistance__desc, "rt/uav/safety_distance", NULL, NULL);
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_entity_t w = dds_create_writer(p, t, q, NULL);
+  dds_delete_qos(q);
+  if (w < 0) { fprintf(stderr, "cyclone_peer: writer: %s\n", dds_strretcode(-w)); return 2; }
+  /* Wait (bounded) for the first matched reader, so the sample is not only in the history. */
+  dds_publication_matched_status_t st;
+  const dds_time_t match_end = dds_time() + DDS_SECS(10);
+  do {
+    dds_get_publication_matched_status(w, &st);
+    if (st.current_count > 0) break;
+    dds_sleepfor(DDS_MSECS(10));
+  } while (dds_time() < match_end);
+  bilateral_msgs_msg_dds__SafetyDistance_ s;
+  memset(&s, 0, sizeof s);
+  s.header.frame_id = "map";
+  s.r_s = r_s;
+  s.r_i = 0.31;
+  s.r_o = 0.62;
+  s.level_count = 12;
+  s.source = 3;
+  s.set_by = "cyclone_peer";
+  const dds_return_t rc = dds_write(w, &s);
+  if (rc < 0) { fprintf(stderr, "cyclone_peer: write: %s\n", dds_strretcode(-rc)); return 2; }
+  printf("{\"published_r_s\":%.17g,\"matched\":%d}\n", r_s, (int)st.current_count);
+  fflush(stdout);
+  dds_sleepfor((dds_duration_t)(hold_s * 1e9));
+  dds_delete(p);
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc == 4 && strcmp(argv[1], "pub-safety-distance") == 0) return pub_safety_distance(atof(argv[2]), atof(argv[3]));
   if (argc == 3 && strcmp(argv[1], "sub-safety-distance") == 0) return sub_safety_distance(atof(argv[2]));
   if (argc == 5 && strcmp(argv[1], "pub-point") == 0) return pub_point(atof(argv[2]), atof(argv[3]), atoi(argv[4]));
-  fprintf(stderr, "usage: cyclone_peer sub-safety-distance TIMEOUT_S | pub-point X Y COUNT\n");
+  fprintf(stderr, "usage: cyclone_peer sub-safety-distance TIMEOUT_S | pub-point X Y COUNT | pub-safety-distance R_S HOLD_S\n");
   return 2;
 }

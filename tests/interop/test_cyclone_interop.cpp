@@ -5,6 +5,10 @@
 
 #include <thread>
 
+#include "bilateral_dds/cdr.hpp"
+#include "bilateral_mcap/mcap.hpp"
+#include "bilateral_msgs/reflection.hpp"
+
 #include "child_process.hpp"
 #include "json_line.hpp"
 
@@ -50,4 +54,46 @@ TEST(CycloneInterop, WeDecodeWhatCyclonePublishes) {
   EXPECT_EQ(json, "{\"header\":{\"stamp\":{\"sec\":42,\"nanosec\":0},\"frame_id\":\"map\"},"
                   "\"point\":{\"x\":2.5,\"y\":-1.75,\"z\":1.25}}");
   peer.stop();
+}
+
+TEST(CycloneInterop, AForeignRsOfFiveCentimetresMidFlightIsRefusedWithAWarning) {
+  // The door run, and a foreign participant (Cyclone, as any ROS 2 tool would) publishes
+  // r_s = 0.05 m on the latched topic mid-flight: below the UAV's radius, outside [r_i, r_o].
+  const std::string out = temp_path("foreign_rs");
+  ChildProcess run({"/bin/bash", RUN_SCENARIO, "--environment", "door", "--out", out}, out + ".log");
+  ChildProcess flying({BILATERAL_TOPIC, "echo", "/uav/setpoint", "--count", "150", "--timeout", "40"},
+                      temp_path("foreign_rs_sp.log"));
+  ASSERT_EQ(flying.wait(50), 0) << "3 s of setpoints: the UAV is on its way";
+  ChildProcess peer({CYCLONE_PEER, "pub-safety-distance", "0.05", "3"}, temp_path("cyclone_rs.log"), {kCycloneUri});
+  ASSERT_EQ(peer.wait(30), 0) << peer.log();
+  EXPECT_GE(json_number(last_json_line(peer.log()), "matched"), 1) << peer.log();
+  ASSERT_EQ(run.wait(120), 0) << run.log();
+  const std::string json = last_json_line(run.log());
+  EXPECT_EQ(json_number(json, "reached"), 1) << json;
+  EXPECT_EQ(json_number(json, "collisions"), 0) << json;
+  EXPECT_GT(json_number(json, "min_gap_m"), 0.05) << "the executor never flew a 5 cm band";
+  // The refusal is on /uav/warning (in the recording), naming the foreign publisher.
+  const auto rec = bilateral::mcap::read_file(out + "/recording.mcap");
+  uint16_t warn = 0, setpoint = 0;
+  for (const auto& c : rec.channels) {
+    if (c.topic == "/uav/warning") warn = c.id;
+    if (c.topic == "/uav/setpoint") setpoint = c.id;
+  }
+  int refused = 0;
+  double min_rs = 1e9;
+  for (const auto& m : rec.messages) {
+    if (m.channel_id == warn) {
+      bilateral_msgs::msg::Warning w;
+      if (bilateral::dds::from_cdr(m.data, w) && w.code() == bilateral_msgs::msg::Warning_Constants::UNSAFE_VALUE_REFUSED) {
+        ++refused;
+        EXPECT_NE(w.text().find("cyclone_peer"), std::string::npos) << w.text();
+        EXPECT_EQ(w.source(), "setpoint_selector");
+      }
+    } else if (m.channel_id == setpoint) {
+      bilateral_msgs::msg::Setpoint s;
+      if (bilateral::dds::from_cdr(m.data, s)) min_rs = std::min(min_rs, s.r_s());
+    }
+  }
+  EXPECT_EQ(refused, 1);
+  EXPECT_GE(min_rs, 0.31 - 1e-9) << "no setpoint ever carried the refused r_s";
 }

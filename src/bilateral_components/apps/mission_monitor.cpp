@@ -17,6 +17,7 @@
 #include "bilateral_app/run_summary.hpp"
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_app/trial_referee.hpp"
+#include "bilateral_core/safety_limits.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_io/config_error.hpp"
 
@@ -120,6 +121,7 @@ int main(int argc, char** argv) {
     bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(
         node, "/uav/safety_distance", bd::QosClass::Latched, [&](const bilateral_msgs::msg::SafetyDistance& s) {
           std::lock_guard<std::mutex> lock(m);
+          if (!core::RsLimits{sc.r_i, sc.r_o}.accepts(s.r_s())) return;  // never in force
           r_s = s.r_s();
           referee.on_r_s(r_s);
         });

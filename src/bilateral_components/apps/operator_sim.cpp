@@ -16,6 +16,7 @@
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_core/errors.hpp"
 #include "bilateral_core/simulated_operator.hpp"
+#include "bilateral_core/safety_limits.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_io/yaml_access.hpp"
 #include "bilateral_protocols/mvn.hpp"
@@ -134,6 +135,7 @@ int main(int argc, char** argv) {
     bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(
         node, "/uav/safety_distance", bd::QosClass::Latched, [&](const bilateral_msgs::msg::SafetyDistance& r) {
           std::lock_guard<std::mutex> lock(m);
+          if (!bilateral::core::RsLimits{sc.r_i, sc.r_o}.accepts(r.r_s())) return;  // refused by the executor too
           level = r.level();
         });
     bd::Subscriber<bilateral_msgs::msg::HapticCue> cue_sub(

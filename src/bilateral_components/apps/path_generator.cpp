@@ -12,6 +12,7 @@
 #include "bilateral_app/params.hpp"
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_core/astar.hpp"
+#include "bilateral_core/safety_limits.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_io/yaml_access.hpp"
 
@@ -103,8 +104,9 @@ int main(int argc, char** argv) {
     bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(
         node, "/uav/safety_distance", bd::QosClass::Latched, [&](const bilateral_msgs::msg::SafetyDistance& s) {
           std::lock_guard<std::mutex> lock(m);
+          if (!core::RsLimits{sc.r_i, sc.r_o}.accepts(s.r_s())) return;  // refused (and reported) by the executor
           if (mode != core::RsMode::InfluencedByRs || s.r_s() == r_s) return;
-          r_s = std::clamp(s.r_s(), sc.r_i, sc.r_o);
+          r_s = s.r_s();
           rebuild();
           plan();  // Fig. 7 left: the path follows r_s
         });

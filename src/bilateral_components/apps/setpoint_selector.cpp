@@ -3,6 +3,7 @@
 // sample within microseconds), at once on a new path or r_s; warnings for help requests,
 // safety-distance breaches, state loss and target reached. Commands a hover when the state
 // stops arriving.
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -45,7 +46,8 @@ int main(int argc, char** argv) {
     bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, "/uav/warning", bd::QosClass::Event);
 
     std::mutex m;
-    core::SetpointSelector sel(sc.map, sp, sc.r_o);  // conservative until /uav/safety_distance arrives
+    // Conservative until /uav/safety_distance arrives; only values within [r_i, r_o] accepted.
+    core::SetpointSelector sel(sc.map, sp, sc.r_o, core::RsLimits{sc.r_i, sc.r_o});
     std::optional<core::Vec2> x_c;
     double z = 1.0;
     double last_state_t = -1e9, last_publish_t = -1e9;
@@ -110,12 +112,19 @@ int main(int argc, char** argv) {
                                                    LOG_INFO("new path with " << path.poses().size() << " points");
                                                    if (!state_lost) select(t);
                                                  });
-    bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(
+    std::unique_ptr<bd::Subscriber<bilateral_msgs::msg::SafetyDistance>> rs_sub;
+    rs_sub = std::make_unique<bd::Subscriber<bilateral_msgs::msg::SafetyDistance>>(
         node, "/uav/safety_distance", bd::QosClass::Latched, [&](const bilateral_msgs::msg::SafetyDistance& r) {
           std::lock_guard<std::mutex> lock(m);
-          if (!(r.r_s() > 0)) return;
           const double t = app::mono_now();
-          sel.set_r_s(r.r_s(), t);
+          if (!sel.set_r_s(r.r_s(), t)) {
+            const std::string who = (r.set_by().empty() ? std::string("an unnamed publisher") : "'" + r.set_by() + "'") +
+                                    " (DDS writer " + rs_sub->current_writer() + ")";
+            LOG_WARN("refused r_s from " << who << ": " << sel.last_refusal() << "; keeping " << sel.r_s() << " m");
+            publish_warning(WC::UNSAFE_VALUE_REFUSED, WC::SEVERITY_WARNING, true, x_c.value_or(core::Vec2(0, 0)),
+                            "refused r_s from " + who + ": " + sel.last_refusal());
+            return;
+          }
           LOG_INFO("r_s = " << r.r_s() << " m (level " << int(r.level()) << " of " << int(r.level_count()) << ")");
           if (!state_lost) select(t);
         });

@@ -46,7 +46,7 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
   php.r_o = sc_.r_o;
   php.levels = sc_.levels;
   core::ParameterHandler ph(php);
-  core::SetpointSelector sel(sc_.map, cfg.selector, ph.r_s());
+  core::SetpointSelector sel(sc_.map, cfg.selector, ph.r_s(), core::RsLimits{sc_.r_i, sc_.r_o});
   core::PositionController pc(cfg.controller);
   core::HapticSchedulerParams hsp;
   hsp.period = cfg.haptic_period;

@@ -16,10 +16,13 @@ void SetpointSelectorParams::validate() const {
   require_range("max_relocations", max_relocations, 1, 16);
 }
 
-SetpointSelector::SetpointSelector(const ObstacleMap& map, SetpointSelectorParams params, double r_s)
-    : map_(map), p_(params), r_s_(r_s) {
+SetpointSelector::SetpointSelector(const ObstacleMap& map, SetpointSelectorParams params, double r_s, RsLimits limits)
+    : map_(map), p_(params), limits_(limits), r_s_(r_s) {
   p_.validate();
-  require_positive("r_s", r_s);
+  require_positive("r_i", limits_.r_i);
+  if (!(limits_.r_o > limits_.r_i)) throw ParameterError("r_o", "must be greater than r_i");
+  const std::string why = limits_.violation(r_s);
+  if (!why.empty()) throw ParameterError("r_s", why);
 }
 
 void SetpointSelector::set_path(std::vector<Vec2> path, double t) {
@@ -33,10 +36,15 @@ void SetpointSelector::set_path(std::vector<Vec2> path, double t) {
   reset_progress(t);
 }
 
-void SetpointSelector::set_r_s(double r_s, double t) {
-  require_positive("r_s", r_s);
-  r_s_ = r_s;
+bool SetpointSelector::set_r_s(double r_s, double t) {
   (void)t;  // progress is judged by the motion it allows, not by the change itself
+  const std::string why = limits_.violation(r_s);
+  if (!why.empty()) {
+    last_refusal_ = why;
+    return false;
+  }
+  r_s_ = r_s;
+  return true;
 }
 
 void SetpointSelector::reset_progress(double t) {

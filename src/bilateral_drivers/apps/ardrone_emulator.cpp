@@ -46,7 +46,9 @@ int main(int argc, char** argv) {
   std::string scenario_file = bilateral::app::default_scenario(), sim_config = bilateral::app::default_config("uav_sim");
   std::string disturbance;
   int seed = 1;
-  bool start_given = false;
+  bool start_given = false, no_room = false;
+  p.flag("--no-room", "fly in an open space without walls (protocol tests; the model still has uav_sim's disturbance)",
+         &no_room);
   p.option("--scenario", "FILE", "the room: the model crashes into its walls as uav_sim's does, and the drone stands "
                                  "at its start (default " + scenario_file + ")", &scenario_file);
   p.option("--config", "FILE", "the model's parameters and disturbance, as uav_sim (default " + sim_config + ")",
@@ -64,7 +66,7 @@ int main(int argc, char** argv) {
     const bilateral::app::Scenario sc = bilateral::app::load_scenario(scenario_file);
     bilateral::app::SimConfig sim = bilateral::app::sim_config(bilateral::io::YamlDoc::load(sim_config), sc);
     if (!disturbance.empty()) sim.model.disturbance_intensity = bilateral::app::parse_disturbance(disturbance);
-    if (!start_given) {
+    if (!start_given && !no_room) {
       start_x = sc.start.x();
       start_y = sc.start.y();
     }
@@ -87,7 +89,8 @@ int main(int argc, char** argv) {
     std::vector<uint8_t> previous_nav;
     double battery = 100;
     std::fprintf(stderr, "ardrone_emulator: AT on %s:%d, navdata on %s:%d; room '%s', disturbance x%.2f\n", bind.c_str(),
-                 at_port, bind.c_str(), nav_port, sc.name.c_str(), sim.model.disturbance_intensity);
+                 at_port, bind.c_str(), nav_port, no_room ? "none (open space)" : sc.name.c_str(),
+                 sim.model.disturbance_intensity);
     while (!bilateral::dds::shutdown_requested()) {
       uint8_t buf[1024];
       long n;
@@ -135,7 +138,7 @@ int main(int argc, char** argv) {
         if (state == TakingOff) c = core::TwistCommand{0, 0, 1, 0};
         if (state == Landing) c = core::TwistCommand{0, 0, -1, 0};
         if (state == Landed || emergency) c = core::TwistCommand{};
-        if (state != Landed && !emergency) model.step(c, 0.005, &sc.map);
+        if (state != Landed && !emergency) model.step(c, 0.005, no_room ? nullptr : &sc.map);
         if (model.crashed() && !emergency) {  // the propellers hit the wall: the drone's own emergency
           emergency = true;
           state = Landed;

@@ -12,6 +12,7 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/params.hpp"
+#include "bilateral_core/safety_limits.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_gui/render.hpp"
 
@@ -86,6 +87,7 @@ int main(int argc, char** argv) {
     bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(
         node, "/uav/safety_distance", bd::QosClass::Latched, [&](const bilateral_msgs::msg::SafetyDistance& r) {
           std::lock_guard<std::mutex> l(m);
+          if (!core::RsLimits{sc.r_i, sc.r_o}.accepts(r.r_s())) return;  // the executor refuses it: not in force
           st.r_s = r.r_s();
           st.level = r.level();
         });

@@ -4,9 +4,11 @@
 // Time is injected (seconds, any epoch); nothing here reads a clock.
 #pragma once
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "bilateral_core/obstacle_map.hpp"
+#include "bilateral_core/safety_limits.hpp"
 
 namespace bilateral::core {
 
@@ -55,11 +57,18 @@ struct SelectorEvent {
 
 class SetpointSelector {
  public:
-  SetpointSelector(const ObstacleMap& map, SetpointSelectorParams params, double r_s);
+  /// r_s: the initial safety distance; limits: the only values set_r_s accepts (ParameterError
+  /// if the initial r_s is outside them).
+  SetpointSelector(const ObstacleMap& map, SetpointSelectorParams params, double r_s, RsLimits limits);
 
   /// A new path p(x_s, x_t) (world points, start first); an empty path means hover.
   void set_path(std::vector<Vec2> path, double t);
-  void set_r_s(double r_s, double t);
+  /// Refuses (returns false, r_s unchanged) any value outside the limits: a foreign
+  /// participant's r_s = 0.05 m never reaches the executor.
+  bool set_r_s(double r_s, double t);
+  /// Why the last refused r_s was refused.
+  const std::string& last_refusal() const { return last_refusal_; }
+  const RsLimits& limits() const { return limits_; }
   double r_s() const { return r_s_; }
   bool has_path() const { return !path_.empty(); }
 
@@ -81,7 +90,9 @@ class SetpointSelector {
 
   const ObstacleMap& map_;
   SetpointSelectorParams p_;
+  RsLimits limits_;
   double r_s_;
+  std::string last_refusal_;
   std::vector<Vec2> path_;
   std::vector<double> remaining_;  // path length from point i to the end
   double best_remaining_ = 0.0;

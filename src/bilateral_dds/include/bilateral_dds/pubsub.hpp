@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <memory>
 #include <string>
 
@@ -187,6 +188,13 @@ class Subscriber {
   Subscriber(const Subscriber&) = delete;
   Subscriber& operator=(const Subscriber&) = delete;
 
+  /// The DDS GUID of the writer of the sample being delivered: valid inside the callback only
+  /// (to name a publisher, e.g. of a refused value, also a foreign one that names nobody).
+  std::string current_writer() const {
+    std::ostringstream os;
+    os << current_writer_;
+    return os.str();
+  }
   /// Called when the requested deadline is missed (e.g. state lost), on the listener thread.
   void on_deadline_missed(std::function<void()> cb) { events_.set_deadline_callback(std::move(cb)); }
   const EndpointCounters& counters() const { return counters_; }
@@ -210,6 +218,7 @@ class Subscriber {
         continue;
       }
       ++counters_.samples;
+      current_writer_ = info.sample_identity.writer_guid();
       callback_(sample);
     }
   }
@@ -220,6 +229,7 @@ class Subscriber {
   bool reliable_ = false;
   std::mutex drain_mutex_;
   detail::SequenceGaps sequence_;
+  eprosima::fastrtps::rtps::GUID_t current_writer_;
   Callback callback_;
   EndpointCounters counters_;
   detail::ReaderEvents events_;
