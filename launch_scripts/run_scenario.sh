@@ -52,7 +52,12 @@
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
+# The binaries: this checkout's install/ (launch_scripts/setup.sh), or, in a ROS 2 workspace
+# whose install/setup.bash is sourced, wherever mission_monitor is on the PATH.
 bin="$root/install/bin"
+if [ ! -x "$bin/mission_monitor" ] && command -v mission_monitor >/dev/null 2>&1; then
+  bin="$(dirname "$(command -v mission_monitor)")"
+fi
 hardware=sim drone_ip="" motive_host="" xsens=0 xsens_port=9763 myo_host="" myo_port=5000 armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
 usage() { sed -n '2,52p' "$0" | sed 's/^# \{0,1\}//'; }
@@ -234,7 +239,7 @@ if [ "$operator" != human ]; then
     --operator "$operator" --trials "$trials" --seed "$seed" "${device_args[@]}"
 fi
 if [ "$armband" = sim ]; then
-  "$bin/haptic_sim" --elf "$root/install/share/haptic_firmware/haptic_armband.elf" --pty "$out/armband_pty" \
+  "$bin/haptic_sim" --elf "$bin/../share/haptic_firmware/haptic_armband.elf" --pty "$out/armband_pty" \
     --trace "$out/armband_motors.csv" > "$out/logs/haptic_sim.log" 2>&1 &
   pids+=("$!"); echo "haptic_sim $!" >> "$out/pids.txt"
   for _ in $(seq 1 50); do [ -e "$out/armband_pty" ] && break; sleep 0.1; done

@@ -12,7 +12,11 @@ PACKAGES=(
   colcon python3-colcon-cmake python3-colcon-test-result python3-colcon-defaults
   python3-colcon-metadata python3-colcon-package-selection python3-colcon-output
   python3-colcon-parallel-executor python3-colcon-library-path python3-colcon-bash
-  python3-colcon-recursive-crawl
+  python3-colcon-recursive-crawl python3-colcon-package-information
+  # a ROS 2 user's colcon: packages identified by package.xml (CI builds this way too)
+  python3-colcon-ros python3-catkin-pkg
+  # the formatting check (.clang-format)
+  clang-format
   # DDS
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # libraries
@@ -60,5 +64,6 @@ fi
 
 if [ "$build" = 1 ]; then
   echo "setup: colcon build (merged install in ./install)"
-  colcon build --merge-install --event-handlers console_cohesion+ --cmake-args -DCMAKE_BUILD_TYPE=Release
+  # The build type of every package is in colcon.meta (read from this directory).
+  colcon build --merge-install --event-handlers console_cohesion+
 fi

@@ -1,42 +1,35 @@
-# bilateral_tests: every test of the project, by layer (dds/, core/, components/, system/).
-# Each test binary gets its own DDS domain so parallel runs never cross-talk (FACTS.md).
+# bilateral_tests: the multi-process tests of the repository (DDS between processes, drivers
+# against their emulators, the recorder, the GUI, the firmware in simavr, interop with Cyclone
+# DDS, and the whole system through the launch scripts). Unit tests live beside their package
+# (src/*/test). Each test is labelled with the package it exercises (ctest -L bilateral_dds)
+# and gets its own DDS domain, so parallel runs never cross-talk.
 cmake_minimum_required(VERSION 3.16)
-project(bilateral_tests LANGUAGES CXX)
-
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-# Installed binaries find the project's libraries without sourcing setup.bash.
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/lib")
-set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
-endif()
+project(bilateral_tests VERSION 0.2.0 LANGUAGES CXX)
+find_package(bilateral_cmake REQUIRED)
+bilateral_conventions()
 
 find_package(bilateral_msgs REQUIRED)
 find_package(bilateral_dds REQUIRED)
 find_package(bilateral_core REQUIRED)
 find_package(bilateral_components REQUIRED)
+find_package(bilateral_config REQUIRED)
 find_package(bilateral_record REQUIRED)
 find_package(bilateral_tools REQUIRED)
 find_package(haptic_firmware REQUIRED)
 find_package(bilateral_protocols REQUIRED)
 find_package(bilateral_drivers REQUIRED)
 find_package(GTest REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
-enable_testing()
 add_library(test_support STATIC support/child_process.cpp)
 target_include_directories(test_support PUBLIC support)
 
-# bilateral_add_test(NAME DOMAIN SOURCES... [LIBS ...])
+# bilateral_add_test(NAME PACKAGE SOURCES... [LIBS ...] [DEFINES ...]): labelled PACKAGE, on a
+# DDS domain of its own.
 set(BILATERAL_NEXT_DOMAIN 40)
-function(bilateral_add_test name)
+function(bilateral_add_test name package)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;DEFINES" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE test_support GTest::gtest_main ${T_LIBS})
-  target_compile_definitions(${name} PRIVATE ${T_DEFINES})
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 300
+  bilateral_add_gtest(${name} SOURCES ${T_SOURCES} LIBS test_support ${T_LIBS} DEFINES ${T_DEFINES} LABELS ${package}
     ENVIRONMENT "ROS_DOMAIN_ID=${BILATERAL_NEXT_DOMAIN};BILATERAL_LOG_LEVEL=warn")
   math(EXPR next "${BILATERAL_NEXT_DOMAIN} + 1")
   set(BILATERAL_NEXT_DOMAIN ${next} PARENT_SCOPE)
@@ -49,39 +42,27 @@ set(DDS_TOOL_DEFINES
 add_executable(dds_echo_peer dds/dds_echo_peer.cpp)
 target_link_libraries(dds_echo_peer PRIVATE bilateral_dds::bilateral_dds)
 
-bilateral_add_test(test_message_text SOURCES dds/test_message_text.cpp LIBS bilateral_dds::bilateral_dds)
-bilateral_add_test(test_dds_roundtrip SOURCES dds/test_dds_roundtrip.cpp
+bilateral_add_test(test_dds_roundtrip bilateral_dds SOURCES dds/test_dds_roundtrip.cpp
   LIBS bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES})
-bilateral_add_test(test_dds_qos_and_discovery SOURCES dds/test_dds_qos_and_discovery.cpp
+bilateral_add_test(test_dds_qos_and_discovery bilateral_dds SOURCES dds/test_dds_qos_and_discovery.cpp
   LIBS bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES})
-bilateral_add_test(test_dds_bad_setup SOURCES dds/test_dds_bad_setup.cpp
+bilateral_add_test(test_dds_bad_setup bilateral_dds SOURCES dds/test_dds_bad_setup.cpp
   LIBS bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES})
 
-# Core tests: plain C++, no processes, no DDS.
-set(MOVINGAI_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data/movingai")
-bilateral_add_test(test_astar_thesis_example SOURCES core/test_astar_thesis_example.cpp LIBS bilateral_core::bilateral_core)
-bilateral_add_test(test_movingai SOURCES core/test_movingai.cpp LIBS bilateral_core::bilateral_io
-  DEFINES MOVINGAI_DIR="${MOVINGAI_DIR}")
-bilateral_add_test(test_door_room_planning SOURCES core/test_door_room_planning.cpp LIBS bilateral_core::bilateral_core)
-bilateral_add_test(test_open_list SOURCES core/test_open_list.cpp LIBS bilateral_core::bilateral_core)
-bilateral_add_test(test_astar_optimality SOURCES core/test_astar_optimality.cpp LIBS bilateral_core::bilateral_core)
-bilateral_add_test(test_setpoint_selector SOURCES core/test_setpoint_selector.cpp LIBS bilateral_core::bilateral_core)
-bilateral_add_test(test_controller_and_model SOURCES core/test_controller_and_model.cpp LIBS bilateral_core::bilateral_core)
-bilateral_add_test(test_operator_logic SOURCES core/test_operator_logic.cpp LIBS bilateral_core::bilateral_core)
 
 # Components and the whole system.
 set(INSTALL_BIN "${CMAKE_INSTALL_PREFIX}/bin")
 get_target_property(_monitor bilateral_components::mission_monitor IMPORTED_LOCATION_RELEASE)
 get_filename_component(INSTALL_BIN "${_monitor}" DIRECTORY)
+# The configuration as bilateral_config installs it; the launch scripts are the repository's
+# own (the system tests drive them as a user does, from the checkout).
 get_filename_component(REPO_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
-set(SYSTEM_DEFINES INSTALL_BIN="${INSTALL_BIN}" CONFIG_DIR="${REPO_ROOT}/config"
+set(CONFIG_DIR "${bilateral_config_SHARE_DIR}")
+set(SYSTEM_DEFINES INSTALL_BIN="${INSTALL_BIN}" CONFIG_DIR="${CONFIG_DIR}"
   LAUNCH_SCRIPTS="${REPO_ROOT}/launch_scripts")
-bilateral_add_test(test_lockstep SOURCES components/test_lockstep.cpp
-  LIBS bilateral_components::bilateral_app DEFINES CONFIG_DIR="${REPO_ROOT}/config")
-bilateral_add_test(test_door_system SOURCES system/test_door_system.cpp DEFINES ${SYSTEM_DEFINES})
-bilateral_add_test(test_trial_referee SOURCES components/test_trial_referee.cpp LIBS bilateral_components::bilateral_app)
-bilateral_add_test(test_honest_flight SOURCES system/test_honest_flight.cpp LIBS yaml-cpp DEFINES ${SYSTEM_DEFINES})
-bilateral_add_test(test_recording_complete SOURCES system/test_recording_complete.cpp
+bilateral_add_test(test_door_system bilateral_components SOURCES system/test_door_system.cpp DEFINES ${SYSTEM_DEFINES})
+bilateral_add_test(test_honest_flight bilateral_components SOURCES system/test_honest_flight.cpp LIBS yaml-cpp DEFINES ${SYSTEM_DEFINES})
+bilateral_add_test(test_recording_complete bilateral_record SOURCES system/test_recording_complete.cpp
   LIBS bilateral_record::bilateral_mcap bilateral_dds::bilateral_dds yaml-cpp DEFINES ${SYSTEM_DEFINES})
 
 # Interop with Cyclone DDS as the foreign (ROS 2 side) peer.
@@ -97,7 +78,7 @@ if(CycloneDDS_FOUND)
   add_executable(cyclone_peer interop/cyclone_peer.c "${INTEROP_GEN}/ros2_dds_types.c")
   target_include_directories(cyclone_peer PRIVATE "${INTEROP_GEN}")
   target_link_libraries(cyclone_peer PRIVATE CycloneDDS::ddsc)
-  bilateral_add_test(test_cyclone_interop SOURCES interop/test_cyclone_interop.cpp
+  bilateral_add_test(test_cyclone_interop bilateral_dds SOURCES interop/test_cyclone_interop.cpp
     LIBS bilateral_record::bilateral_mcap bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES}
     RUN_SCENARIO="${REPO_ROOT}/launch_scripts/run_scenario.sh"
     CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>" CYCLONE_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_localhost.xml")
@@ -106,74 +87,42 @@ else()
 endif()
 
 # Recording.
-bilateral_add_test(test_mcap SOURCES record/test_mcap.cpp LIBS bilateral_record::bilateral_mcap)
-bilateral_add_test(test_recorder SOURCES record/test_recorder.cpp
+bilateral_add_test(test_recorder bilateral_record SOURCES record/test_recorder.cpp
   LIBS bilateral_record::bilateral_mcap bilateral_dds::bilateral_dds
   DEFINES ${DDS_TOOL_DEFINES} RECORDER="$<TARGET_FILE:bilateral_record::recorder>")
 add_test(NAME test_mcap_foxglove COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mcap_js/foxglove_check.sh"
   "$<TARGET_FILE:bilateral_record::recorder>" "$<TARGET_FILE:bilateral_dds::bilateral_topic>")
-set_tests_properties(test_mcap_foxglove PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
+set_tests_properties(test_mcap_foxglove PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "bilateral_record"
   ENVIRONMENT "ROS_DOMAIN_ID=${BILATERAL_NEXT_DOMAIN};BILATERAL_LOG_LEVEL=warn")
 
 # The operator GUI.
-bilateral_add_test(test_gui SOURCES gui/test_gui.cpp LIBS bilateral_tools::bilateral_gui_render opencv_imgcodecs
+bilateral_add_test(test_gui bilateral_tools SOURCES gui/test_gui.cpp LIBS bilateral_tools::bilateral_gui_render opencv_imgcodecs
   DEFINES ${DDS_TOOL_DEFINES} GUI="$<TARGET_FILE:bilateral_tools::gui>"
-  SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios/door.yaml"
-  PLANNER_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/components/path_generator.yaml")
+  SCENARIO="${CONFIG_DIR}/scenarios/door.yaml" PLANNER_CONFIG="${CONFIG_DIR}/components/path_generator.yaml")
 
-# The haptic armband's plain-C core (shared with the firmware).
-bilateral_add_test(test_armband SOURCES firmware/test_armband.cpp LIBS haptic_firmware::haptic_common)
 if(TARGET haptic_firmware::haptic_sim AND EXISTS "${HAPTIC_FIRMWARE_ELF}")
-  bilateral_add_test(test_firmware_simavr SOURCES firmware/test_firmware_simavr.cpp LIBS haptic_firmware::haptic_common
+  bilateral_add_test(test_firmware_simavr haptic_firmware SOURCES firmware/test_firmware_simavr.cpp LIBS haptic_firmware::haptic_common
     DEFINES HAPTIC_SIM="$<TARGET_FILE:haptic_firmware::haptic_sim>" FIRMWARE_ELF="${HAPTIC_FIRMWARE_ELF}")
-  bilateral_add_test(test_haptic_chain SOURCES firmware/test_haptic_chain.cpp DEFINES ${DDS_TOOL_DEFINES}
+  bilateral_add_test(test_haptic_chain bilateral_drivers SOURCES firmware/test_haptic_chain.cpp DEFINES ${DDS_TOOL_DEFINES}
     HAPTIC_SIM="$<TARGET_FILE:haptic_firmware::haptic_sim>" FIRMWARE_ELF="${HAPTIC_FIRMWARE_ELF}"
     HAPTIC_DRIVER="$<TARGET_FILE:bilateral_drivers::haptic_driver>"
     FEEDBACK_GENERATOR="$<TARGET_FILE:bilateral_components::feedback_generator>"
-    FEEDBACK_CONFIG="${REPO_ROOT}/config/components/feedback_generator.yaml")
+    FEEDBACK_CONFIG="${CONFIG_DIR}/components/feedback_generator.yaml")
 else()
   message(WARNING "haptic_sim or the firmware ELF missing: the simavr tests are not built")
 endif()
 
 # Device drivers and protocol codecs.
-bilateral_add_test(test_ardrone_protocol SOURCES drivers/test_ardrone_protocol.cpp LIBS bilateral_protocols::bilateral_protocols)
-bilateral_add_test(test_ardrone_driver SOURCES drivers/test_ardrone_driver.cpp DEFINES ${DDS_TOOL_DEFINES}
+bilateral_add_test(test_ardrone_driver bilateral_drivers SOURCES drivers/test_ardrone_driver.cpp DEFINES ${DDS_TOOL_DEFINES}
   ARDRONE_DRIVER="$<TARGET_FILE:bilateral_drivers::ardrone_driver>"
   ARDRONE_EMULATOR="$<TARGET_FILE:bilateral_drivers::ardrone_emulator>")
-bilateral_add_test(test_xsens SOURCES drivers/test_xsens.cpp LIBS bilateral_protocols::bilateral_protocols
+bilateral_add_test(test_xsens bilateral_drivers SOURCES drivers/test_xsens.cpp LIBS bilateral_protocols::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} XSENS_DRIVER="$<TARGET_FILE:bilateral_drivers::xsens_driver>"
   XSENS_EMULATOR="$<TARGET_FILE:bilateral_drivers::xsens_emulator>")
-bilateral_add_test(test_optitrack SOURCES drivers/test_optitrack.cpp LIBS bilateral_protocols::bilateral_protocols
+bilateral_add_test(test_optitrack bilateral_drivers SOURCES drivers/test_optitrack.cpp LIBS bilateral_protocols::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} OPTITRACK_DRIVER="$<TARGET_FILE:bilateral_drivers::optitrack_driver>"
   OPTITRACK_EMULATOR="$<TARGET_FILE:bilateral_drivers::optitrack_emulator>")
-bilateral_add_test(test_sequence_filter SOURCES drivers/test_sequence_filter.cpp LIBS bilateral_protocols::bilateral_protocols)
-bilateral_add_test(test_myo SOURCES drivers/test_myo.cpp LIBS bilateral_protocols::bilateral_protocols
+bilateral_add_test(test_myo bilateral_drivers SOURCES drivers/test_myo.cpp LIBS bilateral_protocols::bilateral_protocols
   DEFINES ${DDS_TOOL_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")
 
-# libFuzzer targets (clang): each runs a bounded number of iterations in the test suite; run
-# them longer by hand, e.g. build/bilateral_tests/fuzz_myo_reply -max_total_time=600.
-find_program(CLANGXX clang++)
-if(CLANGXX)
-  get_target_property(_protocols_lib bilateral_protocols::bilateral_protocols IMPORTED_LOCATION_RELEASE)
-  get_target_property(_protocols_inc bilateral_protocols::bilateral_protocols INTERFACE_INCLUDE_DIRECTORIES)
-  set(FUZZ_BINS)
-  foreach(pair "fuzz_myo_reply:myo_streamer" "fuzz_navdata:ardrone" "fuzz_mvn:mvn" "fuzz_natnet:natnet")
-    string(REPLACE ":" ";" parts "${pair}")
-    list(GET parts 0 name)
-    list(GET parts 1 codec)
-    set(bin "${CMAKE_CURRENT_BINARY_DIR}/${name}")
-    add_custom_command(OUTPUT "${bin}"
-      COMMAND ${CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -I "${_protocols_inc}"
-              "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.cpp" "${REPO_ROOT}/src/bilateral_protocols/src/${codec}.cpp"
-              -o "${bin}"
-      DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.cpp" "${REPO_ROOT}/src/bilateral_protocols/src/${codec}.cpp"
-      COMMENT "libFuzzer: ${name}" VERBATIM)
-    list(APPEND FUZZ_BINS "${bin}")
-    add_test(NAME ${name} COMMAND "${bin}" -runs=200000 -max_len=512)
-    set_tests_properties(${name} PROPERTIES TIMEOUT 300)
-  endforeach()
-  add_custom_target(fuzz_targets ALL DEPENDS ${FUZZ_BINS})
-else()
-  message(WARNING "clang++ not found: the fuzz targets are not built (launch_scripts/setup.sh installs clang)")
-endif()

@@ -2,18 +2,15 @@
 # host library for unit tests and the driver, and the ATmega328P firmware ELF built with avr-gcc
 # (flash/RAM use printed by avr-size at build time).
 cmake_minimum_required(VERSION 3.16)
-project(haptic_firmware VERSION 1.0.0 LANGUAGES C)
+project(haptic_firmware VERSION 1.0.0 LANGUAGES C CXX)
+find_package(bilateral_cmake REQUIRED)
+bilateral_conventions()
 set(CMAKE_C_STANDARD 99)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
-endif()
 
 set(COMMON_SOURCES common/pattern_engine.c common/protocol.c common/armband.c)
 add_library(haptic_common STATIC ${COMMON_SOURCES})
 target_include_directories(haptic_common PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/common>" "$<INSTALL_INTERFACE:include/haptic_firmware>")
-target_compile_options(haptic_common PRIVATE -Wall -Wextra)
 
 find_program(AVR_GCC avr-gcc)
 find_program(AVR_SIZE avr-size)
@@ -47,16 +44,16 @@ find_library(ELF_LIB elf)
 if(SIMAVR_FOUND AND ELF_LIB)
   add_executable(haptic_sim sim/haptic_sim.c)
   target_link_libraries(haptic_sim PRIVATE PkgConfig::SIMAVR ${ELF_LIB} util)
-  target_compile_options(haptic_sim PRIVATE -Wall -Wno-unused-parameter)
-  install(TARGETS haptic_sim EXPORT haptic_firmwareTargets RUNTIME DESTINATION bin)
+  target_compile_options(haptic_sim PRIVATE -Wno-unused-parameter)  # simavr's headers
+  set(HAPTIC_SIM haptic_sim)
 else()
   message(WARNING "libsimavr or libelf not found: haptic_sim is not built (launch_scripts/setup.sh installs them)")
 endif()
 
-include(GNUInstallDirs)
-install(TARGETS haptic_common EXPORT haptic_firmwareTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES common/pattern_engine.h common/protocol.h common/armband.h DESTINATION include/haptic_firmware)
-install(EXPORT haptic_firmwareTargets NAMESPACE haptic_firmware:: DESTINATION share/haptic_firmware/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/haptic_firmwareConfig.cmake"
-  "include(\"\${CMAKE_CURRENT_LIST_DIR}/haptic_firmwareTargets.cmake\")\nset(HAPTIC_FIRMWARE_ELF \"${CMAKE_INSTALL_PREFIX}/share/haptic_firmware/haptic_armband.elf\")\n")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/haptic_firmwareConfig.cmake" DESTINATION share/haptic_firmware/cmake)
+bilateral_install_package(TARGETS haptic_common ${HAPTIC_SIM}
+  EXTRA_CONFIG "set(HAPTIC_FIRMWARE_ELF \"\${PACKAGE_PREFIX_DIR}/share/haptic_firmware/haptic_armband.elf\")")
+
+if(BUILD_TESTING)
+  bilateral_add_gtest(test_armband SOURCES test/test_armband.cpp LIBS haptic_common)
+endif()

@@ -1,37 +1,29 @@
-# bilateral_components: one executable per block of the architecture (DESIGN.md), each a thin
-# DDS adapter around bilateral_core, plus the mission monitor and the Monte Carlo runner.
+# bilateral_components: one executable per block of the architecture, each a thin DDS adapter
+# around bilateral_core, plus the mission monitor and the Monte Carlo runner; bilateral_app
+# holds what they share (scenarios, parameter loading, the referee, the lockstep runner).
 cmake_minimum_required(VERSION 3.16)
-project(bilateral_components VERSION 0.1.0 LANGUAGES CXX)
-
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/lib")
-set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
-endif()
+project(bilateral_components VERSION 0.2.0 LANGUAGES CXX)
+find_package(bilateral_cmake REQUIRED)
+bilateral_conventions()
 
 find_package(bilateral_core REQUIRED)
 find_package(bilateral_dds REQUIRED)
 find_package(bilateral_protocols REQUIRED)
-
-set(CONFIG_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../../config" CACHE PATH "Root of config/")
-get_filename_component(CONFIG_ROOT "${CONFIG_ROOT}" ABSOLUTE)
+find_package(bilateral_config REQUIRED)
 
 add_library(bilateral_app SHARED src/scenario.cpp src/convert.cpp src/component.cpp src/params.cpp src/lockstep.cpp
   src/target_analysis.cpp src/trial_referee.cpp src/run_summary.cpp)
 target_include_directories(bilateral_app PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(bilateral_app PUBLIC bilateral_core::bilateral_io bilateral_dds::bilateral_dds)
-target_compile_definitions(bilateral_app PRIVATE BILATERAL_CONFIG_DIR="${CMAKE_INSTALL_PREFIX}/share/bilateral_components/config")
-target_compile_options(bilateral_app PRIVATE -Wall -Wextra)
+# Default parameter files and scenarios: the installed ones of bilateral_config.
+target_compile_definitions(bilateral_app PRIVATE BILATERAL_CONFIG_DIR="${bilateral_config_SHARE_DIR}")
 
 set(COMPONENTS path_generator setpoint_selector position_controller parameter_handler task_manager
   feedback_generator uav_sim operator_sim mission_monitor monte_carlo)
 foreach(c ${COMPONENTS})
   add_executable(${c} apps/${c}.cpp)
   target_link_libraries(${c} PRIVATE bilateral_app)
-  target_compile_options(${c} PRIVATE -Wall -Wextra)
 endforeach()
 # monte_carlo shards its trials over MPI ranks when started by mpirun (Open MPI from Debian).
 option(BILATERAL_WITH_MPI "monte_carlo with MPI (mpirun -n N monte_carlo ...)" ON)
@@ -47,13 +39,11 @@ endif()
 # The simulated operator can wear emulated devices (--devices): it speaks their protocols.
 target_link_libraries(operator_sim PRIVATE bilateral_protocols::bilateral_protocols)
 
-include(GNUInstallDirs)
-install(TARGETS bilateral_app EXPORT bilateral_componentsTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS ${COMPONENTS} EXPORT bilateral_componentsTargets RUNTIME DESTINATION bin)
 install(DIRECTORY include/ DESTINATION include)
-install(DIRECTORY "${CONFIG_ROOT}/components" "${CONFIG_ROOT}/scenarios" DESTINATION share/bilateral_components/config)
-install(EXPORT bilateral_componentsTargets NAMESPACE bilateral_components:: DESTINATION share/bilateral_components/cmake)
-include(CMakePackageConfigHelpers)
-configure_package_config_file(cmake/bilateral_componentsConfig.cmake.in
-  "${CMAKE_CURRENT_BINARY_DIR}/bilateral_componentsConfig.cmake" INSTALL_DESTINATION share/bilateral_components/cmake)
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/bilateral_componentsConfig.cmake" DESTINATION share/bilateral_components/cmake)
+bilateral_install_package(TARGETS bilateral_app ${COMPONENTS} DEPENDENCIES bilateral_core bilateral_dds bilateral_config)
+
+if(BUILD_TESTING)
+  set(cfg "${bilateral_config_SHARE_DIR}")
+  bilateral_add_gtest(test_trial_referee SOURCES test/test_trial_referee.cpp LIBS bilateral_app)
+  bilateral_add_gtest(test_lockstep SOURCES test/test_lockstep.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}")
+endif()

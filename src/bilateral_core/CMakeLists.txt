@@ -1,16 +1,9 @@
 # bilateral_core: the algorithm core (no DDS, no files, no clock) and bilateral_io (map and
-# config files), plus the planner command-line tool.
+# config files), plus the planner command-line tool. Its tests (test/) need only the core.
 cmake_minimum_required(VERSION 3.16)
-project(bilateral_core VERSION 0.1.0 LANGUAGES CXX)
-
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/lib")
-set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
-endif()
+project(bilateral_core VERSION 0.2.0 LANGUAGES CXX)
+find_package(bilateral_cmake REQUIRED)
+bilateral_conventions()
 
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -22,22 +15,28 @@ add_library(bilateral_core SHARED
 target_include_directories(bilateral_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(bilateral_core PUBLIC Eigen3::Eigen)
-target_compile_options(bilateral_core PRIVATE -Wall -Wextra)
 
 add_library(bilateral_io SHARED src/io/yaml_access.cpp src/io/map_io.cpp)
 target_link_libraries(bilateral_io PUBLIC bilateral_core yaml-cpp)
-target_compile_options(bilateral_io PRIVATE -Wall -Wextra)
 
 add_executable(bilateral_planner tools/bilateral_planner.cpp)
 target_link_libraries(bilateral_planner PRIVATE bilateral_io)
-target_compile_options(bilateral_planner PRIVATE -Wall -Wextra)
 
-include(GNUInstallDirs)
-install(TARGETS bilateral_core bilateral_io EXPORT bilateral_coreTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS bilateral_planner EXPORT bilateral_coreTargets RUNTIME DESTINATION bin)
 install(DIRECTORY include/ DESTINATION include)
-install(EXPORT bilateral_coreTargets NAMESPACE bilateral_core:: DESTINATION share/bilateral_core/cmake)
-include(CMakePackageConfigHelpers)
-configure_package_config_file(cmake/bilateral_coreConfig.cmake.in
-  "${CMAKE_CURRENT_BINARY_DIR}/bilateral_coreConfig.cmake" INSTALL_DESTINATION share/bilateral_core/cmake)
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/bilateral_coreConfig.cmake" DESTINATION share/bilateral_core/cmake)
+# The Moving AI benchmark maps with their optimal lengths (the tests' independent reference,
+# also read by bench_planner).
+install(DIRECTORY test/data/movingai DESTINATION share/bilateral_core)
+bilateral_install_package(TARGETS bilateral_core bilateral_io bilateral_planner DEPENDENCIES Eigen3 yaml-cpp
+  EXTRA_CONFIG "set(bilateral_core_MOVINGAI_DIR \"\${PACKAGE_PREFIX_DIR}/share/bilateral_core/movingai\")")
+
+if(BUILD_TESTING)
+  set(MOVINGAI_DIR "${CMAKE_CURRENT_SOURCE_DIR}/test/data/movingai")
+  bilateral_add_gtest(test_astar_thesis_example SOURCES test/test_astar_thesis_example.cpp LIBS bilateral_core)
+  bilateral_add_gtest(test_movingai SOURCES test/test_movingai.cpp LIBS bilateral_io DEFINES MOVINGAI_DIR="${MOVINGAI_DIR}")
+  bilateral_add_gtest(test_door_room_planning SOURCES test/test_door_room_planning.cpp LIBS bilateral_core)
+  bilateral_add_gtest(test_open_list SOURCES test/test_open_list.cpp LIBS bilateral_core)
+  bilateral_add_gtest(test_astar_optimality SOURCES test/test_astar_optimality.cpp LIBS bilateral_core)
+  bilateral_add_gtest(test_setpoint_selector SOURCES test/test_setpoint_selector.cpp LIBS bilateral_core)
+  bilateral_add_gtest(test_controller_and_model SOURCES test/test_controller_and_model.cpp LIBS bilateral_core)
+  bilateral_add_gtest(test_operator_logic SOURCES test/test_operator_logic.cpp LIBS bilateral_core)
+endif()

@@ -8,7 +8,7 @@
 
 #include "bilateral_dds/pubsub.hpp"
 #include "child_process.hpp"
-#include "fill.hpp"
+#include "bilateral_msgs/testing/fill.hpp"
 
 namespace bd = bilateral::dds;
 using namespace std::chrono_literals;

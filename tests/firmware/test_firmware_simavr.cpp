@@ -134,7 +134,9 @@ TEST(FirmwareSimavr, HandshakeAndPulsePatternTimingOnThePins) {
     ASSERT_EQ(on.size(), 5u) << "motor " << m;
     for (std::size_t k = 0; k < on.size(); ++k) {
       EXPECT_NEAR(on[k].second - on[k].first, 150, 2) << "motor " << m << " pulse " << k << " on";
-      if (k + 1 < on.size()) EXPECT_NEAR(on[k + 1].first - on[k].second, 50, 2) << "motor " << m << " pulse " << k << " off";
+      if (k + 1 < on.size()) {
+        EXPECT_NEAR(on[k + 1].first - on[k].second, 50, 2) << "motor " << m << " pulse " << k << " off";
+      }
     }
   }
   for (const auto& c : tr) {

@@ -4,7 +4,7 @@
 #include "bilateral_dds/contract.hpp"
 #include "bilateral_dds/message_text.hpp"
 #include "bilateral_dds/qos.hpp"
-#include "fill.hpp"
+#include "bilateral_msgs/testing/fill.hpp"
 
 namespace bd = bilateral::dds;
 

@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>bilateral_cmake</name>
+  <version>0.2.0</version>
+  <description>The CMake convention of every bilateral package: C++ standard, warnings, RPATH, tests, install and export with a version file.</description>
+  <maintainer email="dev@bilateral-uav.org">bilateral team</maintainer>
+  <license>Apache-2.0</license>
+  <buildtool_depend>cmake</buildtool_depend>
+  <export><build_type>cmake</build_type></export>
+</package>
