@@ -8,7 +8,7 @@ launch_scripts/setup.sh "$@"
 if command -v npm >/dev/null; then
   npm ci --prefix tests/mcap_js --no-audit --no-fund --loglevel=error || echo "run_tests: npm ci failed: the Foxglove check will be skipped" >&2
 fi
-# Tests must never see a user's discovery server or profile overrides (FACTS.md traps 5, 7).
+# Tests must never see a user's discovery server or profile overrides (docs/platform_notes.md, Fast DDS traps 5 and 7).
 unset ROS_DISCOVERY_SERVER FASTRTPS_DEFAULT_PROFILES_FILE BILATERAL_DDS_PROFILES
 rc=0
 colcon test --merge-install --executor sequential --event-handlers console_direct+ \

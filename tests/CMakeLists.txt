@@ -8,7 +8,7 @@ project(bilateral_tests VERSION 0.2.0 LANGUAGES CXX)
 find_package(bilateral_cmake REQUIRED)
 bilateral_conventions()
 
-find_package(bilateral_msgs REQUIRED)
+find_package(bilateral_msgs_fastdds REQUIRED)
 find_package(bilateral_dds REQUIRED)
 find_package(bilateral_core REQUIRED)
 find_package(bilateral_components REQUIRED)
@@ -126,3 +126,8 @@ bilateral_add_test(test_myo bilateral_drivers SOURCES drivers/test_myo.cpp LIBS 
   DEFINES ${DDS_TOOL_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")
 
+
+# The ROS 2 interface package (launch_scripts/make_ros2_interface_package.sh) validated with
+# catkin_pkg, the parser of colcon-ros and rosdep.
+add_test(NAME test_ros2_interface_package COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ros2/interface_package_check.sh")
+set_tests_properties(test_ros2_interface_package PROPERTIES TIMEOUT 60 LABELS "bilateral_idl")

@@ -6,8 +6,8 @@
 
   localhost        UDPv4 on 127.0.0.1 only, unicast discovery, no multicast, no SHM.
                    The default. Safe for ROS 2 Jazzy interop (SHM between Fast DDS 2.9 and 2.14 is
-                   untested, FACTS.md), and leaves nothing in /dev/shm when a process is killed.
-  localhost_shm    As localhost, plus the shared-memory transport (same latency here, FACTS.md).
+                   untested, docs/platform_notes.md), and leaves nothing in /dev/shm when a process is killed.
+  localhost_shm    As localhost, plus the shared-memory transport (same latency here, docs/platform_notes.md).
   lan              Builtin transports on every interface, SPDP multicast discovery. Only when the
                    user picks it, for a real multi-machine lab.
   discovery_client Client of a Fast DDS Discovery Server at 127.0.0.1:11811 (server id 0), no
@@ -23,7 +23,7 @@
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
-        <!-- Unicast discovery probes this many participants per host (default 4: FACTS.md trap 3). -->
+        <!-- Unicast discovery probes this many participants per host (default 4: docs/platform_notes.md, trap 3). -->
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
       <transport_descriptor>

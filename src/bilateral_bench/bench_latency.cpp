@@ -5,7 +5,7 @@
 //  2. target -> path: /uav/target published here -> path_generator (child) -> /uav/path here.
 //  3. the floor: a bare round trip (2 hops, the same Odometry sample, the same QoS and rate)
 //     to a copy of this program in --echo mode, which republishes what it receives. On a
-//     quiet host it is about 50 us (FACTS.md); state -> cmd_vel (3 hops) is about 1.5 of it.
+//     quiet host it is about 50 us (docs/platform_notes.md); state -> cmd_vel (3 hops) is about 1.5 of it.
 //   bench_latency [--samples N] [--bin DIR] [--profile NAME]   (children stopped by PID)
 #include <fcntl.h>
 #include <signal.h>
@@ -80,27 +80,34 @@ int main(int argc, char** argv) {
   std::string bin = BILATERAL_BIN_DIR, config = BILATERAL_CONFIG_DIR, profile = "localhost";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--samples" && i + 1 < argc) samples = std::stoi(argv[++i]);
-    else if (a == "--bin" && i + 1 < argc) bin = argv[++i];
-    else if (a == "--profile" && i + 1 < argc) profile = argv[++i];
-    else if (a == "--echo") echo = true;
-    else if (a == "--config-dir" && i + 1 < argc) config = argv[++i];
+    if (a == "--samples" && i + 1 < argc)
+      samples = std::stoi(argv[++i]);
+    else if (a == "--bin" && i + 1 < argc)
+      bin = argv[++i];
+    else if (a == "--profile" && i + 1 < argc)
+      profile = argv[++i];
+    else if (a == "--echo")
+      echo = true;
+    else if (a == "--config-dir" && i + 1 < argc)
+      config = argv[++i];
     else {
-      std::printf("usage: bench_latency [--samples N] [--bin DIR] [--config-dir DIR] [--profile NAME]\n\nEnd-to-end latency state -> cmd_vel and target -> path through the component processes, and\nthe bare 2-hop round trip of this host as its floor (--echo is the helper it spawns).\n");
+      std::printf(
+          "usage: bench_latency [--samples N] [--bin DIR] [--config-dir DIR] [--profile NAME]\n\nEnd-to-end latency "
+          "state -> cmd_vel and target -> path through the component processes, and\nthe bare 2-hop round trip of this "
+          "host as its floor (--echo is the helper it spawns).\n");
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }
   bd::install_shutdown_handlers();
   if (echo) return run_echo(profile);
   const std::string scen = config + "/scenarios/door.yaml";
-  std::vector<pid_t> kids = {
-      spawn({bin + "/path_generator", "--profile", profile, "--scenario", scen, "--config",
-             config + "/components/path_generator.yaml"}),
-      spawn({bin + "/setpoint_selector", "--profile", profile, "--scenario", scen, "--config",
-             config + "/components/setpoint_selector.yaml"}),
-      spawn({bin + "/position_controller", "--profile", profile, "--config",
-             config + "/components/position_controller.yaml"}),
-      spawn({"/proc/self/exe", "--echo", "--profile", profile})};
+  std::vector<pid_t> kids = {spawn({bin + "/path_generator", "--profile", profile, "--scenario", scen, "--config",
+                                    config + "/components/path_generator.yaml"}),
+                             spawn({bin + "/setpoint_selector", "--profile", profile, "--scenario", scen, "--config",
+                                    config + "/components/setpoint_selector.yaml"}),
+                             spawn({bin + "/position_controller", "--profile", profile, "--config",
+                                    config + "/components/position_controller.yaml"}),
+                             spawn({"/proc/self/exe", "--echo", "--profile", profile})};
   int rc = 0;
   {
     bd::NodeOptions o;
@@ -126,12 +133,13 @@ int main(int argc, char** argv) {
                                                            std::lock_guard<std::mutex> l(m);
                                                            last_setpoint = Clock::now();
                                                          });
-    bd::Subscriber<nav_msgs::msg::Path> path_sub(node, "/uav/path", bd::QosClass::Latched, [&](const nav_msgs::msg::Path&) {
-      std::lock_guard<std::mutex> l(m);
-      last_path = Clock::now();
-      ++paths;
-      cv.notify_all();
-    });
+    bd::Subscriber<nav_msgs::msg::Path> path_sub(node, "/uav/path", bd::QosClass::Latched,
+                                                 [&](const nav_msgs::msg::Path&) {
+                                                   std::lock_guard<std::mutex> l(m);
+                                                   last_path = Clock::now();
+                                                   ++paths;
+                                                   cv.notify_all();
+                                                 });
     bilateral::core::UavState s;
     s.position = {1.0, 1.0, 1.0};
     auto send_state = [&] { state_pub.publish(app::to_odometry(s, app::stamp_now())); };
@@ -225,14 +233,15 @@ int main(int argc, char** argv) {
       next += std::chrono::milliseconds(10);
       std::this_thread::sleep_until(next);
     }
-    std::printf("{\"state_samples\":%d,\"cmd_vel_responses\":%zu,\"state_to_cmd_vel_p50_us\":%.1f,"
-                "\"state_to_cmd_vel_p99_us\":%.1f,\"state_to_cmd_vel_max_us\":%.1f,\"target_to_path_p50_ms\":%.3f,"
-                "\"target_to_path_p99_ms\":%.3f,\"plans\":%zu,\"state_to_setpoint_p50_us\":%.1f,"
-                "\"state_to_setpoint_p99_us\":%.1f,\"round_trip_p50_us\":%.1f,\"round_trip_p99_us\":%.1f,"
-                "\"profile\":\"%s\"}\n",
-                samples, lat_us.size(), pct(lat_us, 0.5), pct(lat_us, 0.99), pct(lat_us, 1.0), pct(plan_ms, 0.5),
-                pct(plan_ms, 0.99), plan_ms.size(), pct(sp_us, 0.5), pct(sp_us, 0.99), pct(rtt_us, 0.5),
-                pct(rtt_us, 0.99), profile.c_str());
+    std::printf(
+        "{\"state_samples\":%d,\"cmd_vel_responses\":%zu,\"state_to_cmd_vel_p50_us\":%.1f,"
+        "\"state_to_cmd_vel_p99_us\":%.1f,\"state_to_cmd_vel_max_us\":%.1f,\"target_to_path_p50_ms\":%.3f,"
+        "\"target_to_path_p99_ms\":%.3f,\"plans\":%zu,\"state_to_setpoint_p50_us\":%.1f,"
+        "\"state_to_setpoint_p99_us\":%.1f,\"round_trip_p50_us\":%.1f,\"round_trip_p99_us\":%.1f,"
+        "\"profile\":\"%s\"}\n",
+        samples, lat_us.size(), pct(lat_us, 0.5), pct(lat_us, 0.99), pct(lat_us, 1.0), pct(plan_ms, 0.5),
+        pct(plan_ms, 0.99), plan_ms.size(), pct(sp_us, 0.5), pct(sp_us, 0.99), pct(rtt_us, 0.5), pct(rtt_us, 0.99),
+        profile.c_str());
     if (lat_us.empty() || plan_ms.empty()) rc = 1;
   }
   for (pid_t p : kids) stop(p);

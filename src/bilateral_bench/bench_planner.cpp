@@ -75,11 +75,12 @@ double boost_query(const Graph& graph, int nx, int s, int t, std::vector<double>
                    std::vector<Vertex>& pred) {
   std::fill(dist.begin(), dist.end(), std::numeric_limits<double>::infinity());
   try {
-    boost::astar_search(graph, s, Octile(nx, t),
-                        boost::visitor(GoalVisitor(t))
-                            .distance_map(boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, graph)))
-                            .rank_map(boost::make_iterator_property_map(cost.begin(), boost::get(boost::vertex_index, graph)))
-                            .predecessor_map(boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, graph))));
+    boost::astar_search(
+        graph, s, Octile(nx, t),
+        boost::visitor(GoalVisitor(t))
+            .distance_map(boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, graph)))
+            .rank_map(boost::make_iterator_property_map(cost.begin(), boost::get(boost::vertex_index, graph)))
+            .predecessor_map(boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, graph))));
   } catch (const FoundGoal&) {
   }
   return dist[t];
@@ -108,7 +109,8 @@ Compare compare(const core::WeightGrid& wg, const std::vector<std::pair<core::Ce
     c.boost_us += us_since(t0);
     ++c.queries;
     const bool both_unreachable = r.status != core::PlanStatus::Reached && std::isinf(b);
-    c.equal += both_unreachable || (r.status == core::PlanStatus::Reached && std::abs(r.cost - b) < 1e-6 * std::max(1.0, b));
+    c.equal +=
+        both_unreachable || (r.status == core::PlanStatus::Reached && std::abs(r.cost - b) < 1e-6 * std::max(1.0, b));
   }
   return c;
 }
@@ -127,15 +129,20 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if ((a == "--movingai" || a == "--queries" || a == "--seed" || a == "--case") && i + 1 < argc) {
       const std::string v = argv[++i];
-      if (a == "--movingai") movingai = v;
-      else if (a == "--case") only = v;
-      else if (a == "--queries") queries = std::stoi(v);
-      else seed = std::stoi(v);
+      if (a == "--movingai")
+        movingai = v;
+      else if (a == "--case")
+        only = v;
+      else if (a == "--queries")
+        queries = std::stoi(v);
+      else
+        seed = std::stoi(v);
     } else {
-      std::printf("usage: bench_planner [--movingai DIR] [--queries N] [--seed N] [--case SUBSTRING]\n\n"
-                  "Planner benchmarks of docs/performance.md; Boost Graph astar_search as the baseline.\n"
-                  "--case runs only the cases whose name contains SUBSTRING (fig4, random, movingai_den312d,\n"
-                  "door_room, ...).\n");
+      std::printf(
+          "usage: bench_planner [--movingai DIR] [--queries N] [--seed N] [--case SUBSTRING]\n\n"
+          "Planner benchmarks of docs/performance.md; Boost Graph astar_search as the baseline.\n"
+          "--case runs only the cases whose name contains SUBSTRING (fig4, random, movingai_den312d,\n"
+          "door_room, ...).\n");
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }
@@ -170,8 +177,10 @@ int main(int argc, char** argv) {
         ex = r.expansions;
       }
       std::sort(tx.begin(), tx.end());
-      std::printf("fig4_exhaustive_51x51        expansions %zu  p50 %.1f us  p99 %.1f us  (the whole reachable grid, as the thesis)\n",
-                  ex, tx[tx.size() / 2], tx[tx.size() * 99 / 100]);
+      std::printf(
+          "fig4_exhaustive_51x51        expansions %zu  p50 %.1f us  p99 %.1f us  (the whole reachable grid, as the "
+          "thesis)\n",
+          ex, tx[tx.size() / 2], tx[tx.size() * 99 / 100]);
     }
     // A reference for the noise of a shared host: Boost, same run, on the same redefined
     // query (start -> x_{h,min}, which it is given; it would otherwise exhaust the grid).
@@ -189,10 +198,12 @@ int main(int argc, char** argv) {
       btimes.push_back(us_since(t0));
     }
     std::sort(btimes.begin(), btimes.end());
-    std::printf("fig4_worst_case_51x51        expansions %zu  p50 %.1f us  p99 %.1f us  (thesis: 0.53 s)  "
-                "boost to x_h,min p50 %.1f us (cost %s)  speed-up %.2fx\n",
-                exp, times[times.size() / 2], times[times.size() * 99 / 100], btimes[btimes.size() / 2],
-                std::abs(bcost - r.cost) < 1e-6 * r.cost ? "equal" : "DIFFERENT", btimes[btimes.size() / 2] / times[times.size() / 2]);
+    std::printf(
+        "fig4_worst_case_51x51        expansions %zu  p50 %.1f us  p99 %.1f us  (thesis: 0.53 s)  "
+        "boost to x_h,min p50 %.1f us (cost %s)  speed-up %.2fx\n",
+        exp, times[times.size() / 2], times[times.size() * 99 / 100], btimes[btimes.size() / 2],
+        std::abs(bcost - r.cost) < 1e-6 * r.cost ? "equal" : "DIFFERENT",
+        btimes[btimes.size() / 2] / times[times.size() / 2]);
   }
   // 2. 1000 x 1000, 20 % random obstacles, uniform weights, random queries.
   if (want("random_1000x1000_20pct")) {
@@ -216,19 +227,21 @@ int main(int argc, char** argv) {
   for (const char* name : {"arena", "den312d", "Berlin_0_256", "maze-32-32-2", "room-32-32-4", "random-32-32-10"}) {
     if (!want("movingai_" + std::string(name))) continue;
     const std::string base = movingai + "/" + name;
-    const std::string scen = std::string(name).find("32-32") != std::string::npos ? base + "-random-1.scen" : base + ".map.scen";
+    const std::string scen =
+        std::string(name).find("32-32") != std::string::npos ? base + "-random-1.scen" : base + ".map.scen";
     const auto map = io::load_movingai_map(base + ".map");
     const core::WeightGrid wg(map, core::TravelWeightParams{}, core::RsMode::IgnoringRs, 0.0, true);
     std::vector<std::pair<core::Cell, core::Cell>> q;
     const int h = map.raster()->height;
-    for (const auto& s : io::load_movingai_scenarios(scen)) q.push_back({{s.start_x, h - 1 - s.start_y}, {s.goal_x, h - 1 - s.goal_y}});
+    for (const auto& s : io::load_movingai_scenarios(scen))
+      q.push_back({{s.start_x, h - 1 - s.start_y}, {s.goal_x, h - 1 - s.goal_y}});
     print_compare(("movingai_" + std::string(name)).c_str(), compare(wg, q));
   }
   // 4. The door room at 5 cm and 1 cm: plan time and setpoint selection per tick.
   for (double res : {0.05, 0.01}) {
     if (!want(res == 0.05 ? "door_room_5cm" : "door_room_1cm")) continue;
-    const auto m = core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}}, core::Bounds{{0, 0}, {5, 6}},
-                                                    res, true);
+    const auto m = core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}},
+                                                    core::Bounds{{0, 0}, {5, 6}}, res, true);
     const auto tb = Clock::now();
     const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
     const double build_ms = us_since(tb) / 1e3;
@@ -251,10 +264,11 @@ int main(int argc, char** argv) {
       acc += sel.update(x, k * 0.02).x_sp.x();
     }
     const double tick_us = us_since(ts) / ticks;
-    std::printf("door_room_%gcm  nodes %dx%d  weight grid %.1f ms  plan p50 %.1f us (%zu expansions, %zu points)  "
-                "setpoint tick %.1f us%s\n",
-                res * 100, wg.grid().nx, wg.grid().ny, build_ms, times[times.size() / 2], r.expansions, r.points.size(),
-                tick_us, acc == 0 ? " " : "");
+    std::printf(
+        "door_room_%gcm  nodes %dx%d  weight grid %.1f ms  plan p50 %.1f us (%zu expansions, %zu points)  "
+        "setpoint tick %.1f us%s\n",
+        res * 100, wg.grid().nx, wg.grid().ny, build_ms, times[times.size() / 2], r.expansions, r.points.size(),
+        tick_us, acc == 0 ? " " : "");
   }
   return 0;
 }

@@ -6,7 +6,7 @@ project(bilateral_dds VERSION 0.2.0 LANGUAGES CXX)
 find_package(bilateral_cmake REQUIRED)
 bilateral_conventions()
 
-find_package(bilateral_msgs REQUIRED)
+find_package(bilateral_msgs_fastdds REQUIRED)
 find_package(bilateral_config REQUIRED)
 find_package(fastrtps REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -16,7 +16,7 @@ add_library(bilateral_dds SHARED
   src/qos.cpp src/shutdown.cpp)
 target_include_directories(bilateral_dds PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
-target_link_libraries(bilateral_dds PUBLIC bilateral_msgs::bilateral_msgs fastrtps yaml-cpp)
+target_link_libraries(bilateral_dds PUBLIC bilateral_msgs_fastdds::bilateral_msgs fastrtps yaml-cpp)
 # The installed profiles of bilateral_config (overridable at run time: --profiles-file,
 # $BILATERAL_DDS_PROFILES).
 target_compile_definitions(bilateral_dds PRIVATE
@@ -26,7 +26,7 @@ add_executable(bilateral_topic tools/bilateral_topic.cpp)
 target_link_libraries(bilateral_topic PRIVATE bilateral_dds)
 
 install(DIRECTORY include/ DESTINATION include)
-bilateral_install_package(TARGETS bilateral_dds bilateral_topic DEPENDENCIES bilateral_msgs fastrtps yaml-cpp)
+bilateral_install_package(TARGETS bilateral_dds bilateral_topic DEPENDENCIES bilateral_msgs_fastdds fastrtps yaml-cpp)
 
 if(BUILD_TESTING)
   bilateral_add_gtest(test_message_text SOURCES test/test_message_text.cpp LIBS bilateral_dds)

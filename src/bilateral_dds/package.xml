@@ -8,7 +8,7 @@
   <license>Apache-2.0</license>
   <buildtool_depend>cmake</buildtool_depend>
   <buildtool_depend>bilateral_cmake</buildtool_depend>
-  <depend>bilateral_msgs</depend>
+  <depend>bilateral_msgs_fastdds</depend>
   <depend>bilateral_config</depend>
   <depend>fastrtps</depend>
   <depend>yaml-cpp</depend>

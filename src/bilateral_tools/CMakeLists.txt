@@ -15,9 +15,13 @@ foreach(m core imgproc imgcodecs highgui)
     INTERFACE_INCLUDE_DIRECTORIES "${OPENCV_INCLUDE}")
 endforeach()
 
+add_library(bilateral_plot_axes SHARED src/axes.cpp)
+target_include_directories(bilateral_plot_axes PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
+
 add_executable(bilateral_plots apps/plots.cpp)
-target_link_libraries(bilateral_plots PRIVATE bilateral_components::bilateral_app bilateral_record::bilateral_mcap
-  opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(bilateral_plots PRIVATE bilateral_plot_axes bilateral_components::bilateral_app
+  bilateral_record::bilateral_mcap opencv_core opencv_imgproc opencv_imgcodecs)
 
 add_executable(replay apps/replay.cpp)
 target_link_libraries(replay PRIVATE bilateral_components::bilateral_app bilateral_record::bilateral_mcap)
@@ -31,7 +35,11 @@ add_executable(gui apps/gui.cpp)
 target_link_libraries(gui PRIVATE bilateral_gui_render bilateral_components::bilateral_app opencv_highgui opencv_imgcodecs)
 
 install(DIRECTORY include/ DESTINATION include)
-bilateral_install_package(TARGETS bilateral_gui_render bilateral_plots replay gui
+if(BUILD_TESTING)
+  bilateral_add_gtest(test_axes SOURCES test/test_axes.cpp LIBS bilateral_plot_axes)
+endif()
+
+bilateral_install_package(TARGETS bilateral_plot_axes bilateral_gui_render bilateral_plots replay gui
   DEPENDENCIES bilateral_components bilateral_record EXTRA_CONFIG [=[
 # The slim OpenCV packages ship no CMake config: recreate the imported targets.
 find_path(OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)

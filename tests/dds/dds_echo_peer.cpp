@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
       std::string name = bilateral_msgs_reflection::Reflect<T>::ros_name;
       name = "/test/" + name.substr(name.rfind('/') + 1);
       auto pub = std::make_shared<bd::Publisher<T>>(node, name + "/echo", bd::QosClass::Event);
-      auto sub = std::make_shared<bd::Subscriber<T>>(node, name, bd::QosClass::Event,
-                                                     [pub](const T& m) { pub->publish(m); });
+      auto sub =
+          std::make_shared<bd::Subscriber<T>>(node, name, bd::QosClass::Event, [pub](const T& m) { pub->publish(m); });
       keep.push_back(sub);
       keep.push_back(pub);
     });

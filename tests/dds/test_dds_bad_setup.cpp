@@ -74,14 +74,14 @@ TEST(DdsBadSetup, PublishToolRejectsSamplesThatDoNotFitTheType) {
   struct Case {
     std::string sample, expect;
   };
-  for (const Case& c : {Case{"{point: {x: fast}}", "point.x: expected a number, got 'fast'"},
-                        Case{"{pointt: {x: 1}}", "unknown field 'pointt'"},
-                        Case{"{point: [1, 2]}", "point: expected a mapping of fields"},
-                        Case{"{header: {stamp: {sec: 99999999999}}}", "header.stamp.sec: value 99999999999 is out of range"},
-                        Case{"{point: {x: nan}}", "field 'point.x' is not a finite number"},
-                        Case{"{point: {x: 1", "not valid YAML/JSON"}}) {
-    ChildProcess p({BILATERAL_TOPIC, "pub", "/uav/target", c.sample, "--wait-match", "0"},
-                   temp_path("pub_bad.log"));
+  for (const Case& c :
+       {Case{"{point: {x: fast}}", "point.x: expected a number, got 'fast'"},
+        Case{"{pointt: {x: 1}}", "unknown field 'pointt'"},
+        Case{"{point: [1, 2]}", "point: expected a mapping of fields"},
+        Case{"{header: {stamp: {sec: 99999999999}}}", "header.stamp.sec: value 99999999999 is out of range"},
+        Case{"{point: {x: nan}}", "field 'point.x' is not a finite number"},
+        Case{"{point: {x: 1", "not valid YAML/JSON"}}) {
+    ChildProcess p({BILATERAL_TOPIC, "pub", "/uav/target", c.sample, "--wait-match", "0"}, temp_path("pub_bad.log"));
     EXPECT_EQ(p.wait(15), 2) << c.sample;
     EXPECT_NE(p.log().find(c.expect), std::string::npos) << c.sample << "\n" << p.log();
   }

@@ -36,20 +36,19 @@ TEST(DdsLatched, LateJoinerInAnotherProcessReceivesTheLatchedSafetyDistance) {
   // A separate process publishes r_s once and keeps its writer alive; we join afterwards.
   bilateral::test::ChildProcess pub(
       {BILATERAL_TOPIC, "pub", "/uav/safety_distance",
-       "{r_s: 0.43, r_i: 0.31, r_o: 0.62, level: 4, level_count: 12, source: 1, set_by: late_test}",
-       "--wait-match", "0", "--keep-alive", "20"},
+       "{r_s: 0.43, r_i: 0.31, r_o: 0.62, level: 4, level_count: 12, source: 1, set_by: late_test}", "--wait-match",
+       "0", "--keep-alive", "20"},
       bilateral::test::temp_path("latched_pub.log"));
   std::this_thread::sleep_for(1500ms);  // the sample is written before we exist
   ASSERT_TRUE(pub.running()) << pub.log();
   bd::Node node(options("late_joiner"));
   std::atomic<int> count{0};
   std::atomic<double> r_s{0};
-  bd::Subscriber<bilateral_msgs::msg::SafetyDistance> sub(
-      node, "/uav/safety_distance", bd::QosClass::Latched,
-      [&](const bilateral_msgs::msg::SafetyDistance& m) {
-        r_s = m.r_s();
-        ++count;
-      });
+  bd::Subscriber<bilateral_msgs::msg::SafetyDistance> sub(node, "/uav/safety_distance", bd::QosClass::Latched,
+                                                          [&](const bilateral_msgs::msg::SafetyDistance& m) {
+                                                            r_s = m.r_s();
+                                                            ++count;
+                                                          });
   ASSERT_TRUE(wait_until([&] { return count.load() > 0; }, 5000ms)) << "latched sample never arrived";
   EXPECT_DOUBLE_EQ(r_s.load(), 0.43);
   EXPECT_EQ(count.load(), 1) << "keep-last 1: exactly the one stored sample";
@@ -117,8 +116,8 @@ TEST(DdsValidation, SampleWithNaNIsRejectedAndCounted) {
   bd::Node b(options("nan_reader"));
   bd::Publisher<geometry_msgs::msg::PointStamped> writer(a, "/nan_test", bd::QosClass::Event);
   std::atomic<int> got{0};
-  bd::Subscriber<geometry_msgs::msg::PointStamped> reader(
-      b, "/nan_test", bd::QosClass::Event, [&](const geometry_msgs::msg::PointStamped&) { ++got; });
+  bd::Subscriber<geometry_msgs::msg::PointStamped> reader(b, "/nan_test", bd::QosClass::Event,
+                                                          [&](const geometry_msgs::msg::PointStamped&) { ++got; });
   ASSERT_TRUE(wait_until([&] { return reader.counters().matched > 0 && writer.counters().matched > 0; }, 5000ms));
   geometry_msgs::msg::PointStamped bad;
   bad.point().y(std::nan(""));
@@ -137,8 +136,7 @@ class DiscoveryRecorder : public fdds::DomainParticipantListener {
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     if (info.status != eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) return;
     if (info.info.m_participantName.to_string() != "multicast_probe_target") return;
-    multicast_locators = info.info.metatraffic_locators.multicast.size() +
-                         info.info.default_locators.multicast.size();
+    multicast_locators = info.info.metatraffic_locators.multicast.size() + info.info.default_locators.multicast.size();
     unicast_locators = info.info.metatraffic_locators.unicast.size();
     bool loopback = true;
     for (const auto& l : info.info.metatraffic_locators.unicast) {

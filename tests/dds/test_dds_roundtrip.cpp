@@ -29,8 +29,7 @@ void expect_round_trip(bd::Node& node, int seed) {
   bd::Publisher<T> pub(node, "/test/" + short_name, bd::QosClass::Event);
   // Wait for both directions to match before publishing (bounded).
   const auto end = std::chrono::steady_clock::now() + 10s;
-  while ((pub.counters().matched == 0 || sub.counters().matched == 0) &&
-         std::chrono::steady_clock::now() < end) {
+  while ((pub.counters().matched == 0 || sub.counters().matched == 0) && std::chrono::steady_clock::now() < end) {
     std::this_thread::sleep_for(5ms);
   }
   ASSERT_GT(pub.counters().matched.load(), 0u) << short_name << ": echo peer never matched";

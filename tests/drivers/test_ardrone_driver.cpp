@@ -17,9 +17,9 @@ using namespace std::chrono_literals;
 TEST(ArdroneDriver, TakesOffFliesForwardOnCmdVelReportsNavdataAndLandsOnShutdown) {
   const int base = 30000 + (getpid() % 10000) * 2;
   const std::string at = std::to_string(base), nav = std::to_string(base + 1);
-  ChildProcess emu({ARDRONE_EMULATOR, "--no-room", "--at-port", at, "--navdata-port", nav, "--garbage", "7", "--stale-every",
-                    "5"},
-                   temp_path("ar_emu.log"));
+  ChildProcess emu(
+      {ARDRONE_EMULATOR, "--no-room", "--at-port", at, "--navdata-port", nav, "--garbage", "7", "--stale-every", "5"},
+      temp_path("ar_emu.log"));
   std::this_thread::sleep_for(200ms);
   ChildProcess driver({ARDRONE_DRIVER, "--host", "127.0.0.1", "--at-port", at, "--navdata-port", nav, "--takeoff"},
                       temp_path("ar_driver.log"));

@@ -74,8 +74,9 @@ TEST(MyoProtocol, NotOnArmAndMalformedReplies) {
 
 TEST(MyoDriver, EmulatedPosesBecomeMyoStateAndGestureEventsMalformedOnesAreDropped) {
   const std::string port = std::to_string(20000 + (getpid() % 20000));
-  ChildProcess emu({MYO_EMULATOR, "--port", port, "--script", "0:rest:9,1.5:fist:9,2.0:fist:12,3.0:rest:12", "--garbage", "4"},
-                   temp_path("myo_emu.log"));
+  ChildProcess emu(
+      {MYO_EMULATOR, "--port", port, "--script", "0:rest:9,1.5:fist:9,2.0:fist:12,3.0:rest:12", "--garbage", "4"},
+      temp_path("myo_emu.log"));
   ChildProcess echo({BILATERAL_TOPIC, "echo", "/operator/gesture", "--json", "--count", "2", "--timeout", "20"},
                     temp_path("myo_echo.log"));
   std::this_thread::sleep_for(300ms);

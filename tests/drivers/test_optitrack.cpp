@@ -79,9 +79,9 @@ TEST(OptitrackDriver, MulticastOptionRefusesAnAddressThatIsNoGroup) {
     EXPECT_NE(std::string(e.what()).find("is not an IPv4 multicast group"), std::string::npos) << e.what();
   }
   EXPECT_THROW(s.join_multicast("239.255.42.99", "not-an-address"), std::runtime_error);
-  ChildProcess driver({OPTITRACK_DRIVER, "--server", "127.0.0.1", "--bind", "127.0.0.1", "--data-port", "0",
-                       "--multicast", "10.1.2.3"},
-                      temp_path("ot_mc.log"));
+  ChildProcess driver(
+      {OPTITRACK_DRIVER, "--server", "127.0.0.1", "--bind", "127.0.0.1", "--data-port", "0", "--multicast", "10.1.2.3"},
+      temp_path("ot_mc.log"));
   EXPECT_NE(driver.wait(10), 0) << driver.log();
   EXPECT_NE(driver.log().find("is not an IPv4 multicast group"), std::string::npos) << driver.log();
 }
@@ -91,8 +91,8 @@ TEST(OptitrackDriver, RigidBodyBecomesUavStateWithItsVelocityLateFramesDropped) 
   const std::string cmd = std::to_string(base), data = std::to_string(base + 1);
   ChildProcess driver({OPTITRACK_DRIVER, "--command-port", cmd, "--data-port", data, "--bind", "127.0.0.1"},
                       temp_path("ot_driver.log"), {"BILATERAL_LOG_LEVEL=info"});
-  ChildProcess emu({OPTITRACK_EMULATOR, "--command-port", cmd, "--data-port", data, "--radius", "1.0", "--period", "6.2832",
-                    "--untracked-every", "50", "--drop-every", "40", "--stale-every", "7"},
+  ChildProcess emu({OPTITRACK_EMULATOR, "--command-port", cmd, "--data-port", data, "--radius", "1.0", "--period",
+                    "6.2832", "--untracked-every", "50", "--drop-every", "40", "--stale-every", "7"},
                    temp_path("ot_emu.log"));
   std::this_thread::sleep_for(2500ms);  // the velocity filter settles
   ChildProcess echo({BILATERAL_TOPIC, "echo", "/uav/state", "--json", "--count", "1", "--timeout", "10"},

@@ -32,7 +32,8 @@ struct Change {
 class Sim {
  public:
   explicit Sim(double duration_s)
-      : pty_(temp_path("armband_pty")), trace_(temp_path("armband.csv")),
+      : pty_(temp_path("armband_pty")),
+        trace_(temp_path("armband.csv")),
         proc_({HAPTIC_SIM, "--elf", FIRMWARE_ELF, "--pty", pty_, "--trace", trace_, "--duration",
                std::to_string(duration_s)},
               temp_path("haptic_sim.log")) {
@@ -56,7 +57,9 @@ class Sim {
     const size_t n = proto_encode(cmd, payload.data(), static_cast<uint8_t>(payload.size()), buf);
     raw(std::vector<uint8_t>(buf, buf + n));
   }
-  void raw(const std::vector<uint8_t>& bytes) { ASSERT_EQ(::write(fd_, bytes.data(), bytes.size()), (ssize_t)bytes.size()); }
+  void raw(const std::vector<uint8_t>& bytes) {
+    ASSERT_EQ(::write(fd_, bytes.data(), bytes.size()), (ssize_t)bytes.size());
+  }
   // Reply frames received within the timeout, decoded.
   std::vector<std::vector<uint8_t>> replies(std::chrono::milliseconds wait) {
     std::this_thread::sleep_for(wait);
@@ -82,7 +85,8 @@ class Sim {
     std::getline(in, line);
     while (std::getline(in, line)) {
       Change c{};
-      if (std::sscanf(line.c_str(), "%ld,%d,%d,%d,%d", &c.ms, &c.d[0], &c.d[1], &c.d[2], &c.d[3]) == 5) out.push_back(c);
+      if (std::sscanf(line.c_str(), "%ld,%d,%d,%d,%d", &c.ms, &c.d[0], &c.d[1], &c.d[2], &c.d[3]) == 5)
+        out.push_back(c);
     }
     return out;
   }

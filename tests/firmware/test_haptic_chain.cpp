@@ -51,14 +51,16 @@ TEST(HapticChain, HelpRequestBecomesAWaveEveryThreeSecondsOnTheArmband) {
   ChildProcess feedback({FEEDBACK_GENERATOR, "--config", FEEDBACK_CONFIG}, temp_path("chain_feedback.log"));
   ASSERT_TRUE(wait_for_log(driver, "armband connected", 5000ms)) << driver.log() << sim.log();
   std::this_thread::sleep_for(1000ms);  // discovery between feedback_generator and us
-  ChildProcess help({BILATERAL_TOPIC, "pub", "/uav/warning",
-                     "{code: 1, severity: 1, active: true, source: setpoint_selector, text: blocked}", "--wait-match", "5"},
-                    temp_path("chain_help.log"));
+  ChildProcess help(
+      {BILATERAL_TOPIC, "pub", "/uav/warning",
+       "{code: 1, severity: 1, active: true, source: setpoint_selector, text: blocked}", "--wait-match", "5"},
+      temp_path("chain_help.log"));
   ASSERT_EQ(help.wait(15), 0) << help.log();
   std::this_thread::sleep_for(4500ms);  // cues at about 0 s and 3 s
-  ChildProcess solved({BILATERAL_TOPIC, "pub", "/uav/warning",
-                       "{code: 1, severity: 0, active: false, source: setpoint_selector, text: moving}", "--wait-match", "5"},
-                      temp_path("chain_solved.log"));
+  ChildProcess solved(
+      {BILATERAL_TOPIC, "pub", "/uav/warning",
+       "{code: 1, severity: 0, active: false, source: setpoint_selector, text: moving}", "--wait-match", "5"},
+      temp_path("chain_solved.log"));
   ASSERT_EQ(solved.wait(15), 0);
   std::this_thread::sleep_for(3500ms);  // no third cue after the solution
   EXPECT_EQ(driver.stop(), 0) << driver.log();
@@ -86,7 +88,7 @@ TEST(HapticChain, DriverReportsTheLostArmbandAndReconnects) {
   ChildProcess driver({HAPTIC_DRIVER, "--port", pty}, temp_path("rc_driver.log"), {"BILATERAL_LOG_LEVEL=info"});
   ASSERT_TRUE(wait_for_log(driver, "armband connected", 5000ms)) << driver.log();
   std::this_thread::sleep_for(1500ms);  // the driver's warning writer and our reader have matched
-  sim->stop();  // the port disappears (USB unplugged)
+  sim->stop();                          // the port disappears (USB unplugged)
   ASSERT_TRUE(wait_for_log(driver, "lost", 5000ms)) << driver.log();
   sim = std::make_unique<ChildProcess>(std::vector<std::string>{HAPTIC_SIM, "--elf", FIRMWARE_ELF, "--pty", pty},
                                        temp_path("rc_sim2.log"));

@@ -21,7 +21,8 @@ using bilateral::test::temp_path;
 
 namespace {
 core::ObstacleMap door() {
-  return core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}}, core::Bounds{{0, 0}, {5, 6}}, 0.05, true);
+  return core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}}, core::Bounds{{0, 0}, {5, 6}},
+                                          0.05, true);
 }
 bool near_colour(const cv::Mat& img, cv::Point p, const cv::Scalar& c, int radius = 2) {
   for (int dy = -radius; dy <= radius; ++dy)
@@ -96,17 +97,21 @@ TEST(GuiProcess, SyntheticClickPublishesTheClickedTarget) {
 TEST(GuiProcess, ScreenshotShowsTheLiveStateWhereItIs) {
   // The headless GUI process draws what arrives on the topics: x_c and r_s, x_p, x_sp.
   const std::string snap = temp_path("gui_live.png");
-  ChildProcess g({GUI, "--headless", "--scenario", SCENARIO, "--config", PLANNER_CONFIG, "--duration", "5", "--snapshot", snap},
-                 temp_path("gui_live.log"));
-  ChildProcess state({BILATERAL_TOPIC, "pub", "/uav/state", "{pose: {pose: {position: {x: 1.0, y: 1.0, z: 1.0}, orientation: {w: 1.0}}}}",
-                      "--count", "40", "--rate", "20", "--wait-match", "3"},
+  ChildProcess g(
+      {GUI, "--headless", "--scenario", SCENARIO, "--config", PLANNER_CONFIG, "--duration", "5", "--snapshot", snap},
+      temp_path("gui_live.log"));
+  ChildProcess state({BILATERAL_TOPIC, "pub", "/uav/state",
+                      "{pose: {pose: {position: {x: 1.0, y: 1.0, z: 1.0}, orientation: {w: 1.0}}}}", "--count", "40",
+                      "--rate", "20", "--wait-match", "3"},
                      temp_path("gui_state.log"));
-  ChildProcess sp({BILATERAL_TOPIC, "pub", "/uav/setpoint", "{x_c: {x: 1.0, y: 1.0}, x_p: {x: 2.0, y: 2.0}, x_sp: {x: 1.4, y: 1.4}, r_s: 0.5}",
-                   "--count", "40", "--rate", "20", "--wait-match", "3"},
+  ChildProcess sp({BILATERAL_TOPIC, "pub", "/uav/setpoint",
+                   "{x_c: {x: 1.0, y: 1.0}, x_p: {x: 2.0, y: 2.0}, x_sp: {x: 1.4, y: 1.4}, r_s: 0.5}", "--count", "40",
+                   "--rate", "20", "--wait-match", "3"},
                   temp_path("gui_sp.log"));
-  ChildProcess rs({BILATERAL_TOPIC, "pub", "/uav/safety_distance", "{r_s: 0.5, r_i: 0.31, r_o: 0.62, level: 7, level_count: 12}",
-                   "--wait-match", "3", "--keep-alive", "4"},
-                  temp_path("gui_rs.log"));
+  ChildProcess rs(
+      {BILATERAL_TOPIC, "pub", "/uav/safety_distance", "{r_s: 0.5, r_i: 0.31, r_o: 0.62, level: 7, level_count: 12}",
+       "--wait-match", "3", "--keep-alive", "4"},
+      temp_path("gui_rs.log"));
   ASSERT_EQ(g.wait(20), 0) << g.log();
   const cv::Mat shot = cv::imread(snap);
   ASSERT_FALSE(shot.empty());

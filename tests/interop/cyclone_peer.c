@@ -22,17 +22,24 @@ static dds_domainid_t ros_domain(void) {
 
 static int sub_safety_distance(double timeout_s) {
   dds_entity_t p = dds_create_participant(ros_domain(), NULL, NULL);
-  if (p < 0) { fprintf(stderr, "cyclone_peer: participant: %s\n", dds_strretcode(-p)); return 2; }
-  dds_entity_t t = dds_create_topic(p, &bilateral_msgs_msg_dds__SafetyDistance__desc, "rt/uav/safety_distance", NULL, NULL);
+  if (p < 0) {
+    fprintf(stderr, "cyclone_peer: participant: %s\n", dds_strretcode(-p));
+    return 2;
+  }
+  dds_entity_t t =
+      dds_create_topic(p, &bilateral_msgs_msg_dds__SafetyDistance__desc, "rt/uav/safety_distance", NULL, NULL);
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
   dds_entity_t r = dds_create_reader(p, t, q, NULL);
   dds_delete_qos(q);
-  if (r < 0) { fprintf(stderr, "cyclone_peer: reader: %s\n", dds_strretcode(-r)); return 2; }
+  if (r < 0) {
+    fprintf(stderr, "cyclone_peer: reader: %s\n", dds_strretcode(-r));
+    return 2;
+  }
   void* samples[1];
-  samples[0] = bilateral_msgs_msg_dds__SafetyDistance___alloc();  /* the macro ends in ';' */
+  samples[0] = bilateral_msgs_msg_dds__SafetyDistance___alloc(); /* the macro ends in ';' */
   dds_sample_info_t info[1];
   const dds_time_t end = dds_time() + (dds_duration_t)(timeout_s * 1e9);
   int rc = 1;
@@ -40,10 +47,11 @@ static int sub_safety_distance(double timeout_s) {
     const int n = dds_take(r, samples, info, 1, 1);
     if (n > 0 && info[0].valid_data) {
       const bilateral_msgs_msg_dds__SafetyDistance_* s = samples[0];
-      printf("{\"r_s\":%.17g,\"r_i\":%.17g,\"r_o\":%.17g,\"level\":%u,\"level_count\":%u,\"source\":%u,"
-             "\"set_by\":\"%s\",\"frame_id\":\"%s\",\"sec\":%d}\n",
-             s->r_s, s->r_i, s->r_o, s->level, s->level_count, s->source, s->set_by, s->header.frame_id,
-             s->header.stamp.sec);
+      printf(
+          "{\"r_s\":%.17g,\"r_i\":%.17g,\"r_o\":%.17g,\"level\":%u,\"level_count\":%u,\"source\":%u,"
+          "\"set_by\":\"%s\",\"frame_id\":\"%s\",\"sec\":%d}\n",
+          s->r_s, s->r_i, s->r_o, s->level, s->level_count, s->source, s->set_by, s->header.frame_id,
+          s->header.stamp.sec);
       fflush(stdout);
       rc = 0;
       break;
@@ -58,13 +66,19 @@ static int sub_safety_distance(double timeout_s) {
 
 static int pub_point(double x, double y, int count) {
   dds_entity_t p = dds_create_participant(ros_domain(), NULL, NULL);
-  if (p < 0) { fprintf(stderr, "cyclone_peer: participant: %s\n", dds_strretcode(-p)); return 2; }
+  if (p < 0) {
+    fprintf(stderr, "cyclone_peer: participant: %s\n", dds_strretcode(-p));
+    return 2;
+  }
   dds_entity_t t = dds_create_topic(p, &geometry_msgs_msg_dds__PointStamped__desc, "rt/interop/point", NULL, NULL);
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_entity_t w = dds_create_writer(p, t, q, NULL);
   dds_delete_qos(q);
-  if (w < 0) { fprintf(stderr, "cyclone_peer: writer: %s\n", dds_strretcode(-w)); return 2; }
+  if (w < 0) {
+    fprintf(stderr, "cyclone_peer: writer: %s\n", dds_strretcode(-w));
+    return 2;
+  }
   /* Wait (bounded) for a matched reader, then publish. */
   for (int k = 0; k < 500; ++k) {
     dds_publication_matched_status_t st;
@@ -90,15 +104,22 @@ static int pub_point(double x, double y, int count) {
 
 static int pub_safety_distance(double r_s, double hold_s) {
   dds_entity_t p = dds_create_participant(ros_domain(), NULL, NULL);
-  if (p < 0) { fprintf(stderr, "cyclone_peer: participant: %s\n", dds_strretcode(-p)); return 2; }
-  dds_entity_t t = dds_create_topic(p, &bilateral_msgs_msg_dds__SafetyDistance__desc, "rt/uav/safety_distance", NULL, NULL);
+  if (p < 0) {
+    fprintf(stderr, "cyclone_peer: participant: %s\n", dds_strretcode(-p));
+    return 2;
+  }
+  dds_entity_t t =
+      dds_create_topic(p, &bilateral_msgs_msg_dds__SafetyDistance__desc, "rt/uav/safety_distance", NULL, NULL);
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
   dds_entity_t w = dds_create_writer(p, t, q, NULL);
   dds_delete_qos(q);
-  if (w < 0) { fprintf(stderr, "cyclone_peer: writer: %s\n", dds_strretcode(-w)); return 2; }
+  if (w < 0) {
+    fprintf(stderr, "cyclone_peer: writer: %s\n", dds_strretcode(-w));
+    return 2;
+  }
   /* Wait (bounded) for the first matched reader, so the sample is not only in the history. */
   dds_publication_matched_status_t st;
   const dds_time_t match_end = dds_time() + DDS_SECS(10);
@@ -117,7 +138,10 @@ static int pub_safety_distance(double r_s, double hold_s) {
   s.source = 3;
   s.set_by = "cyclone_peer";
   const dds_return_t rc = dds_write(w, &s);
-  if (rc < 0) { fprintf(stderr, "cyclone_peer: write: %s\n", dds_strretcode(-rc)); return 2; }
+  if (rc < 0) {
+    fprintf(stderr, "cyclone_peer: write: %s\n", dds_strretcode(-rc));
+    return 2;
+  }
   printf("{\"published_r_s\":%.17g,\"matched\":%d}\n", r_s, (int)st.current_count);
   fflush(stdout);
   dds_sleepfor((dds_duration_t)(hold_s * 1e9));
@@ -126,9 +150,11 @@ static int pub_safety_distance(double r_s, double hold_s) {
 }
 
 int main(int argc, char** argv) {
-  if (argc == 4 && strcmp(argv[1], "pub-safety-distance") == 0) return pub_safety_distance(atof(argv[2]), atof(argv[3]));
+  if (argc == 4 && strcmp(argv[1], "pub-safety-distance") == 0)
+    return pub_safety_distance(atof(argv[2]), atof(argv[3]));
   if (argc == 3 && strcmp(argv[1], "sub-safety-distance") == 0) return sub_safety_distance(atof(argv[2]));
   if (argc == 5 && strcmp(argv[1], "pub-point") == 0) return pub_point(atof(argv[2]), atof(argv[3]), atoi(argv[4]));
-  fprintf(stderr, "usage: cyclone_peer sub-safety-distance TIMEOUT_S | pub-point X Y COUNT | pub-safety-distance R_S HOLD_S\n");
+  fprintf(stderr,
+          "usage: cyclone_peer sub-safety-distance TIMEOUT_S | pub-point X Y COUNT | pub-safety-distance R_S HOLD_S\n");
   return 2;
 }

@@ -51,8 +51,9 @@ TEST(CycloneInterop, WeDecodeWhatCyclonePublishes) {
   ChildProcess peer({CYCLONE_PEER, "pub-point", "2.5", "-1.75", "20"}, temp_path("cyclone_pub.log"), {kCycloneUri});
   ASSERT_EQ(echo.wait(20), 0) << echo.log() << peer.log();
   const std::string json = last_json_line(echo.log());
-  EXPECT_EQ(json, "{\"header\":{\"stamp\":{\"sec\":42,\"nanosec\":0},\"frame_id\":\"map\"},"
-                  "\"point\":{\"x\":2.5,\"y\":-1.75,\"z\":1.25}}");
+  EXPECT_EQ(json,
+            "{\"header\":{\"stamp\":{\"sec\":42,\"nanosec\":0},\"frame_id\":\"map\"},"
+            "\"point\":{\"x\":2.5,\"y\":-1.75,\"z\":1.25}}");
   peer.stop();
 }
 
@@ -84,7 +85,8 @@ TEST(CycloneInterop, AForeignRsOfFiveCentimetresMidFlightIsRefusedWithAWarning) 
   for (const auto& m : rec.messages) {
     if (m.channel_id == warn) {
       bilateral_msgs::msg::Warning w;
-      if (bilateral::dds::from_cdr(m.data, w) && w.code() == bilateral_msgs::msg::Warning_Constants::UNSAFE_VALUE_REFUSED) {
+      if (bilateral::dds::from_cdr(m.data, w) &&
+          w.code() == bilateral_msgs::msg::Warning_Constants::UNSAFE_VALUE_REFUSED) {
         ++refused;
         EXPECT_NE(w.text().find("cyclone_peer"), std::string::npos) << w.text();
         EXPECT_EQ(w.source(), "setpoint_selector");

@@ -7,7 +7,6 @@
 
 #include <thread>
 
-
 #include "bilateral_dds/cdr.hpp"
 #include "bilateral_mcap/mcap.hpp"
 #include "bilateral_msgs/reflection.hpp"
@@ -33,15 +32,18 @@ const mcap::Channel* channel(const mcap::ReadResult& r, const std::string& topic
 
 TEST(Recorder, RecordsEveryReliableSampleAndClosesCleanly) {
   const std::string file = temp_path("rec.mcap");
-  ChildProcess latched({BILATERAL_TOPIC, "pub", "/uav/safety_distance", "{r_s: 0.45, r_i: 0.31, r_o: 0.62, level: 5, level_count: 12}",
-                        "--wait-match", "0", "--keep-alive", "30"},
-                       temp_path("latched.log"));
+  ChildProcess latched(
+      {BILATERAL_TOPIC, "pub", "/uav/safety_distance", "{r_s: 0.45, r_i: 0.31, r_o: 0.62, level: 5, level_count: 12}",
+       "--wait-match", "0", "--keep-alive", "30"},
+      temp_path("latched.log"));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  ChildProcess rec({RECORDER, "--out", file, "--topics", "/operator/gesture,/uav/safety_distance"}, temp_path("rec.log"));
+  ChildProcess rec({RECORDER, "--out", file, "--topics", "/operator/gesture,/uav/safety_distance"},
+                   temp_path("rec.log"));
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  ChildProcess pub({BILATERAL_TOPIC, "pub", "/operator/gesture", "{gesture: 1, previous: 0, event_number: 77, source: test}",
-                    "--count", "500", "--rate", "200", "--wait-match", "5", "--keep-alive", "1"},
-                   temp_path("gestures.log"));
+  ChildProcess pub(
+      {BILATERAL_TOPIC, "pub", "/operator/gesture", "{gesture: 1, previous: 0, event_number: 77, source: test}",
+       "--count", "500", "--rate", "200", "--wait-match", "5", "--keep-alive", "1"},
+      temp_path("gestures.log"));
   ASSERT_EQ(pub.wait(30), 0) << pub.log();
   EXPECT_EQ(rec.stop(), 0) << rec.log();
   latched.stop();
@@ -80,7 +82,8 @@ TEST(Recorder, RecordsEveryReliableSampleAndClosesCleanly) {
 
 TEST(Recorder, KilledRecorderLeavesAFileReadableUpToItsLastChunk) {
   const std::string file = temp_path("killed.mcap");
-  ChildProcess rec({RECORDER, "--out", file, "--topics", "/operator/gesture", "--chunk-size", "4"}, temp_path("rec2.log"));
+  ChildProcess rec({RECORDER, "--out", file, "--topics", "/operator/gesture", "--chunk-size", "4"},
+                   temp_path("rec2.log"));
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   ChildProcess pub({BILATERAL_TOPIC, "pub", "/operator/gesture", "{gesture: 4, event_number: 5, source: kill_test}",
                     "--count", "300", "--rate", "300", "--wait-match", "5", "--keep-alive", "1"},
@@ -98,10 +101,11 @@ TEST(Recorder, KilledRecorderLeavesAFileReadableUpToItsLastChunk) {
 
 TEST(Recorder, SplitsByDurationIntoCompleteFiles) {
   const std::string base = temp_path("split.mcap");
-  ChildProcess rec({RECORDER, "--out", base, "--topics", "/operator/gesture", "--split-duration", "1"}, temp_path("rec3.log"));
+  ChildProcess rec({RECORDER, "--out", base, "--topics", "/operator/gesture", "--split-duration", "1"},
+                   temp_path("rec3.log"));
   std::this_thread::sleep_for(std::chrono::milliseconds(1200));
-  ChildProcess pub({BILATERAL_TOPIC, "pub", "/operator/gesture", "{gesture: 2, source: split}", "--count", "150", "--rate",
-                    "50", "--wait-match", "5", "--keep-alive", "1"},
+  ChildProcess pub({BILATERAL_TOPIC, "pub", "/operator/gesture", "{gesture: 2, source: split}", "--count", "150",
+                    "--rate", "50", "--wait-match", "5", "--keep-alive", "1"},
                    temp_path("gestures3.log"));
   ASSERT_EQ(pub.wait(30), 0) << pub.log();
   EXPECT_EQ(rec.stop(), 0);

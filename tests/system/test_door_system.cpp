@@ -38,7 +38,8 @@ struct ScriptRun {
   std::string out_dir;
   std::string log;  // the script's own output
 };
-ScriptRun run_script(const std::vector<std::string>& extra, double timeout_s, const std::vector<std::string>& env = {}) {
+ScriptRun run_script(const std::vector<std::string>& extra, double timeout_s,
+                     const std::vector<std::string>& env = {}) {
   const std::string out = temp_path("run");
   std::vector<std::string> argv = {"/bin/bash", kScript, "--environment", "door", "--out", out};
   argv.insert(argv.end(), extra.begin(), extra.end());
@@ -114,8 +115,9 @@ TEST(DoorSystem, AttentiveOperatorBringsTheUavThroughTheDoorWithoutCollision) {
   // Replay: the recorded path comes back onto DDS with its original content.
   ChildProcess echo({kBin + "/bilateral_topic", "echo", "/uav/path", "--json", "--count", "1", "--timeout", "20"},
                     temp_path("replay_echo.log"));
-  ChildProcess replay({kBin + "/replay", r.out_dir + "/recording.mcap", "--rate", "10", "--topics", "/uav/target,/uav/path"},
-                      temp_path("replay.log"));
+  ChildProcess replay(
+      {kBin + "/replay", r.out_dir + "/recording.mcap", "--rate", "10", "--topics", "/uav/target,/uav/path"},
+      temp_path("replay.log"));
   EXPECT_EQ(echo.wait(30), 0) << echo.log() << replay.log();
   EXPECT_EQ(replay.wait(30), 0) << replay.log();
   EXPECT_NE(echo.log().find("\"frame_id\":\"map\""), std::string::npos) << echo.log();
@@ -147,7 +149,8 @@ TEST(DoorSystem, EmulatedHardwareRunWithEveryDriverInTheLoopReachesTheTargetAndL
   EXPECT_NE(read_file(r.out_dir + "/logs/operator_sim.log").find("devices: MVN stream"), std::string::npos);
   // Landed on request (confirmed by navdata), not by stopping the driver.
   EXPECT_NE(r.log.find("landed on request (drone_status: landed)"), std::string::npos) << r.log;
-  EXPECT_NE(read_file(r.out_dir + "/logs/ardrone_driver.log").find("land requested by run_scenario"), std::string::npos);
+  EXPECT_NE(read_file(r.out_dir + "/logs/ardrone_driver.log").find("land requested by run_scenario"),
+            std::string::npos);
 }
 
 TEST(DoorSystem, RealDroneModeTakesOffOnRequestOnceMocapArrives) {
@@ -225,7 +228,8 @@ TEST(DoorSystem, RestartingPathGeneratorAndSetpointSelectorMidRunRecoversFromLat
   EXPECT_EQ(rc, 0) << json;
   EXPECT_EQ(json_number(json, "reached"), 1);
   EXPECT_EQ(json_number(json, "collisions"), 0);
-  for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "operator_sim"}) EXPECT_TRUE(set.running(c)) << c;
+  for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "operator_sim"})
+    EXPECT_TRUE(set.running(c)) << c;
 }
 
 TEST(DoorSystem, ControllerTriggeredByStateFliesTheDoorExperimentToo) {
@@ -287,11 +291,13 @@ TEST(DoorSystem, InvalidConfigNamesFileKeyAndReasonAndExitsNonZero) {
 }
 
 TEST(DoorSystem, EveryExecutableHasHelp) {
-  for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "position_controller", "parameter_handler",
-                        "task_manager", "feedback_generator", "operator_sim", "mission_monitor", "monte_carlo",
-                        "bilateral_topic", "bilateral_planner", "recorder", "replay", "bilateral_plots", "gui",
-                        "haptic_driver", "myo_driver", "myo_emulator", "xsens_driver", "xsens_emulator",
-                        "ardrone_driver", "ardrone_emulator", "optitrack_driver", "optitrack_emulator"}) {
+  for (const char* c : {"uav_sim",           "path_generator", "setpoint_selector",  "position_controller",
+                        "parameter_handler", "task_manager",   "feedback_generator", "operator_sim",
+                        "mission_monitor",   "monte_carlo",    "bilateral_topic",    "bilateral_planner",
+                        "recorder",          "replay",         "bilateral_plots",    "gui",
+                        "haptic_driver",     "myo_driver",     "myo_emulator",       "xsens_driver",
+                        "xsens_emulator",    "ardrone_driver", "ardrone_emulator",   "optitrack_driver",
+                        "optitrack_emulator"}) {
     ChildProcess p({kBin + "/" + std::string(c), "--help"}, temp_path("help.log"));
     EXPECT_EQ(p.wait(10), 0) << c;
     EXPECT_NE(p.log().find("usage: "), std::string::npos) << c << ": " << p.log();

@@ -83,12 +83,13 @@ TEST(HonestFlight, FlownIntoAWallTheUavStopsThereCrashedAndTheTrialFails) {
   std::ofstream(scen) << text;
   ChildProcess sim({kBin + "/uav_sim", "--scenario", scen, "--stats", dir + "/uav_sim.json"}, dir + "/uav_sim.log");
   ChildProcess monitor({kBin + "/mission_monitor", "--scenario", scen, "--out", dir}, dir + "/monitor.log");
-  ChildProcess target({kBin + "/bilateral_topic", "pub", "/uav/target", "{header: {frame_id: map}, point: {x: 1.0, y: 4.8}}"},
-                      dir + "/target.log");
+  ChildProcess target(
+      {kBin + "/bilateral_topic", "pub", "/uav/target", "{header: {frame_id: map}, point: {x: 1.0, y: 4.8}}"},
+      dir + "/target.log");
   ASSERT_EQ(target.wait(20), 0) << target.log();
-  ChildProcess pilot({kBin + "/bilateral_topic", "pub", "/uav/cmd_vel", "{linear: {y: 1.0}}", "--count", "400", "--rate",
-                      "50"},
-                     dir + "/pilot.log");
+  ChildProcess pilot(
+      {kBin + "/bilateral_topic", "pub", "/uav/cmd_vel", "{linear: {y: 1.0}}", "--count", "400", "--rate", "50"},
+      dir + "/pilot.log");
   const int rc = monitor.wait(60);
   const std::string json = last_json_line(monitor.log());
   ASSERT_FALSE(json.empty()) << monitor.log();
@@ -228,8 +229,17 @@ TEST(HonestFlight, MonteCarloTableIsTheSameForAnyNumberOfThreads) {
 TEST(HonestFlight, MonteCarloTableIsTheSameOnTwoMpiRanks) {
   ASSERT_TRUE(fs::exists("/usr/bin/mpirun")) << "Open MPI (launch_scripts/setup.sh installs openmpi-bin)";
   // Shared memory between the ranks, the launcher's own traffic on loopback only.
-  const std::vector<std::string> mpi = {"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "--mca", "btl",
-                                        "self,vader", "--mca", "oob_tcp_if_include", "lo", "-n", "2"};
+  const std::vector<std::string> mpi = {"/usr/bin/mpirun",
+                                        "--allow-run-as-root",
+                                        "--oversubscribe",
+                                        "--mca",
+                                        "btl",
+                                        "self,vader",
+                                        "--mca",
+                                        "oob_tcp_if_include",
+                                        "lo",
+                                        "-n",
+                                        "2"};
   const auto single = monte_carlo({}, {"--threads", "1"}), ranks = monte_carlo(mpi, {"--threads", "1"});
   ASSERT_EQ(lines_of(ranks.json).size(), 2u) << "rank 0 alone prints the merged table: " << ranks.json;
   EXPECT_EQ(single.json, ranks.json);

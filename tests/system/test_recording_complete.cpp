@@ -119,7 +119,11 @@ TEST(RecordingComplete, CtrlCInTheTerminalStopsTheRecorderLastAndLosesNothing) {
   ChildProcess echo({kBin + "/bilateral_topic", "echo", "/uav/target", "--count", "1", "--timeout", "30"},
                     temp_path("rec_target.log"));
   ASSERT_EQ(echo.wait(40), 0) << echo.log();
-  ASSERT_TRUE(wait_until([&] { return fs::exists(out + "/stats") && read_file(out + "/pids.txt").find("operator_sim") != std::string::npos; }, 10));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        return fs::exists(out + "/stats") && read_file(out + "/pids.txt").find("operator_sim") != std::string::npos;
+      },
+      10));
   ChildProcess setpoints({kBin + "/bilateral_topic", "echo", "/uav/setpoint", "--count", "100", "--timeout", "30"},
                          temp_path("rec_setpoints.log"));
   ASSERT_EQ(setpoints.wait(40), 0) << "2 s of setpoints: flying";

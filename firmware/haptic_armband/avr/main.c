@@ -28,7 +28,7 @@ ISR(TIMER2_COMPA_vect) { ++g_ms; }
 ISR(USART_RX_vect) {
   const uint8_t b = UDR0;
   const uint8_t next = (uint8_t)((g_rx_head + 1) % RX_SIZE);
-  if (next != g_rx_tail) {  /* full: drop (the host retries on a missing ACK) */
+  if (next != g_rx_tail) { /* full: drop (the host retries on a missing ACK) */
     g_rx[g_rx_head] = b;
     g_rx_head = next;
   }
@@ -60,15 +60,25 @@ static void set_motor(uint8_t k, uint8_t duty) {
   const uint8_t com = k == 0 ? (1 << COM0A1) : k == 1 ? (1 << COM0B1) : k == 2 ? (1 << COM1A1) : (1 << COM1B1);
   if (duty == 0 || duty == 255) {
     *tccr &= (uint8_t)~com;
-    if (duty) *port |= (uint8_t)(1 << bit);
-    else *port &= (uint8_t)~(1 << bit);
+    if (duty)
+      *port |= (uint8_t)(1 << bit);
+    else
+      *port &= (uint8_t) ~(1 << bit);
     return;
   }
   switch (k) {
-    case 0: OCR0A = duty; break;
-    case 1: OCR0B = duty; break;
-    case 2: OCR1AL = duty; break;
-    default: OCR1BL = duty; break;
+    case 0:
+      OCR0A = duty;
+      break;
+    case 1:
+      OCR0B = duty;
+      break;
+    case 2:
+      OCR1AL = duty;
+      break;
+    default:
+      OCR1BL = duty;
+      break;
   }
   *tccr |= com;
 }

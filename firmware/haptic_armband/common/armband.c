@@ -59,14 +59,16 @@ static void handle(armband* a, const proto_frame* f, uint32_t now_ms) {
       nack(a, PROTO_ERR_UNKNOWN_COMMAND, f->cmd);
       return;
   }
-  reply(a, (uint8_t)(PROTO_ACK_MASK | f->cmd), f->payload, 1);  /* ACK with the sequence number */
+  reply(a, (uint8_t)(PROTO_ACK_MASK | f->cmd), f->payload, 1); /* ACK with the sequence number */
 }
 
 void armband_rx(armband* a, uint8_t byte, uint32_t now_ms) {
   proto_frame f;
   const proto_result r = proto_feed(&a->parser, byte, now_ms, &f);
-  if (r == PROTO_GOT_FRAME) handle(a, &f, now_ms);
-  else if (r == PROTO_GOT_ERROR) nack(a, a->parser.error, 0);
+  if (r == PROTO_GOT_FRAME)
+    handle(a, &f, now_ms);
+  else if (r == PROTO_GOT_ERROR)
+    nack(a, a->parser.error, 0);
 }
 
 void armband_tick(armband* a, uint32_t now_ms, uint8_t duty[PE_MOTORS]) {
@@ -74,7 +76,7 @@ void armband_tick(armband* a, uint32_t now_ms, uint8_t duty[PE_MOTORS]) {
   const uint8_t pattern = a->engine.pattern;
   if (proto_poll(&a->parser, now_ms) == PROTO_GOT_ERROR) nack(a, a->parser.error, 0);
   if (a->host_alive && (uint32_t)(now_ms - a->last_frame_ms) >= PROTO_WATCHDOG_MS) {
-    a->host_alive = false;  /* the host went silent: stop the motors */
+    a->host_alive = false; /* the host went silent: stop the motors */
     pe_stop(&a->engine);
   }
   if (!pe_update(&a->engine, now_ms, duty) && was_active && a->host_alive) {

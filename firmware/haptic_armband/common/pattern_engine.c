@@ -14,9 +14,12 @@ void pe_init(pe_state* s) {
 
 uint32_t pe_duration_ms(uint8_t pattern) {
   switch (pattern) {
-    case PE_PATTERN_PULSE: return PE_PULSE_REPEATS * (PE_PULSE_ON_MS + PE_PULSE_OFF_MS);
-    case PE_PATTERN_WAVE: return PE_WAVE_MS;
-    default: return 0;
+    case PE_PATTERN_PULSE:
+      return PE_PULSE_REPEATS * (PE_PULSE_ON_MS + PE_PULSE_OFF_MS);
+    case PE_PATTERN_WAVE:
+      return PE_WAVE_MS;
+    default:
+      return 0;
   }
 }
 

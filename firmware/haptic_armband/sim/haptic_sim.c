@@ -5,7 +5,7 @@
  * The motor signals are rebuilt from the chip's registers once per simulated millisecond, as
  * the pins carry them: a pin whose compare-output bits are set carries fast PWM with duty
  * (OCR + 1) / 256; otherwise its PORT bit as a digital level (0 or 255). (simavr 1.6 traces
- * PWM pins wrongly after PORTB writes and renders OCR = 255 as low: FACTS.md.)
+ * PWM pins wrongly after PORTB writes and renders OCR = 255 as low: docs/platform_notes.md, simavr.)
  *
  *   haptic_sim --elf FILE [--pty PATH] [--trace FILE.csv] [--duration SECONDS] [--fast]
  * The trace has one line per change: sim_ms,duty0,duty1,duty2,duty3. --fast replaces the
@@ -27,7 +27,10 @@
 #include <simavr/sim_elf.h>
 
 static volatile sig_atomic_t g_stop = 0;
-static void on_signal(int s) { (void)s; g_stop = 1; }
+static void on_signal(int s) {
+  (void)s;
+  g_stop = 1;
+}
 
 static int g_master = -1;
 static int g_xon = 1;
@@ -40,12 +43,25 @@ static void uart_out(struct avr_irq_t* irq, uint32_t value, void* param) {
   const uint8_t b = (uint8_t)value;
   if (g_master >= 0) {
     ssize_t r = write(g_master, &b, 1);
-    (void)r;  /* no reader yet: the byte is lost, as on a real unopened port */
+    (void)r; /* no reader yet: the byte is lost, as on a real unopened port */
   }
 }
-static void uart_xon(struct avr_irq_t* irq, uint32_t value, void* param) { (void)irq; (void)value; (void)param; g_xon = 1; }
-static void uart_xoff(struct avr_irq_t* irq, uint32_t value, void* param) { (void)irq; (void)value; (void)param; g_xon = 0; }
-static void no_sleep(avr_t* avr, avr_cycle_count_t howLong) { (void)avr; (void)howLong; }
+static void uart_xon(struct avr_irq_t* irq, uint32_t value, void* param) {
+  (void)irq;
+  (void)value;
+  (void)param;
+  g_xon = 1;
+}
+static void uart_xoff(struct avr_irq_t* irq, uint32_t value, void* param) {
+  (void)irq;
+  (void)value;
+  (void)param;
+  g_xon = 0;
+}
+static void no_sleep(avr_t* avr, avr_cycle_count_t howLong) {
+  (void)avr;
+  (void)howLong;
+}
 
 static int duty_of(avr_t* avr, uint8_t tccr, uint8_t com_bit, uint8_t ocr, uint8_t port, uint8_t bit) {
   if (avr->data[tccr] & (1 << com_bit)) return avr->data[ocr] + 1 >= 256 ? 255 : avr->data[ocr] + 1;
@@ -57,11 +73,16 @@ int main(int argc, char** argv) {
   double duration = 0;
   int fast = 0, i;
   for (i = 1; i < argc; ++i) {
-    if (!strcmp(argv[i], "--elf") && i + 1 < argc) elf_path = argv[++i];
-    else if (!strcmp(argv[i], "--pty") && i + 1 < argc) pty_link = argv[++i];
-    else if (!strcmp(argv[i], "--trace") && i + 1 < argc) trace_path = argv[++i];
-    else if (!strcmp(argv[i], "--duration") && i + 1 < argc) duration = atof(argv[++i]);
-    else if (!strcmp(argv[i], "--fast")) fast = 1;
+    if (!strcmp(argv[i], "--elf") && i + 1 < argc)
+      elf_path = argv[++i];
+    else if (!strcmp(argv[i], "--pty") && i + 1 < argc)
+      pty_link = argv[++i];
+    else if (!strcmp(argv[i], "--trace") && i + 1 < argc)
+      trace_path = argv[++i];
+    else if (!strcmp(argv[i], "--duration") && i + 1 < argc)
+      duration = atof(argv[++i]);
+    else if (!strcmp(argv[i], "--fast"))
+      fast = 1;
     else {
       fprintf(stderr, "usage: haptic_sim --elf FILE [--pty PATH] [--trace FILE.csv] [--duration SECONDS] [--fast]\n");
       return !strcmp(argv[i], "--help") || !strcmp(argv[i], "-h") ? 0 : 2;
@@ -131,7 +152,7 @@ int main(int argc, char** argv) {
     if (avr->cycle < next_ms) continue;
     next_ms += per_ms;
     ++ms;
-    if (g_master >= 0) {  /* host -> UART, paced by the UART's flow control */
+    if (g_master >= 0) { /* host -> UART, paced by the UART's flow control */
       uint8_t buf[64];
       const ssize_t n = read(g_master, buf, sizeof buf);
       for (ssize_t k = 0; k < n && (g_in_head + 1) % sizeof g_in != g_in_tail; ++k) {

@@ -98,7 +98,8 @@ TEST(Armband, HandshakeStartAckAndDone) {
   armband_init(&a, on_send, &l, 0);
   send(a, PROTO_HELLO, {1}, 10);
   ASSERT_EQ(l.replies.size(), 1u);
-  EXPECT_EQ(l.replies[0], (std::vector<uint8_t>{PROTO_VERSION_REPLY, PROTO_VERSION, ARMBAND_FW_MAJOR, ARMBAND_FW_MINOR}));
+  EXPECT_EQ(l.replies[0],
+            (std::vector<uint8_t>{PROTO_VERSION_REPLY, PROTO_VERSION, ARMBAND_FW_MAJOR, ARMBAND_FW_MINOR}));
   send(a, PROTO_START_PATTERN, {42, PE_PATTERN_PULSE, 255}, 20);
   ASSERT_EQ(l.replies.size(), 2u);
   EXPECT_EQ(l.replies[1], (std::vector<uint8_t>{0x82, 42}));
@@ -120,9 +121,9 @@ TEST(Armband, BadFramesGetNacksAndAreDropped) {
   size_t n = proto_encode(PROTO_STOP, &seq, 1, buf);
   buf[n - 1] ^= 0x55;  // corrupt the checksum
   for (size_t i = 0; i < n; ++i) armband_rx(&a, buf[i], 5);
-  send(a, 0x33, {1}, 6);                            // unknown command
-  send(a, PROTO_START_PATTERN, {1, 9, 255}, 7);     // unknown pattern
-  send(a, PROTO_START_PATTERN, {1}, 8);             // wrong length
+  send(a, 0x33, {1}, 6);                                                                  // unknown command
+  send(a, PROTO_START_PATTERN, {1, 9, 255}, 7);                                           // unknown pattern
+  send(a, PROTO_START_PATTERN, {1}, 8);                                                   // wrong length
   for (uint8_t b : {uint8_t{0x7E}, uint8_t{0x05}, uint8_t{0x02}}) armband_rx(&a, b, 10);  // truncated
   uint8_t d[4];
   armband_tick(&a, 30, d);

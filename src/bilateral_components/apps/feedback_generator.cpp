@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
         cue.warning_code(c.warning_code);
         cue.cue_number(++cue_number);
         cue_pub.publish(cue);
-        LOG_INFO("haptic cue " << cue_number << ": pattern " << int(c.pattern) << " for warning " << int(c.warning_code));
+        LOG_INFO("haptic cue " << cue_number << ": pattern " << int(c.pattern) << " for warning "
+                               << int(c.warning_code));
       }
     });
     return 0;

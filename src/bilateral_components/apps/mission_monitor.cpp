@@ -39,8 +39,10 @@ int main(int argc, char** argv) {
   p.option("--scenario", "FILE", "scenario (default " + scenario_file + ")", &scenario_file);
   p.option("--trials", "N", "number of trials (default 1)", &trials);
   p.option("--seed", "N", "seed of the trial plan (default 1)", &seed);
-  p.option("--operator", "PROFILE", "attentive (default), slow, absent or human: absent expects 'blocked' where "
-                                    "a target needs help", &profile);
+  p.option("--operator", "PROFILE",
+           "attentive (default), slow, absent or human: absent expects 'blocked' where "
+           "a target needs help",
+           &profile);
   p.option("--out", "DIR", "write trials.csv and summary.json here", &out_dir);
   p.option("--trial-timeout", "SECONDS", "per-trial limit (default: the scenario's trial_timeout_s)", &timeout);
   p.option("--start-timeout", "SECONDS", "limit for the first target to appear (default 20)", &start_timeout);
@@ -62,8 +64,8 @@ int main(int argc, char** argv) {
 
     bd::Node node(opts);
     std::mutex m;
-    int current = -1;  // trial in progress (or last begun)
-    int judged = -1;   // last trial whose verdict was stored
+    int current = -1;          // trial in progress (or last begun)
+    int judged = -1;           // last trial whose verdict was stored
     int selector_reached = 0;  // TARGET_REACHED warnings (the executor's own end of a trial)
     int settle_from = 0;       // ... their count when the current trial began
     std::optional<core::Vec2> x_c;
@@ -113,18 +115,20 @@ int main(int argc, char** argv) {
             referee.on_collision_report(app::mono_now(), app::vec2(w.position()), speed);
           }
         });
-    bd::Subscriber<bilateral_msgs::msg::Gesture> gesture_sub(
-        node, "/operator/gesture", bd::QosClass::EventKeepAll, [&](const bilateral_msgs::msg::Gesture& g) {
-          std::lock_guard<std::mutex> lock(m);
-          if (referee.active() && g.gesture() == GC::FIST) referee.on_intervention();
-        });
-    bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(
-        node, "/uav/safety_distance", bd::QosClass::Latched, [&](const bilateral_msgs::msg::SafetyDistance& s) {
-          std::lock_guard<std::mutex> lock(m);
-          if (!core::RsLimits{sc.r_i, sc.r_o}.accepts(s.r_s())) return;  // never in force
-          r_s = s.r_s();
-          referee.on_r_s(r_s);
-        });
+    bd::Subscriber<bilateral_msgs::msg::Gesture> gesture_sub(node, "/operator/gesture", bd::QosClass::EventKeepAll,
+                                                             [&](const bilateral_msgs::msg::Gesture& g) {
+                                                               std::lock_guard<std::mutex> lock(m);
+                                                               if (referee.active() && g.gesture() == GC::FIST)
+                                                                 referee.on_intervention();
+                                                             });
+    bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(node, "/uav/safety_distance", bd::QosClass::Latched,
+                                                               [&](const bilateral_msgs::msg::SafetyDistance& s) {
+                                                                 std::lock_guard<std::mutex> lock(m);
+                                                                 if (!core::RsLimits{sc.r_i, sc.r_o}.accepts(s.r_s()))
+                                                                   return;  // never in force
+                                                                 r_s = s.r_s();
+                                                                 referee.on_r_s(r_s);
+                                                               });
 
     bool no_start = false, interrupted = false;
     double last_progress = 0;
@@ -170,7 +174,8 @@ int main(int argc, char** argv) {
       if (stop) break;
       if (current < 0) {
         if (t - t0 > start_timeout) {
-          std::fprintf(stderr, "[mission_monitor] no target within %.0f s: are the components running?\n", start_timeout);
+          std::fprintf(stderr, "[mission_monitor] no target within %.0f s: are the components running?\n",
+                       start_timeout);
           no_start = true;
           break;
         }

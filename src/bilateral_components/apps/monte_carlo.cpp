@@ -33,11 +33,26 @@ namespace {
 // the others contribute zeros).
 constexpr int kFields = 20;
 void pack(const app::TrialVerdict& v, double* f) {
-  const double vals[kFields] = {1.0, static_cast<double>(v.outcome), static_cast<double>(v.expected), v.start.x(),
-                                v.start.y(), v.target.x(), v.target.y(), v.goal.x(), v.goal.y(), v.end.x(), v.end.y(),
-                                v.t_start, v.t_end, static_cast<double>(v.help_requests),
-                                static_cast<double>(v.interventions), v.crash_reported ? 1.0 : 0.0, v.impact_speed,
-                                v.min_clearance, v.max_incursion, 0.0};
+  const double vals[kFields] = {1.0,
+                                static_cast<double>(v.outcome),
+                                static_cast<double>(v.expected),
+                                v.start.x(),
+                                v.start.y(),
+                                v.target.x(),
+                                v.target.y(),
+                                v.goal.x(),
+                                v.goal.y(),
+                                v.end.x(),
+                                v.end.y(),
+                                v.t_start,
+                                v.t_end,
+                                static_cast<double>(v.help_requests),
+                                static_cast<double>(v.interventions),
+                                v.crash_reported ? 1.0 : 0.0,
+                                v.impact_speed,
+                                v.min_clearance,
+                                v.max_incursion,
+                                0.0};
   std::copy(vals, vals + kFields, f);
 }
 app::TrialVerdict unpack(const double* f) {
@@ -100,7 +115,8 @@ int main(int argc, char** argv) {
                   "Lockstep Monte Carlo runner (no DDS): N random trials of a scenario with the core classes,\n"
                   "the parameter files and the referee of the components. One JSON line per intensity.\n"
                   "Under mpirun the trials are sharded over the ranks; rank 0 prints the merged table.");
-  p.option("--scenario", "FILE", "any scenario file with trial_regions (default " + scenario_file + ")", &scenario_file);
+  p.option("--scenario", "FILE", "any scenario file with trial_regions (default " + scenario_file + ")",
+           &scenario_file);
   p.option("--config-dir", "DIR", "component parameter files (default: the installed config/components)", &config_dir);
   p.option("--trials", "N", "number of trials (default 1000)", &trials);
   p.option("--seed", "N", "seed (default 1)", &seed);
@@ -113,9 +129,12 @@ int main(int argc, char** argv) {
            &threads);
   p.option("--csv", "FILE", "per-trial table", &csv_path);
   bool trace = false, hold = false;
-  p.flag("--hold", "every trial lasts its whole timeout: after arriving the UAV must hold its goal (a later contact "
-                   "still counts)", &hold);
-  p.flag("--trace", "print the events and the state once per simulated second of every trial (use --threads 1)", &trace);
+  p.flag("--hold",
+         "every trial lasts its whole timeout: after arriving the UAV must hold its goal (a later contact "
+         "still counts)",
+         &hold);
+  p.flag("--trace", "print the events and the state once per simulated second of every trial (use --threads 1)",
+         &trace);
   p.parse(argc, argv);
 
   int rank = 0, ranks = 1;

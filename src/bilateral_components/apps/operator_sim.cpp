@@ -48,10 +48,12 @@ int main(int argc, char** argv) {
   p.option("--operator", "PROFILE", "attentive (default), slow or absent", &profile);
   p.option("--trials", "N", "number of trials of the plan (default 1)", &trials);
   p.option("--seed", "N", "seed of the trial plan (default 1)", &seed);
-  p.flag("--devices", "wear emulated devices: the hand as an MVN stream, the Myo as a Myo streamer\n"
-         "(run xsens_driver and myo_driver against them) instead of publishing the operator topics", &devices);
-  p.option("--device-host", "IPV4", "--devices: where xsens_driver listens and the Myo streamer binds (default 127.0.0.1)",
-           &device_host);
+  p.flag("--devices",
+         "wear emulated devices: the hand as an MVN stream, the Myo as a Myo streamer\n"
+         "(run xsens_driver and myo_driver against them) instead of publishing the operator topics",
+         &devices);
+  p.option("--device-host", "IPV4",
+           "--devices: where xsens_driver listens and the Myo streamer binds (default 127.0.0.1)", &device_host);
   p.option("--mvn-port", "PORT", "--devices: xsens_driver's UDP port (default 9763)", &mvn_port);
   p.option("--myo-port", "PORT", "--devices: the Myo streamer's UDP port (default 5000)", &myo_port);
   p.dds_options(&opts);
@@ -126,28 +128,30 @@ int main(int argc, char** argv) {
       gesture_pub->publish(g);
     };
 
-    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(
-        node, "/uav/setpoint", bd::QosClass::CommandStream, [&](const bilateral_msgs::msg::Setpoint& s) {
-          std::lock_guard<std::mutex> lock(m);
-          x_c = app::vec2(s.x_c_measured());
-          x_p = app::vec2(s.x_p());
-        });
+    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(node, "/uav/setpoint", bd::QosClass::CommandStream,
+                                                         [&](const bilateral_msgs::msg::Setpoint& s) {
+                                                           std::lock_guard<std::mutex> lock(m);
+                                                           x_c = app::vec2(s.x_c_measured());
+                                                           x_p = app::vec2(s.x_p());
+                                                         });
     bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(
         node, "/uav/safety_distance", bd::QosClass::Latched, [&](const bilateral_msgs::msg::SafetyDistance& r) {
           std::lock_guard<std::mutex> lock(m);
           if (!bilateral::core::RsLimits{sc.r_i, sc.r_o}.accepts(r.r_s())) return;  // refused by the executor too
           level = r.level();
         });
-    bd::Subscriber<bilateral_msgs::msg::HapticCue> cue_sub(
-        node, "/operator/haptic", bd::QosClass::Event, [&](const bilateral_msgs::msg::HapticCue& c) {
-          std::lock_guard<std::mutex> lock(m);
-          if (c.warning_code() == WC::HELP_REQUESTED_BLOCKED) sim->on_help_cue(app::mono_now());
-        });
-    bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(
-        node, "/uav/warning", bd::QosClass::Event, [&](const bilateral_msgs::msg::Warning& w) {
-          std::lock_guard<std::mutex> lock(m);
-          if (w.code() == WC::TARGET_REACHED && w.active()) reached = true;
-        });
+    bd::Subscriber<bilateral_msgs::msg::HapticCue> cue_sub(node, "/operator/haptic", bd::QosClass::Event,
+                                                           [&](const bilateral_msgs::msg::HapticCue& c) {
+                                                             std::lock_guard<std::mutex> lock(m);
+                                                             if (c.warning_code() == WC::HELP_REQUESTED_BLOCKED)
+                                                               sim->on_help_cue(app::mono_now());
+                                                           });
+    bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(node, "/uav/warning", bd::QosClass::Event,
+                                                          [&](const bilateral_msgs::msg::Warning& w) {
+                                                            std::lock_guard<std::mutex> lock(m);
+                                                            if (w.code() == WC::TARGET_REACHED && w.active())
+                                                              reached = true;
+                                                          });
 
     LOG_INFO("profile '" << profile << "', " << plan.targets.size() << " target(s), input " << input);
     double last_myo_t = 0;
@@ -207,7 +211,8 @@ int main(int argc, char** argv) {
         // is the map frame here: xsens_driver's default transform).
         std::vector<pr::MvnItem> segs;
         for (int32_t id = 1; id <= 23; ++id) segs.push_back({id, 0.0f, 0.0f, 1.0f});
-        segs[pr::kMvnRightHand - 1] = {pr::kMvnRightHand, static_cast<float>(hand.x()), static_cast<float>(hand.y()), 1.2f};
+        segs[pr::kMvnRightHand - 1] = {pr::kMvnRightHand, static_cast<float>(hand.x()), static_cast<float>(hand.y()),
+                                       1.2f};
         const auto bytes = pr::encode_mvn_quaternion(++mvn_sample, static_cast<uint32_t>((t - t0) * 1000), segs);
         mvn_sock->send_to(mvn_to, bytes.data(), bytes.size());
         // The Myo streamer: answer every GET DATA waiting with the pose held now.

@@ -21,8 +21,7 @@ int main(int argc, char** argv) {
   bd::NodeOptions opts;
   opts.name = "parameter_handler";
   std::string config = app::default_config("parameter_handler"), scenario_file = app::default_scenario();
-  bd::ArgParser p("parameter_handler",
-                  "Myo gestures + arm roll -> /uav/safety_distance in discrete levels (paper V).");
+  bd::ArgParser p("parameter_handler", "Myo gestures + arm roll -> /uav/safety_distance in discrete levels (paper V).");
   p.option("--config", "FILE", "parameters (default " + config + ")", &config);
   p.option("--scenario", "FILE", "scenario: r_i, r_o and level count (default " + scenario_file + ")", &scenario_file);
   p.dds_options(&opts);
@@ -65,12 +64,13 @@ int main(int argc, char** argv) {
     // Gesture events are reliable: a fist that begins or ends between two 10 Hz (best-effort)
     // Myo samples is not missed. They carry no roll: the last roll seen is used.
     int last_roll = 9;
-    bd::Subscriber<bilateral_msgs::msg::MyoState> myo_sub(
-        node, "/operator/myo", bd::QosClass::CommandStream, [&](const bilateral_msgs::msg::MyoState& s) {
-          std::lock_guard<std::mutex> lock(m);
-          last_roll = s.roll();
-          if (ph->on_myo(static_cast<core::Pose>(s.pose()), s.roll())) publish(SC::SOURCE_GESTURE, "myo");
-        });
+    bd::Subscriber<bilateral_msgs::msg::MyoState> myo_sub(node, "/operator/myo", bd::QosClass::CommandStream,
+                                                          [&](const bilateral_msgs::msg::MyoState& s) {
+                                                            std::lock_guard<std::mutex> lock(m);
+                                                            last_roll = s.roll();
+                                                            if (ph->on_myo(static_cast<core::Pose>(s.pose()), s.roll()))
+                                                              publish(SC::SOURCE_GESTURE, "myo");
+                                                          });
     bd::Subscriber<bilateral_msgs::msg::Gesture> gesture_sub(
         node, "/operator/gesture", bd::QosClass::EventKeepAll, [&](const bilateral_msgs::msg::Gesture& g) {
           std::lock_guard<std::mutex> lock(m);

@@ -64,8 +64,9 @@ int main(int argc, char** argv) {
       pending = false;
       const core::Vec2 t = *target;
       if (!sc.map.bounds().contains(t) || !grid->clear_enough(sc.map.d_obs(t))) {
-        LOG_WARN("target (" << t.x() << ", " << t.y() << ") rejected: outside the map or closer than the hard clearance "
-                            << sc.hard_clearance << " m to an obstacle");
+        LOG_WARN("target (" << t.x() << ", " << t.y()
+                            << ") rejected: outside the map or closer than the hard clearance " << sc.hard_clearance
+                            << " m to an obstacle");
         warn_pub.publish(app::make_warning(WC::TARGET_REJECTED, WC::SEVERITY_WARNING, true, t, "path_generator",
                                            "target outside the map or within the hard clearance of an obstacle: "
                                            "ignored, previous path kept"));
@@ -95,12 +96,12 @@ int main(int argc, char** argv) {
                                                         state = app::vec2(o.pose().pose().position());
                                                         if (pending) plan();
                                                       });
-    bd::Subscriber<geometry_msgs::msg::PointStamped> target_sub(
-        node, "/uav/target", bd::QosClass::Latched, [&](const geometry_msgs::msg::PointStamped& t) {
-          std::lock_guard<std::mutex> lock(m);
-          target = app::vec2(t.point());
-          plan();
-        });
+    bd::Subscriber<geometry_msgs::msg::PointStamped> target_sub(node, "/uav/target", bd::QosClass::Latched,
+                                                                [&](const geometry_msgs::msg::PointStamped& t) {
+                                                                  std::lock_guard<std::mutex> lock(m);
+                                                                  target = app::vec2(t.point());
+                                                                  plan();
+                                                                });
     bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(
         node, "/uav/safety_distance", bd::QosClass::Latched, [&](const bilateral_msgs::msg::SafetyDistance& s) {
           std::lock_guard<std::mutex> lock(m);

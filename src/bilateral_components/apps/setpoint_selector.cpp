@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
     bool state_lost = false;
     const double period = 1.0 / rate;
 
-    auto publish_warning = [&](uint8_t code, uint8_t sev, bool active, const core::Vec2& where, const std::string& text) {
+    auto publish_warning = [&](uint8_t code, uint8_t sev, bool active, const core::Vec2& where,
+                               const std::string& text) {
       warn_pub.publish(app::make_warning(code, sev, active, where, "setpoint_selector", text));
     };
     auto select = [&](double t) {  // with m held
@@ -118,8 +119,9 @@ int main(int argc, char** argv) {
           std::lock_guard<std::mutex> lock(m);
           const double t = app::mono_now();
           if (!sel.set_r_s(r.r_s(), t)) {
-            const std::string who = (r.set_by().empty() ? std::string("an unnamed publisher") : "'" + r.set_by() + "'") +
-                                    " (DDS writer " + rs_sub->current_writer() + ")";
+            const std::string who =
+                (r.set_by().empty() ? std::string("an unnamed publisher") : "'" + r.set_by() + "'") + " (DDS writer " +
+                rs_sub->current_writer() + ")";
             LOG_WARN("refused r_s from " << who << ": " << sel.last_refusal() << "; keeping " << sel.r_s() << " m");
             publish_warning(WC::UNSAFE_VALUE_REFUSED, WC::SEVERITY_WARNING, true, x_c.value_or(core::Vec2(0, 0)),
                             "refused r_s from " + who + ": " + sel.last_refusal());

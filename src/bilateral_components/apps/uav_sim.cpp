@@ -75,7 +75,8 @@ int main(int argc, char** argv) {
         crash_reported = true;
         const core::Vec2 where = model->impact_position();
         char text[160];
-        std::snprintf(text, sizeof text, "crash: the UAV touched an obstacle at %.2f m/s; motors off", model->impact_speed());
+        std::snprintf(text, sizeof text, "crash: the UAV touched an obstacle at %.2f m/s; motors off",
+                      model->impact_speed());
         LOG_ERROR("COLLISION at (" << where.x() << ", " << where.y() << ") at " << model->impact_speed()
                                    << " m/s: crashed, motors off");
         warn_pub.publish(app::make_warning(WC::COLLISION, WC::SEVERITY_ERROR, true, where, "uav_sim", text));

@@ -6,13 +6,11 @@
 
 namespace bilateral::app {
 
-double mono_now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double mono_now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 builtin_interfaces::msg::Time stamp_now() {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch()).count();
+  const auto ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
   builtin_interfaces::msg::Time t;
   t.sec(static_cast<int32_t>(ns / 1000000000));
   t.nanosec(static_cast<uint32_t>(ns % 1000000000));

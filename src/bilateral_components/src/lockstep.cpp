@@ -79,7 +79,9 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
     if (referee.finished()) break;
     const core::SetpointOutput o = sel.update(x_c, t);
     for (const auto& e : sel.take_events()) {
-      if (cfg.trace) *cfg.trace << "t=" << t << " event " << static_cast<int>(e.type) << " at " << e.position.transpose() << " r_s=" << sel.r_s() << "\n";
+      if (cfg.trace)
+        *cfg.trace << "t=" << t << " event " << static_cast<int>(e.type) << " at " << e.position.transpose()
+                   << " r_s=" << sel.r_s() << "\n";
       if (e.type == core::SelectorEventType::HelpRequested) {
         referee.on_help(t, true);
         haptic.on_warning(1, true, t);
@@ -120,8 +122,8 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
 bool passed(const Scenario& sc, const TrialVerdict& v) {
   if (v.outcome == Outcome::Reached) return true;
   for (const auto& reg : sc.regions) {
-    const bool has_target = v.target.x() >= reg.min.x() && v.target.x() <= reg.max.x() &&
-                            v.target.y() >= reg.min.y() && v.target.y() <= reg.max.y();
+    const bool has_target = v.target.x() >= reg.min.x() && v.target.x() <= reg.max.x() && v.target.y() >= reg.min.y() &&
+                            v.target.y() <= reg.max.y();
     if (has_target) {
       return v.end.x() >= reg.min.x() - 0.5 && v.end.x() <= reg.max.x() + 0.5 && v.end.y() >= reg.min.y() - 0.5 &&
              v.end.y() <= reg.max.y() + 0.5;

@@ -64,8 +64,8 @@ SelectorConfig selector_config(const io::YamlDoc& doc) {
 }
 
 ControllerConfig controller_config(const io::YamlDoc& doc) {
-  doc.reject_unknown("", {"kp", "kd", "euler_angle_max", "altitude", "kz", "vz_max", "yaw_ref", "k_yaw",
-                          "yaw_rate_max", "timeout", "watchdog_hz", "rate_hz", "trigger"});
+  doc.reject_unknown("", {"kp", "kd", "euler_angle_max", "altitude", "kz", "vz_max", "yaw_ref", "k_yaw", "yaw_rate_max",
+                          "timeout", "watchdog_hz", "rate_hz", "trigger"});
   ControllerConfig c;
   auto& p = c.params;
   p.kp = doc.get_double("kp", p.kp);
@@ -92,9 +92,9 @@ ControllerConfig controller_config(const io::YamlDoc& doc) {
 
 SimConfig sim_config(const io::YamlDoc& doc, const Scenario& sc) {
   doc.reject_unknown("", {"state_rate_hz", "physics_rate_hz", "cmd_timeout", "model"});
-  doc.reject_unknown("model", {"euler_angle_max", "tau_tilt", "drag", "vz_max", "tau_vz", "yaw_rate_max", "tau_yaw",
-                               "hover_gain", "disturbance_sigma", "disturbance_tau", "disturbance_intensity",
-                               "wall_gain", "wall_length"});
+  doc.reject_unknown(
+      "model", {"euler_angle_max", "tau_tilt", "drag", "vz_max", "tau_vz", "yaw_rate_max", "tau_yaw", "hover_gain",
+                "disturbance_sigma", "disturbance_tau", "disturbance_intensity", "wall_gain", "wall_length"});
   SimConfig c;
   auto& q = c.model;
   q.uav_radius = sc.uav_radius;
@@ -137,11 +137,13 @@ OperatorConfig operator_config(const io::YamlDoc& doc, const Scenario& sc, const
                           "min_level", "raise_distance", "moved_on", "myo_rate_hz", "hand_rate_hz"});
   doc.reject_unknown("reaction_time", {"attentive", "slow"});
   if (profile != "attentive" && profile != "slow" && profile != "absent") {
-    throw io::ConfigError(doc.file(), "reaction_time", "operator profile '" + profile + "' is not attentive, slow or absent");
+    throw io::ConfigError(doc.file(), "reaction_time",
+                          "operator profile '" + profile + "' is not attentive, slow or absent");
   }
   OperatorConfig c;
   auto& p = c.params;
-  p.reaction_time = profile == "absent" ? -1.0 : doc.get_double("reaction_time." + profile, profile == "slow" ? 4.0 : 1.0);
+  p.reaction_time =
+      profile == "absent" ? -1.0 : doc.get_double("reaction_time." + profile, profile == "slow" ? 4.0 : 1.0);
   p.step_interval = doc.get_double("step_interval", p.step_interval);
   p.min_level = doc.get_int("min_level", p.min_level);
   p.raise_distance = doc.get_double("raise_distance", p.raise_distance);

@@ -12,12 +12,25 @@ RunSummary summarise(const std::vector<TrialVerdict>& verdicts) {
   for (const auto& v : verdicts) {
     ++s.trials;
     switch (v.outcome) {
-      case Outcome::Reached: ++s.reached; s.time_sum += v.time_to_goal(); break;
-      case Outcome::Redefined: ++s.redefined; break;
-      case Outcome::Blocked: ++s.blocked; break;
-      case Outcome::Collided: ++s.collisions; break;
-      case Outcome::TimedOut: ++s.timed_out; break;
-      case Outcome::NotRun: ++s.not_run; break;
+      case Outcome::Reached:
+        ++s.reached;
+        s.time_sum += v.time_to_goal();
+        break;
+      case Outcome::Redefined:
+        ++s.redefined;
+        break;
+      case Outcome::Blocked:
+        ++s.blocked;
+        break;
+      case Outcome::Collided:
+        ++s.collisions;
+        break;
+      case Outcome::TimedOut:
+        ++s.timed_out;
+        break;
+      case Outcome::NotRun:
+        ++s.not_run;
+        break;
     }
     s.as_expected += v.as_expected();
     s.help_requests += v.help_requests;
@@ -53,12 +66,12 @@ void write_trials_csv(std::ostream& out, const std::vector<TrialVerdict>& verdic
     const auto& v = verdicts[k];
     const bool ran = v.outcome != Outcome::NotRun;
     char row[400];
-    std::snprintf(row, sizeof row, "%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%s,%s,%.2f,%d,%d,%d,%.2f,%.3f,%.3f,%.3f\n",
-                  k + 1, v.start.x(), v.start.y(), v.target.x(), v.target.y(), v.goal.x(), v.goal.y(), v.end.x(),
-                  v.end.y(), to_string(v.outcome),
-                  to_string(v.expected), ran ? v.time_to_goal() : -1.0, v.help_requests, v.interventions,
-                  v.collided() ? 1 : 0, v.impact_speed, std::isfinite(v.min_clearance) ? v.min_clearance : -1.0,
-                  std::isfinite(v.min_clearance) ? v.min_clearance - uav_radius : -1.0, v.max_incursion);
+    std::snprintf(
+        row, sizeof row, "%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%s,%s,%.2f,%d,%d,%d,%.2f,%.3f,%.3f,%.3f\n", k + 1,
+        v.start.x(), v.start.y(), v.target.x(), v.target.y(), v.goal.x(), v.goal.y(), v.end.x(), v.end.y(),
+        to_string(v.outcome), to_string(v.expected), ran ? v.time_to_goal() : -1.0, v.help_requests, v.interventions,
+        v.collided() ? 1 : 0, v.impact_speed, std::isfinite(v.min_clearance) ? v.min_clearance : -1.0,
+        std::isfinite(v.min_clearance) ? v.min_clearance - uav_radius : -1.0, v.max_incursion);
     out << row;
   }
 }

@@ -10,12 +10,18 @@ namespace bilateral::app {
 
 const char* to_string(Outcome o) {
   switch (o) {
-    case Outcome::Reached: return "reached";
-    case Outcome::Redefined: return "redefined";
-    case Outcome::Blocked: return "blocked";
-    case Outcome::Collided: return "collided";
-    case Outcome::TimedOut: return "timed_out";
-    case Outcome::NotRun: return "not_run";
+    case Outcome::Reached:
+      return "reached";
+    case Outcome::Redefined:
+      return "redefined";
+    case Outcome::Blocked:
+      return "blocked";
+    case Outcome::Collided:
+      return "collided";
+    case Outcome::TimedOut:
+      return "timed_out";
+    case Outcome::NotRun:
+      return "not_run";
   }
   return "?";
 }
@@ -41,8 +47,10 @@ Scenario load_scenario(const std::string& path) {
   const core::Vec2 xy = doc.vec2(start, "start");
   s.start = Eigen::Vector3d(xy.x(), xy.y(), start[2].as<double>());
   const YAML::Node targets = doc.at("targets");
-  if (!targets || !targets.IsSequence() || targets.size() == 0) doc.fail("targets", "expected a non-empty list of [x, y]");
-  for (std::size_t k = 0; k < targets.size(); ++k) s.targets.push_back(doc.vec2(targets[k], "targets[" + std::to_string(k) + "]"));
+  if (!targets || !targets.IsSequence() || targets.size() == 0)
+    doc.fail("targets", "expected a non-empty list of [x, y]");
+  for (std::size_t k = 0; k < targets.size(); ++k)
+    s.targets.push_back(doc.vec2(targets[k], "targets[" + std::to_string(k) + "]"));
   doc.reject_unknown("safety_distance", {"r_i", "r_o", "levels", "hard_clearance", "hold_clearance"});
   s.r_i = doc.get_double("safety_distance.r_i", 0.31);
   s.r_o = doc.get_double("safety_distance.r_o", 0.62);
@@ -54,8 +62,8 @@ Scenario load_scenario(const std::string& path) {
   if (!(s.uav_radius > 0 && s.uav_radius < s.r_i)) doc.fail("uav_radius", "must be positive and below r_i");
   s.hard_clearance = doc.get_double("safety_distance.hard_clearance", s.r_i);
   if (!(s.hard_clearance >= s.uav_radius && s.hard_clearance <= s.r_i)) {
-    doc.fail("safety_distance.hard_clearance", "must be in [uav_radius, r_i] = [" + std::to_string(s.uav_radius) +
-                                                   ", " + std::to_string(s.r_i) + "] m");
+    doc.fail("safety_distance.hard_clearance",
+             "must be in [uav_radius, r_i] = [" + std::to_string(s.uav_radius) + ", " + std::to_string(s.r_i) + "] m");
   }
   s.hold_clearance = doc.get_double("safety_distance.hold_clearance", s.r_o);
   if (!(s.hold_clearance >= s.hard_clearance && s.hold_clearance <= 10.0)) {
@@ -116,9 +124,9 @@ TrialPlan make_trial_plan(const Scenario& s, int trials, uint64_t seed) {
       const core::Vec2 p(ux(rng), uy(rng));
       if (s.map.d_obs(p) >= clearance) return p;
     }
-    throw io::ConfigError(s.file, "trial_regions",
-                          "no point with clearance hard_clearance + reach_tolerance = " + std::to_string(clearance) +
-                              " m in a region");
+    throw io::ConfigError(
+        s.file, "trial_regions",
+        "no point with clearance hard_clearance + reach_tolerance = " + std::to_string(clearance) + " m in a region");
   };
   const core::Vec2 start = draw(s.regions[0]);
   plan.start = Eigen::Vector3d(start.x(), start.y(), s.start.z());

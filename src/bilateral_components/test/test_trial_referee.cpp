@@ -133,7 +133,8 @@ TEST(TrialReferee, BlockedAtTheTimeoutWhenAtRestAndStillAskingForHelp) {
   Room moving(0.35, p);  // still asking, but not at rest: timed out
   moving.begin({2.5, 1.2}, {2.5, 4.8}, true);
   moving.ref.on_help(0.0, true);
-  for (int k = 0; k <= 500; ++k) moving.ref.on_state(k * 0.02, Vec2(1.0 + 0.005 * k, 1.2), 0.25), moving.ref.tick(k * 0.02);
+  for (int k = 0; k <= 500; ++k)
+    moving.ref.on_state(k * 0.02, Vec2(1.0 + 0.005 * k, 1.2), 0.25), moving.ref.tick(k * 0.02);
   EXPECT_EQ(moving.ref.verdict().outcome, app::Outcome::TimedOut);
 
   Room solved(0.35, p);  // at rest, but the help request was cleared: timed out

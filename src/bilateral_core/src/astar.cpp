@@ -20,9 +20,12 @@ void AStarOptions::validate() const {
 
 const char* to_string(PlanStatus s) {
   switch (s) {
-    case PlanStatus::Reached: return "reached";
-    case PlanStatus::TargetRedefined: return "target_redefined";
-    case PlanStatus::StartBlocked: return "start_blocked";
+    case PlanStatus::Reached:
+      return "reached";
+    case PlanStatus::TargetRedefined:
+      return "target_redefined";
+    case PlanStatus::StartBlocked:
+      return "start_blocked";
   }
   return "?";
 }
@@ -345,7 +348,7 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
     throw ParameterError("start/target", "cell outside the grid");
   }
   PlanResult result;
-  gen_ += 2;  // stamps: gen_ = opened, gen_ + 1 = closed; older values are stale
+  gen_ += 2;       // stamps: gen_ = opened, gen_ + 1 = closed; older values are stale
   if (gen_ < 2) {  // wrapped around after 2^31 queries: clear once
     for (auto& st : state_) st.stamp = 0;
     gen_ = 2;

@@ -39,8 +39,7 @@ bool intersects(const Segment& s, const Segment& t) {
 double distance(const Segment& s, const Segment& t) {
   if (intersects(s, t)) return 0.0;
   // Without an intersection the minimum is attained at an endpoint of one of them.
-  return std::min(std::min(distance(s, t.a), distance(s, t.b)),
-                  std::min(distance(t, s.a), distance(t, s.b)));
+  return std::min(std::min(distance(s, t.a), distance(s, t.b)), std::min(distance(t, s.a), distance(t, s.b)));
 }
 
 }  // namespace bilateral::core

@@ -56,13 +56,15 @@ std::vector<double> squared_edt(const Raster& r) {
   std::vector<double> f(n), d(n), z(n + 1);
   std::vector<int> v(n);
   for (int i = 0; i < w; ++i) {  // columns
-    f.resize(h); d.resize(h);
+    f.resize(h);
+    d.resize(h);
     for (int j = 0; j < h; ++j) f[j] = r.is_occupied(i, j) ? 0.0 : kInf;
     edt_1d(f, d, v, z);
     for (int j = 0; j < h; ++j) g[static_cast<size_t>(j) * w + i] = d[j];
   }
   for (int j = 0; j < h; ++j) {  // rows
-    f.resize(w); d.resize(w);
+    f.resize(w);
+    d.resize(w);
     for (int i = 0; i < w; ++i) f[i] = g[static_cast<size_t>(j) * w + i];
     edt_1d(f, d, v, z);
     for (int i = 0; i < w; ++i) g[static_cast<size_t>(j) * w + i] = d[i];

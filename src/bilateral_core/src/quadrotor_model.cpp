@@ -65,8 +65,8 @@ void QuadrotorModel::step(const TwistCommand& cmd, double dt, const ObstacleMap*
 
   const double d_obs = map ? map->d_obs(s_.position.head<2>()) : std::numeric_limits<double>::infinity();
   // Coloured disturbance, stronger near walls.
-  const double sigma = p_.disturbance_sigma * p_.disturbance_intensity *
-                       (1.0 + p_.wall_gain * std::exp(-d_obs / p_.wall_length));
+  const double sigma =
+      p_.disturbance_sigma * p_.disturbance_intensity * (1.0 + p_.wall_gain * std::exp(-d_obs / p_.wall_length));
   if (sigma > 0) {
     const double k = std::sqrt(2.0 * dt / p_.disturbance_tau);
     disturbance_.x() += -disturbance_.x() * dt / p_.disturbance_tau + sigma * k * normal_(rng_);

@@ -23,9 +23,12 @@ double travel_weight(double d_obs, const TravelWeightParams& p) {
 
 const char* to_string(RsMode m) {
   switch (m) {
-    case RsMode::InfluencedByRs: return "influenced";
-    case RsMode::AwareOfLimits: return "aware";
-    case RsMode::IgnoringRs: return "ignoring";
+    case RsMode::InfluencedByRs:
+      return "influenced";
+    case RsMode::AwareOfLimits:
+      return "aware";
+    case RsMode::IgnoringRs:
+      return "ignoring";
   }
   return "?";
 }
@@ -61,8 +64,8 @@ Grid grid_for(const ObstacleMap& map) {
   return g;
 }
 
-WeightGrid::WeightGrid(const ObstacleMap& map, const TravelWeightParams& params, RsMode mode, double r_s,
-                       bool uniform, double hard_clearance)
+WeightGrid::WeightGrid(const ObstacleMap& map, const TravelWeightParams& params, RsMode mode, double r_s, bool uniform,
+                       double hard_clearance)
     : grid_(grid_for(map)), hard_clearance_(hard_clearance) {
   params.validate();
   require_range("hard_clearance", hard_clearance, 0.0, 100.0);

@@ -45,18 +45,20 @@ TEST(AStarThesisExample, FGHValuesOfFigure5) {
   ASSERT_EQ(r.status, core::PlanStatus::Reached);
   // (row, col, G, H) as printed in Fig. 5. The thesis adds diagonal steps as 1.4, so its G
   // lags the exact value by up to 4 x 0.0142 = 0.057 after four diagonals: tolerance 0.06.
-  struct V { int row, col; double G, H; };
+  struct V {
+    int row, col;
+    double G, H;
+  };
   const V values[] = {
-      {1, 2, 2.8, 5.2}, {1, 3, 2.4, 4.2}, {1, 4, 2.8, 3.8},
-      {2, 1, 1.4, 5.8}, {2, 2, 1.0, 4.8}, {2, 3, 1.4, 3.8},
-      {3, 1, 1.0, 5.4}, {3, 3, 1.0, 3.4}, {3, 5, 5.2, 1.4}, {3, 6, 5.6, 1.0},
-      {4, 1, 1.4, 5.0}, {4, 2, 1.0, 4.0}, {4, 3, 1.4, 3.0}, {4, 5, 4.2, 1.0},
-      {5, 1, 2.4, 5.4}, {5, 2, 2.0, 4.4}, {5, 3, 2.4, 3.4}, {5, 4, 2.8, 2.4}, {5, 5, 3.8, 1.4},
-      {6, 3, 4.2, 3.8}, {6, 4, 3.8, 2.8}, {6, 5, 4.2, 2.4},
+      {1, 2, 2.8, 5.2}, {1, 3, 2.4, 4.2}, {1, 4, 2.8, 3.8}, {2, 1, 1.4, 5.8}, {2, 2, 1.0, 4.8}, {2, 3, 1.4, 3.8},
+      {3, 1, 1.0, 5.4}, {3, 3, 1.0, 3.4}, {3, 5, 5.2, 1.4}, {3, 6, 5.6, 1.0}, {4, 1, 1.4, 5.0}, {4, 2, 1.0, 4.0},
+      {4, 3, 1.4, 3.0}, {4, 5, 4.2, 1.0}, {5, 1, 2.4, 5.4}, {5, 2, 2.0, 4.4}, {5, 3, 2.4, 3.4}, {5, 4, 2.8, 2.4},
+      {5, 5, 3.8, 1.4}, {6, 3, 4.2, 3.8}, {6, 4, 3.8, 2.8}, {6, 5, 4.2, 2.4},
   };
   for (const V& v : values) {
     const core::Cell c = fig(v.row, v.col);
-    EXPECT_NEAR(planner.g(c), v.G, 0.06) << "G at row " << v.row << " col " << v.col << ": " << planner.g(c) << (planner.closed(c) ? " closed" : " open");
+    EXPECT_NEAR(planner.g(c), v.G, 0.06) << "G at row " << v.row << " col " << v.col << ": " << planner.g(c)
+                                         << (planner.closed(c) ? " closed" : " open");
     EXPECT_NEAR(planner.h(c, t, 1.0), v.H, 0.05) << "H at row " << v.row << " col " << v.col;
     EXPECT_NEAR(planner.g(c) + planner.h(c, t, 1.0), v.G + v.H, 0.11) << "F at row " << v.row << " col " << v.col;
   }

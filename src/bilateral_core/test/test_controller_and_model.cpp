@@ -142,7 +142,8 @@ TEST(QuadrotorModel, AContactIsACrashTheUavStopsAtTheWallAndStaysThere) {
 }
 
 TEST(QuadrotorModel, AStartInsideAWallIsACrashAtOnce) {
-  const auto map = core::ObstacleMap::from_segments({{{0.0, 3.0}, {5.0, 3.0}}}, core::Bounds{{0, 0}, {5, 6}}, 0.05, true);
+  const auto map =
+      core::ObstacleMap::from_segments({{{0.0, 3.0}, {5.0, 3.0}}}, core::Bounds{{0, 0}, {5, 6}}, 0.05, true);
   core::QuadrotorModel m(core::QuadrotorParams{}, 1);
   m.reset({2.5, 2.9, 1});  // 0.10 m from the wall: the 0.26 m disc overlaps it
   m.step({}, 0.005, &map);

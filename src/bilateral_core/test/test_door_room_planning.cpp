@@ -18,7 +18,8 @@ core::ObstacleMap door_room(double res = 0.1) {
 }
 bool passes_door(const core::PlanResult& r) {
   for (std::size_t k = 1; k < r.points.size(); ++k) {
-    if ((r.points[k - 1].y() - 3.0) * (r.points[k].y() - 3.0) <= 0 && std::abs(r.points[k].x() - 2.5) < 0.35) return true;
+    if ((r.points[k - 1].y() - 3.0) * (r.points[k].y() - 3.0) <= 0 && std::abs(r.points[k].x() - 2.5) < 0.35)
+      return true;
   }
   return false;
 }
@@ -28,7 +29,7 @@ TEST(DoorRoom, ObstacleDistanceIsExact) {
   const auto m = door_room();
   EXPECT_DOUBLE_EQ(m.d_obs(Vec2(2.5, 3.0)), 0.35);
   EXPECT_DOUBLE_EQ(m.d_obs(Vec2(1.0, 3.4)), 0.4);
-  EXPECT_DOUBLE_EQ(m.d_obs(Vec2(0.2, 1.0)), 0.2);  // room wall
+  EXPECT_DOUBLE_EQ(m.d_obs(Vec2(0.2, 1.0)), 0.2);                      // room wall
   EXPECT_NEAR(m.d_obs(Vec2(2.5, 3.5)), std::hypot(0.35, 0.5), 1e-12);  // to the wall's end
   EXPECT_DOUBLE_EQ(m.d_obs(Vec2(2.5, 2.0), Vec2(2.5, 4.0)), 0.35);     // straight through the door
   EXPECT_DOUBLE_EQ(m.d_obs(Vec2(1.0, 2.0), Vec2(1.0, 4.0)), 0.0);      // through the wall

@@ -35,7 +35,8 @@ TEST_P(MovingAi, AllScenariosMatchTheOptimalLength) {
   std::size_t matched = 0;
   for (const auto& s : scen) {
     const auto r = planner.plan(core::Cell{s.start_x, h - 1 - s.start_y}, core::Cell{s.goal_x, h - 1 - s.goal_y}, opt);
-    const bool ok = r.status == core::PlanStatus::Reached && std::abs(r.cost - s.optimal_length) <= io::movingai_tolerance(s);
+    const bool ok =
+        r.status == core::PlanStatus::Reached && std::abs(r.cost - s.optimal_length) <= io::movingai_tolerance(s);
     EXPECT_TRUE(ok) << c.map << " (" << s.start_x << "," << s.start_y << ")->(" << s.goal_x << "," << s.goal_y
                     << "): got " << r.cost << ", optimal " << s.optimal_length;
     EXPECT_NEAR(r.length_m, r.cost, 1e-9) << "uniform weights: cost is the length";

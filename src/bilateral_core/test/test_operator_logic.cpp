@@ -21,18 +21,18 @@ TEST(ParameterHandler, FistEnablesRollAdjustmentAndReleaseKeepsTheLevel) {
   EXPECT_FALSE(ph.on_myo(Pose::Rest, 9));
   EXPECT_FALSE(ph.on_myo(Pose::Rest, 14));  // rolling without a fist does nothing
   EXPECT_EQ(ph.level(), 11);
-  EXPECT_FALSE(ph.on_myo(Pose::Fist, 9));   // enable, anchored at roll 9
+  EXPECT_FALSE(ph.on_myo(Pose::Fist, 9));  // enable, anchored at roll 9
   EXPECT_TRUE(ph.adjusting());
-  EXPECT_TRUE(ph.on_myo(Pose::Fist, 12));   // 3 steps -> 3 levels down
+  EXPECT_TRUE(ph.on_myo(Pose::Fist, 12));  // 3 steps -> 3 levels down
   EXPECT_EQ(ph.level(), 8);
-  EXPECT_TRUE(ph.on_myo(Pose::Fist, 11));   // one back up
+  EXPECT_TRUE(ph.on_myo(Pose::Fist, 11));  // one back up
   EXPECT_EQ(ph.level(), 9);
   EXPECT_FALSE(ph.on_myo(Pose::Rest, 11));  // release
   EXPECT_FALSE(ph.adjusting());
   EXPECT_FALSE(ph.on_myo(Pose::Rest, 0));
   EXPECT_EQ(ph.level(), 9);
   ph.on_myo(Pose::Fist, 0);
-  ph.on_myo(Pose::Fist, 18);                // clamps at level 0
+  ph.on_myo(Pose::Fist, 18);  // clamps at level 0
   EXPECT_EQ(ph.level(), 0);
   EXPECT_DOUBLE_EQ(ph.r_s(), 0.31);
 }

@@ -73,35 +73,54 @@ int main(int argc, char** argv) {
       const char* v = value();
       char* end = nullptr;
       const double d = std::strtod(v, &end);
-      if (end == v || *end != '\0' || !std::isfinite(d)) usage_error("invalid number '" + std::string(v) + "' for " + a);
+      if (end == v || *end != '\0' || !std::isfinite(d))
+        usage_error("invalid number '" + std::string(v) + "' for " + a);
       return d;
     };
     if (a == "-h" || a == "--help") {
       std::fputs(kUsage, stdout);
       return 0;
-    } else if (a == "--map") map_file = value();
-    else if (a == "--scen") scen_file = value();
-    else if (a == "--from") { if (!parse_xy(value(), from)) usage_error("--from needs X,Y"); have_from = true; }
-    else if (a == "--to") { if (!parse_xy(value(), to)) usage_error("--to needs X,Y"); have_to = true; }
-    else if (a == "--mode") mode = value();
-    else if (a == "--r-s") r_s = number();
-    else if (a == "--r-i") twp.r_i = number();
-    else if (a == "--r-o") twp.r_o = number();
-    else if (a == "--alpha") twp.alpha = number();
-    else if (a == "--beta") twp.beta = number();
-    else if (a == "--chi") { opt.chi = number(); chi_given = true; }
-    else if (a == "--uniform") uniform = true;
-    else if (a == "--corner-cutting") opt.allow_corner_cutting = true;
-    else if (a == "--quiet") quiet = true;
-    else usage_error("unknown option '" + a + "'");
+    } else if (a == "--map")
+      map_file = value();
+    else if (a == "--scen")
+      scen_file = value();
+    else if (a == "--from") {
+      if (!parse_xy(value(), from)) usage_error("--from needs X,Y");
+      have_from = true;
+    } else if (a == "--to") {
+      if (!parse_xy(value(), to)) usage_error("--to needs X,Y");
+      have_to = true;
+    } else if (a == "--mode")
+      mode = value();
+    else if (a == "--r-s")
+      r_s = number();
+    else if (a == "--r-i")
+      twp.r_i = number();
+    else if (a == "--r-o")
+      twp.r_o = number();
+    else if (a == "--alpha")
+      twp.alpha = number();
+    else if (a == "--beta")
+      twp.beta = number();
+    else if (a == "--chi") {
+      opt.chi = number();
+      chi_given = true;
+    } else if (a == "--uniform")
+      uniform = true;
+    else if (a == "--corner-cutting")
+      opt.allow_corner_cutting = true;
+    else if (a == "--quiet")
+      quiet = true;
+    else
+      usage_error("unknown option '" + a + "'");
   }
   try {
     if (!scen_file.empty()) {
       const auto scen = io::load_movingai_scenarios(scen_file);
       if (scen.empty()) usage_error("no scenarios in " + scen_file);
       if (map_file.empty()) {
-        map_file = (std::filesystem::path(scen_file).parent_path() /
-                    std::filesystem::path(scen[0].map).filename()).string();
+        map_file =
+            (std::filesystem::path(scen_file).parent_path() / std::filesystem::path(scen[0].map).filename()).string();
       }
       const core::ObstacleMap map = io::load_movingai_map(map_file);
       const core::WeightGrid wg(map, twp, core::RsMode::IgnoringRs, 0.0, true);
@@ -113,12 +132,13 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < scen.size(); ++k) {
         const auto& s = scen[k];
         const auto t0 = Clock::now();
-        const auto r = planner.plan(core::Cell{s.start_x, h - 1 - s.start_y}, core::Cell{s.goal_x, h - 1 - s.goal_y}, opt);
+        const auto r =
+            planner.plan(core::Cell{s.start_x, h - 1 - s.start_y}, core::Cell{s.goal_x, h - 1 - s.goal_y}, opt);
         const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
         total_us += us;
         expansions += r.expansions;
-        const bool ok = r.status == core::PlanStatus::Reached &&
-                        std::abs(r.cost - s.optimal_length) <= io::movingai_tolerance(s);
+        const bool ok =
+            r.status == core::PlanStatus::Reached && std::abs(r.cost - s.optimal_length) <= io::movingai_tolerance(s);
         matched += ok ? 1 : 0;
         if (!quiet) {
           std::printf("%zu\t(%d,%d)->(%d,%d)\tstatus=%s\tlength=%.8f\toptimal=%.8f\t%s\texpansions=%zu\tus=%.1f\n", k,

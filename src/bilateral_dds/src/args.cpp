@@ -11,11 +11,13 @@ ArgParser::ArgParser(std::string program, std::string description)
 
 void ArgParser::option(const std::string& name, const std::string& metavar, const std::string& help,
                        std::string* target) {
-  opts_.push_back({name, metavar, help, [target](const std::string& v) { *target = v; return true; }});
+  opts_.push_back({name, metavar, help, [target](const std::string& v) {
+                     *target = v;
+                     return true;
+                   }});
 }
 
-void ArgParser::option(const std::string& name, const std::string& metavar, const std::string& help,
-                       double* target) {
+void ArgParser::option(const std::string& name, const std::string& metavar, const std::string& help, double* target) {
   opts_.push_back({name, metavar, help, [target](const std::string& v) {
                      char* end = nullptr;
                      const double d = std::strtod(v.c_str(), &end);
@@ -25,8 +27,7 @@ void ArgParser::option(const std::string& name, const std::string& metavar, cons
                    }});
 }
 
-void ArgParser::option(const std::string& name, const std::string& metavar, const std::string& help,
-                       int* target) {
+void ArgParser::option(const std::string& name, const std::string& metavar, const std::string& help, int* target) {
   opts_.push_back({name, metavar, help, [target](const std::string& v) {
                      char* end = nullptr;
                      const long d = std::strtol(v.c_str(), &end, 10);
@@ -37,19 +38,22 @@ void ArgParser::option(const std::string& name, const std::string& metavar, cons
 }
 
 void ArgParser::flag(const std::string& name, const std::string& help, bool* target) {
-  Opt o{name, "", help, [target](const std::string&) { *target = true; return true; }};
+  Opt o{name, "", help, [target](const std::string&) {
+          *target = true;
+          return true;
+        }};
   o.is_flag = true;
   opts_.push_back(o);
 }
 
-void ArgParser::positional(const std::string& metavar, const std::string& help, std::string* target,
-                           bool required) {
+void ArgParser::positional(const std::string& metavar, const std::string& help, std::string* target, bool required) {
   pos_.push_back({metavar, help, target, required});
 }
 
 void ArgParser::dds_options(NodeOptions* o) {
-  option("--profile", "NAME", "DDS participant profile in the profiles file (default: " + o->profile +
-                                  "; others: localhost_shm, lan, discovery_client)",
+  option("--profile", "NAME",
+         "DDS participant profile in the profiles file (default: " + o->profile +
+             "; others: localhost_shm, lan, discovery_client)",
          &o->profile);
   option("--profiles-file", "PATH",
          "Fast DDS XML profiles file (default: $BILATERAL_DDS_PROFILES or " + default_profiles_file() + ")",
@@ -86,8 +90,7 @@ std::string ArgParser::usage() const {
 void ArgParser::parse(int argc, char** argv) {
   std::size_t next_pos = 0;
   auto fail = [&](const std::string& msg) {
-    std::fprintf(stderr, "%s: error: %s\n(see %s --help)\n", program_.c_str(), msg.c_str(),
-                 program_.c_str());
+    std::fprintf(stderr, "%s: error: %s\n(see %s --help)\n", program_.c_str(), msg.c_str(), program_.c_str());
     std::exit(2);
   };
   for (int i = 1; i < argc; ++i) {

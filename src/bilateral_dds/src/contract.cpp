@@ -16,8 +16,10 @@ const std::vector<ContractTopic>& contract_topics() {
       {"/uav/warning", "bilateral_msgs/msg/Warning", QosClass::Event, "event", "any"},
       {"/uav/cmd_vel", "geometry_msgs/msg/Twist", QosClass::CommandStream, "50 Hz", "position_controller"},
       {"/uav/drone_status", "bilateral_msgs/msg/DroneStatus", QosClass::CommandStream, "15 Hz", "ardrone_driver"},
-      {"/uav/flight_command", "bilateral_msgs/msg/FlightCommand", QosClass::EventKeepAll, "event", "gui / operator / any"},
-      {"/operator/right_hand", "geometry_msgs/msg/PointStamped", QosClass::StateStream, "100 Hz", "xsens_driver / operator_sim"},
+      {"/uav/flight_command", "bilateral_msgs/msg/FlightCommand", QosClass::EventKeepAll, "event",
+       "gui / operator / any"},
+      {"/operator/right_hand", "geometry_msgs/msg/PointStamped", QosClass::StateStream, "100 Hz",
+       "xsens_driver / operator_sim"},
       {"/operator/myo", "bilateral_msgs/msg/MyoState", QosClass::CommandStream, "10 Hz", "myo_driver / operator_sim"},
       {"/operator/gesture", "bilateral_msgs/msg/Gesture", QosClass::EventKeepAll, "event", "myo_driver / operator_sim"},
       {"/operator/haptic", "bilateral_msgs/msg/HapticCue", QosClass::Event, "event", "feedback_generator"},
@@ -41,8 +43,7 @@ std::string normalize_namespace(const std::string& ns) {
   if (out[0] != '/') out = "/" + out;
   for (char c : out) {
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/')) {
-      throw std::invalid_argument("namespace '" + ns +
-                                  "' may contain only letters, digits, '_' and '/'");
+      throw std::invalid_argument("namespace '" + ns + "' may contain only letters, digits, '_' and '/'");
     }
   }
   return out;

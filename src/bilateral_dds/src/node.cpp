@@ -50,10 +50,9 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
     options_.stats_file.clear();  // nothing ran: no statistics
     throw CheckOnlyDone{};
   }
-  const std::string file = options_.profiles_file.empty() ? default_profiles_file()
-                                                          : options_.profiles_file;
+  const std::string file = options_.profiles_file.empty() ? default_profiles_file() : options_.profiles_file;
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  // Fast DDS only logs a bad profile and falls back to multicast defaults (FACTS.md trap 1):
+  // Fast DDS only logs a bad profile and falls back to multicast defaults (docs/platform_notes.md, trap 1):
   // load explicitly and refuse to start on any failure.
   if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
     throw DdsSetupError("cannot load DDS profiles file '" + file +
@@ -67,16 +66,16 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   pqos.name(options_.name);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), pqos);
   if (participant_ == nullptr) {
-    throw DdsSetupError("cannot create DDS participant '" + options_.name + "' with profile '" +
-                        options_.profile + "' on domain " + std::to_string(domain_id_));
+    throw DdsSetupError("cannot create DDS participant '" + options_.name + "' with profile '" + options_.profile +
+                        "' on domain " + std::to_string(domain_id_));
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     throw DdsSetupError("cannot create DDS publisher/subscriber for '" + options_.name + "'");
   }
-  LOG_DEBUG("participant '" << options_.name << "' on domain " << domain_id_ << ", profile '"
-                            << options_.profile << "'");
+  LOG_DEBUG("participant '" << options_.name << "' on domain " << domain_id_ << ", profile '" << options_.profile
+                            << "'");
 }
 
 Node::~Node() {
@@ -129,9 +128,7 @@ std::string Node::exit_stats_json() const {
   return os.str();
 }
 
-std::string Node::dds_topic(const std::string& ros_topic) const {
-  return dds_topic_name(options_.ns, ros_topic);
-}
+std::string Node::dds_topic(const std::string& ros_topic) const { return dds_topic_name(options_.ns, ros_topic); }
 
 fdds::Topic* Node::topic(const std::string& ros_topic, fdds::TypeSupport type) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -144,8 +141,8 @@ fdds::Topic* Node::topic(const std::string& ros_topic, fdds::TypeSupport type) {
   }
   if (auto* desc = participant_->lookup_topicdescription(name)) {
     if (desc->get_type_name() != type_name) {
-      throw DdsSetupError("topic '" + name + "' already used with type '" + desc->get_type_name() +
-                          "', not '" + type_name + "'");
+      throw DdsSetupError("topic '" + name + "' already used with type '" + desc->get_type_name() + "', not '" +
+                          type_name + "'");
     }
     return static_cast<fdds::Topic*>(desc);
   }

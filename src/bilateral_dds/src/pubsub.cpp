@@ -14,8 +14,8 @@ void WriterEvents::on_offered_deadline_missed(fdds::DataWriter*, const fdds::Off
 void WriterEvents::on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) {
   c_.incompatible_qos = static_cast<uint64_t>(s.total_count);
   c_.last_incompatible_policy = static_cast<int>(s.last_policy_id);
-  LOG_WARN("writer '" << topic_ << "': a reader requested incompatible QoS (policy id "
-                      << s.last_policy_id << ", " << s.total_count << " so far)");
+  LOG_WARN("writer '" << topic_ << "': a reader requested incompatible QoS (policy id " << s.last_policy_id << ", "
+                      << s.total_count << " so far)");
 }
 void WriterEvents::on_liveliness_lost(fdds::DataWriter*, const fdds::LivelinessLostStatus& s) {
   c_.liveliness_lost = static_cast<uint64_t>(s.total_count);
@@ -34,8 +34,8 @@ void ReaderEvents::on_requested_deadline_missed(fdds::DataReader*, const fdds::R
 void ReaderEvents::on_requested_incompatible_qos(fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& s) {
   c_.incompatible_qos = static_cast<uint64_t>(s.total_count);
   c_.last_incompatible_policy = static_cast<int>(s.last_policy_id);
-  LOG_WARN("reader '" << topic_ << "': a writer offers incompatible QoS (policy id "
-                      << s.last_policy_id << ", " << s.total_count << " so far)");
+  LOG_WARN("reader '" << topic_ << "': a writer offers incompatible QoS (policy id " << s.last_policy_id << ", "
+                      << s.total_count << " so far)");
 }
 void ReaderEvents::on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) {
   c_.liveliness_changed += 1;

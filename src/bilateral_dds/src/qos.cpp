@@ -7,8 +7,7 @@ namespace fdds = eprosima::fastdds::dds;
 namespace {
 eprosima::fastrtps::Duration_t to_duration(std::chrono::milliseconds ms) {
   const auto c = ms.count();
-  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(c / 1000),
-                                        static_cast<uint32_t>((c % 1000) * 1000000));
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(c / 1000), static_cast<uint32_t>((c % 1000) * 1000000));
 }
 
 template <class Qos>
@@ -20,8 +19,7 @@ void apply_common(Qos& qos, QosClass q, const QosTiming& t) {
       qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
       qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
       qos.history().depth = 1;
-      qos.deadline().period =
-          to_duration(q == QosClass::StateStream ? t.state_deadline : t.command_deadline);
+      qos.deadline().period = to_duration(q == QosClass::StateStream ? t.state_deadline : t.command_deadline);
       if (q == QosClass::StateStream) {
         qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
         qos.liveliness().lease_duration = to_duration(t.liveliness_lease);
@@ -55,22 +53,25 @@ void apply_common(Qos& qos, QosClass q, const QosTiming& t) {
 
 const char* to_string(QosClass q) {
   switch (q) {
-    case QosClass::StateStream: return "state";
-    case QosClass::CommandStream: return "command";
-    case QosClass::Latched: return "latched";
-    case QosClass::Event: return "event";
-    case QosClass::EventKeepAll: return "event_keep_all";
+    case QosClass::StateStream:
+      return "state";
+    case QosClass::CommandStream:
+      return "command";
+    case QosClass::Latched:
+      return "latched";
+    case QosClass::Event:
+      return "event";
+    case QosClass::EventKeepAll:
+      return "event_keep_all";
   }
   return "?";
 }
 
-bool is_reliable(QosClass q) {
-  return q == QosClass::Latched || q == QosClass::Event || q == QosClass::EventKeepAll;
-}
+bool is_reliable(QosClass q) { return q == QosClass::Latched || q == QosClass::Event || q == QosClass::EventKeepAll; }
 
 QosClass qos_class_from_string(const std::string& name) {
-  for (QosClass q : {QosClass::StateStream, QosClass::CommandStream, QosClass::Latched,
-                     QosClass::Event, QosClass::EventKeepAll}) {
+  for (QosClass q :
+       {QosClass::StateStream, QosClass::CommandStream, QosClass::Latched, QosClass::Event, QosClass::EventKeepAll}) {
     if (name == to_string(q)) return q;
   }
   throw std::invalid_argument("unknown QoS class '" + name +
@@ -83,7 +84,7 @@ fdds::DataWriterQos writer_qos(QosClass q, const QosTiming& t) {
   if (q == QosClass::Latched || q == QosClass::Event || q == QosClass::EventKeepAll) {
     qos.reliable_writer_qos().times.heartbeatPeriod = to_duration(t.heartbeat);
   }
-  // Writers on state/command streams must never block a control loop (FACTS.md: a write on
+  // Writers on state/command streams must never block a control loop (docs/platform_notes.md: a write on
   // a lost carrier blocked 0.1-0.6 s): best-effort writes do not block.
   return qos;
 }

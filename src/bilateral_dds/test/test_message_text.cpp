@@ -15,8 +15,8 @@ TEST(MessageText, JsonThenYamlRoundTripsEveryTypeExactly) {
     const T original = bilateral::test::filled<T>(++n);
     T parsed{};
     bd::from_yaml_text(bd::to_json(original), parsed);
-    EXPECT_TRUE(parsed == original) << bilateral_msgs_reflection::Reflect<T>::ros_name << ": "
-                                    << bd::to_json(original) << " vs " << bd::to_json(parsed);
+    EXPECT_TRUE(parsed == original) << bilateral_msgs_reflection::Reflect<T>::ros_name << ": " << bd::to_json(original)
+                                    << " vs " << bd::to_json(parsed);
   });
   EXPECT_EQ(n, 24);
 }

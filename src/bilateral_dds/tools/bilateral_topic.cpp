@@ -22,23 +22,23 @@ namespace {
 
 struct Settings {
   std::string command, topic, sample;
-  std::string type;      // override for topics outside the contract
-  std::string qos;       // override of the QoS class
+  std::string type;  // override for topics outside the contract
+  std::string qos;   // override of the QoS class
   bool json = false;
-  int count = 0;         // echo: stop after N (0 = unlimited); pub: N samples (default 1)
-  double timeout = 0;    // echo/hz: stop after S seconds (0 = until Ctrl-C)
-  double rate = 1.0;     // pub: samples per second when count > 1
+  int count = 0;       // echo: stop after N (0 = unlimited); pub: N samples (default 1)
+  double timeout = 0;  // echo/hz: stop after S seconds (0 = until Ctrl-C)
+  double rate = 1.0;   // pub: samples per second when count > 1
   double wait_match = 3.0;
   double keep_alive = 0.5;
-  double window = 1.0;   // hz: report period
+  double window = 1.0;  // hz: report period
   bd::NodeOptions node;
 };
 
 int cmd_list(const Settings& s) {
   std::printf("%-26s %-36s %-15s %-10s %s\n", "ROS topic", "type", "QoS", "rate", "DDS topic");
   for (const auto& t : bd::contract_topics()) {
-    std::printf("%-26s %-36s %-15s %-10s %s\n", t.name.c_str(), t.type.c_str(), bd::to_string(t.qos),
-                t.rate.c_str(), bd::dds_topic_name(s.node.ns, t.name).c_str());
+    std::printf("%-26s %-36s %-15s %-10s %s\n", t.name.c_str(), t.type.c_str(), bd::to_string(t.qos), t.rate.c_str(),
+                bd::dds_topic_name(s.node.ns, t.name).c_str());
   }
   return 0;
 }
@@ -72,8 +72,8 @@ int cmd_echo(const Settings& s, bd::QosClass q) {
   }
   std::lock_guard<std::mutex> lock(m);
   if (s.count > 0 && received < s.count) {
-    std::fprintf(stderr, "bilateral_topic: received %d of %d samples on %s before the timeout\n",
-                 received, s.count, sub.dds_name().c_str());
+    std::fprintf(stderr, "bilateral_topic: received %d of %d samples on %s before the timeout\n", received, s.count,
+                 sub.dds_name().c_str());
     return 1;
   }
   return 0;
@@ -97,8 +97,7 @@ int cmd_pub(const Settings& s, bd::QosClass q) {
   bd::Node node(s.node);
   bd::Publisher<T> pub(node, s.topic, q);
   const auto start = Clock::now();
-  while (pub.counters().matched.load() == 0 && !deadline_passed(start, s.wait_match) &&
-         !bd::shutdown_requested()) {
+  while (pub.counters().matched.load() == 0 && !deadline_passed(start, s.wait_match) && !bd::shutdown_requested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   if (pub.counters().matched.load() == 0) {
@@ -134,8 +133,7 @@ int cmd_hz(const Settings& s, bd::QosClass q) {
     const auto now = Clock::now();
     while (!stamps.empty() && now - stamps.front() > std::chrono::duration<double>(s.window)) stamps.pop_front();
     std::printf("{\"topic\":\"%s\",\"rate_hz\":%.2f,\"window_s\":%.2f,\"total\":%llu}\n", s.topic.c_str(),
-                static_cast<double>(stamps.size()) / s.window, s.window,
-                static_cast<unsigned long long>(total));
+                static_cast<double>(stamps.size()) / s.window, s.window, static_cast<unsigned long long>(total));
     std::fflush(stdout);
     if (deadline_passed(start, s.timeout)) break;
   }
@@ -200,8 +198,10 @@ int main(int argc, char** argv) {
     std::string type = s.type;
     if (type.empty()) {
       if (ct == nullptr) {
-        std::fprintf(stderr, "bilateral_topic: '%s' is not a contract topic (see 'bilateral_topic list'); "
-                             "give --type and --qos for other topics\n", s.topic.c_str());
+        std::fprintf(stderr,
+                     "bilateral_topic: '%s' is not a contract topic (see 'bilateral_topic list'); "
+                     "give --type and --qos for other topics\n",
+                     s.topic.c_str());
         return 2;
       }
       type = ct->type;

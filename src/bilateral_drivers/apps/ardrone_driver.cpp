@@ -66,15 +66,26 @@ int main(int argc, char** argv) {
           std::lock_guard<std::mutex> l(m);
           const std::string who = c.source().empty() ? "an unnamed source" : c.source();
           switch (c.command()) {
-            case FC::TAKEOFF: want_flying = true; LOG_INFO("take-off requested by " << who); break;
-            case FC::LAND: want_flying = false; LOG_INFO("land requested by " << who); break;
+            case FC::TAKEOFF:
+              want_flying = true;
+              LOG_INFO("take-off requested by " << who);
+              break;
+            case FC::LAND:
+              want_flying = false;
+              LOG_INFO("land requested by " << who);
+              break;
             case FC::EMERGENCY:
               want_flying = false;
               send_emergency = true;
               LOG_WARN("EMERGENCY (motors off) requested by " << who);
               break;
-            case FC::RESET_EMERGENCY: want_flying = false; send_emergency = true; LOG_INFO("emergency reset requested by " << who); break;
-            default: LOG_WARN("ignored flight command " << int(c.command()) << " from " << who << " (1..4 expected)");
+            case FC::RESET_EMERGENCY:
+              want_flying = false;
+              send_emergency = true;
+              LOG_INFO("emergency reset requested by " << who);
+              break;
+            default:
+              LOG_WARN("ignored flight command " << int(c.command()) << " from " << who << " (1..4 expected)");
           }
         });
     uint32_t seq = 0;

@@ -29,8 +29,9 @@ using Clock = std::chrono::steady_clock;
 int main(int argc, char** argv) {
   std::string bind = "127.0.0.1";
   int at_port = pr::kArdroneAtPort, nav_port = pr::kArdroneNavdataPort, garbage = 0, stale_every = 0;
-  bilateral::dds::ArgParser p("ardrone_emulator",
-                              "AR.Drone 2.0 emulator: AT commands (UDP) drive the core quadrotor model; navdata (UDP) back.");
+  bilateral::dds::ArgParser p(
+      "ardrone_emulator",
+      "AR.Drone 2.0 emulator: AT commands (UDP) drive the core quadrotor model; navdata (UDP) back.");
   p.option("--bind", "IPV4", "address to listen on (default 127.0.0.1)", &bind);
   p.option("--at-port", "PORT", "AT command port (default 5556)", &at_port);
   p.option("--navdata-port", "PORT", "navdata port (default 5554)", &nav_port);
@@ -41,16 +42,21 @@ int main(int argc, char** argv) {
   // whole driver chain (ardrone_driver, optitrack_driver) can fly against one emulated drone.
   int natnet_cmd = 0, natnet_data = pr::kNatNetDataPort;
   double start_x = 0, start_y = 0;
-  p.option("--natnet-command-port", "PORT", "also serve NatNet (OptiTrack) on this command port (default: off)", &natnet_cmd);
+  p.option("--natnet-command-port", "PORT", "also serve NatNet (OptiTrack) on this command port (default: off)",
+           &natnet_cmd);
   p.option("--natnet-data-port", "PORT", "the NatNet client's data port (default 1511)", &natnet_data);
-  std::string scenario_file = bilateral::app::default_scenario(), sim_config = bilateral::app::default_config("uav_sim");
+  std::string scenario_file = bilateral::app::default_scenario(),
+              sim_config = bilateral::app::default_config("uav_sim");
   std::string disturbance;
   int seed = 1;
   bool start_given = false, no_room = false;
   p.flag("--no-room", "fly in an open space without walls (protocol tests; the model still has uav_sim's disturbance)",
          &no_room);
-  p.option("--scenario", "FILE", "the room: the model crashes into its walls as uav_sim's does, and the drone stands "
-                                 "at its start (default " + scenario_file + ")", &scenario_file);
+  p.option("--scenario", "FILE",
+           "the room: the model crashes into its walls as uav_sim's does, and the drone stands "
+           "at its start (default " +
+               scenario_file + ")",
+           &scenario_file);
   p.option("--config", "FILE", "the model's parameters and disturbance, as uav_sim (default " + sim_config + ")",
            &sim_config);
   p.option("--disturbance", "X", "disturbance intensity, overrides the config's (0..100)", &disturbance);
@@ -88,8 +94,8 @@ int main(int argc, char** argv) {
     unsigned long bad_at = 0;
     std::vector<uint8_t> previous_nav;
     double battery = 100;
-    std::fprintf(stderr, "ardrone_emulator: AT on %s:%d, navdata on %s:%d; room '%s', disturbance x%.2f\n", bind.c_str(),
-                 at_port, bind.c_str(), nav_port, no_room ? "none (open space)" : sc.name.c_str(),
+    std::fprintf(stderr, "ardrone_emulator: AT on %s:%d, navdata on %s:%d; room '%s', disturbance x%.2f\n",
+                 bind.c_str(), at_port, bind.c_str(), nav_port, no_room ? "none (open space)" : sc.name.c_str(),
                  sim.model.disturbance_intensity);
     while (!bilateral::dds::shutdown_requested()) {
       uint8_t buf[1024];
@@ -124,7 +130,9 @@ int main(int argc, char** argv) {
             }
           } else if (c.name == "PCMD" && c.args.size() == 5) {
             const bool progressive = c.args[0] == "1";
-            auto f = [&](int k) { return pr::int_as_float(static_cast<int32_t>(std::strtol(c.args[k].c_str(), nullptr, 10))); };
+            auto f = [&](int k) {
+              return pr::int_as_float(static_cast<int32_t>(std::strtol(c.args[k].c_str(), nullptr, 10)));
+            };
             cmd = progressive ? core::TwistCommand{-f(2), -f(1), f(3), -f(4)} : core::TwistCommand{};
           }
         }

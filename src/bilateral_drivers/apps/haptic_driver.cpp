@@ -138,7 +138,8 @@ int main(int argc, char** argv) {
             return;
           }
           connected = true;
-          LOG_INFO("armband connected on " << port_path << ": firmware " << int(f.payload[1]) << "." << int(f.payload[2]));
+          LOG_INFO("armband connected on " << port_path << ": firmware " << int(f.payload[1]) << "."
+                                           << int(f.payload[2]));
           if (lost_reported) {
             warn_pub.publish(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_INFO, false, {0, 0}, "haptic_driver",
                                                "haptic armband back on " + port_path));

@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   p.option("--timeout", "SECONDS", "silence before DEVICE_LOST and reconnecting (default 1)", &timeout);
   p.option("--multicast", "GROUP",
            "receive frames from this multicast group on --data-port, joined on the --bind interface\n"
-           "(Motive's multicast mode; its default group is 239.255.42.99). Default: off (unicast)", &multicast);
+           "(Motive's multicast mode; its default group is 239.255.42.99). Default: off (unicast)",
+           &multicast);
   p.option("--velocity-filter", "ALPHA", "low-pass factor of the velocity estimate, (0, 1] (default 0.3)", &alpha);
   p.dds_options(&opts);
   p.parse(argc, argv);
@@ -88,8 +89,9 @@ int main(int argc, char** argv) {
       n = data.receive(buf, sizeof buf, 5);
       if (n < 0 || !have_version) continue;
       std::string why;
-      const auto f = n <= static_cast<long>(sizeof buf) ? pr::parse_frame(buf, static_cast<std::size_t>(n), version, &why)
-                                                        : std::nullopt;
+      const auto f = n <= static_cast<long>(sizeof buf)
+                         ? pr::parse_frame(buf, static_cast<std::size_t>(n), version, &why)
+                         : std::nullopt;
       if (!f) {
         ++malformed;
         LOG_WARN("dropped a malformed NatNet packet (" << why << "); " << malformed << " so far");
@@ -98,7 +100,8 @@ int main(int argc, char** argv) {
       const auto verdict = order.check(f->frame);
       if (verdict == pr::SequenceFilter::Verdict::Stale) {
         if (order.stale() <= 10 || order.stale() % 100 == 0)
-          LOG_WARN("dropped out-of-order frame " << f->frame << " (after " << last_frame << "); " << order.stale() << " so far");
+          LOG_WARN("dropped out-of-order frame " << f->frame << " (after " << last_frame << "); " << order.stale()
+                                                 << " so far");
         continue;
       }
       if (verdict == pr::SequenceFilter::Verdict::Restarted) {

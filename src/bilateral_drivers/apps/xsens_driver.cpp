@@ -49,11 +49,12 @@ int main(int argc, char** argv) {
       const double t = app::mono_now();
       if (n >= 0) {
         std::string why;
-        const auto d = n <= static_cast<long>(sizeof buf) ? pr::parse_mvn(buf, static_cast<std::size_t>(n), &why)
-                                                          : std::nullopt;
+        const auto d =
+            n <= static_cast<long>(sizeof buf) ? pr::parse_mvn(buf, static_cast<std::size_t>(n), &why) : std::nullopt;
         if (!d) {
           ++malformed;
-          LOG_WARN("dropped a malformed MVN datagram (" << (why.empty() ? "oversized" : why) << "); " << malformed << " so far");
+          LOG_WARN("dropped a malformed MVN datagram (" << (why.empty() ? "oversized" : why) << "); " << malformed
+                                                        << " so far");
         } else if (order.check(d->sample) == pr::SequenceFilter::Verdict::Stale) {
           if (order.stale() <= 10 || order.stale() % 100 == 0)
             LOG_WARN("dropped out-of-order MVN sample " << d->sample << " (after " << order.last() << "); "

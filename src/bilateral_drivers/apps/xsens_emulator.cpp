@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   p.option("--move", "SECONDS", "duration of the movement (default 2)", &move);
   p.option("--rate", "HZ", "datagrams per second (default 100)", &rate);
   p.option("--garbage", "N", "every Nth datagram is malformed (default 0: never)", &garbage);
-  p.option("--stale-every", "N", "after every Nth datagram, send the previous one again (default 0: never)", &stale_every);
+  p.option("--stale-every", "N", "after every Nth datagram, send the previous one again (default 0: never)",
+           &stale_every);
   p.parse(argc, argv);
   bilateral::dds::install_shutdown_handlers();
   try {
@@ -48,7 +49,8 @@ int main(int argc, char** argv) {
       auto bytes = pr::encode_mvn_quaternion(++sample, static_cast<uint32_t>(t * 1000), segs);
       if (garbage > 0 && sample % garbage == 0) bytes.resize(bytes.size() - 5);  // truncated
       sock.send_to(to, bytes.data(), bytes.size());
-      if (stale_every > 0 && sample % stale_every == 0 && !previous.empty()) sock.send_to(to, previous.data(), previous.size());
+      if (stale_every > 0 && sample % stale_every == 0 && !previous.empty())
+        sock.send_to(to, previous.data(), previous.size());
       previous = bytes;
       next += std::chrono::microseconds(static_cast<int64_t>(1e6 / rate));
       std::this_thread::sleep_until(next);

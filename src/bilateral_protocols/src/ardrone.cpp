@@ -74,13 +74,17 @@ std::vector<AtCommand> parse_at(const uint8_t* data, std::size_t size, std::size
       c.seq = static_cast<uint32_t>(seq);
       c.args.assign(fields.begin() + 1, fields.end());
     }
-    if (ok) out.push_back(std::move(c));
-    else if (errors) ++*errors;
+    if (ok)
+      out.push_back(std::move(c));
+    else if (errors)
+      ++*errors;
   }
   return out;
 }
 
-std::string at_ref(uint32_t seq, uint32_t bits) { return "AT*REF=" + std::to_string(seq) + "," + std::to_string(bits) + "\r"; }
+std::string at_ref(uint32_t seq, uint32_t bits) {
+  return "AT*REF=" + std::to_string(seq) + "," + std::to_string(bits) + "\r";
+}
 
 std::string at_pcmd(uint32_t seq, double lx, double ly, double lz, double az) {
   auto c = [](double v) { return static_cast<float>(std::clamp(v, -1.0, 1.0)); };

@@ -5,9 +5,7 @@
 
 namespace bilateral::protocols {
 namespace {
-uint32_t be32(const uint8_t* p) {
-  return (static_cast<uint32_t>(p[0]) << 24) | (p[1] << 16) | (p[2] << 8) | p[3];
-}
+uint32_t be32(const uint8_t* p) { return (static_cast<uint32_t>(p[0]) << 24) | (p[1] << 16) | (p[2] << 8) | p[3]; }
 float bef(const uint8_t* p) {
   const uint32_t v = be32(p);
   float f;
@@ -40,8 +38,11 @@ std::optional<MvnDatagram> parse_mvn(const uint8_t* d, std::size_t n, std::strin
   const uint8_t items = d[11];
   out.time_ms = be32(d + 12);
   const uint16_t payload = static_cast<uint16_t>((d[22] << 8) | d[23]);
-  if (payload != n - 24) return fail(error, "payload size field " + std::to_string(payload) + " but " + std::to_string(n - 24) + " bytes follow");
-  if (payload != items * record) return fail(error, std::to_string(items) + " items do not fill " + std::to_string(payload) + " bytes");
+  if (payload != n - 24)
+    return fail(error,
+                "payload size field " + std::to_string(payload) + " but " + std::to_string(n - 24) + " bytes follow");
+  if (payload != items * record)
+    return fail(error, std::to_string(items) + " items do not fill " + std::to_string(payload) + " bytes");
   for (std::size_t k = 0; k < items; ++k) {
     const uint8_t* r = d + 24 + k * record;
     MvnItem it{static_cast<int32_t>(be32(r)), bef(r + 4), bef(r + 8), bef(r + 12)};
@@ -57,10 +58,10 @@ std::vector<uint8_t> encode_mvn_quaternion(int32_t sample, uint32_t time_ms, con
   b.push_back(0x80);  // datagram counter: the last (only) datagram of the sample
   b.push_back(static_cast<uint8_t>(segments.size()));
   put32(b, time_ms);
-  b.push_back(0);                                        // character ID
+  b.push_back(0);                                      // character ID
   b.push_back(static_cast<uint8_t>(segments.size()));  // body segments
-  b.push_back(0);                                        // props
-  b.push_back(0);                                        // finger segments
+  b.push_back(0);                                      // props
+  b.push_back(0);                                      // finger segments
   b.push_back(0);
   b.push_back(0);  // reserved
   const uint16_t payload = static_cast<uint16_t>(segments.size() * 32);

@@ -8,7 +8,7 @@ struct Name {
   const char* text;
   uint8_t value;
 };
-constexpr Name kPoses[] = {{"rest", 0},    {"fist", 1},          {"waveIn", 2},   {"waveOut", 3},
+constexpr Name kPoses[] = {{"rest", 0},          {"fist", 1},      {"waveIn", 2},   {"waveOut", 3},
                            {"fingersSpread", 4}, {"doubleTap", 5}, {"unknown", 255}};
 constexpr Name kArms[] = {{"None", 0}, {"Right Arm", 1}, {"Left Arm", 2}};
 
@@ -66,9 +66,12 @@ std::optional<MyoSample> parse_myo_reply(const uint8_t* data, std::size_t size, 
     return fail(error, "unknown pose '" + f[0] + "'");
   }
   if (!lookup(f[1], kArms, sizeof kArms / sizeof kArms[0], s.arm)) return fail(error, "unknown arm '" + f[1] + "'");
-  if (f[2] == "Unlocked") s.unlocked = true;
-  else if (f[2] == "Locked" || f[2] == "Nothing") s.unlocked = false;
-  else return fail(error, "unknown lock state '" + f[2] + "'");
+  if (f[2] == "Unlocked")
+    s.unlocked = true;
+  else if (f[2] == "Locked" || f[2] == "Nothing")
+    s.unlocked = false;
+  else
+    return fail(error, "unknown lock state '" + f[2] + "'");
   if (!angle(f[3], s.roll) || !angle(f[4], s.pitch) || !angle(f[5], s.yaw)) {
     return fail(error, "roll/pitch/yaw must be integers 0..18");
   }

@@ -62,7 +62,9 @@ struct Writer {
     return w.b;
   }
 };
-bool at_least(NatNetVersion v, int major, int minor) { return v.major > major || (v.major == major && v.minor >= minor); }
+bool at_least(NatNetVersion v, int major, int minor) {
+  return v.major > major || (v.major == major && v.minor >= minor);
+}
 }  // namespace
 
 std::vector<uint8_t> encode_connect() {
@@ -103,7 +105,7 @@ std::vector<uint8_t> encode_frame(const NatNetFrame& f, NatNetVersion v) {
   for (const auto& b : f.bodies) {
     w.i32(b.id);
     for (float x : {b.x, b.y, b.z, b.qx, b.qy, b.qz, b.qw}) w.f32(x);
-    if (v.major < 3) w.i32(0);  // no per-body markers
+    if (v.major < 3) w.i32(0);         // no per-body markers
     if (v.major >= 2) w.f32(0.0005f);  // mean marker error
     if (at_least(v, 2, 6)) w.u16(b.tracking_valid ? 1 : 0);
   }
@@ -121,7 +123,7 @@ std::vector<uint8_t> encode_frame(const NatNetFrame& f, NatNetVersion v) {
   }
   if (v.major >= 3) {
     for (int k = 0; k < 24; ++k) w.b.push_back(0);  // three high-resolution timestamps
-    w.u16(0);                                        // frame params
+    w.u16(0);                                       // frame params
   }
   return w.packet(kNatFrameOfData);
 }
@@ -135,7 +137,8 @@ std::optional<NatNetFrame> parse_frame(const uint8_t* d, std::size_t n, NatNetVe
     Reader r{d, n};
     if (r.u16() != kNatFrameOfData) return fail("not a frame of data");
     const uint16_t size = r.u16();
-    if (size != n - 4) return fail("payload size field " + std::to_string(size) + " but " + std::to_string(n - 4) + " bytes follow");
+    if (size != n - 4)
+      return fail("payload size field " + std::to_string(size) + " but " + std::to_string(n - 4) + " bytes follow");
     NatNetFrame f;
     f.frame = r.i32();
     const int32_t sets = r.i32();

@@ -15,7 +15,8 @@ sockaddr_in UdpSocket::address(const std::string& host, uint16_t port) {
   sockaddr_in a{};
   a.sin_family = AF_INET;
   a.sin_port = htons(port);
-  if (inet_pton(AF_INET, host.c_str(), &a.sin_addr) != 1) throw std::runtime_error("invalid IPv4 address '" + host + "'");
+  if (inet_pton(AF_INET, host.c_str(), &a.sin_addr) != 1)
+    throw std::runtime_error("invalid IPv4 address '" + host + "'");
   return a;
 }
 

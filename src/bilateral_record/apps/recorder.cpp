@@ -25,8 +25,9 @@ namespace mcap = bilateral::mcap;
 
 namespace {
 uint64_t now_ns() {
-  return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                   std::chrono::system_clock::now().time_since_epoch()).count());
+  return static_cast<uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
 }
 template <class T, class = void>
 struct HasHeader : std::false_type {};
@@ -39,12 +40,22 @@ std::string offered_qos(bd::QosClass q) {
   const bool latched = q == bd::QosClass::Latched;
   std::ostringstream os;
   os << "- history: " << (q == bd::QosClass::EventKeepAll ? "keep_all" : "keep_last") << "\n"
-     << "  depth: " << (q == bd::QosClass::Event ? 32 : q == bd::QosClass::EventKeepAll ? 256 : 1) << "\n"
+     << "  depth: "
+     << (q == bd::QosClass::Event          ? 32
+         : q == bd::QosClass::EventKeepAll ? 256
+                                           : 1)
+     << "\n"
      << "  reliability: " << (reliable ? "reliable" : "best_effort") << "\n"
      << "  durability: " << (latched ? "transient_local" : "volatile") << "\n"
-     << "  deadline:\n    sec: " << (q == bd::QosClass::StateStream ? 0 : q == bd::QosClass::CommandStream ? 0 : 2147483647)
+     << "  deadline:\n    sec: "
+     << (q == bd::QosClass::StateStream     ? 0
+         : q == bd::QosClass::CommandStream ? 0
+                                            : 2147483647)
      << "\n    nsec: "
-     << (q == bd::QosClass::StateStream ? 100000000 : q == bd::QosClass::CommandStream ? 200000000 : 4294967295u) << "\n"
+     << (q == bd::QosClass::StateStream     ? 100000000
+         : q == bd::QosClass::CommandStream ? 200000000
+                                            : 4294967295u)
+     << "\n"
      << "  lifespan:\n    sec: 2147483647\n    nsec: 4294967295\n"
      << "  liveliness: automatic\n"
      << "  liveliness_lease_duration:\n    sec: " << (q == bd::QosClass::StateStream ? 1 : 2147483647)
@@ -163,7 +174,8 @@ int main(int argc, char** argv) {
       std::string name;
       while (std::getline(ss, name, ',')) {
         const auto* t = bd::find_contract_topic(name);
-        if (t == nullptr) throw std::invalid_argument("'" + name + "' is not a contract topic (see bilateral_topic list)");
+        if (t == nullptr)
+          throw std::invalid_argument("'" + name + "' is not a contract topic (see bilateral_topic list)");
         selected.push_back(t);
       }
     }
@@ -184,7 +196,8 @@ int main(int argc, char** argv) {
         using T = typename decltype(tag)::type;
         using R = bilateral_msgs_reflection::Reflect<T>;
         if (t->type != R::ros_name) return;
-        const std::size_t ch = rec.add({node.dds_topic(t->name).substr(2), t->type, bd::ros2msg_schema(t->type), t->qos});
+        const std::size_t ch =
+            rec.add({node.dds_topic(t->name).substr(2), t->type, bd::ros2msg_schema(t->type), t->qos});
         auto sub = std::make_shared<bd::Subscriber<T>>(node, t->name, t->qos, [&rec, ch](const T& msg) {
           std::vector<uint8_t> cdr;
           if (!bd::to_cdr(msg, cdr)) return;

@@ -9,8 +9,17 @@ namespace bilateral::mcap {
 namespace {
 constexpr uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', 0x30, '\r', '\n'};
 enum Op : uint8_t {
-  kHeader = 0x01, kFooter = 0x02, kSchema = 0x03, kChannel = 0x04, kMessage = 0x05, kChunk = 0x06,
-  kMessageIndex = 0x07, kChunkIndex = 0x08, kStatistics = 0x0B, kSummaryOffset = 0x0E, kDataEnd = 0x0F,
+  kHeader = 0x01,
+  kFooter = 0x02,
+  kSchema = 0x03,
+  kChannel = 0x04,
+  kMessage = 0x05,
+  kChunk = 0x06,
+  kMessageIndex = 0x07,
+  kChunkIndex = 0x08,
+  kStatistics = 0x0B,
+  kSummaryOffset = 0x0E,
+  kDataEnd = 0x0F,
 };
 
 // Little-endian record building.
@@ -345,8 +354,8 @@ ReadResult read_file(const std::string& path) {
     return r;
   }
   std::size_t pos = 8;
-  std::map<uint64_t, uint64_t> chunk_lengths;          // offset -> length of every chunk seen
-  std::map<uint64_t, uint64_t> last_chunk_messages;    // offset in chunk records -> log_time
+  std::map<uint64_t, uint64_t> chunk_lengths;        // offset -> length of every chunk seen
+  std::map<uint64_t, uint64_t> last_chunk_messages;  // offset in chunk records -> log_time
   bool in_summary = false;
   uint64_t summary_start_seen = 0;
   try {
@@ -386,8 +395,10 @@ ReadResult read_file(const std::string& path) {
             const uint64_t isize = h.num<uint64_t>();
             if (q + 9 + isize > rlen) throw std::runtime_error("record crosses the chunk's end");
             Cursor ic{recs + q + 9, static_cast<std::size_t>(isize)};
-            if (iop == kSchema) add_unique(r.schemas, parse_schema(ic));
-            else if (iop == kChannel) add_unique(r.channels, parse_channel(ic));
+            if (iop == kSchema)
+              add_unique(r.schemas, parse_schema(ic));
+            else if (iop == kChannel)
+              add_unique(r.channels, parse_channel(ic));
             else if (iop == kMessage) {
               Message m;
               m.channel_id = ic.num<uint16_t>();
@@ -432,7 +443,8 @@ ReadResult read_file(const std::string& path) {
           c.num<uint64_t>();
           const uint64_t off = c.num<uint64_t>(), length = c.num<uint64_t>();
           const auto it = chunk_lengths.find(off);
-          if (it == chunk_lengths.end() || it->second != length) throw std::runtime_error("chunk index points at no chunk");
+          if (it == chunk_lengths.end() || it->second != length)
+            throw std::runtime_error("chunk index points at no chunk");
           ++r.chunk_index_count;
           break;
         }
@@ -443,12 +455,14 @@ ReadResult read_file(const std::string& path) {
           c.num<uint64_t>();
           const uint32_t crc = c.num<uint32_t>();
           if (!in_summary) throw std::runtime_error("footer before the data end record");
-          if (summary_start != 0 && summary_start != summary_start_seen) throw std::runtime_error("footer summary_start is wrong");
+          if (summary_start != 0 && summary_start != summary_start_seen)
+            throw std::runtime_error("footer summary_start is wrong");
           const std::size_t crc_from = summary_start != 0 ? summary_start : record_start;
           if (crc != 0 && crc32(b + crc_from, record_start + 9 + 16 - crc_from) != crc) {
             throw std::runtime_error("summary CRC mismatch");
           }
-          if (pos + 8 != n || std::memcmp(b + pos, kMagic, 8) != 0) throw std::runtime_error("no MCAP magic at the end");
+          if (pos + 8 != n || std::memcmp(b + pos, kMagic, 8) != 0)
+            throw std::runtime_error("no MCAP magic at the end");
           r.complete = true;
           return r;
         }

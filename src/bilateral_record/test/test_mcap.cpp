@@ -23,7 +23,8 @@ std::string slurp(const std::string& p) {
 void spit(const std::string& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
 std::string write_sample(std::size_t chunk_size, int messages) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("bilateral_test_mcap_" + std::to_string(getpid()) + ".mcap")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("bilateral_test_mcap_" + std::to_string(getpid()) + ".mcap")).string();
   mcap::WriterOptions o;
   o.chunk_size = chunk_size;
   mcap::Writer w(path, o);

@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
                   "Operator GUI (Fig. 9): map, travel weight, path, x_t, target, x_p, x_sp, r_s, velocity, warnings.\n"
                   "Left click: new target. Keys: '-' / '+' lower / raise r_s one level, 'q' / Esc quit.");
   p.option("--scenario", "FILE", "scenario: the map (default " + scenario_file + ")", &scenario_file);
-  p.option("--config", "FILE", "path_generator parameters for the travel-weight shading (default " + config + ")", &config);
+  p.option("--config", "FILE", "path_generator parameters for the travel-weight shading (default " + config + ")",
+           &config);
   p.option("--rate", "HZ", "frame rate (default 10)", &rate);
   p.option("--width", "PX", "window width (default 800)", &width);
   p.flag("--headless", "no window: render frames to files (--frames-dir, --snapshot)", &headless);
@@ -72,30 +73,32 @@ int main(int argc, char** argv) {
                                                         st.x_c = u.position.head<2>();
                                                         st.velocity = u.velocity.head<2>();
                                                       });
-    bd::Subscriber<nav_msgs::msg::Path> path_sub(node, "/uav/path", bd::QosClass::Latched, [&](const nav_msgs::msg::Path& pm) {
-      std::lock_guard<std::mutex> l(m);
-      st.path = app::from_path(pm);
-    });
-    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(
-        node, "/uav/setpoint", bd::QosClass::CommandStream, [&](const bilateral_msgs::msg::Setpoint& s) {
-          std::lock_guard<std::mutex> l(m);
-          st.x_p = app::vec2(s.x_p());
-          st.x_sp = app::vec2(s.x_sp());
-          st.blocked = s.blocked();
-          st.hover = s.hover();
-        });
-    bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(
-        node, "/uav/safety_distance", bd::QosClass::Latched, [&](const bilateral_msgs::msg::SafetyDistance& r) {
-          std::lock_guard<std::mutex> l(m);
-          if (!core::RsLimits{sc.r_i, sc.r_o}.accepts(r.r_s())) return;  // the executor refuses it: not in force
-          st.r_s = r.r_s();
-          st.level = r.level();
-        });
-    bd::Subscriber<geometry_msgs::msg::PointStamped> target_sub(
-        node, "/uav/target", bd::QosClass::Latched, [&](const geometry_msgs::msg::PointStamped& t) {
-          std::lock_guard<std::mutex> l(m);
-          st.target = app::vec2(t.point());
-        });
+    bd::Subscriber<nav_msgs::msg::Path> path_sub(node, "/uav/path", bd::QosClass::Latched,
+                                                 [&](const nav_msgs::msg::Path& pm) {
+                                                   std::lock_guard<std::mutex> l(m);
+                                                   st.path = app::from_path(pm);
+                                                 });
+    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(node, "/uav/setpoint", bd::QosClass::CommandStream,
+                                                         [&](const bilateral_msgs::msg::Setpoint& s) {
+                                                           std::lock_guard<std::mutex> l(m);
+                                                           st.x_p = app::vec2(s.x_p());
+                                                           st.x_sp = app::vec2(s.x_sp());
+                                                           st.blocked = s.blocked();
+                                                           st.hover = s.hover();
+                                                         });
+    bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(node, "/uav/safety_distance", bd::QosClass::Latched,
+                                                               [&](const bilateral_msgs::msg::SafetyDistance& r) {
+                                                                 std::lock_guard<std::mutex> l(m);
+                                                                 if (!core::RsLimits{sc.r_i, sc.r_o}.accepts(r.r_s()))
+                                                                   return;  // the executor refuses it: not in force
+                                                                 st.r_s = r.r_s();
+                                                                 st.level = r.level();
+                                                               });
+    bd::Subscriber<geometry_msgs::msg::PointStamped> target_sub(node, "/uav/target", bd::QosClass::Latched,
+                                                                [&](const geometry_msgs::msg::PointStamped& t) {
+                                                                  std::lock_guard<std::mutex> l(m);
+                                                                  st.target = app::vec2(t.point());
+                                                                });
     bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(node, "/uav/warning", bd::QosClass::Event,
                                                           [&](const bilateral_msgs::msg::Warning& w) {
                                                             std::lock_guard<std::mutex> l(m);

@@ -34,7 +34,8 @@ cv::Mat render_background(const core::ObstacleMap& map, const core::WeightGrid& 
       // w in (1, 100]: from light to dark blue.
       const int k = static_cast<int>(60 + 150 * (w - 1.0) / 99.0);
       const cv::Point c = view.px(g.point(i, j));
-      cv::rectangle(img, cv::Rect(c.x - cell / 2, c.y - cell / 2, cell, cell), cv::Scalar(255, 255 - k, 255 - k), cv::FILLED);
+      cv::rectangle(img, cv::Rect(c.x - cell / 2, c.y - cell / 2, cell, cell), cv::Scalar(255, 255 - k, 255 - k),
+                    cv::FILLED);
     }
   }
   for (const auto& s : map.segments()) cv::line(img, view.px(s.a), view.px(s.b), kObstacleBlack, 3, cv::LINE_AA);
@@ -54,7 +55,7 @@ cv::Mat render_frame(const cv::Mat& background, const View& view, const GuiState
     cv::line(img, view.px(s.path[k - 1]), view.px(s.path[k]), kPathGreen, 2, cv::LINE_AA);
   }
   if (!s.path.empty()) cross(img, view.px(s.path.back()), kPathGreen);  // x_t
-  if (s.target) cross(img, view.px(*s.target), kTargetMagenta, 6);     // the operator's target
+  if (s.target) cross(img, view.px(*s.target), kTargetMagenta, 6);      // the operator's target
   if (s.x_c) {
     const cv::Point c = view.px(*s.x_c);
     if (s.r_s > 0) cv::circle(img, c, static_cast<int>(std::lround(s.r_s * view.scale())), kRsRed, 2, cv::LINE_AA);

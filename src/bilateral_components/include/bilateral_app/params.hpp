@@ -20,7 +20,7 @@ struct PlannerConfig {
   core::AStarOptions astar;          // redefined_clearance = the scenario's hold_clearance
   core::RsMode mode = core::RsMode::AwareOfLimits;
   double flight_height = 1.0;
-  double hard_clearance = 0.31;      // the scenario's
+  double hard_clearance = 0.31;  // the scenario's
 };
 PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc);
 /// The planning grid of the path generator (and of everything that must plan as it does):
@@ -39,7 +39,7 @@ struct ControllerConfig {
   core::PositionControllerParams params;
   double timeout = 0.2;
   double watchdog_hz = 50;
-  double rate_hz = 50;  // cmd_vel rate: computed on state samples, at most this often
+  double rate_hz = 50;      // cmd_vel rate: computed on state samples, at most this often
   bool on_setpoint = true;  // trigger "setpoint" (default) or "state" (compute on state samples)
 };
 ControllerConfig controller_config(const io::YamlDoc& doc);

@@ -13,14 +13,14 @@ namespace bilateral::app {
 struct RunSummary {
   int trials = 0;
   int reached = 0, redefined = 0, blocked = 0, timed_out = 0, not_run = 0;
-  int collisions = 0;        // trials that ended in a contact (each contact is a crash)
-  int as_expected = 0;       // trials that ended as they should
+  int collisions = 0;   // trials that ended in a contact (each contact is a crash)
+  int as_expected = 0;  // trials that ended as they should
   int help_requests = 0, interventions = 0;
-  double min_clearance = -1; // closest centre distance to an obstacle over every trial (-1: no state)
+  double min_clearance = -1;  // closest centre distance to an obstacle over every trial (-1: no state)
   double max_incursion = 0;
-  double time_sum = 0;       // over reached trials
-  std::string outcome;       // the outcome shared by every trial, or "mixed"
-  std::string expected;      // likewise for the expectations
+  double time_sum = 0;   // over reached trials
+  std::string outcome;   // the outcome shared by every trial, or "mixed"
+  std::string expected;  // likewise for the expectations
   /// Every trial ended as expected and none touched an obstacle.
   bool success() const { return trials > 0 && as_expected == trials && collisions == 0; }
 };

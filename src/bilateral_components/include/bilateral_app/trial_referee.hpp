@@ -37,14 +37,14 @@ struct TrialVerdict {
   Outcome outcome = Outcome::NotRun;
   Outcome expected = Outcome::Reached;
   core::Vec2 start{0, 0}, target{0, 0}, goal{0, 0};  // goal: target or its redefinition
-  core::Vec2 end{0, 0};                                // where the UAV was when the trial ended
+  core::Vec2 end{0, 0};                              // where the UAV was when the trial ended
   double t_start = 0, t_end = 0;
   int help_requests = 0;
   int interventions = 0;
-  bool crash_reported = false;  // the simulator's own report
-  double impact_speed = 0;      // m/s, from the simulator's report (0 if none)
+  bool crash_reported = false;                                     // the simulator's own report
+  double impact_speed = 0;                                         // m/s, from the simulator's report (0 if none)
   double min_clearance = std::numeric_limits<double>::infinity();  // min d_obs(x_c)
-  double max_incursion = 0;     // max (r_s - d_obs(x_c)): the deepest breach of the r_s band
+  double max_incursion = 0;  // max (r_s - d_obs(x_c)): the deepest breach of the r_s band
   bool as_expected() const { return outcome == expected; }
   bool collided() const { return outcome == Outcome::Collided; }
   double time_to_goal() const { return t_end - t_start; }

@@ -17,7 +17,7 @@
 namespace bilateral::core {
 
 struct AStarOptions {
-  double chi = 0.99;                 // admissibility factor, (0, 1]
+  double chi = 0.99;                  // admissibility factor, (0, 1]
   bool allow_corner_cutting = false;  // the thesis's worked example cuts corners; we do not by default
   // x_{h,min} of an unreachable target is chosen among the reachable nodes at least this far
   // from every obstacle (a point the UAV can hold); if none is, among all of them (the thesis's
@@ -27,9 +27,9 @@ struct AStarOptions {
 };
 
 enum class PlanStatus {
-  Reached,           // a path to the requested target
-  TargetRedefined,   // target unreachable: path to x_{h,min}, the reached node of least h
-  StartBlocked,      // no traversable node near the start
+  Reached,          // a path to the requested target
+  TargetRedefined,  // target unreachable: path to x_{h,min}, the reached node of least h
+  StartBlocked,     // no traversable node near the start
 };
 const char* to_string(PlanStatus s);
 
@@ -97,17 +97,17 @@ class AStarPlanner {
   struct XY {
     int32_t x, y;
   };
-  std::vector<XY> xy_;  // padded coordinates of each node: no division in the inner loop
+  std::vector<XY> xy_;   // padded coordinates of each node: no division in the inner loop
   bool uniform_ = true;  // every traversable node has the same weight ...
   double w0_lat_ = 1.0, w0_diag_ = 1.4142135623730951;  // ... and these are its step costs
-  std::vector<double> premium_;  // per query: lower bound of the weight premium by ring (ring_premium)
+  std::vector<double> premium_;   // per query: lower bound of the weight premium by ring (ring_premium)
   std::vector<double> ring_min_;  // per query: least traversable weight of each ring
   // Connected components of the traversable nodes (4-connectivity: without corner cutting a
   // diagonal step needs both lateral neighbours free, so it never joins two components).
   // An unreachable target is known before searching, and x_{h,min} is found by scanning rings
   // of nodes around the target instead of exhausting the component with A* (the thesis's
   // worst case, Fig. 4).
-  std::vector<int32_t> component_;        // per padded node, -1 if blocked
+  std::vector<int32_t> component_;  // per padded node, -1 if blocked
   QuaternaryHeap quaternary_;
   RadixHeap radix_;
   // Successors whose f equals the f being expanded are the heap's minimum anyway (the heuristic

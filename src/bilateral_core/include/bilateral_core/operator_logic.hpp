@@ -12,13 +12,21 @@
 namespace bilateral::core {
 
 /// Gesture codes, as bilateral_msgs/Gesture and the Myo SDK poses.
-enum class Pose : uint8_t { Rest = 0, Fist = 1, WaveIn = 2, WaveOut = 3, FingersSpread = 4, DoubleTap = 5, Unknown = 255 };
+enum class Pose : uint8_t {
+  Rest = 0,
+  Fist = 1,
+  WaveIn = 2,
+  WaveOut = 3,
+  FingersSpread = 4,
+  DoubleTap = 5,
+  Unknown = 255
+};
 
 struct ParameterHandlerParams {
-  double r_i = 0.31;       // lowest r_s, metres
-  double r_o = 0.62;       // highest r_s, metres
-  int levels = 12;         // discrete levels (the Myo's quantised roll, paper VII-B)
-  int initial_level = -1;  // -1 = the top level (r_o): conservative by default
+  double r_i = 0.31;             // lowest r_s, metres
+  double r_o = 0.62;             // highest r_s, metres
+  int levels = 12;               // discrete levels (the Myo's quantised roll, paper VII-B)
+  int initial_level = -1;        // -1 = the top level (r_o): conservative by default
   int roll_steps_per_level = 1;  // quantised roll steps (0..18) per r_s level
   bool invert_roll = false;      // false: rolling the arm to a higher roll value lowers r_s
   void validate() const;
@@ -75,7 +83,7 @@ class TaskManager {
 };
 
 struct HapticCueOut {
-  uint8_t pattern;       // 1 = pulse, 2 = wave
+  uint8_t pattern;  // 1 = pulse, 2 = wave
   uint8_t intensity;
   uint8_t warning_code;
   double t;

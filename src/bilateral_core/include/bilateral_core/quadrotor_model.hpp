@@ -31,10 +31,10 @@ struct QuadrotorParams {
   // Disturbance: Ornstein-Uhlenbeck acceleration per axis, standard deviation sigma (m/s^2)
   // scaled by intensity and by (1 + wall_gain * exp(-d_obs / wall_length)).
   double disturbance_sigma = 0.04;
-  double disturbance_tau = 0.4;   // s, correlation time
+  double disturbance_tau = 0.4;  // s, correlation time
   double disturbance_intensity = 1.0;
   double wall_gain = 2.0;
-  double wall_length = 0.4;       // m
+  double wall_length = 0.4;  // m
   void validate() const;
 };
 
@@ -53,7 +53,7 @@ class QuadrotorModel {
   bool crashed() const { return crashed_; }
   bool collided() const { return crashed_; }
   int collision_count() const { return crashed_ ? 1 : 0; }  // a crash ends the flight: 0 or 1
-  double impact_speed() const { return impact_speed_; }        // m/s, horizontal, just before contact
+  double impact_speed() const { return impact_speed_; }     // m/s, horizontal, just before contact
   const Vec2& impact_position() const { return impact_position_; }
   double min_clearance() const { return min_clearance_; }  // min d_obs(position) so far
   const QuadrotorParams& params() const { return p_; }

@@ -13,13 +13,13 @@
 namespace bilateral::core {
 
 struct SetpointSelectorParams {
-  double r_max = 0.6;               // R_max: largest |x_sp - x_c|, metres
-  double target_tolerance = 0.10;   // |x_c - x_t| below which the target is reached, metres
-  double blocked_time = 2.0;        // seconds without progress before help is requested
-  double progress_epsilon = 0.05;   // metres of progress that count as progress
-  double help_repeat_period = 3.0;  // seconds between repeated help requests while blocked
-  double relocation_margin = 0.005; // x_c is relocated this far beyond the r_s border, metres
-  int max_relocations = 4;          // projection steps (1 = single, 2+ = double relocation, Fig. 6)
+  double r_max = 0.6;                // R_max: largest |x_sp - x_c|, metres
+  double target_tolerance = 0.10;    // |x_c - x_t| below which the target is reached, metres
+  double blocked_time = 2.0;         // seconds without progress before help is requested
+  double progress_epsilon = 0.05;    // metres of progress that count as progress
+  double help_repeat_period = 3.0;   // seconds between repeated help requests while blocked
+  double relocation_margin = 0.005;  // x_c is relocated this far beyond the r_s border, metres
+  int max_relocations = 4;           // projection steps (1 = single, 2+ = double relocation, Fig. 6)
   void validate() const;
 };
 
@@ -29,21 +29,21 @@ struct SetpointOutput {
   Vec2 x_p{0, 0};           // furthest path point in line of sight
   Vec2 x_sp{0, 0};          // the setpoint
   double r_s = 0.0;
-  double d_obs = 0.0;       // d_obs(x_c measured)
+  double d_obs = 0.0;  // d_obs(x_c measured)
   std::size_t path_index = 0;
   bool relocated = false;
   bool double_relocated = false;
   bool r_max_limited = false;
   bool target_reached = false;
-  bool blocked = false;     // no progress: help requested
-  bool hover = false;       // no path: hold the position where the UAV was when it got none
-  bool breach = false;      // d_obs(x_c) < r_s
+  bool blocked = false;  // no progress: help requested
+  bool hover = false;    // no path: hold the position where the UAV was when it got none
+  bool breach = false;   // d_obs(x_c) < r_s
 };
 
 enum class SelectorEventType {
-  HelpRequested,     // blocked (first time, and again every help_repeat_period)
-  HelpCleared,       // progress again after a help request
-  BreachStarted,     // d_obs(x_c) < r_s began
+  HelpRequested,  // blocked (first time, and again every help_repeat_period)
+  HelpCleared,    // progress again after a help request
+  BreachStarted,  // d_obs(x_c) < r_s began
   BreachEnded,
   TargetReached,
 };

@@ -13,14 +13,14 @@
 namespace bilateral::core {
 
 struct SimulatedOperatorParams {
-  double reaction_time = 1.0;  // s from a help cue to the first gesture; < 0: absent (never reacts)
-  double step_interval = 0.2;  // s between one-level roll steps while lowering
-  double arm_time = 0.35;      // s the arm is held at its start roll before the fist
-  int min_level = 0;           // never below this level
-  int top_level = 11;          // the level to raise back to
-  double raise_distance = 1.0; // m from where help was asked before raising ...
+  double reaction_time = 1.0;    // s from a help cue to the first gesture; < 0: absent (never reacts)
+  double step_interval = 0.2;    // s between one-level roll steps while lowering
+  double arm_time = 0.35;        // s the arm is held at its start roll before the fist
+  int min_level = 0;             // never below this level
+  int top_level = 11;            // the level to raise back to
+  double raise_distance = 1.0;   // m from where help was asked before raising ...
   double clear_distance = 0.67;  // ... and d_obs(x_c) above this (r_o + 5 cm)
-  double moved_on = 0.5;       // m: x_p has moved on (the passage is open) when this far from where it was
+  double moved_on = 0.5;         // m: x_p has moved on (the passage is open) when this far from where it was
   void validate() const;
 };
 

@@ -9,10 +9,10 @@
 namespace bilateral::core {
 
 struct TravelWeightParams {
-  double r_i = 0.31;   // lowest assignable safety distance, metres
-  double r_o = 0.62;   // highest assignable safety distance, metres
-  double alpha = 49;   // scale factor, [0, 99]
-  double beta = 50;    // weight offset, [1, 99 - alpha]
+  double r_i = 0.31;  // lowest assignable safety distance, metres
+  double r_o = 0.62;  // highest assignable safety distance, metres
+  double alpha = 49;  // scale factor, [0, 99]
+  double beta = 50;   // weight offset, [1, 99 - alpha]
   /// Throws ParameterError naming the first parameter outside its range.
   void validate() const;
 };

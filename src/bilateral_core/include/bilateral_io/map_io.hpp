@@ -27,7 +27,7 @@ struct MovingAiScenario {
   int decimals;  // digits after the point in the file, for its tolerance
 };
 std::vector<MovingAiScenario> load_movingai_scenarios(const std::string& path);
-/// The data's tolerance (../shared/data/movingai/README.md): 1e-6 for 8-decimal files,
+/// The data's tolerance (src/bilateral_core/test/data/movingai/README.md): 1e-6 for 8-decimal files,
 /// 5e-6 x length for the 6-significant-digit ones.
 double movingai_tolerance(const MovingAiScenario& s);
 

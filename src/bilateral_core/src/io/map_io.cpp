@@ -30,9 +30,11 @@ core::Raster read_pgm(const std::string& path, const std::string& yaml_file, dou
     throw ConfigError(yaml_file, "image", "'" + path + "' is truncated");
   };
   const std::string magic = token();
-  if (magic != "P5" && magic != "P2") throw ConfigError(yaml_file, "image", "'" + path + "' is not a PGM (P5/P2) image");
+  if (magic != "P5" && magic != "P2")
+    throw ConfigError(yaml_file, "image", "'" + path + "' is not a PGM (P5/P2) image");
   const int w = std::stoi(token()), h = std::stoi(token()), maxv = std::stoi(token());
-  if (w <= 0 || h <= 0 || maxv <= 0 || maxv > 255) throw ConfigError(yaml_file, "image", "'" + path + "': unsupported size or depth");
+  if (w <= 0 || h <= 0 || maxv <= 0 || maxv > 255)
+    throw ConfigError(yaml_file, "image", "'" + path + "': unsupported size or depth");
   core::Raster r;
   r.width = w;
   r.height = h;
@@ -79,7 +81,8 @@ core::ObstacleMap map_from_yaml(const YamlDoc& doc, const std::string& key) {
   core::Bounds b;
   b.min = doc.require_vec2(join(key, "bounds.min"));
   b.max = doc.require_vec2(join(key, "bounds.max"));
-  if (!(b.max.x() > b.min.x() && b.max.y() > b.min.y())) doc.fail(join(key, "bounds"), "max must exceed min in x and y");
+  if (!(b.max.x() > b.min.x() && b.max.y() > b.min.y()))
+    doc.fail(join(key, "bounds"), "max must exceed min in x and y");
   const double res = doc.get_double(join(key, "resolution"), 0.05);
   if (!(res > 0 && res <= 1.0)) doc.fail(join(key, "resolution"), "must be in (0, 1] metres");
   std::vector<core::Segment> segs;
@@ -110,10 +113,14 @@ core::ObstacleMap load_movingai_map(const std::string& path, double resolution) 
     std::istringstream ls(line);
     ls >> word;
     if (word == "type") continue;
-    if (word == "height") ls >> h;
-    else if (word == "width") ls >> w;
-    else if (word == "map") break;
-    else throw ConfigError(path, word, "unexpected header line");
+    if (word == "height")
+      ls >> h;
+    else if (word == "width")
+      ls >> w;
+    else if (word == "map")
+      break;
+    else
+      throw ConfigError(path, word, "unexpected header line");
   }
   if (w <= 0 || h <= 0) throw ConfigError(path, "width/height", "missing or not positive");
   core::Raster r;
@@ -122,9 +129,11 @@ core::ObstacleMap load_movingai_map(const std::string& path, double resolution) 
   r.resolution = resolution;
   r.occupied.assign(static_cast<size_t>(w) * h, 1);
   for (int y = 0; y < h; ++y) {
-    if (!std::getline(in, line)) throw ConfigError(path, "map", "only " + std::to_string(y) + " of " + std::to_string(h) + " rows");
+    if (!std::getline(in, line))
+      throw ConfigError(path, "map", "only " + std::to_string(y) + " of " + std::to_string(h) + " rows");
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (static_cast<int>(line.size()) < w) throw ConfigError(path, "map", "row " + std::to_string(y) + " is shorter than the width");
+    if (static_cast<int>(line.size()) < w)
+      throw ConfigError(path, "map", "row " + std::to_string(y) + " is shorter than the width");
     for (int x = 0; x < w; ++x) {
       const char c = line[x];
       const bool passable = c == '.' || c == 'G' || c == 'S';

@@ -13,16 +13,12 @@ class ArgParser {
  public:
   ArgParser(std::string program, std::string description);
 
-  void option(const std::string& name, const std::string& metavar, const std::string& help,
-              std::string* target);
-  void option(const std::string& name, const std::string& metavar, const std::string& help,
-              double* target);
-  void option(const std::string& name, const std::string& metavar, const std::string& help,
-              int* target);
+  void option(const std::string& name, const std::string& metavar, const std::string& help, std::string* target);
+  void option(const std::string& name, const std::string& metavar, const std::string& help, double* target);
+  void option(const std::string& name, const std::string& metavar, const std::string& help, int* target);
   void flag(const std::string& name, const std::string& help, bool* target);
   /// Positional arguments, in order; optional ones may be missing.
-  void positional(const std::string& metavar, const std::string& help, std::string* target,
-                  bool required = true);
+  void positional(const std::string& metavar, const std::string& help, std::string* target, bool required = true);
   /// Adds --profile, --profiles-file, --domain, --ns and --name bound to opts.
   void dds_options(NodeOptions* opts);
 

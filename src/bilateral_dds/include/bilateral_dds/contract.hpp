@@ -1,4 +1,4 @@
-// The topic contract of DESIGN.md as data: every ROS topic name with its type and QoS class.
+// The topic contract (docs/dds.md) as data: every ROS topic name with its type and QoS class.
 // Components, the command-line tool and the recorder all read this one table.
 #pragma once
 #include <string>
@@ -9,8 +9,8 @@
 namespace bilateral::dds {
 
 struct ContractTopic {
-  std::string name;       // ROS 2 topic name, e.g. "/uav/state" (before the namespace)
-  std::string type;       // ROS 2 type, e.g. "nav_msgs/msg/Odometry"
+  std::string name;  // ROS 2 topic name, e.g. "/uav/state" (before the namespace)
+  std::string type;  // ROS 2 type, e.g. "nav_msgs/msg/Odometry"
   QosClass qos;
   std::string rate;       // nominal rate, for humans ("100 Hz", "event")
   std::string publisher;  // component that owns the topic

@@ -26,19 +26,31 @@ class MessageFormatError : public std::runtime_error {
 };
 
 namespace detail {
-template <class> struct IsVector : std::false_type {};
-template <class U, class A> struct IsVector<std::vector<U, A>> : std::true_type {};
-template <class> struct IsArray : std::false_type {};
-template <class U, std::size_t N> struct IsArray<std::array<U, N>> : std::true_type {};
+template <class>
+struct IsVector : std::false_type {};
+template <class U, class A>
+struct IsVector<std::vector<U, A>> : std::true_type {};
+template <class>
+struct IsArray : std::false_type {};
+template <class U, std::size_t N>
+struct IsArray<std::array<U, N>> : std::true_type {};
 
 inline void json_string(std::ostream& os, const std::string& s) {
   os << '"';
   for (char c : s) {
     switch (c) {
-      case '"': os << "\\\""; break;
-      case '\\': os << "\\\\"; break;
-      case '\n': os << "\\n"; break;
-      case '\t': os << "\\t"; break;
+      case '"':
+        os << "\\\"";
+        break;
+      case '\\':
+        os << "\\\\";
+        break;
+      case '\n':
+        os << "\\n";
+        break;
+      case '\t':
+        os << "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -128,9 +140,12 @@ void from_yaml(const YAML::Node& n, V& v, const std::string& path) {
     if constexpr (std::is_same_v<V, std::string>) {
       v = s;
     } else if constexpr (std::is_same_v<V, bool>) {
-      if (s == "true" || s == "True") v = true;
-      else if (s == "false" || s == "False") v = false;
-      else fail("expected true or false, got '" + s + "'");
+      if (s == "true" || s == "True")
+        v = true;
+      else if (s == "false" || s == "False")
+        v = false;
+      else
+        fail("expected true or false, got '" + s + "'");
     } else if constexpr (std::is_floating_point_v<V>) {
       char* end = nullptr;
       const double d = std::strtod(s.c_str(), &end);
@@ -142,7 +157,8 @@ void from_yaml(const YAML::Node& n, V& v, const std::string& path) {
       const long long d = std::strtoll(s.c_str(), &end, 10);
       if (end == s.c_str() || *end != '\0' || errno != 0) fail("expected an integer, got '" + s + "'");
       if (d < static_cast<long long>(std::numeric_limits<V>::min()) ||
-          (d > 0 && static_cast<unsigned long long>(d) > static_cast<unsigned long long>(std::numeric_limits<V>::max()))) {
+          (d > 0 &&
+           static_cast<unsigned long long>(d) > static_cast<unsigned long long>(std::numeric_limits<V>::max()))) {
         fail("value " + s + " is out of range for this field");
       }
       v = static_cast<V>(d);
@@ -171,7 +187,7 @@ void from_yaml_text(const std::string& text, T& msg) {
 }
 
 /// The full ros2msg schema of T: its .msg text, then each dependency after a line of 80 '='
-/// and "MSG: pkg/Name" (the form rosbag2 and Foxglove expect, FACTS.md).
+/// and "MSG: pkg/Name" (the form rosbag2 and Foxglove expect, docs/platform_notes.md).
 std::string ros2msg_schema(const std::string& ros_name);
 template <class T>
 std::string ros2msg_schema() {

@@ -31,14 +31,14 @@ class DdsSetupError : public std::runtime_error {
 struct CheckOnlyDone {};
 
 struct NodeOptions {
-  std::string name;               // participant name, e.g. "path_generator"
+  std::string name;  // participant name, e.g. "path_generator"
   std::string profile = "localhost";
-  std::string profiles_file;      // "" = $BILATERAL_DDS_PROFILES or the installed default
-  int domain_id = -1;             // -1 = $ROS_DOMAIN_ID or 0
-  std::string ns;                 // ROS namespace prepended to every topic
+  std::string profiles_file;  // "" = $BILATERAL_DDS_PROFILES or the installed default
+  int domain_id = -1;         // -1 = $ROS_DOMAIN_ID or 0
+  std::string ns;             // ROS namespace prepended to every topic
   QosTiming timing;
-  std::string stats_file;         // "" = none; else the exit statistics are written here (JSON)
-  bool check_only = false;        // --check: validate the configuration, then stop before DDS
+  std::string stats_file;   // "" = none; else the exit statistics are written here (JSON)
+  bool check_only = false;  // --check: validate the configuration, then stop before DDS
   // Bound on the wait of a reliable writer for its readers' acknowledgements when it is
   // destroyed, so a clean exit loses nothing a live reader was matched for.
   std::chrono::milliseconds ack_timeout{2000};
@@ -51,14 +51,14 @@ int resolve_domain_id(int requested);
 
 /// Counters of the DDS status events every endpoint reports (also logged when they happen).
 struct EndpointCounters {
-  std::atomic<uint64_t> matched{0};             // currently matched remote endpoints
+  std::atomic<uint64_t> matched{0};  // currently matched remote endpoints
   std::atomic<uint64_t> incompatible_qos{0};
   std::atomic<uint64_t> deadline_missed{0};
   std::atomic<uint64_t> liveliness_lost{0};     // writer side: we failed to assert liveliness
   std::atomic<uint64_t> liveliness_changed{0};  // reader side: a writer became alive/not alive
   std::atomic<uint64_t> alive_writers{0};
-  std::atomic<uint64_t> samples{0};             // written or received
-  std::atomic<uint64_t> rejected{0};            // received samples failing validation
+  std::atomic<uint64_t> samples{0};   // written or received
+  std::atomic<uint64_t> rejected{0};  // received samples failing validation
   std::atomic<int> last_incompatible_policy{-1};
   // Reader side: samples skipped in a writer's sequence numbers after its first received one.
   std::atomic<uint64_t> lost{0};
@@ -69,7 +69,7 @@ struct EndpointCounters {
 
 /// The final counts of one endpoint, kept by its Node for the exit statistics.
 struct EndpointRecord {
-  std::string topic;     // ROS name
+  std::string topic;  // ROS name
   bool writer = false;
   bool reliable = false;
   uint64_t samples = 0, rejected = 0, lost = 0, writers_seen = 0, unacknowledged = 0;
@@ -92,8 +92,7 @@ class Node {
   /// Full DDS name ("rt/ns/topic") of a ROS topic name.
   std::string dds_topic(const std::string& ros_topic) const;
   /// Registers the type (once) and returns the topic (created once per name).
-  eprosima::fastdds::dds::Topic* topic(const std::string& ros_topic,
-                                       eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Topic* topic(const std::string& ros_topic, eprosima::fastdds::dds::TypeSupport type);
 
   /// Called by a Publisher/Subscriber when it is destroyed: its counts join the exit statistics.
   void record_endpoint(EndpointRecord r);

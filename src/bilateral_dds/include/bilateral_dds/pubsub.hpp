@@ -90,11 +90,13 @@ class Publisher {
   using PubSubType = typename bilateral_msgs_reflection::Reflect<T>::PubSubType;
 
   Publisher(Node& node, const std::string& ros_topic, QosClass qos)
-      : node_(node), ros_topic_(ros_topic), name_(node.dds_topic(ros_topic)), reliable_(is_reliable(qos)),
+      : node_(node),
+        ros_topic_(ros_topic),
+        name_(node.dds_topic(ros_topic)),
+        reliable_(is_reliable(qos)),
         events_(name_, counters_) {
     auto* topic = node.topic(ros_topic, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
-    writer_ = node.dds_publisher()->create_datawriter(topic, writer_qos(qos, node.options().timing),
-                                                      &events_);
+    writer_ = node.dds_publisher()->create_datawriter(topic, writer_qos(qos, node.options().timing), &events_);
     if (writer_ == nullptr) throw DdsSetupError("cannot create writer on '" + name_ + "'");
   }
   /// A reliable writer waits (bounded by NodeOptions::ack_timeout) until its matched readers
@@ -164,8 +166,7 @@ class Subscriber {
         callback_(std::move(callback)),
         events_(name_, counters_, [this] { drain(); }) {
     auto* topic = node.topic(ros_topic, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
-    reader_ = node.dds_subscriber()->create_datareader(topic, reader_qos(qos, node.options().timing),
-                                                       &events_);
+    reader_ = node.dds_subscriber()->create_datareader(topic, reader_qos(qos, node.options().timing), &events_);
     if (reader_ == nullptr) throw DdsSetupError("cannot create reader on '" + name_ + "'");
   }
   ~Subscriber() {
@@ -206,8 +207,7 @@ class Subscriber {
     std::lock_guard<std::mutex> lock(drain_mutex_);
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader_ != nullptr &&
-           reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+    while (reader_ != nullptr && reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       sequence_.on_sample(info.sample_identity, counters_);
       const std::string bad = find_non_finite(sample);

@@ -1,4 +1,4 @@
-// Named QoS presets for the classes of the topic contract (DESIGN.md), so every component
+// Named QoS presets for the classes of the topic contract (docs/dds.md), so every component
 // and tool agrees on them. Compatible with the ROS 2 profiles a Jazzy tool would use:
 // a ROS 2 "sensor_data" reader matches StateStream/CommandStream; a "latched" reader
 // (reliable, transient-local) matches Latched.
@@ -35,7 +35,7 @@ struct QosTiming {
   // writer that offers none (e.g. `ros2 topic pub`), so components detect stale streams with
   // their own injected-time watchdogs instead, and writers always offer their deadline.
   bool reader_deadlines = false;
-  // Heartbeat of reliable writers: late joiners get latched samples within this (FACTS.md).
+  // Heartbeat of reliable writers: late joiners get latched samples within this (docs/platform_notes.md).
   std::chrono::milliseconds heartbeat{200};
 };
 

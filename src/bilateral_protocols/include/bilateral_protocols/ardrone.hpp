@@ -36,7 +36,7 @@ std::string at_config(uint32_t seq, const std::string& key, const std::string& v
 
 /// One AT command of a datagram ("AT*PCMD=5,1,0,-1085485875,0,0\r").
 struct AtCommand {
-  std::string name;               // "REF", "PCMD", "COMWDG", "CONFIG", ...
+  std::string name;  // "REF", "PCMD", "COMWDG", "CONFIG", ...
   uint32_t seq = 0;
   std::vector<std::string> args;  // after the sequence number
 };

@@ -100,7 +100,7 @@ struct ReadResult {
   uint64_t chunk_count = 0;
   uint64_t chunk_index_count = 0;
   uint64_t statistics_message_count = 0;
-  std::string error;              // why reading stopped early ("" if complete)
+  std::string error;  // why reading stopped early ("" if complete)
 };
 
 /// Reads a whole file: verifies magic, every CRC, the chunk indexes against the chunks and the

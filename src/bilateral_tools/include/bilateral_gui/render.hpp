@@ -25,8 +25,8 @@ struct GuiState {
 };
 
 // Colours (BGR).
-inline const cv::Scalar kPathGreen(0, 160, 0), kTargetMagenta(255, 0, 255), kXpRed(0, 0, 255),
-    kXspOrange(0, 140, 255), kRsRed(0, 0, 200), kVelocityYellow(0, 220, 255), kObstacleBlack(0, 0, 0);
+inline const cv::Scalar kPathGreen(0, 160, 0), kTargetMagenta(255, 0, 255), kXpRed(0, 0, 255), kXspOrange(0, 140, 255),
+    kRsRed(0, 0, 200), kVelocityYellow(0, 220, 255), kObstacleBlack(0, 0, 0);
 
 /// World <-> pixel mapping of a map drawn into a width x height image (y up, metres).
 class View {

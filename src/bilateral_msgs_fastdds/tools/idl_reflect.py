@@ -2,7 +2,7 @@
 """Generate compile-time reflection for the project's IDL messages.
 
 fastddsgen generates the C++ types and their CDR serialisation, but no field-level reflection
-(its -typeobject output carries unqualified names, see FACTS.md). The command-line tool, the
+(its -typeobject output carries unqualified names, see docs/platform_notes.md, fastddsgen). The command-line tool, the
 recorder and the tests need to walk every field of every message generically (JSON/YAML,
 ros2msg schema text, exact round-trip checks), so this script reads the same IDL files and
 writes one header with a `Reflect<T>` specialisation per struct.
@@ -152,7 +152,7 @@ def ros_name(scoped):
 
 
 def msg_type(t):
-    """The ros2msg spelling of a field type (dependencies as pkg/Name, no /msg/: FACTS.md)."""
+    """The ros2msg spelling of a field type (dependencies as pkg/Name, no /msg/: docs/platform_notes.md, MCAP)."""
     if t["kind"] == "primitive":
         return PRIMITIVES[t["name"]][1]
     if t["kind"] == "struct":

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <package format="3">
-  <name>bilateral_msgs</name>
+  <name>bilateral_msgs_fastdds</name>
   <version>0.2.0</version>
   <description>C++ types of every message of the topic contract, generated at build time from bilateral_idl by fastddsgen -typeros2 (ROS 2 type names), with generated field reflection.</description>
   <maintainer email="dev@bilateral-uav.org">bilateral team</maintainer>

@@ -1,9 +1,12 @@
-# bilateral_msgs: C++ types for every message of the topic contract, generated at build time
-# from the installed IDL of bilateral_idl (the single source of truth) by fastddsgen
+# bilateral_msgs_fastdds: the Fast DDS C++ types of every message of the topic contract (C++
+# namespaces bilateral_msgs::msg, std_msgs::msg, ...), generated at build time from the
+# installed IDL of bilateral_idl (the single source of truth) by fastddsgen
 # -typeros2, plus generated field reflection (tools/idl_reflect.py). Nothing generated is
-# committed.
+# committed. Not named bilateral_msgs: that name belongs to the ROS 2 interface package of the
+# same IDL (launch_scripts/make_ros2_interface_package.sh), because the DDS type names on the
+# wire (bilateral_msgs::msg::dds_::Setpoint_) carry it, and both may share one workspace.
 cmake_minimum_required(VERSION 3.16)
-project(bilateral_msgs VERSION 0.2.0 LANGUAGES CXX)
+project(bilateral_msgs_fastdds VERSION 0.2.0 LANGUAGES CXX)
 find_package(bilateral_cmake REQUIRED)
 bilateral_conventions()
 find_package(bilateral_idl REQUIRED)
@@ -23,6 +26,7 @@ file(GLOB_RECURSE ALL_IDL CONFIGURE_DEPENDS "${IDL_ROOT}/*.idl")
 
 set(GENERATED_SOURCES)
 set(GENERATED_HEADERS)
+set(previous_outputs)
 set(ALL_IDL_SORTED)
 foreach(pkg ${IDL_PACKAGES})
   file(GLOB pkg_idl CONFIGURE_DEPENDS "${IDL_ROOT}/${pkg}/msg/*.idl")
@@ -44,9 +48,12 @@ foreach(pkg ${IDL_PACKAGES})
     OUTPUT ${outputs} ${header_outputs}
     COMMAND ${CMAKE_COMMAND} -E make_directory "${out_dir}"
     COMMAND ${FASTDDSGEN} -typeros2 -cs -replace -d "${out_dir}" -I "${IDL_ROOT}" ${pkg_idl}
-    DEPENDS ${ALL_IDL}
+    DEPENDS ${ALL_IDL} ${previous_outputs}
     COMMENT "fastddsgen: idl/${pkg}"
     VERBATIM)
+  # One fastddsgen at a time: concurrent runs over IDLs that include each other were seen to
+  # read an included file as empty (a parallel full build failed on Time.idl).
+  set(previous_outputs ${outputs})
   list(APPEND GENERATED_SOURCES ${outputs})
 endforeach()
 
