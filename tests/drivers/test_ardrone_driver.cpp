@@ -3,10 +3,12 @@
 // dropped, and SIGTERM lands the drone.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <thread>
 
 #include "child_process.hpp"
 #include "json_line.hpp"
+#include "wait_until.hpp"
 
 using bilateral::test::ChildProcess;
 using bilateral::test::json_number;
@@ -112,4 +114,60 @@ TEST(ArdroneDriver, TakesOffAndLandsOnFlightCommandsAndIgnoresCmdVelWhileLanded)
   EXPECT_EQ(json_number(s, "state"), 2) << "reset leaves it landed: " << s;
   forward.stop();
   EXPECT_EQ(driver.stop(), 0) << driver.log();
+}
+
+TEST(ArdroneDriver, NoResetEdgeOnAFlyingDroneAndNoTakeOffAfterAReconnection) {
+  // Defects found against an independent emulator: RESET_EMERGENCY on a drone flying normally
+  // cut its motors (the edge toggles the emergency), and after the drone came back (a battery
+  // swap) the driver took off again by itself.
+  using bilateral::test::wait_until;
+  const int base = 30000 + (getpid() % 10000) * 2 + 5000;
+  const std::string at = std::to_string(base), nav = std::to_string(base + 1);
+  auto emulator = [&](const std::string& tag) {
+    return std::make_unique<ChildProcess>(
+        std::vector<std::string>{ARDRONE_EMULATOR, "--no-room", "--at-port", at, "--navdata-port", nav},
+        temp_path(tag));
+  };
+  auto emu = emulator("ar3_emu.log");
+  ChildProcess driver({ARDRONE_DRIVER, "--host", "127.0.0.1", "--at-port", at, "--navdata-port", nav},
+                      temp_path("ar3_driver.log"), {"BILATERAL_LOG_LEVEL=info"});
+  auto state_is = [&](std::initializer_list<int> wanted, const std::string& tag) {
+    const std::string s = drone_status(tag);
+    if (s.empty()) return false;
+    const int st = static_cast<int>(json_number(s, "state"));
+    for (int w : wanted) {
+      if (st == w && s.find("\"emergency\":false") != std::string::npos) return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(wait_until([&] { return state_is({2}, "ar3_a.log"); }, 20)) << driver.log();
+  ASSERT_EQ(flight_command(1), 0);  // TAKEOFF
+  ASSERT_TRUE(wait_until([&] { return state_is({3, 4}, "ar3_b.log"); }, 20)) << emu->log();
+  ASSERT_EQ(flight_command(4), 0);  // RESET_EMERGENCY while flying: refused
+  // Still flying and not in emergency over the next 30 status samples (2 s at ~15 Hz).
+  ChildProcess watch({BILATERAL_TOPIC, "echo", "/uav/drone_status", "--json", "--count", "30", "--timeout", "10"},
+                     temp_path("ar3_watch.log"));
+  ASSERT_EQ(watch.wait(15), 0);
+  EXPECT_EQ(watch.log().find("\"emergency\":true"), std::string::npos) << watch.log();
+  EXPECT_EQ(watch.log().find("\"state\":2,"), std::string::npos) << "it did not drop: " << watch.log();
+  EXPECT_NE(driver.log().find("refused flight command 4"), std::string::npos) << driver.log();
+
+  // The drone goes away (battery swap) and comes back landed: it stays landed.
+  ChildProcess lost({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "1", "--timeout", "15"},
+                    temp_path("ar3_lost.log"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the echo joins before the loss
+  EXPECT_EQ(emu->stop(), 0);
+  ASSERT_EQ(lost.wait(20), 0) << "DEVICE_LOST within the 1 s navdata timeout";
+  EXPECT_EQ(json_number(last_json_line(lost.log()), "code"), 5) << lost.log();
+  emu = emulator("ar3_emu2.log");
+  ASSERT_TRUE(wait_until([&] { return state_is({2}, "ar3_c.log"); }, 20)) << driver.log();
+  ChildProcess after({BILATERAL_TOPIC, "echo", "/uav/drone_status", "--json", "--count", "45", "--timeout", "10"},
+                     temp_path("ar3_after.log"));
+  ASSERT_EQ(after.wait(15), 0);
+  EXPECT_EQ(after.log().find("\"state\":6,"), std::string::npos) << "no take-off without a request: " << after.log();
+  EXPECT_EQ(after.log().find("\"state\":4,"), std::string::npos) << after.log();
+  EXPECT_EQ(driver.stop(), 0);
+  EXPECT_EQ(emu->stop(), 0);
+  EXPECT_EQ(emu->log().find("taking off"), std::string::npos) << emu->log();
+  EXPECT_NE(emu->log().find("command ack clear"), std::string::npos) << "AT*CTRL answered the CONFIG: " << emu->log();
 }

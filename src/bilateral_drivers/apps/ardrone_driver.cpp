@@ -11,6 +11,7 @@
 #include "bilateral_app/convert.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_protocols/ardrone.hpp"
+#include "bilateral_protocols/ardrone_flight.hpp"
 #include "bilateral_protocols/sequence_filter.hpp"
 #include "bilateral_protocols/udp.hpp"
 
@@ -56,36 +57,42 @@ int main(int argc, char** argv) {
                                                         cmd = t;
                                                         cmd_t = app::mono_now();
                                                       });
-    // What the drone is meant to do. AT*REF take-off/land are levels, so the wanted one is
-    // repeated every cycle until navdata confirms it (a lost datagram costs 30 ms, not a
-    // flight); the emergency bit is an edge, sent once per request.
-    bool want_flying = takeoff, send_emergency = false;
-    uint8_t reported_state = DS::STATE_UNKNOWN;
+    // What the drone is meant to do, tracked against its navdata (ArdroneFlight: take-off and
+    // land as levels every cycle, the emergency edge only where it applies, FTRIM, CTRL ack).
+    pr::ArdroneFlight flight;
+    if (takeoff) flight.request(pr::ArdroneFlight::Request::Takeoff);
+    unsigned long refused = 0;
     bd::Subscriber<bilateral_msgs::msg::FlightCommand> fc_sub(
         node, "/uav/flight_command", bd::QosClass::EventKeepAll, [&](const bilateral_msgs::msg::FlightCommand& c) {
           std::lock_guard<std::mutex> l(m);
           const std::string who = c.source().empty() ? "an unnamed source" : c.source();
+          using R = pr::ArdroneFlight::Request;
+          std::string why;
           switch (c.command()) {
             case FC::TAKEOFF:
-              want_flying = true;
-              LOG_INFO("take-off requested by " << who);
+              why = flight.request(R::Takeoff);
+              if (why.empty()) LOG_INFO("take-off requested by " << who);
               break;
             case FC::LAND:
-              want_flying = false;
-              LOG_INFO("land requested by " << who);
+              why = flight.request(R::Land);
+              if (why.empty()) LOG_INFO("land requested by " << who);
               break;
             case FC::EMERGENCY:
-              want_flying = false;
-              send_emergency = true;
-              LOG_WARN("EMERGENCY (motors off) requested by " << who);
+              why = flight.request(R::Emergency);
+              if (why.empty()) LOG_WARN("EMERGENCY (motors off) requested by " << who);
               break;
             case FC::RESET_EMERGENCY:
-              want_flying = false;
-              send_emergency = true;
-              LOG_INFO("emergency reset requested by " << who);
+              why = flight.request(R::ResetEmergency);
+              if (why.empty()) LOG_INFO("emergency reset requested by " << who);
               break;
             default:
-              LOG_WARN("ignored flight command " << int(c.command()) << " from " << who << " (1..4 expected)");
+              why = "unknown flight command " + std::to_string(int(c.command())) + " (1..4 expected)";
+          }
+          if (!why.empty()) {
+            ++refused;
+            LOG_WARN("refused flight command " << int(c.command()) << " from " << who << ": " << why);
+            warn_pub.publish(app::make_warning(WC::UNSAFE_VALUE_REFUSED, WC::SEVERITY_WARNING, true, {0, 0},
+                                               "ardrone_driver", "refused flight command from " + who + ": " + why));
           }
         });
     uint32_t seq = 0;
@@ -94,7 +101,7 @@ int main(int argc, char** argv) {
     nav.send_to(nav_addr, trigger, 4);
     send(pr::at_config(++seq, "general:navdata_demo", "TRUE"));
     send(pr::at_ref(++seq, pr::kRefBase));
-    double last_nav = app::mono_now(), last_trigger = last_nav, last_wdg = last_nav;
+    double last_nav = app::mono_now(), last_trigger = last_nav, last_wdg = last_nav, last_fault_warning = -1e9;
     bool lost = false;
     uint32_t nav_errors = 0;
     pr::SequenceFilter nav_order;
@@ -102,17 +109,9 @@ int main(int argc, char** argv) {
       const double t = app::mono_now();
       {
         std::lock_guard<std::mutex> l(m);
-        if (send_emergency) {
-          send_emergency = false;
-          send(pr::at_ref(++seq, pr::kRefEmergency));
-        } else {
-          const bool airborne = reported_state == DS::STATE_FLYING || reported_state == DS::STATE_HOVERING ||
-                                reported_state == DS::STATE_TAKING_OFF;
-          const bool landed = reported_state == DS::STATE_LANDED || reported_state == DS::STATE_UNKNOWN;
-          if (want_flying && !airborne) send(pr::at_ref(++seq, pr::kRefTakeoff));
-          if (!want_flying && !landed) send(pr::at_ref(++seq, pr::kRefBase));
-        }
-        const bool fresh = want_flying && t - cmd_t <= cmd_timeout;
+        const pr::ArdroneFlight::Cycle c = flight.cycle(seq);
+        send(c.commands);
+        const bool fresh = c.pcmd_allowed && t - cmd_t <= cmd_timeout;
         send(fresh ? pr::at_pcmd(++seq, cmd.linear().x(), cmd.linear().y(), cmd.linear().z(), cmd.angular().z())
                    : pr::at_pcmd(++seq, 0, 0, 0, 0));  // stale cmd_vel or not meant to fly: hover
       }
@@ -128,6 +127,12 @@ int main(int argc, char** argv) {
         if (!d || !d->has_demo) {
           ++nav_errors;
           LOG_WARN("dropped navdata (" << (d ? "no demo option" : why) << "); " << nav_errors << " so far");
+          if (t - last_fault_warning >= 5.0) {  // where operators look, at most every 5 s
+            last_fault_warning = t;
+            warn_pub.publish(app::make_warning(WC::DEVICE_FAULT, WC::SEVERITY_WARNING, true, {0, 0}, "ardrone_driver",
+                                               "malformed navdata dropped (" + std::to_string(nav_errors) +
+                                                   " so far): " + (d ? std::string("no demo option") : why)));
+          }
           continue;
         }
         if (nav_order.check(d->sequence) == pr::SequenceFilter::Verdict::Stale) {
@@ -147,7 +152,15 @@ int main(int argc, char** argv) {
         s.state(static_cast<uint8_t>(d->ctrl_state >> 16));
         {
           std::lock_guard<std::mutex> l(m);
-          reported_state = s.state();
+          const bool was_emergency = flight.in_emergency();
+          flight.on_navdata(d->state, d->ctrl_state >> 16);
+          if (flight.in_emergency() != was_emergency) {
+            warn_pub.publish(app::make_warning(WC::DEVICE_FAULT,
+                                               flight.in_emergency() ? WC::SEVERITY_ERROR : WC::SEVERITY_INFO,
+                                               flight.in_emergency(), {0, 0}, "ardrone_driver",
+                                               flight.in_emergency() ? "the AR.Drone reports emergency (motors off)"
+                                                                     : "the AR.Drone's emergency is cleared"));
+          }
         }
         s.connected(true);
         s.emergency((d->state & (1u << 31)) != 0);
@@ -166,6 +179,10 @@ int main(int argc, char** argv) {
         if (!lost) {
           lost = true;
           nav_order.forget();  // it may come back counting from anywhere
+          {
+            std::lock_guard<std::mutex> l(m);
+            flight.on_connection_lost();  // no take-off after it returns without a new request
+          }
           LOG_WARN("no navdata from " << host << " for " << nav_timeout << " s");
           warn_pub.publish(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_ERROR, true, {0, 0}, "ardrone_driver",
                                              "no navdata from the AR.Drone at " + host));
@@ -179,7 +196,8 @@ int main(int argc, char** argv) {
     });
     for (int k = 0; k < 10; ++k) send(pr::at_ref(++seq, pr::kRefBase));  // land (repeated: UDP may drop one)
     LOG_INFO("landing sent; " << nav_errors << " malformed and " << nav_order.stale()
-                              << " out-of-order navdata datagram(s) dropped");
+                              << " out-of-order navdata datagram(s) dropped; " << refused
+                              << " flight command(s) refused");
     return 0;
   });
 }

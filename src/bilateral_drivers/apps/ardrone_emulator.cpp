@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
     int32_t natnet_frame = 0;
     auto next_mocap = Clock::now();
     enum { Landed = 2, Flying = 3, Hovering = 4, TakingOff = 6, Landing = 8 } state = Landed;
-    bool emergency = false, have_client = false, last_bit8 = false;
+    bool emergency = false, have_client = false, last_bit8 = false, command_ack = false;
+    unsigned long ftrims = 0;
     sockaddr_in client{};
     core::TwistCommand cmd;
     auto last_at = Clock::now(), next_nav = Clock::now(), next_step = Clock::now();
@@ -128,6 +129,12 @@ int main(int argc, char** argv) {
               state = Landing;
               std::fprintf(stderr, "ardrone_emulator: landing\n");
             }
+          } else if (c.name == "CONFIG") {
+            command_ack = true;  // navdata bit 6 until the client sends AT*CTRL=seq,5,0 (SDK)
+          } else if (c.name == "CTRL" && !c.args.empty() && c.args[0] == "5") {
+            command_ack = false;
+          } else if (c.name == "FTRIM") {
+            if (state == Landed) ++ftrims;
           } else if (c.name == "PCMD" && c.args.size() == 5) {
             const bool progressive = c.args[0] == "1";
             auto f = [&](int k) {
@@ -195,7 +202,7 @@ int main(int argc, char** argv) {
         const auto& s = model.state();
         const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
         pr::Navdata d;
-        d.state = (state == Landed ? 0u : 1u) | (emergency ? (1u << 31) : 0u);
+        d.state = (state == Landed ? 0u : 1u) | (command_ack ? (1u << 6) : 0u) | (emergency ? (1u << 31) : 0u);
         d.sequence = ++seq;
         d.ctrl_state = static_cast<uint32_t>(emergency ? 0 : state) << 16;
         d.battery_percent = static_cast<uint32_t>(battery);
@@ -215,7 +222,9 @@ int main(int argc, char** argv) {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    std::fprintf(stderr, "ardrone_emulator: %lu malformed AT command(s)\n", bad_at);
+    std::fprintf(stderr,
+                 "ardrone_emulator: %lu malformed AT command(s), %lu flat trim(s) on the ground, command ack %s\n",
+                 bad_at, ftrims, command_ack ? "still pending" : "clear");
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ardrone_emulator: error: %s\n", e.what());
