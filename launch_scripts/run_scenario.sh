@@ -122,7 +122,7 @@ export ROS_DOMAIN_ID="$domain"
 check_failed=0
 check() {  # check NAME ARGS...
   local msg
-  if ! msg="$("$bin/$1" --check "${@:2}" 2>&1 >/dev/null)"; then
+  if ! msg="$("$bin/$1" --check --profile "$profile" "${@:2}" 2>&1 >/dev/null)"; then
     echo "${msg:-$1: invalid configuration}" | grep -v '^(see ' | head -3 >&2
     check_failed=1
   fi

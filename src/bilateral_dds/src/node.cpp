@@ -46,10 +46,6 @@ int resolve_domain_id(int requested) {
 Node::Node(NodeOptions options) : options_(std::move(options)) {
   options_.ns = normalize_namespace(options_.ns);
   domain_id_ = resolve_domain_id(options_.domain_id);
-  if (options_.check_only) {
-    options_.stats_file.clear();  // nothing ran: no statistics
-    throw CheckOnlyDone{};
-  }
   const std::string file = options_.profiles_file.empty() ? default_profiles_file() : options_.profiles_file;
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   // Fast DDS only logs a bad profile and falls back to multicast defaults (docs/platform_notes.md, trap 1):
@@ -62,6 +58,10 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   if (factory->get_participant_qos_from_profile(options_.profile, pqos) != ReturnCode_t::RETCODE_OK) {
     throw DdsSetupError("DDS profile '" + options_.profile + "' is not defined in '" + file +
                         "' (profiles there: localhost, localhost_shm, lan, discovery_client)");
+  }
+  if (options_.check_only) {  // the profile and the domain are valid: stop before joining DDS
+    options_.stats_file.clear();  // nothing ran: no statistics
+    throw CheckOnlyDone{};
   }
   pqos.name(options_.name);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), pqos);
