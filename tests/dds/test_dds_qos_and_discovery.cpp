@@ -10,21 +10,14 @@
 
 #include "bilateral_dds/pubsub.hpp"
 #include "child_process.hpp"
+#include "wait_until.hpp"
 
 namespace bd = bilateral::dds;
 namespace fdds = eprosima::fastdds::dds;
+using bilateral::test::wait_until;
 using namespace std::chrono_literals;
 
 namespace {
-template <class Pred>
-bool wait_until(Pred p, std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (!p()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(5ms);
-  }
-  return true;
-}
 bd::NodeOptions options(const std::string& name) {
   bd::NodeOptions o;
   o.name = name;
@@ -104,8 +97,18 @@ TEST(DdsQos, SilentStateWriterTriggersReaderDeadlineMissedWhenRequested) {
   bd::Subscriber<nav_msgs::msg::Odometry> reader(b, "/deadline_test", bd::QosClass::StateStream,
                                                  [](const nav_msgs::msg::Odometry&) {});
   reader.on_deadline_missed([&] { ++missed; });
-  ASSERT_TRUE(wait_until([&] { return reader.counters().matched > 0; }, 5000ms));
-  writer.publish(nav_msgs::msg::Odometry{});
+  // Both sides matched: a best-effort sample written before the writer knows the reader is lost,
+  // and the reader's deadline only runs from its first sample (seen once in CI).
+  ASSERT_TRUE(wait_until([&] { return reader.counters().matched > 0 && writer.counters().matched > 0; }, 5000ms));
+  // Best-effort: repeat until the first sample is in (bounded), then fall silent.
+  ASSERT_TRUE(wait_until(
+      [&] {
+        if (reader.counters().samples > 0) return true;
+        writer.publish(nav_msgs::msg::Odometry{});
+        return false;
+      },
+      3000ms))
+      << "the first sample arrives";
   // 100 ms deadline: after 600 ms of silence at least a few misses must be reported.
   ASSERT_TRUE(wait_until([&] { return missed.load() >= 2; }, 3000ms));
   EXPECT_GE(reader.counters().deadline_missed.load(), 2u);

@@ -16,4 +16,8 @@ inline bool wait_until(const std::function<bool()>& cond, double timeout_s) {
   return true;
 }
 
+inline bool wait_until(const std::function<bool()>& cond, std::chrono::milliseconds timeout) {
+  return wait_until(cond, std::chrono::duration<double>(timeout).count());
+}
+
 }  // namespace bilateral::test
