@@ -59,7 +59,7 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
     throw DdsSetupError("DDS profile '" + options_.profile + "' is not defined in '" + file +
                         "' (profiles there: localhost, localhost_shm, lan, discovery_client)");
   }
-  if (options_.check_only) {  // the profile and the domain are valid: stop before joining DDS
+  if (options_.check_only) {      // the profile and the domain are valid: stop before joining DDS
     options_.stats_file.clear();  // nothing ran: no statistics
     throw CheckOnlyDone{};
   }
