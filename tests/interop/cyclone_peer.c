@@ -20,6 +20,15 @@ static dds_domainid_t ros_domain(void) {
   return env && *env ? (dds_domainid_t)atoi(env) : 0;
 }
 
+/* The contract's latched QoS (ROS 2 "transient local"): reliable, transient-local, keep-last 1. */
+static dds_qos_t* latched_qos(void) {
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  return q;
+}
+
 static int sub_safety_distance(double timeout_s) {
   dds_entity_t p = dds_create_participant(ros_domain(), NULL, NULL);
   if (p < 0) {
@@ -28,10 +37,7 @@ static int sub_safety_distance(double timeout_s) {
   }
   dds_entity_t t =
       dds_create_topic(p, &bilateral_msgs_msg_dds__SafetyDistance__desc, "rt/uav/safety_distance", NULL, NULL);
-  dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qos_t* q = latched_qos();
   dds_entity_t r = dds_create_reader(p, t, q, NULL);
   dds_delete_qos(q);
   if (r < 0) {
@@ -110,10 +116,7 @@ static int pub_safety_distance(double r_s, double hold_s) {
   }
   dds_entity_t t =
       dds_create_topic(p, &bilateral_msgs_msg_dds__SafetyDistance__desc, "rt/uav/safety_distance", NULL, NULL);
-  dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qos_t* q = latched_qos();
   dds_entity_t w = dds_create_writer(p, t, q, NULL);
   dds_delete_qos(q);
   if (w < 0) {

@@ -12,10 +12,12 @@
 
 #include "child_process.hpp"
 #include "json_line.hpp"
+#include "text_file.hpp"
 
 using bilateral::test::ChildProcess;
 using bilateral::test::json_number;
 using bilateral::test::last_json_line;
+using bilateral::test::read_file;
 using bilateral::test::temp_path;
 using namespace std::chrono_literals;
 
@@ -24,13 +26,6 @@ const std::string kBin = INSTALL_BIN;
 const std::string kConfig = CONFIG_DIR;
 const std::string kScript = LAUNCH_SCRIPTS "/run_scenario.sh";
 const std::string kScenario = kConfig + "/scenarios/door.yaml";
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 struct ScriptRun {
   int rc;

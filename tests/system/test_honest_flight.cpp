@@ -12,11 +12,13 @@
 
 #include "child_process.hpp"
 #include "json_line.hpp"
+#include "text_file.hpp"
 #include "wait_until.hpp"
 
 using bilateral::test::ChildProcess;
 using bilateral::test::json_number;
 using bilateral::test::last_json_line;
+using bilateral::test::read_file;
 using bilateral::test::temp_path;
 namespace fs = std::filesystem;
 
@@ -25,12 +27,6 @@ const std::string kBin = INSTALL_BIN;
 const std::string kConfig = CONFIG_DIR;
 const std::string kScript = LAUNCH_SCRIPTS "/run_scenario.sh";
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 std::string json_string(const std::string& json, const std::string& key) {
   const std::string k = "\"" + key + "\":\"";
   const auto pos = json.find(k);

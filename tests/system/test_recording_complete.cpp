@@ -15,11 +15,13 @@
 #include "bilateral_msgs/reflection.hpp"
 #include "child_process.hpp"
 #include "json_line.hpp"
+#include "text_file.hpp"
 #include "wait_until.hpp"
 
 using bilateral::test::ChildProcess;
 using bilateral::test::json_number;
 using bilateral::test::last_json_line;
+using bilateral::test::read_file;
 using bilateral::test::temp_path;
 using bilateral::test::wait_until;
 namespace fs = std::filesystem;
@@ -27,13 +29,6 @@ namespace fs = std::filesystem;
 namespace {
 const std::string kBin = INSTALL_BIN;
 const std::string kScript = LAUNCH_SCRIPTS "/run_scenario.sh";
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Reliable topic -> samples written, summed over every component's exit statistics.
 std::map<std::string, uint64_t> written_reliable(const std::string& stats_dir, int* files) {
