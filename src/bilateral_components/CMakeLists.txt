@@ -9,6 +9,7 @@ bilateral_conventions()
 find_package(bilateral_core REQUIRED)
 find_package(bilateral_dds REQUIRED)
 find_package(bilateral_protocols REQUIRED)
+find_package(bilateral_device_emulation REQUIRED)
 find_package(bilateral_config REQUIRED)
 
 add_library(bilateral_app SHARED src/scenario.cpp src/convert.cpp src/component.cpp src/params.cpp src/lockstep.cpp
@@ -37,7 +38,8 @@ if(BILATERAL_WITH_MPI)
   endif()
 endif()
 # The simulated operator can wear emulated devices (--devices): it speaks their protocols.
-target_link_libraries(operator_sim PRIVATE bilateral_protocols::bilateral_protocols)
+target_link_libraries(operator_sim PRIVATE bilateral_protocols::bilateral_protocols
+  bilateral_device_emulation::bilateral_device_emulation)
 
 install(DIRECTORY include/ DESTINATION include)
 bilateral_install_package(TARGETS bilateral_app ${COMPONENTS} DEPENDENCIES bilateral_core bilateral_dds bilateral_config)

@@ -11,6 +11,7 @@
   <depend>bilateral_core</depend>
   <depend>bilateral_dds</depend>
   <depend>bilateral_protocols</depend>
+  <depend>bilateral_device_emulation</depend>
   <depend>bilateral_config</depend>
   <depend>openmpi</depend>
   <test_depend>gtest</test_depend>

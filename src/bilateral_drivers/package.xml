@@ -10,6 +10,7 @@
   <buildtool_depend>bilateral_cmake</buildtool_depend>
   <depend>bilateral_components</depend>
   <depend>bilateral_protocols</depend>
+  <depend>bilateral_device_emulation</depend>
   <depend>haptic_firmware</depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -8,7 +8,7 @@ find_package(bilateral_cmake REQUIRED)
 bilateral_conventions()
 
 set(CODECS myo_streamer ardrone mvn natnet)
-set(SOURCES src/udp.cpp src/ardrone_flight.cpp)
+set(SOURCES src/udp.cpp src/ardrone_flight.cpp src/device_faults.cpp)
 foreach(c ${CODECS})
   list(APPEND SOURCES src/${c}.cpp)
 endforeach()
@@ -23,6 +23,7 @@ if(BUILD_TESTING)
   bilateral_add_gtest(test_ardrone_protocol SOURCES test/test_ardrone_protocol.cpp LIBS bilateral_protocols)
   bilateral_add_gtest(test_sequence_filter SOURCES test/test_sequence_filter.cpp LIBS bilateral_protocols)
   bilateral_add_gtest(test_ardrone_flight SOURCES test/test_ardrone_flight.cpp LIBS bilateral_protocols)
+  bilateral_add_gtest(test_device_faults SOURCES test/test_device_faults.cpp LIBS bilateral_protocols)
 
   # libFuzzer (clang): the parsers need coverage instrumentation, so the codecs are built a
   # second time by clang into a fuzzing variant of this library (libbilateral_protocols_fuzz.a,

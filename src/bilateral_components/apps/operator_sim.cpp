@@ -19,6 +19,8 @@
 #include "bilateral_core/safety_limits.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_io/yaml_access.hpp"
+#include "bilateral_device_emulation/mvn_streamer.hpp"
+#include "bilateral_device_emulation/myo_streamer_device.hpp"
 #include "bilateral_protocols/mvn.hpp"
 #include "bilateral_protocols/myo_streamer.hpp"
 #include "bilateral_protocols/udp.hpp"
@@ -209,26 +211,29 @@ int main(int argc, char** argv) {
       if (devices) {
         // The suit: all 23 segments, the right hand where the operator points (the MVN frame
         // is the map frame here: xsens_driver's default transform).
-        std::vector<pr::MvnItem> segs;
-        for (int32_t id = 1; id <= 23; ++id) segs.push_back({id, 0.0f, 0.0f, 1.0f});
-        segs[pr::kMvnRightHand - 1] = {pr::kMvnRightHand, static_cast<float>(hand.x()), static_cast<float>(hand.y()),
-                                       1.2f};
-        const auto bytes = pr::encode_mvn_quaternion(++mvn_sample, static_cast<uint32_t>((t - t0) * 1000), segs);
-        mvn_sock->send_to(mvn_to, bytes.data(), bytes.size());
+        std::vector<bilateral::device_side::MvnSegmentPose> segs(23);
+        for (int k = 0; k < 23; ++k) {
+          segs[static_cast<std::size_t>(k)].segment_id = k + 1;
+          segs[static_cast<std::size_t>(k)].z = 1.0;
+        }
+        auto& right_hand = segs[pr::kMvnRightHand - 1];
+        right_hand.x = hand.x();
+        right_hand.y = hand.y();
+        right_hand.z = 1.2;
+        for (const auto& bytes : bilateral::device_side::mvn_pose_datagrams(
+                 {}, ++mvn_sample, static_cast<uint32_t>((t - t0) * 1000), segs))
+          mvn_sock->send_to(mvn_to, bytes.data(), bytes.size());
         // The Myo streamer: answer every GET DATA waiting with the pose held now.
         uint8_t buf[64];
         sockaddr_in from{};
         long n;
         while ((n = myo_sock->receive(buf, sizeof buf, 0, &from)) >= 0) {
-          if (!pr::is_myo_request(buf, static_cast<std::size_t>(n))) continue;
-          pr::MyoSample ms;
-          ms.pose = pose;
-          ms.on_arm = true;
-          ms.arm = bilateral_msgs::msg::MyoState_Constants::ARM_RIGHT;
-          ms.unlocked = true;
-          ms.roll = static_cast<uint8_t>(roll);
-          ms.pitch = ms.yaw = 9;
-          const auto reply = pr::encode_myo_reply(ms);
+          if (!bilateral::device_side::is_get_data(buf, static_cast<std::size_t>(n))) continue;
+          static const char* const kPoseNames[] = {"rest", "fist", "waveIn", "waveOut", "fingersSpread", "doubleTap"};
+          bilateral::device_side::MyoReading ms;
+          ms.pose = pose < 6 ? kPoseNames[pose] : "unknown";
+          ms.roll = roll;
+          const auto reply = bilateral::device_side::myo_streamer_reply(ms);
           myo_sock->send_to(from, reply.data(), reply.size());
         }
         return;

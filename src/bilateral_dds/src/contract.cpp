@@ -20,6 +20,8 @@ const std::vector<ContractTopic>& contract_topics() {
        "gui / operator / any"},
       {"/operator/right_hand", "geometry_msgs/msg/PointStamped", QosClass::StateStream, "100 Hz",
        "xsens_driver / operator_sim"},
+      {"/operator/right_hand_pose", "geometry_msgs/msg/PoseStamped", QosClass::StateStream, "100 Hz",
+       "xsens_driver (position and orientation)"},
       {"/operator/myo", "bilateral_msgs/msg/MyoState", QosClass::CommandStream, "10 Hz", "myo_driver / operator_sim"},
       {"/operator/gesture", "bilateral_msgs/msg/Gesture", QosClass::EventKeepAll, "event", "myo_driver / operator_sim"},
       {"/operator/haptic", "bilateral_msgs/msg/HapticCue", QosClass::Event, "event", "feedback_generator"},

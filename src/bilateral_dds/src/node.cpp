@@ -95,6 +95,17 @@ void Node::record_endpoint(EndpointRecord r) {
   records_.push_back(std::move(r));
 }
 
+void Node::set_exit_stat(const std::string& key, const std::string& json_value) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& [k, v] : extra_stats_) {
+    if (k == key) {
+      v = json_value;
+      return;
+    }
+  }
+  extra_stats_.emplace_back(key, json_value);
+}
+
 std::string Node::exit_stats_json() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::map<std::string, EndpointRecord> written, received;
@@ -124,7 +135,9 @@ std::string Node::exit_stats_json() const {
        << ",\"writers\":" << r.writers_seen << "}";
     first = false;
   }
-  os << "}}";
+  os << "}";
+  for (const auto& [key, value] : extra_stats_) os << ",\"" << key << "\":" << value;
+  os << "}";
   return os.str();
 }
 

@@ -10,6 +10,7 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_dds/pubsub.hpp"
+#include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_protocols/ardrone.hpp"
 #include "bilateral_protocols/ardrone_flight.hpp"
 #include "bilateral_protocols/sequence_filter.hpp"
@@ -21,6 +22,8 @@ namespace pr = bilateral::protocols;
 namespace WC = bilateral_msgs::msg::Warning_Constants;
 namespace FC = bilateral_msgs::msg::FlightCommand_Constants;
 namespace DS = bilateral_msgs::msg::DroneStatus_Constants;
+namespace drv = bilateral::drivers;
+using pr::DeviceFault;
 
 int main(int argc, char** argv) {
   bd::NodeOptions opts;
@@ -47,7 +50,7 @@ int main(int argc, char** argv) {
     pr::UdpSocket at("0.0.0.0", 0), nav("0.0.0.0", 0);
     bd::Node node(opts);
     bd::Publisher<bilateral_msgs::msg::DroneStatus> status_pub(node, "/uav/drone_status", bd::QosClass::CommandStream);
-    bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, "/uav/warning", bd::QosClass::Event);
+    drv::DeviceWarnings warn(node, "ardrone_driver");
     std::mutex m;
     geometry_msgs::msg::Twist cmd;
     double cmd_t = -1e9;
@@ -91,7 +94,7 @@ int main(int argc, char** argv) {
           if (!why.empty()) {
             ++refused;
             LOG_WARN("refused flight command " << int(c.command()) << " from " << who << ": " << why);
-            warn_pub.publish(app::make_warning(WC::UNSAFE_VALUE_REFUSED, WC::SEVERITY_WARNING, true, {0, 0},
+            warn.publish(app::make_warning(WC::UNSAFE_VALUE_REFUSED, WC::SEVERITY_WARNING, true, {0, 0},
                                                "ardrone_driver", "refused flight command from " + who + ": " + why));
           }
         });
@@ -101,7 +104,7 @@ int main(int argc, char** argv) {
     nav.send_to(nav_addr, trigger, 4);
     send(pr::at_config(++seq, "general:navdata_demo", "TRUE"));
     send(pr::at_ref(++seq, pr::kRefBase));
-    double last_nav = app::mono_now(), last_trigger = last_nav, last_wdg = last_nav, last_fault_warning = -1e9;
+    double last_nav = app::mono_now(), last_trigger = last_nav, last_wdg = last_nav;
     bool lost = false;
     uint32_t nav_errors = 0;
     pr::SequenceFilter nav_order;
@@ -126,13 +129,9 @@ int main(int argc, char** argv) {
         const auto d = pr::parse_navdata(buf, static_cast<std::size_t>(std::min<long>(n, sizeof buf)), &why);
         if (!d || !d->has_demo) {
           ++nav_errors;
-          LOG_WARN("dropped navdata (" << (d ? "no demo option" : why) << "); " << nav_errors << " so far");
-          if (t - last_fault_warning >= 5.0) {  // where operators look, at most every 5 s
-            last_fault_warning = t;
-            warn_pub.publish(app::make_warning(WC::DEVICE_FAULT, WC::SEVERITY_WARNING, true, {0, 0}, "ardrone_driver",
-                                               "malformed navdata dropped (" + std::to_string(nav_errors) +
-                                                   " so far): " + (d ? std::string("no demo option") : why)));
-          }
+          const std::string reason = d ? std::string("no demo option") : why;
+          if (warn.fault(DeviceFault::MalformedData, t, "malformed navdata dropped: " + reason))
+            LOG_WARN("dropped navdata (" << reason << "); " << nav_errors << " so far");
           continue;
         }
         if (nav_order.check(d->sequence) == pr::SequenceFilter::Verdict::Stale) {
@@ -144,8 +143,7 @@ int main(int argc, char** argv) {
         last_nav = t;
         if (lost) {
           lost = false;
-          warn_pub.publish(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_INFO, false, {0, 0}, "ardrone_driver",
-                                             "navdata from the AR.Drone again"));
+          warn.cleared(DeviceFault::NoData, "navdata from the AR.Drone again");
         }
         bilateral_msgs::msg::DroneStatus s;
         s.header(app::header("base_link"));
@@ -154,13 +152,10 @@ int main(int argc, char** argv) {
           std::lock_guard<std::mutex> l(m);
           const bool was_emergency = flight.in_emergency();
           flight.on_navdata(d->state, d->ctrl_state >> 16);
-          if (flight.in_emergency() != was_emergency) {
-            warn_pub.publish(app::make_warning(WC::DEVICE_FAULT,
-                                               flight.in_emergency() ? WC::SEVERITY_ERROR : WC::SEVERITY_INFO,
-                                               flight.in_emergency(), {0, 0}, "ardrone_driver",
-                                               flight.in_emergency() ? "the AR.Drone reports emergency (motors off)"
-                                                                     : "the AR.Drone's emergency is cleared"));
-          }
+          if (flight.in_emergency() && !was_emergency)
+            warn.fault(DeviceFault::DeviceEmergency, t, "the AR.Drone reports emergency (motors off)");
+          else if (!flight.in_emergency() && was_emergency)
+            warn.cleared(DeviceFault::DeviceEmergency, "the AR.Drone's emergency is cleared");
         }
         s.connected(true);
         s.emergency((d->state & (1u << 31)) != 0);
@@ -184,8 +179,7 @@ int main(int argc, char** argv) {
             flight.on_connection_lost();  // no take-off after it returns without a new request
           }
           LOG_WARN("no navdata from " << host << " for " << nav_timeout << " s");
-          warn_pub.publish(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_ERROR, true, {0, 0}, "ardrone_driver",
-                                             "no navdata from the AR.Drone at " + host));
+          warn.fault(DeviceFault::NoData, t, "no navdata from the AR.Drone at " + host);
         }
         if (t - last_trigger > 1.0) {  // ask again: the drone may have rebooted
           last_trigger = t;
@@ -195,6 +189,9 @@ int main(int argc, char** argv) {
       }
     });
     for (int k = 0; k < 10; ++k) send(pr::at_ref(++seq, pr::kRefBase));  // land (repeated: UDP may drop one)
+    node.set_exit_stat("device", "{\"malformed\":" + std::to_string(nav_errors) + ",\"out_of_order\":" +
+                                     std::to_string(nav_order.stale()) + ",\"refused_commands\":" +
+                                     std::to_string(refused) + "}");
     LOG_INFO("landing sent; " << nav_errors << " malformed and " << nav_order.stale()
                               << " out-of-order navdata datagram(s) dropped; " << refused
                               << " flight command(s) refused");

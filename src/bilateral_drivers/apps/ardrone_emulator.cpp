@@ -1,4 +1,5 @@
-// ardrone_emulator: an AR.Drone 2.0 on loopback. AT commands in on UDP (default 5556) move the
+// ardrone_emulator: an AR.Drone 2.0 on loopback (its protocol side from bilateral_device_emulation,
+// written from the SDK guide, not from the driver's codec). AT commands in on UDP (default 5556) move the
 // core quadrotor model (REF take-off/land/emergency, PCMD tilt/climb/yaw, hover on flag 0 or
 // after 2 s without commands); navdata out on UDP (default 5554) in demo mode at 15 Hz to
 // whoever sent the navdata trigger. --garbage N makes every Nth navdata datagram corrupt.
@@ -18,11 +19,14 @@
 
 #include <memory>
 
+#include "bilateral_device_emulation/ardrone_device.hpp"
+#include "bilateral_device_emulation/natnet_server.hpp"
 #include "bilateral_protocols/ardrone.hpp"
 #include "bilateral_protocols/natnet.hpp"
 #include "bilateral_protocols/udp.hpp"
 
 namespace pr = bilateral::protocols;
+namespace dev = bilateral::device_side;
 namespace core = bilateral::core;
 using Clock = std::chrono::steady_clock;
 
@@ -103,7 +107,7 @@ int main(int argc, char** argv) {
       long n;
       while ((n = at.receive(buf, sizeof buf, 0)) >= 0) {
         std::size_t errors = 0;
-        for (const auto& c : pr::parse_at(buf, static_cast<std::size_t>(std::min<long>(n, sizeof buf)), &errors)) {
+        for (const auto& c : dev::read_at_commands(buf, static_cast<std::size_t>(std::min<long>(n, sizeof buf)), &errors)) {
           if (c.seq != 1 && c.seq <= last_seq) continue;  // the drone ignores old sequence numbers (1 resets)
           last_seq = c.seq;
           last_at = Clock::now();
@@ -137,9 +141,7 @@ int main(int argc, char** argv) {
             if (state == Landed) ++ftrims;
           } else if (c.name == "PCMD" && c.args.size() == 5) {
             const bool progressive = c.args[0] == "1";
-            auto f = [&](int k) {
-              return pr::int_as_float(static_cast<int32_t>(std::strtol(c.args[k].c_str(), nullptr, 10)));
-            };
+            auto f = [&](int k) { return dev::at_float_argument(c.args[static_cast<std::size_t>(k)]); };
             cmd = progressive ? core::TwistCommand{-f(2), -f(1), f(3), -f(4)} : core::TwistCommand{};
           }
         }
@@ -173,8 +175,8 @@ int main(int argc, char** argv) {
       }
       if (natnet) {  // OptiTrack at 120 Hz: the model's pose as rigid body 1
         sockaddr_in from{};
-        if (natnet->receive(buf, sizeof buf, 0, &from) >= 4 && (buf[0] | (buf[1] << 8)) == pr::kNatConnect) {
-          const auto info = pr::encode_server_info("Motive (bilateral flight lab)", {3, 0});
+        if (natnet->receive(buf, sizeof buf, 0, &from) >= 4 && dev::natnet_is_message(buf, sizeof buf, 0)) {  // NAT_CONNECT
+          const auto info = dev::natnet_server_info("Motive (bilateral flight lab)", 3, 0);
           natnet->send_to(from, info.data(), info.size());
           natnet_to = from;
           natnet_to.sin_port = htons(static_cast<uint16_t>(natnet_data));
@@ -183,9 +185,10 @@ int main(int argc, char** argv) {
         if (natnet_client && now >= next_mocap) {
           next_mocap += std::chrono::microseconds(8333);
           const auto& s = model.state();
-          pr::NatNetFrame f;
-          f.frame = ++natnet_frame;
-          pr::NatNetRigidBody b;
+          dev::MocapFrame f;
+          f.number = ++natnet_frame;
+          f.timestamp_s = natnet_frame / 120.0;
+          dev::MocapRigidBody b;
           b.id = 1;
           b.x = static_cast<float>(s.position.x());
           b.y = static_cast<float>(s.position.y());
@@ -193,7 +196,7 @@ int main(int argc, char** argv) {
           b.qz = static_cast<float>(std::sin(0.5 * s.yaw));
           b.qw = static_cast<float>(std::cos(0.5 * s.yaw));
           f.bodies.push_back(b);
-          const auto bytes = pr::encode_frame(f, {3, 0});
+          const auto bytes = dev::natnet_frame(f, 3, 0);
           natnet->send_to(natnet_to, bytes.data(), bytes.size());
         }
       }
@@ -201,19 +204,19 @@ int main(int argc, char** argv) {
         next_nav += std::chrono::microseconds(66667);
         const auto& s = model.state();
         const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
-        pr::Navdata d;
-        d.state = (state == Landed ? 0u : 1u) | (command_ack ? (1u << 6) : 0u) | (emergency ? (1u << 31) : 0u);
+        dev::DroneTelemetry d;
+        d.state_bits = (state == Landed ? 0u : 1u) | (command_ack ? (1u << 6) : 0u) | (emergency ? (1u << 31) : 0u);
         d.sequence = ++seq;
-        d.ctrl_state = static_cast<uint32_t>(emergency ? 0 : state) << 16;
+        d.control_state = static_cast<uint32_t>(emergency ? 0 : state);
         d.battery_percent = static_cast<uint32_t>(battery);
-        d.theta_mdeg = static_cast<float>(-model.pitch() * 180.0 / M_PI * 1000.0);  // nose down < 0
-        d.phi_mdeg = static_cast<float>(-model.roll() * 180.0 / M_PI * 1000.0);
-        d.psi_mdeg = static_cast<float>(s.yaw * 180.0 / M_PI * 1000.0);
+        d.pitch_mdeg = static_cast<float>(-model.pitch() * 180.0 / M_PI * 1000.0);  // nose down < 0
+        d.roll_mdeg = static_cast<float>(-model.roll() * 180.0 / M_PI * 1000.0);
+        d.yaw_mdeg = static_cast<float>(s.yaw * 180.0 / M_PI * 1000.0);
         d.altitude_mm = static_cast<int32_t>(s.position.z() * 1000);
         d.vx_mm_s = static_cast<float>((c * s.velocity.x() + sn * s.velocity.y()) * 1000);
         d.vy_mm_s = static_cast<float>((-sn * s.velocity.x() + c * s.velocity.y()) * 1000);
         d.vz_mm_s = static_cast<float>(s.velocity.z() * 1000);
-        auto bytes = pr::encode_navdata(d);
+        auto bytes = dev::navdata_datagram(d);
         if (garbage > 0 && seq % static_cast<uint32_t>(garbage) == 0) bytes[20] ^= 0x5A;
         nav.send_to(client, bytes.data(), bytes.size());
         if (stale_every > 0 && seq % static_cast<uint32_t>(stale_every) == 0 && !previous_nav.empty())

@@ -14,18 +14,6 @@ float rdf(const uint8_t* p) {
   std::memcpy(&f, &v, 4);
   return f;
 }
-void wr32(std::vector<uint8_t>& b, uint32_t v) {
-  for (int i = 0; i < 4; ++i) b.push_back(static_cast<uint8_t>(v >> (8 * i)));
-}
-void wr16(std::vector<uint8_t>& b, uint16_t v) {
-  b.push_back(static_cast<uint8_t>(v));
-  b.push_back(static_cast<uint8_t>(v >> 8));
-}
-void wrf(std::vector<uint8_t>& b, float f) {
-  uint32_t v;
-  std::memcpy(&v, &f, 4);
-  wr32(b, v);
-}
 std::optional<Navdata> fail(std::string* e, const std::string& why) {
   if (e) *e = why;
   return std::nullopt;
@@ -140,32 +128,6 @@ std::optional<Navdata> parse_navdata(const uint8_t* d, std::size_t n, std::strin
   }
   if (!checked) return fail(error, "no checksum option");
   return out;
-}
-
-std::vector<uint8_t> encode_navdata(const Navdata& n) {
-  std::vector<uint8_t> b;
-  wr32(b, kNavdataHeader);
-  wr32(b, n.state);
-  wr32(b, n.sequence);
-  wr32(b, 0);  // vision flag
-  wr16(b, 0);
-  wr16(b, static_cast<uint16_t>(kDemoSize));
-  wr32(b, n.ctrl_state);
-  wr32(b, n.battery_percent);
-  wrf(b, n.theta_mdeg);
-  wrf(b, n.phi_mdeg);
-  wrf(b, n.psi_mdeg);
-  wr32(b, static_cast<uint32_t>(n.altitude_mm));
-  wrf(b, n.vx_mm_s);
-  wrf(b, n.vy_mm_s);
-  wrf(b, n.vz_mm_s);
-  wr32(b, 0);  // num_frames (the remaining demo fields are optional for readers)
-  uint32_t sum = 0;
-  for (uint8_t x : b) sum += x;
-  wr16(b, 0xFFFF);
-  wr16(b, 8);
-  wr32(b, sum);
-  return b;
 }
 
 }  // namespace bilateral::protocols

@@ -53,6 +53,8 @@ void ArdroneFlight::on_navdata(uint32_t state_bits, uint32_t control_state) {
 }
 
 void ArdroneFlight::on_connection_lost() {
+  // Never connected: nothing was lost, and a take-off asked for at start waits for the drone.
+  if (!known_) return;
   known_ = false;
   want_flying_ = false;
   trim_pending_ = false;

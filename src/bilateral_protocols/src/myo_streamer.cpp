@@ -38,10 +38,6 @@ std::optional<MyoSample> fail(std::string* error, const std::string& why) {
 }
 }  // namespace
 
-bool is_myo_request(const uint8_t* data, std::size_t size) {
-  return size >= 8 && size <= 16 && std::memcmp(data, kMyoRequest, 8) == 0;
-}
-
 std::optional<MyoSample> parse_myo_reply(const uint8_t* data, std::size_t size, std::string* error) {
   if (size != kMyoReplySize) return fail(error, "datagram of " + std::to_string(size) + " bytes, expected 100");
   const void* nul = std::memchr(data, 0, size);
@@ -76,23 +72,6 @@ std::optional<MyoSample> parse_myo_reply(const uint8_t* data, std::size_t size, 
     return fail(error, "roll/pitch/yaw must be integers 0..18");
   }
   return s;
-}
-
-std::vector<uint8_t> encode_myo_reply(const MyoSample& s) {
-  std::string pose = "Not on arm";
-  if (s.on_arm) {
-    pose = "unknown";
-    for (const auto& p : kPoses)
-      if (p.value == s.pose) pose = p.text;
-  }
-  std::string arm = "None";
-  for (const auto& a : kArms)
-    if (a.value == s.arm) arm = a.text;
-  const std::string text = pose + " ; " + arm + " ; " + (s.unlocked ? "Unlocked" : "Locked") + " ; " +
-                           std::to_string(s.roll) + " ; " + std::to_string(s.pitch) + " ; " + std::to_string(s.yaw);
-  std::vector<uint8_t> out(kMyoReplySize, 0);
-  std::memcpy(out.data(), text.data(), std::min(text.size(), kMyoReplySize - 1));
-  return out;
 }
 
 }  // namespace bilateral::protocols

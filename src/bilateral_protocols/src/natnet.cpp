@@ -10,7 +10,7 @@ struct Reader {
   const uint8_t* p;
   std::size_t n, i = 0;
   void need(std::size_t k) {
-    if (i + k > n) throw std::out_of_range("truncated");
+    if (k > n - i) throw std::out_of_range("truncated");
   }
   uint16_t u16() {
     need(2);
@@ -18,17 +18,27 @@ struct Reader {
     i += 2;
     return v;
   }
-  int32_t i32() {
+  uint32_t u32() {
     need(4);
     const uint32_t v = p[i] | (p[i + 1] << 8) | (p[i + 2] << 16) | (static_cast<uint32_t>(p[i + 3]) << 24);
     i += 4;
-    return static_cast<int32_t>(v);
+    return v;
   }
+  int32_t i32() { return static_cast<int32_t>(u32()); }
   float f32() {
-    const int32_t v = i32();
+    const uint32_t v = u32();
     float f;
     std::memcpy(&f, &v, 4);
     return f;
+  }
+  double f64() {
+    need(8);
+    uint64_t v = 0;
+    for (int k = 7; k >= 0; --k) v = (v << 8) | p[i + static_cast<std::size_t>(k)];
+    i += 8;
+    double d;
+    std::memcpy(&d, &v, 8);
+    return d;
   }
   void skip(std::size_t k) {
     need(k);
@@ -40,92 +50,103 @@ struct Reader {
     i = static_cast<std::size_t>(static_cast<const uint8_t*>(z) - p) + 1;
   }
 };
-struct Writer {
-  std::vector<uint8_t> b;
-  void u16(uint16_t v) {
-    b.push_back(static_cast<uint8_t>(v));
-    b.push_back(static_cast<uint8_t>(v >> 8));
-  }
-  void i32(int32_t v) {
-    for (int k = 0; k < 4; ++k) b.push_back(static_cast<uint8_t>(static_cast<uint32_t>(v) >> (8 * k)));
-  }
-  void f32(float f) {
-    int32_t v;
-    std::memcpy(&v, &f, 4);
-    i32(v);
-  }
-  std::vector<uint8_t> packet(uint16_t id) const {
-    Writer w;
-    w.u16(id);
-    w.u16(static_cast<uint16_t>(b.size()));
-    w.b.insert(w.b.end(), b.begin(), b.end());
-    return w.b;
-  }
+struct Malformed : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 bool at_least(NatNetVersion v, int major, int minor) {
   return v.major > major || (v.major == major && v.minor >= minor);
 }
+int32_t count(Reader& r, int32_t max, const char* what) {
+  const int32_t c = r.i32();
+  if (c < 0 || c > max) throw Malformed(std::string("implausible ") + what + " count");
+  return c;
+}
+// From 4.1 on every section's count is followed by its size in bytes; the parsed length must
+// agree with it (a wrong layout assumption shows here, not as garbage further on).
+struct Section {
+  Reader& r;
+  bool sized;
+  std::size_t start = 0;
+  int32_t bytes = -1;
+  const char* name;
+  Section(Reader& reader, NatNetVersion v, const char* what) : r(reader), sized(at_least(v, 4, 1)), name(what) {
+    if (sized) {
+      bytes = r.i32();
+      if (bytes < 0) throw Malformed(std::string("negative size of the ") + what + " section");
+    }
+    start = r.i;
+  }
+  void end() const {
+    if (sized && r.i - start != static_cast<std::size_t>(bytes))
+      throw Malformed(std::string("the ") + name + " section declares " + std::to_string(bytes) + " bytes but holds " +
+                      std::to_string(r.i - start));
+  }
+};
+NatNetRigidBody rigid_body(Reader& r, NatNetVersion v) {
+  NatNetRigidBody b;
+  b.id = r.i32();
+  b.x = r.f32();
+  b.y = r.f32();
+  b.z = r.f32();
+  b.qx = r.f32();
+  b.qy = r.f32();
+  b.qz = r.f32();
+  b.qw = r.f32();
+  if (v.major < 3) {
+    const int32_t markers = count(r, 1000, "rigid body marker");
+    r.skip(12 * static_cast<std::size_t>(markers));
+    if (v.major >= 2) r.skip(8 * static_cast<std::size_t>(markers));  // ids + sizes
+  }
+  if (v.major >= 2) r.f32();  // mean marker error
+  if (at_least(v, 2, 6)) b.tracking_valid = (r.u16() & 1) != 0;
+  for (float x : {b.x, b.y, b.z, b.qx, b.qy, b.qz, b.qw}) {
+    if (!std::isfinite(x)) throw Malformed("non-finite rigid body pose");
+  }
+  return b;
+}
+// Force plates and devices share a layout: id, channels, each channel a frame count and floats.
+void analog_section(Reader& r, NatNetVersion v, const char* what) {
+  const int32_t items = count(r, 1000, what);
+  Section s(r, v, what);
+  for (int32_t k = 0; k < items; ++k) {
+    r.i32();  // id
+    const int32_t channels = count(r, 1000, "channel");
+    for (int32_t c = 0; c < channels; ++c) r.skip(4 * static_cast<std::size_t>(count(r, 100000, "channel frame")));
+  }
+  s.end();
+}
 }  // namespace
 
+int natnet_message_id(const uint8_t* d, std::size_t n) { return n < 4 ? -1 : (d[0] | (d[1] << 8)); }
+
 std::vector<uint8_t> encode_connect() {
-  Writer w;
-  for (char c : std::string("bilateral_optitrack_driver")) w.b.push_back(static_cast<uint8_t>(c));
-  w.b.resize(256, 0);
-  return w.packet(kNatConnect);
+  std::vector<uint8_t> b = {static_cast<uint8_t>(kNatConnect), 0, 0, 0};
+  const std::string name = "bilateral_optitrack_driver";
+  b.insert(b.end(), name.begin(), name.end());
+  b.resize(4 + 256, 0);
+  b[2] = 0;  // payload size 256, little-endian
+  b[3] = 1;
+  return b;
 }
 
-std::vector<uint8_t> encode_server_info(const std::string& app, NatNetVersion v) {
-  Writer w;
-  std::string name = app.substr(0, 255);
-  w.b.assign(name.begin(), name.end());
-  w.b.resize(256, 0);
-  for (uint8_t x : {uint8_t{2}, uint8_t{0}, uint8_t{0}, uint8_t{0}}) w.b.push_back(x);  // app version
-  for (uint8_t x : {v.major, v.minor, uint8_t{0}, uint8_t{0}}) w.b.push_back(x);        // NatNet version
-  return w.packet(kNatServerInfo);
-}
+std::vector<uint8_t> encode_keepalive() { return {static_cast<uint8_t>(kNatKeepAlive), 0, 0, 0}; }
 
 std::optional<NatNetVersion> parse_server_info(const uint8_t* d, std::size_t n, std::string* error) {
-  if (n < 4 + 256 + 8) {
-    if (error) *error = "server info packet too short";
+  if (natnet_message_id(d, n) != kNatServerInfo) {
+    if (error) *error = "not a server info packet";
     return std::nullopt;
   }
-  if ((d[0] | (d[1] << 8)) != kNatServerInfo) {
-    if (error) *error = "not a server info packet";
+  if (n < 4 + 256 + 8) {
+    if (error) *error = "server info packet too short";
     return std::nullopt;
   }
   return NatNetVersion{d[4 + 256 + 4], d[4 + 256 + 5]};
 }
 
-std::vector<uint8_t> encode_frame(const NatNetFrame& f, NatNetVersion v) {
-  Writer w;
-  w.i32(f.frame);
-  w.i32(0);  // marker sets
-  w.i32(0);  // legacy unlabeled markers
-  w.i32(static_cast<int32_t>(f.bodies.size()));
-  for (const auto& b : f.bodies) {
-    w.i32(b.id);
-    for (float x : {b.x, b.y, b.z, b.qx, b.qy, b.qz, b.qw}) w.f32(x);
-    if (v.major < 3) w.i32(0);         // no per-body markers
-    if (v.major >= 2) w.f32(0.0005f);  // mean marker error
-    if (at_least(v, 2, 6)) w.u16(b.tracking_valid ? 1 : 0);
-  }
-  if (at_least(v, 2, 1)) w.i32(0);   // skeletons
-  if (at_least(v, 2, 3)) w.i32(0);   // labeled markers
-  if (at_least(v, 2, 9)) w.i32(0);   // force plates
-  if (at_least(v, 2, 11)) w.i32(0);  // devices
-  if (v.major < 3) w.f32(0.0f);      // latency
-  w.i32(0);
-  w.i32(0);  // timecode, subframe
-  if (at_least(v, 2, 7)) {
-    for (int k = 0; k < 8; ++k) w.b.push_back(0);  // timestamp (double)
-  } else {
-    w.f32(0.0f);
-  }
-  if (v.major >= 3) {
-    for (int k = 0; k < 24; ++k) w.b.push_back(0);  // three high-resolution timestamps
-    w.u16(0);                                       // frame params
-  }
-  return w.packet(kNatFrameOfData);
+std::string natnet_version_supported(NatNetVersion v) {
+  if (v.major >= 2 && v.major <= 4) return "";
+  return "NatNet " + std::to_string(v.major) + "." + std::to_string(v.minor) +
+         " is not supported (this driver parses NatNet 2.0 to 4.x streams)";
 }
 
 std::optional<NatNetFrame> parse_frame(const uint8_t* d, std::size_t n, NatNetVersion v, std::string* error) {
@@ -133,6 +154,8 @@ std::optional<NatNetFrame> parse_frame(const uint8_t* d, std::size_t n, NatNetVe
     if (error) *error = why;
     return std::nullopt;
   };
+  const std::string unsupported = natnet_version_supported(v);
+  if (!unsupported.empty()) return fail(unsupported);
   try {
     Reader r{d, n};
     if (r.u16() != kNatFrameOfData) return fail("not a frame of data");
@@ -141,43 +164,64 @@ std::optional<NatNetFrame> parse_frame(const uint8_t* d, std::size_t n, NatNetVe
       return fail("payload size field " + std::to_string(size) + " but " + std::to_string(n - 4) + " bytes follow");
     NatNetFrame f;
     f.frame = r.i32();
-    const int32_t sets = r.i32();
-    if (sets < 0 || sets > 1000) return fail("implausible marker set count");
-    for (int32_t s = 0; s < sets; ++s) {
-      r.skip_string();
-      const int32_t markers = r.i32();
-      if (markers < 0 || markers > 10000) return fail("implausible marker count");
-      r.skip(12 * static_cast<std::size_t>(markers));
-    }
-    const int32_t unlabeled = r.i32();
-    if (unlabeled < 0 || unlabeled > 100000) return fail("implausible unlabeled marker count");
-    r.skip(12 * static_cast<std::size_t>(unlabeled));
-    const int32_t bodies = r.i32();
-    if (bodies < 0 || bodies > 1000) return fail("implausible rigid body count");
-    for (int32_t k = 0; k < bodies; ++k) {
-      NatNetRigidBody b;
-      b.id = r.i32();
-      b.x = r.f32();
-      b.y = r.f32();
-      b.z = r.f32();
-      b.qx = r.f32();
-      b.qy = r.f32();
-      b.qz = r.f32();
-      b.qw = r.f32();
-      if (v.major < 3) {
-        const int32_t markers = r.i32();
-        if (markers < 0 || markers > 1000) return fail("implausible rigid body marker count");
-        r.skip(12 * static_cast<std::size_t>(markers));
-        if (v.major >= 2) r.skip(8 * static_cast<std::size_t>(markers));  // ids + sizes
+    {
+      const int32_t sets = count(r, 1000, "marker set");
+      Section s(r, v, "marker set");
+      for (int32_t k = 0; k < sets; ++k) {
+        r.skip_string();
+        r.skip(12 * static_cast<std::size_t>(count(r, 10000, "marker")));
       }
-      if (v.major >= 2) r.f32();  // mean error
-      if (at_least(v, 2, 6)) b.tracking_valid = (r.u16() & 1) != 0;
-      for (float x : {b.x, b.y, b.z, b.qx, b.qy, b.qz, b.qw}) {
-        if (!std::isfinite(x)) return fail("non-finite rigid body pose");
-      }
-      f.bodies.push_back(b);
+      s.end();
     }
-    return f;  // skeletons, labeled markers and timing follow; a rigid-body client stops here
+    {
+      const int32_t unlabeled = count(r, 100000, "unlabeled marker");
+      Section s(r, v, "unlabeled marker");
+      r.skip(12 * static_cast<std::size_t>(unlabeled));
+      s.end();
+    }
+    {
+      const int32_t bodies = count(r, 1000, "rigid body");
+      Section s(r, v, "rigid body");
+      for (int32_t k = 0; k < bodies; ++k) f.bodies.push_back(rigid_body(r, v));
+      s.end();
+    }
+    if (at_least(v, 2, 1)) {
+      const int32_t skeletons = count(r, 1000, "skeleton");
+      Section s(r, v, "skeleton");
+      for (int32_t k = 0; k < skeletons; ++k) {
+        r.i32();  // skeleton id
+        const int32_t bones = count(r, 1000, "skeleton bone");
+        for (int32_t b = 0; b < bones; ++b) rigid_body(r, v);
+      }
+      s.end();
+    }
+    if (at_least(v, 4, 1)) {  // assets (Motive 3.1): skipped by their declared size
+      count(r, 1000, "asset");
+      const int32_t bytes = r.i32();
+      if (bytes < 0) return fail("negative size of the asset section");
+      r.skip(static_cast<std::size_t>(bytes));
+    }
+    if (at_least(v, 2, 3)) {
+      const int32_t labeled = count(r, 100000, "labeled marker");
+      Section s(r, v, "labeled marker");
+      const std::size_t each = 4 + 12 + 4 + (at_least(v, 2, 6) ? 2 : 0) + (v.major >= 3 ? 4 : 0);
+      r.skip(each * static_cast<std::size_t>(labeled));
+      s.end();
+    }
+    if (at_least(v, 2, 9)) analog_section(r, v, "force plate");
+    if (at_least(v, 2, 11)) analog_section(r, v, "device");
+    if (v.major < 3) r.f32();  // latency
+    r.u32();                   // timecode
+    r.u32();                   // timecode subframe
+    f.timestamp_s = at_least(v, 2, 7) ? r.f64() : r.f32();
+    if (!std::isfinite(f.timestamp_s)) return fail("non-finite frame timestamp");
+    if (v.major >= 3) r.skip(24);  // camera mid-exposure, data received, transmit (u64 each)
+    if (v.major >= 4) r.skip(8);   // precision timestamp: seconds, fraction
+    r.u16();                       // frame params
+    if (r.i != n) return fail(std::to_string(n - r.i) + " bytes after the end of the frame");
+    return f;
+  } catch (const Malformed& e) {
+    return fail(e.what());
   } catch (const std::out_of_range& e) {
     return fail(std::string("packet ") + e.what());
   }

@@ -76,6 +76,20 @@ TEST(ArdroneFlight, AfterAReconnectionThereIsNoTakeOffWithoutANewRequest) {
   EXPECT_NE(f.request(Req::ResetEmergency), "") << "not in emergency";
 }
 
+// A take-off asked for before the drone ever answered (--takeoff on start, the drone still
+// booting or its navdata trigger lost) is not a reconnection: it waits for the first navdata.
+TEST(ArdroneFlight, ATakeOffRequestedBeforeTheFirstNavdataSurvivesTheTimeoutsUntilTheDroneAnswers) {
+  pr::ArdroneFlight f;
+  uint32_t seq = 0;
+  EXPECT_EQ(f.request(Req::Takeoff), "");
+  f.on_connection_lost();  // the navdata timeout ran out: nothing was ever received
+  f.on_connection_lost();
+  EXPECT_TRUE(f.want_flying());
+  EXPECT_EQ(f.cycle(seq).commands, "AT*REF=1,290717696\r") << "still nothing known: stay down";
+  f.on_navdata(0, kLanded);
+  EXPECT_EQ(f.cycle(seq).commands, "AT*FTRIM=2,\rAT*REF=3,290718208\r") << "trimmed, then the take-off";
+}
+
 TEST(ArdroneFlight, TheCommandAckBitIsAnsweredWithCtrlFive) {
   pr::ArdroneFlight f;
   uint32_t seq = 10;

@@ -96,6 +96,9 @@ class Node {
 
   /// Called by a Publisher/Subscriber when it is destroyed: its counts join the exit statistics.
   void record_endpoint(EndpointRecord r);
+  /// A JSON value the component adds to its exit statistics under `key` (e.g. a driver's device
+  /// counters, "device": {...}); set again to update it.
+  void set_exit_stat(const std::string& key, const std::string& json_value);
   /// The exit statistics as one JSON object: {"node":..., "written":{topic:{...}}, "received":{...}}.
   /// Counts of endpoints on the same topic are summed.
   std::string exit_stats_json() const;
@@ -108,6 +111,7 @@ class Node {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   mutable std::mutex mutex_;
   std::vector<EndpointRecord> records_;
+  std::vector<std::pair<std::string, std::string>> extra_stats_;
 };
 
 }  // namespace bilateral::dds

@@ -58,7 +58,5 @@ struct Navdata {
 /// Parses one navdata datagram; nullopt with the reason for a bad header, a truncated or
 /// overlong option, a missing or wrong checksum.
 std::optional<Navdata> parse_navdata(const uint8_t* data, std::size_t size, std::string* error);
-/// A navdata datagram with the demo option and the checksum (what the emulator sends).
-std::vector<uint8_t> encode_navdata(const Navdata& n);
 
 }  // namespace bilateral::protocols

@@ -29,6 +29,7 @@ class ArdroneFlight {
   /// option's ctrl_state >> 16: 2 landed, 3 flying, 4 hovering, 6 taking off, 8 landing).
   void on_navdata(uint32_t state_bits, uint32_t control_state);
   /// No navdata for the timeout: the drone's state is unknown from now on.
+  /// (Before the first navdata this changes nothing: a take-off requested at start waits.)
   void on_connection_lost();
 
   struct Cycle {

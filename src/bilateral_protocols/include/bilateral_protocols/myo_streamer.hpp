@@ -20,7 +20,7 @@ inline constexpr uint16_t kMyoDefaultPort = 5000;
 
 struct MyoSample {
   uint8_t pose = 0;     // bilateral_msgs Gesture_Constants: REST 0 ... DOUBLE_TAP 5, UNKNOWN 255
-  bool on_arm = false;  // false for "Not on arm"
+  bool on_arm = false;  // false for "Not on arm" (pose then UNKNOWN); "unknown" on the arm is on_arm
   uint8_t arm = 0;      // MyoState_Constants: ARM_UNKNOWN 0, ARM_RIGHT 1, ARM_LEFT 2
   bool unlocked = false;
   uint8_t roll = 0, pitch = 0, yaw = 0;  // 0..18
@@ -29,10 +29,5 @@ struct MyoSample {
 /// Parses one reply datagram; nullopt with the reason in *error for anything malformed (wrong
 /// size, no terminator, wrong field count, unknown names, angles outside 0..18).
 std::optional<MyoSample> parse_myo_reply(const uint8_t* data, std::size_t size, std::string* error);
-/// The 100-byte reply a streamer sends for a sample.
-std::vector<uint8_t> encode_myo_reply(const MyoSample& s);
-/// True for the streamer's request (the first 8 bytes are "GET DATA"; the original Python
-/// client sent a trailing NUL, which the streamer ignored).
-bool is_myo_request(const uint8_t* data, std::size_t size);
 
 }  // namespace bilateral::protocols

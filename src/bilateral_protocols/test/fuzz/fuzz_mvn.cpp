@@ -6,6 +6,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string why;
-  bilateral::protocols::parse_mvn(data, size, &why);
+  static bilateral::protocols::MvnSampleAssembler assembler;  // reassembly across inputs too
+  if (const auto d = bilateral::protocols::parse_mvn(data, size, &why)) assembler.add(*d);
   return 0;
 }

@@ -1,5 +1,5 @@
 // libFuzzer target: the Myo streamer reply parser must never crash, and whatever it accepts
-// must round-trip through the encoder.
+// must be within the protocol's ranges.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -9,11 +9,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string why;
   const auto s = bilateral::protocols::parse_myo_reply(data, size, &why);
-  if (s) {
-    const auto again = bilateral::protocols::encode_myo_reply(*s);
-    const auto back = bilateral::protocols::parse_myo_reply(again.data(), again.size(), &why);
-    if (!back || back->pose != s->pose || back->roll != s->roll || back->arm != s->arm) std::abort();
-  }
-  bilateral::protocols::is_myo_request(data, size);
+  if (s && (s->roll > 18 || s->pitch > 18 || s->yaw > 18 || s->arm > 2 || (!s->on_arm && s->pose != 255))) std::abort();
   return 0;
 }

@@ -1,0 +1,62 @@
+// Where a driver's device faults reach the operator: /uav/warning with the fault as reason code
+// (rate limited by the DeviceFaultLog), and the counts in the exit statistics ("device").
+#pragma once
+#include <string>
+
+#include "bilateral_app/convert.hpp"
+#include "bilateral_dds/node.hpp"
+#include "bilateral_dds/pubsub.hpp"
+#include "bilateral_protocols/device_faults.hpp"
+
+namespace bilateral::drivers {
+
+namespace WC = bilateral_msgs::msg::Warning_Constants;
+using protocols::DeviceFault;
+static_assert(static_cast<uint8_t>(DeviceFault::NoAnswer) == WC::REASON_NO_ANSWER);
+static_assert(static_cast<uint8_t>(DeviceFault::NoData) == WC::REASON_NO_DATA);
+static_assert(static_cast<uint8_t>(DeviceFault::ItemAbsent) == WC::REASON_ITEM_ABSENT);
+static_assert(static_cast<uint8_t>(DeviceFault::WrongUpAxis) == WC::REASON_WRONG_UP_AXIS);
+static_assert(static_cast<uint8_t>(DeviceFault::MalformedData) == WC::REASON_MALFORMED_DATA);
+static_assert(static_cast<uint8_t>(DeviceFault::DeviceEmergency) == WC::REASON_DEVICE_EMERGENCY);
+static_assert(static_cast<uint8_t>(DeviceFault::UnsupportedVersion) == WC::REASON_UNSUPPORTED_VERSION);
+static_assert(static_cast<uint8_t>(DeviceFault::LateReplies) == WC::REASON_LATE_REPLIES);
+
+class DeviceWarnings {
+ public:
+  DeviceWarnings(dds::Node& node, std::string source, double report_interval_s = 5.0)
+      : node_(node), pub_(node, "/uav/warning", dds::QosClass::Event), source_(std::move(source)),
+        log_(report_interval_s) {}
+  ~DeviceWarnings() { node_.set_exit_stat("device_faults", log_.json()); }
+
+  /// Counts the fault; publishes DEVICE_FAULT (or DEVICE_LOST for NoAnswer / NoData) with the
+  /// reason when the log says it is time. Returns true when it published.
+  bool fault(DeviceFault f, double t, const std::string& text, uint64_t n = 1) {
+    if (!log_.occurred(f, t, n)) return false;
+    const bool lost = f == DeviceFault::NoAnswer || f == DeviceFault::NoData;
+    auto w = app::make_warning(lost ? WC::DEVICE_LOST : WC::DEVICE_FAULT,
+                               f == DeviceFault::DeviceEmergency || lost ? WC::SEVERITY_ERROR : WC::SEVERITY_WARNING,
+                               true, {0, 0}, source_, text + " (" + std::to_string(log_.count(f)) + " so far)");
+    w.reason(static_cast<uint8_t>(f));
+    pub_.publish(w);
+    return true;
+  }
+  /// A condition that ended (the device answers again, the body is back): severity info, inactive.
+  void cleared(DeviceFault f, const std::string& text) {
+    const bool lost = f == DeviceFault::NoAnswer || f == DeviceFault::NoData;
+    auto w = app::make_warning(lost ? WC::DEVICE_LOST : WC::DEVICE_FAULT, WC::SEVERITY_INFO, false, {0, 0}, source_,
+                               text);
+    w.reason(static_cast<uint8_t>(f));
+    pub_.publish(w);
+  }
+  /// Any other warning of this driver (refused commands, ...), through the same writer.
+  void publish(bilateral_msgs::msg::Warning w) { pub_.publish(w); }
+  const protocols::DeviceFaultLog& log() const { return log_; }
+
+ private:
+  dds::Node& node_;
+  dds::Publisher<bilateral_msgs::msg::Warning> pub_;
+  std::string source_;
+  protocols::DeviceFaultLog log_;
+};
+
+}  // namespace bilateral::drivers
