@@ -35,12 +35,12 @@ StateRun run_state(const std::string& tag, int slot, std::vector<std::string> em
   const int base = bilateral::test::test_port(45000, slot * 2);
   const std::string cmd = std::to_string(base), data = std::to_string(base + 1);
   const std::string stats = temp_path("ot_stats_" + tag + ".json");
-  std::vector<std::string> d = {OPTITRACK_DRIVER, "--command-port", cmd, "--data-port", data, "--bind", "127.0.0.1",
-                                "--stats", stats};
+  std::vector<std::string> d = {OPTITRACK_DRIVER, "--command-port", cmd,       "--data-port", data,
+                                "--bind",         "127.0.0.1",      "--stats", stats};
   d.insert(d.end(), driver_args.begin(), driver_args.end());
   ChildProcess driver(d, temp_path("ot_driver_" + tag + ".log"));
   std::vector<std::string> e = {OPTITRACK_EMULATOR, "--command-port", cmd, "--data-port", data, "--radius", "1.0",
-                                "--period", "6.2832"};
+                                "--period",         "6.2832"};
   e.insert(e.end(), emu_args.begin(), emu_args.end());
   ChildProcess emu(e, temp_path("ot_emu_" + tag + ".log"));
   // The velocity filter settles over ~10 frames; take a state well after the first one.
@@ -118,7 +118,8 @@ TEST(OptitrackDriver, RigidBodyBecomesUavStateWithOrientationAndVelocityFaultyFr
 TEST(OptitrackDriver, EveryStreamVersionAndModeGivesTheSamePoseAndVelocity) {
   expect_on_circle(run_state("v41", 1, {"--natnet-major", "4", "--natnet-minor", "1"}), "NatNet 4.1");
   expect_on_circle(run_state("v26", 2, {"--natnet-major", "2", "--natnet-minor", "6"}), "NatNet 2.6");
-  const StateRun cmd = run_state("cmdsock", 3, {"--natnet-major", "4", "--natnet-minor", "0", "--stream-to", "command"});
+  const StateRun cmd =
+      run_state("cmdsock", 3, {"--natnet-major", "4", "--natnet-minor", "0", "--stream-to", "command"});
   expect_on_circle(cmd, "NatNet 4.0, frames to the command socket");
   EXPECT_GT(json_number(json_section(cmd.stats, "device"), "on_command_socket"), 100) << cmd.stats;
   expect_on_circle(run_state("yup", 4, {"--up-axis", "y"}, {"--up-axis", "y"}), "Y-up stream, --up-axis y");
@@ -154,9 +155,9 @@ TEST(OptitrackDriver, DeviceFaultsReachUavWarningWithTheirReason) {
     const std::string stats = temp_path("ot_fault_" + c.tag + ".json");
     ChildProcess warnings({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "20", "--timeout", "20"},
                           temp_path("ot_fault_warn_" + c.tag + ".log"));
-    ChildProcess driver({OPTITRACK_DRIVER, "--command-port", cmd, "--data-port", data, "--bind", "127.0.0.1",
-                         "--stats", stats},
-                        temp_path("ot_fault_driver_" + c.tag + ".log"));
+    ChildProcess driver(
+        {OPTITRACK_DRIVER, "--command-port", cmd, "--data-port", data, "--bind", "127.0.0.1", "--stats", stats},
+        temp_path("ot_fault_driver_" + c.tag + ".log"));
     std::unique_ptr<ChildProcess> emu;
     if (!c.emu.empty()) {
       std::vector<std::string> e = {OPTITRACK_EMULATOR, "--command-port", cmd, "--data-port", data};
@@ -171,8 +172,14 @@ TEST(OptitrackDriver, DeviceFaultsReachUavWarningWithTheirReason) {
     EXPECT_EQ(driver.stop(), 0) << c.tag;
     if (emu) emu->stop();
     const std::string faults = json_section(read_file(stats), "device_faults");
-    const char* names[] = {"", "no_answer", "no_data", "item_absent", "wrong_up_axis", "malformed_data",
-                           "device_emergency", "unsupported_version"};
+    const char* names[] = {"",
+                           "no_answer",
+                           "no_data",
+                           "item_absent",
+                           "wrong_up_axis",
+                           "malformed_data",
+                           "device_emergency",
+                           "unsupported_version"};
     EXPECT_GT(json_number(faults, names[c.reason]), 0) << c.tag << ": " << faults;
   }
 }

@@ -31,15 +31,21 @@ HandRun run_hand(const std::string& tag, int slot, std::vector<std::string> emu_
                  std::vector<std::string> driver_args = {}, bool with_orientation = true) {
   const std::string port = std::to_string(bilateral::test::test_port(42000, slot));
   const std::string stats = temp_path("xs_stats_" + tag + ".json");
-  std::vector<std::string> d = {XSENS_DRIVER, "--bind", "127.0.0.1", "--port", port, "--offset-x", "1.0",
-                                "--offset-y", "2.0", "--stats", stats};
+  std::vector<std::string> d = {XSENS_DRIVER, "--bind",     "127.0.0.1", "--port",  port, "--offset-x",
+                                "1.0",        "--offset-y", "2.0",       "--stats", stats};
   d.insert(d.end(), driver_args.begin(), driver_args.end());
   ChildProcess driver(d, temp_path("xs_driver_" + tag + ".log"));
-  std::vector<std::string> e = {XSENS_EMULATOR, "--port", port, "--from-x", "0.5", "--from-y", "0.25",
-                                "--to-x", "0.5", "--to-y", "0.25"};
+  std::vector<std::string> e = {XSENS_EMULATOR, "--port", port,  "--from-x", "0.5", "--from-y",
+                                "0.25",         "--to-x", "0.5", "--to-y",   "0.25"};
   e.insert(e.end(), emu_args.begin(), emu_args.end());
-  std::vector<std::string> pose_args = {BILATERAL_TOPIC, "echo", "/operator/right_hand_pose", "--json", "--count",
-                                        with_orientation ? "3" : "1", "--timeout", with_orientation ? "15" : "1"};
+  std::vector<std::string> pose_args = {BILATERAL_TOPIC,
+                                        "echo",
+                                        "/operator/right_hand_pose",
+                                        "--json",
+                                        "--count",
+                                        with_orientation ? "3" : "1",
+                                        "--timeout",
+                                        with_orientation ? "15" : "1"};
   ChildProcess pose_echo(pose_args, temp_path("xs_pose_" + tag + ".log"));
   ChildProcess echo({BILATERAL_TOPIC, "echo", "/operator/right_hand", "--json", "--count", "3", "--timeout", "15"},
                     temp_path("xs_echo_" + tag + ".log"));
@@ -97,9 +103,9 @@ TEST(XsensDriver, EulerYUpAndPointPositionsGiveTheSameHandAsQuaternions) {
 TEST(XsensDriver, SplitSamplesBigDatagramsTwoCharactersAndNonPoseTypesAreHandled) {
   // Props and fingers: 63 segments of 32 bytes split over two datagrams of at most 1500 bytes;
   // a second character on the port (the operator is character 1); meta data and time codes.
-  const HandRun split = run_hand("split", 3, {"--props", "1", "--fingers", "--characters", "2", "--character", "1",
-                                              "--extras"},
-                                 {"--character", "1"});
+  const HandRun split =
+      run_hand("split", 3, {"--props", "1", "--fingers", "--characters", "2", "--character", "1", "--extras"},
+               {"--character", "1"});
   expect_hand(split, "split, character 1 of 2");
   const std::string dev = json_section(split.stats, "device");
   EXPECT_GT(json_number(dev, "other_character"), 0) << split.stats;
@@ -119,7 +125,8 @@ TEST(XsensDriver, AnAbsentCharacterIsReportedWithItsReason) {
                       temp_path("xs_absent_driver.log"));
   ChildProcess emu({XSENS_EMULATOR, "--port", port}, temp_path("xs_absent_emu.log"));
   // (A DEVICE_LOST may come first if the emulator starts late; the absent character follows.)
-  ASSERT_TRUE(bilateral::test::wait_until([&] { return warning.log().find("\"reason\":3") != std::string::npos; }, 15.0))
+  ASSERT_TRUE(
+      bilateral::test::wait_until([&] { return warning.log().find("\"reason\":3") != std::string::npos; }, 15.0))
       << "REASON_ITEM_ABSENT expected: " << warning.log() << driver.log();
   const std::string w = warning.log().substr(warning.log().rfind("{", warning.log().find("\"reason\":3")));
   EXPECT_NE(w.find("characters seen: 0"), std::string::npos) << w;

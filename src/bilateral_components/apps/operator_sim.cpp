@@ -220,8 +220,8 @@ int main(int argc, char** argv) {
         right_hand.x = hand.x();
         right_hand.y = hand.y();
         right_hand.z = 1.2;
-        for (const auto& bytes : bilateral::device_side::mvn_pose_datagrams(
-                 {}, ++mvn_sample, static_cast<uint32_t>((t - t0) * 1000), segs))
+        for (const auto& bytes :
+             bilateral::device_side::mvn_pose_datagrams({}, ++mvn_sample, static_cast<uint32_t>((t - t0) * 1000), segs))
           mvn_sock->send_to(mvn_to, bytes.data(), bytes.size());
         // The Myo streamer: answer every GET DATA waiting with the pose held now.
         uint8_t buf[64];

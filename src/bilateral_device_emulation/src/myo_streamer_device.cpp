@@ -12,8 +12,6 @@ std::vector<uint8_t> myo_streamer_reply(const MyoReading& r) {
   return reply;
 }
 
-bool is_get_data(const uint8_t* data, std::size_t size) {
-  return size >= 8 && std::memcmp(data, "GET DATA", 8) == 0;
-}
+bool is_get_data(const uint8_t* data, std::size_t size) { return size >= 8 && std::memcmp(data, "GET DATA", 8) == 0; }
 
 }  // namespace bilateral::device_side

@@ -39,7 +39,7 @@ void rigid_body(ByteSink& out, const MocapRigidBody& b, Version v) {
     out.i32(n);
     for (float c : b.markers) out.f32(c);
     if (v.major >= 2) {
-      for (int32_t k = 0; k < n; ++k) out.i32(k + 1);     // marker ids
+      for (int32_t k = 0; k < n; ++k) out.i32(k + 1);   // marker ids
       for (int32_t k = 0; k < n; ++k) out.f32(0.014f);  // marker sizes
     }
   }
@@ -58,7 +58,7 @@ std::vector<uint8_t> natnet_server_info(const std::string& app_name, uint8_t maj
   p.text(name);
   p.zeros(256 - name.size());
   for (uint8_t b : {uint8_t{3}, uint8_t{1}, uint8_t{0}, uint8_t{0}}) p.u8(b);  // Motive version
-  for (uint8_t b : {major, minor, uint8_t{0}, uint8_t{0}}) p.u8(b);             // NatNet version
+  for (uint8_t b : {major, minor, uint8_t{0}, uint8_t{0}}) p.u8(b);            // NatNet version
   if (major >= 3) {
     p.u64(10000000);  // high-resolution clock frequency (Hz)
     p.u16(1511);      // data port
@@ -113,8 +113,8 @@ std::vector<uint8_t> natnet_frame(const MocapFrame& f, uint8_t major, uint8_t mi
         p.f32(b.markers[k]);
         p.f32(b.markers[k + 1]);
         p.f32(b.markers[k + 2]);
-        p.f32(0.014f);                  // size
-        if (v.since(2, 6)) p.u16(0x04);  // model solved
+        p.f32(0.014f);                     // size
+        if (v.since(2, 6)) p.u16(0x04);    // model solved
         if (v.major >= 3) p.f32(0.0002f);  // residual
       }
     }
@@ -136,7 +136,7 @@ std::vector<uint8_t> natnet_frame(const MocapFrame& f, uint8_t major, uint8_t mi
   }
   if (v.major >= 4) {
     p.u32(static_cast<uint32_t>(f.timestamp_s));  // precision timestamp, whole seconds
-    p.u32(0);                                      // and fraction
+    p.u32(0);                                     // and fraction
   }
   p.u16(0);  // frame params
   ByteSink packet(ByteSink::Order::Little);

@@ -47,51 +47,56 @@ std::vector<uint8_t> hex(const std::string& s) {
 // The rigid body of every NatNet vector: id 1 at (1, 2, 0.5) m, turned 180 deg about z
 // (qx qy qz qw = 0 0 1 0), tracked, mean error 0.
 const std::string kBody =
-    "01 00 00 00 "                                      // id 1
-    "00 00 80 3f  00 00 00 40  00 00 00 3f "            // x 1.0, y 2.0, z 0.5
+    "01 00 00 00 "                                          // id 1
+    "00 00 80 3f  00 00 00 40  00 00 00 3f "                // x 1.0, y 2.0, z 0.5
     "00 00 00 00  00 00 00 00  00 00 80 3f  00 00 00 00 ";  // qx 0, qy 0, qz 1, qw 0
-const std::string kStamps30 =                         // three u64 stamps (10 MHz clock, 1.5 s)
+const std::string kStamps30 =                               // three u64 stamps (10 MHz clock, 1.5 s)
     "c0 e1 e4 00 00 00 00 00  e0 2f e5 00 00 00 00 00  f0 56 e5 00 00 00 00 00 ";
 
-const std::vector<uint8_t> kNatNet30 = hex(
-    "07 00 70 00 "                 // NAT_FRAMEOFDATA, payload 112 bytes
-    "2a 00 00 00 "                 // frame 42
-    "00 00 00 00  00 00 00 00 "    // marker sets 0, unlabeled markers 0
-    "01 00 00 00 " + kBody +       // rigid bodies 1
-    "00 00 00 00  01 00 "          // mean error 0.0, params: tracking valid
-    "00 00 00 00  00 00 00 00  00 00 00 00  00 00 00 00 "  // skeletons, labeled, force plates, devices
-    "00 00 00 00  00 00 00 00 "    // timecode, subframe
-    "00 00 00 00 00 00 f8 3f " +   // timestamp 1.5 (double)
-    kStamps30 + "00 00");          // frame params
+const std::vector<uint8_t> kNatNet30 =
+    hex("07 00 70 00 "               // NAT_FRAMEOFDATA, payload 112 bytes
+        "2a 00 00 00 "               // frame 42
+        "00 00 00 00  00 00 00 00 "  // marker sets 0, unlabeled markers 0
+        "01 00 00 00 " +
+        kBody +                                                // rigid bodies 1
+        "00 00 00 00  01 00 "                                  // mean error 0.0, params: tracking valid
+        "00 00 00 00  00 00 00 00  00 00 00 00  00 00 00 00 "  // skeletons, labeled, force plates, devices
+        "00 00 00 00  00 00 00 00 "                            // timecode, subframe
+        "00 00 00 00 00 00 f8 3f " +                           // timestamp 1.5 (double)
+        kStamps30 +
+        "00 00");  // frame params
 
-const std::vector<uint8_t> kNatNet41 = hex(
-    "07 00 9c 00 "                         // payload 156 bytes
-    "2a 00 00 00 "                         // frame 42
-    "00 00 00 00 00 00 00 00 "             // marker sets: count 0, 0 bytes
-    "00 00 00 00 00 00 00 00 "             // unlabeled markers: count 0, 0 bytes
-    "01 00 00 00 26 00 00 00 " + kBody +   // rigid bodies: count 1, 38 bytes
-    "00 00 00 00  01 00 "
-    "00 00 00 00 00 00 00 00 "             // skeletons
-    "00 00 00 00 00 00 00 00 "             // assets (4.1)
-    "00 00 00 00 00 00 00 00 "             // labeled markers
-    "00 00 00 00 00 00 00 00 "             // force plates
-    "00 00 00 00 00 00 00 00 "             // devices
-    "00 00 00 00  00 00 00 00 "            // timecode, subframe
-    "00 00 00 00 00 00 f8 3f " + kStamps30 +
-    "01 00 00 00  00 00 00 00 "            // precision timestamp: 1 s + fraction 0
-    "00 00");
+const std::vector<uint8_t> kNatNet41 =
+    hex("07 00 9c 00 "              // payload 156 bytes
+        "2a 00 00 00 "              // frame 42
+        "00 00 00 00 00 00 00 00 "  // marker sets: count 0, 0 bytes
+        "00 00 00 00 00 00 00 00 "  // unlabeled markers: count 0, 0 bytes
+        "01 00 00 00 26 00 00 00 " +
+        kBody +  // rigid bodies: count 1, 38 bytes
+        "00 00 00 00  01 00 "
+        "00 00 00 00 00 00 00 00 "   // skeletons
+        "00 00 00 00 00 00 00 00 "   // assets (4.1)
+        "00 00 00 00 00 00 00 00 "   // labeled markers
+        "00 00 00 00 00 00 00 00 "   // force plates
+        "00 00 00 00 00 00 00 00 "   // devices
+        "00 00 00 00  00 00 00 00 "  // timecode, subframe
+        "00 00 00 00 00 00 f8 3f " +
+        kStamps30 +
+        "01 00 00 00  00 00 00 00 "  // precision timestamp: 1 s + fraction 0
+        "00 00");
 
-const std::vector<uint8_t> kNatNet26 = hex(
-    "07 00 54 00 "                 // payload 84 bytes
-    "2a 00 00 00  00 00 00 00  00 00 00 00 "
-    "01 00 00 00 " + kBody +
-    "00 00 00 00 "                 // (< 3.0) the body's marker count 0
-    "00 00 00 00  01 00 "          // mean error, params
-    "00 00 00 00  00 00 00 00 "    // skeletons (2.1), labeled markers (2.3); no force plates before 2.9
-    "6f 12 83 3b "                 // latency 0.004 s (before 3.0)
-    "00 00 00 00  00 00 00 00 "    // timecode, subframe
-    "00 00 c0 3f "                 // timestamp 1.5 as a float (before 2.7)
-    "00 00");
+const std::vector<uint8_t> kNatNet26 =
+    hex("07 00 54 00 "  // payload 84 bytes
+        "2a 00 00 00  00 00 00 00  00 00 00 00 "
+        "01 00 00 00 " +
+        kBody +
+        "00 00 00 00 "               // (< 3.0) the body's marker count 0
+        "00 00 00 00  01 00 "        // mean error, params
+        "00 00 00 00  00 00 00 00 "  // skeletons (2.1), labeled markers (2.3); no force plates before 2.9
+        "6f 12 83 3b "               // latency 0.004 s (before 3.0)
+        "00 00 00 00  00 00 00 00 "  // timecode, subframe
+        "00 00 c0 3f "               // timestamp 1.5 as a float (before 2.7)
+        "00 00");
 
 dev::MocapFrame golden_mocap_frame() {
   dev::MocapFrame f;
@@ -160,9 +165,9 @@ TEST(NatNetGolden, TheEmulatorsServerWritesTheSameBytes) {
 TEST(NatNetGolden, AFrameWithMarkerSetsAndLabeledMarkersIsSkippedToItsTimestampInEveryVersion) {
   auto f = golden_mocap_frame();
   f.bodies[0].markers = {1.1f, 2.0f, 0.5f, 0.9f, 2.0f, 0.5f, 1.0f, 2.1f, 0.5f};
-  for (pr::NatNetVersion v : {pr::NatNetVersion{2, 0}, pr::NatNetVersion{2, 6}, pr::NatNetVersion{2, 9},
-                              pr::NatNetVersion{2, 11}, pr::NatNetVersion{3, 0}, pr::NatNetVersion{3, 1},
-                              pr::NatNetVersion{4, 0}, pr::NatNetVersion{4, 1}}) {
+  for (pr::NatNetVersion v :
+       {pr::NatNetVersion{2, 0}, pr::NatNetVersion{2, 6}, pr::NatNetVersion{2, 9}, pr::NatNetVersion{2, 11},
+        pr::NatNetVersion{3, 0}, pr::NatNetVersion{3, 1}, pr::NatNetVersion{4, 0}, pr::NatNetVersion{4, 1}}) {
     const auto bytes = dev::natnet_frame(f, v.major, v.minor);
     std::string why;
     const auto back = pr::parse_frame(bytes.data(), bytes.size(), v, &why);
@@ -175,7 +180,7 @@ TEST(NatNetGolden, AFrameWithMarkerSetsAndLabeledMarkersIsSkippedToItsTimestampI
 // 23 body segments, no props or fingers, the right hand (segment ID 11) at Z-up (1, 2, 0.5).
 const std::string kMvnHeaderTail = "00 00 00 07  80  01  00 00 03 e8  00  17 00 00  00 00 ";
 const std::vector<uint8_t> kMvn02 = hex("4d 58 54 50 30 32 " + kMvnHeaderTail +  // "MXTP02"
-                                        "00 20 "                                // payload 32
+                                        "00 20 "                                 // payload 32
                                         "00 00 00 0b  3f 80 00 00  40 00 00 00  3f 00 00 00 "
                                         "3f 80 00 00  00 00 00 00  00 00 00 00  00 00 00 00");  // q = 1 0 0 0
 // Type 01 is Y-up: the same position is (y, z, x) = (2, 0.5, 1); rotation 90 deg about the
@@ -184,8 +189,8 @@ const std::vector<uint8_t> kMvn01 = hex("4d 58 54 50 30 31 " + kMvnHeaderTail + 
                                         "00 00 00 0b  40 00 00 00  3f 00 00 00  3f 80 00 00 "
                                         "00 00 00 00  42 b4 00 00  00 00 00 00");
 // Type 03, Y-up: point 1 of segment 11 has ID 256 * 11 + 1 = 2817 (0x0b01).
-const std::vector<uint8_t> kMvn03 = hex("4d 58 54 50 30 33 " + kMvnHeaderTail + "00 10 " +
-                                        "00 00 0b 01  40 00 00 00  3f 00 00 00  3f 80 00 00");
+const std::vector<uint8_t> kMvn03 =
+    hex("4d 58 54 50 30 33 " + kMvnHeaderTail + "00 10 " + "00 00 0b 01  40 00 00 00  3f 00 00 00  3f 80 00 00");
 
 TEST(MvnGolden, TheParserReadsTypes01And02And03IntoTheZUpFrame) {
   for (const auto* bytes : {&kMvn01, &kMvn02, &kMvn03}) {
@@ -235,10 +240,12 @@ TEST(MvnGolden, TheEmulatorsStreamerWritesTheSameBytes) {
 
 TEST(MvnGolden, ASampleSplitOverTwoDatagramsIsReassembledInEitherOrder) {
   // Two datagrams of sample 9: counters 0x00 and 0x81 (index 1, last), one segment each.
-  const auto part0 = hex("4d 58 54 50 30 32  00 00 00 09  00  01  00 00 00 00  00  17 00 00  00 00  00 20 "
-                         "00 00 00 0a  3f 80 00 00  3f 80 00 00  3f 80 00 00  3f 80 00 00 00 00 00 00 00 00 00 00 00 00 00 00");
-  const auto part1 = hex("4d 58 54 50 30 32  00 00 00 09  81  01  00 00 00 00  00  17 00 00  00 00  00 20 "
-                         "00 00 00 0b  40 00 00 00  40 00 00 00  40 00 00 00  3f 80 00 00 00 00 00 00 00 00 00 00 00 00 00 00");
+  const auto part0 =
+      hex("4d 58 54 50 30 32  00 00 00 09  00  01  00 00 00 00  00  17 00 00  00 00  00 20 "
+          "00 00 00 0a  3f 80 00 00  3f 80 00 00  3f 80 00 00  3f 80 00 00 00 00 00 00 00 00 00 00 00 00 00 00");
+  const auto part1 =
+      hex("4d 58 54 50 30 32  00 00 00 09  81  01  00 00 00 00  00  17 00 00  00 00  00 20 "
+          "00 00 00 0b  40 00 00 00  40 00 00 00  40 00 00 00  3f 80 00 00 00 00 00 00 00 00 00 00 00 00 00 00");
   for (bool reversed : {false, true}) {
     pr::MvnSampleAssembler a;
     std::string why;
@@ -297,18 +304,20 @@ TEST(MvnGolden, DocumentedNonPoseTypesAreRecognisedAndSkippedUndocumentedOnesAre
 // rotations (identity) and translations (0), tag index 0, camera type 0; checksum 0x00000a87.
 const std::string kIdentity3 =
     "00 00 80 3f 00 00 00 00 00 00 00 00  00 00 00 00 00 00 80 3f 00 00 00 00  00 00 00 00 00 00 00 00 00 00 80 3f ";
-const std::vector<uint8_t> kNavdata = hex(
-    "88 77 66 55  01 00 00 80  05 00 00 00  00 00 00 00 "
-    "00 00 94 00 "                              // demo option, 148 bytes
-    "00 00 03 00  50 00 00 00 "                 // ctrl_state 3 << 16, battery 80
-    "00 00 7a 44  00 00 00 00  00 00 00 00 "    // theta 1000.0, phi 0, psi 0
-    "e8 03 00 00 "                              // altitude 1000
-    "00 00 fa 43  00 00 00 00  00 00 00 00 "    // vx 500.0, vy 0, vz 0
-    "00 00 00 00 " + kIdentity3 +               // num_frames, detection camera rotation
-    "00 00 00 00 00 00 00 00 00 00 00 00 "      // detection camera translation
-    "00 00 00 00  00 00 00 00 " + kIdentity3 +  // tag index, camera type, drone camera rotation
-    "00 00 00 00 00 00 00 00 00 00 00 00 "      // drone camera translation
-    "ff ff 08 00  87 0a 00 00");                // checksum option
+const std::vector<uint8_t> kNavdata =
+    hex("88 77 66 55  01 00 00 80  05 00 00 00  00 00 00 00 "
+        "00 00 94 00 "                            // demo option, 148 bytes
+        "00 00 03 00  50 00 00 00 "               // ctrl_state 3 << 16, battery 80
+        "00 00 7a 44  00 00 00 00  00 00 00 00 "  // theta 1000.0, phi 0, psi 0
+        "e8 03 00 00 "                            // altitude 1000
+        "00 00 fa 43  00 00 00 00  00 00 00 00 "  // vx 500.0, vy 0, vz 0
+        "00 00 00 00 " +
+        kIdentity3 +                            // num_frames, detection camera rotation
+        "00 00 00 00 00 00 00 00 00 00 00 00 "  // detection camera translation
+        "00 00 00 00  00 00 00 00 " +
+        kIdentity3 +                            // tag index, camera type, drone camera rotation
+        "00 00 00 00 00 00 00 00 00 00 00 00 "  // drone camera translation
+        "ff ff 08 00  87 0a 00 00");            // checksum option
 
 TEST(NavdataGolden, TheParserReadsTheDocumentedDemoOptionAndTheDroneSideWritesIt) {
   std::string why;

@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
             ++refused;
             LOG_WARN("refused flight command " << int(c.command()) << " from " << who << ": " << why);
             warn.publish(app::make_warning(WC::UNSAFE_VALUE_REFUSED, WC::SEVERITY_WARNING, true, {0, 0},
-                                               "ardrone_driver", "refused flight command from " + who + ": " + why));
+                                           "ardrone_driver", "refused flight command from " + who + ": " + why));
           }
         });
     uint32_t seq = 0;
@@ -189,9 +189,9 @@ int main(int argc, char** argv) {
       }
     });
     for (int k = 0; k < 10; ++k) send(pr::at_ref(++seq, pr::kRefBase));  // land (repeated: UDP may drop one)
-    node.set_exit_stat("device", "{\"malformed\":" + std::to_string(nav_errors) + ",\"out_of_order\":" +
-                                     std::to_string(nav_order.stale()) + ",\"refused_commands\":" +
-                                     std::to_string(refused) + "}");
+    node.set_exit_stat("device", "{\"malformed\":" + std::to_string(nav_errors) +
+                                     ",\"out_of_order\":" + std::to_string(nav_order.stale()) +
+                                     ",\"refused_commands\":" + std::to_string(refused) + "}");
     LOG_INFO("landing sent; " << nav_errors << " malformed and " << nav_order.stale()
                               << " out-of-order navdata datagram(s) dropped; " << refused
                               << " flight command(s) refused");

@@ -107,7 +107,8 @@ int main(int argc, char** argv) {
       long n;
       while ((n = at.receive(buf, sizeof buf, 0)) >= 0) {
         std::size_t errors = 0;
-        for (const auto& c : dev::read_at_commands(buf, static_cast<std::size_t>(std::min<long>(n, sizeof buf)), &errors)) {
+        for (const auto& c :
+             dev::read_at_commands(buf, static_cast<std::size_t>(std::min<long>(n, sizeof buf)), &errors)) {
           if (c.seq != 1 && c.seq <= last_seq) continue;  // the drone ignores old sequence numbers (1 resets)
           last_seq = c.seq;
           last_at = Clock::now();
@@ -175,7 +176,8 @@ int main(int argc, char** argv) {
       }
       if (natnet) {  // OptiTrack at 120 Hz: the model's pose as rigid body 1
         sockaddr_in from{};
-        if (natnet->receive(buf, sizeof buf, 0, &from) >= 4 && dev::natnet_is_message(buf, sizeof buf, 0)) {  // NAT_CONNECT
+        if (natnet->receive(buf, sizeof buf, 0, &from) >= 4 &&
+            dev::natnet_is_message(buf, sizeof buf, 0)) {  // NAT_CONNECT
           const auto info = dev::natnet_server_info("Motive (bilateral flight lab)", 3, 0);
           natnet->send_to(from, info.data(), info.size());
           natnet_to = from;

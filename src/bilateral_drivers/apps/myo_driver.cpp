@@ -76,13 +76,12 @@ int main(int argc, char** argv) {
       while (n >= 0) {
         if (from_streamer(from)) {
           std::string why;
-          auto r = n <= static_cast<long>(sizeof buf)
-                       ? pr::parse_myo_reply(buf, static_cast<std::size_t>(n), &why)
-                       : std::nullopt;
+          auto r = n <= static_cast<long>(sizeof buf) ? pr::parse_myo_reply(buf, static_cast<std::size_t>(n), &why)
+                                                      : std::nullopt;
           if (!r) {
             ++malformed;
-            if (warn.fault(DeviceFault::MalformedData, t, "malformed Myo streamer reply dropped: " +
-                                                               (why.empty() ? std::string("oversized") : why)))
+            if (warn.fault(DeviceFault::MalformedData, t,
+                           "malformed Myo streamer reply dropped: " + (why.empty() ? std::string("oversized") : why)))
               LOG_WARN("dropped a malformed reply (" << why << ")");
           } else {
             if (s) ++superseded;
@@ -128,7 +127,8 @@ int main(int argc, char** argv) {
         warn.fault(DeviceFault::NoData, t, "Myo streamer silent at " + host + ":" + std::to_string(port));
       }
     });
-    node.set_exit_stat("device", "{\"replies\":" + std::to_string(good) + ",\"malformed\":" + std::to_string(malformed) +
+    node.set_exit_stat("device", "{\"replies\":" + std::to_string(good) +
+                                     ",\"malformed\":" + std::to_string(malformed) +
                                      ",\"timeouts\":" + std::to_string(timeouts) + ",\"late\":" + std::to_string(late) +
                                      ",\"superseded\":" + std::to_string(superseded) + "}");
     LOG_INFO("replies " << good << ", malformed " << malformed << ", timeouts " << timeouts << ", late " << late);

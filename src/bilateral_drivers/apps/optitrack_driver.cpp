@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   int command_port = pr::kNatNetCommandPort, data_port = pr::kNatNetDataPort, body = 1;
   double timeout = 1.0, alpha = 0.3;
   std::string multicast;
-  bd::ArgParser p("optitrack_driver", "NatNet client (OptiTrack Motive, NatNet 2.0 to 4.x): a rigid body -> /uav/state.");
+  bd::ArgParser p("optitrack_driver",
+                  "NatNet client (OptiTrack Motive, NatNet 2.0 to 4.x): a rigid body -> /uav/state.");
   p.option("--server", "IPV4", "the Motive PC (default 127.0.0.1)", &server);
   p.option("--command-port", "PORT", "Motive's command port (default 1510)", &command_port);
   p.option("--data-port", "PORT", "local port Motive streams to (default 1511)", &data_port);
@@ -187,13 +188,13 @@ int main(int argc, char** argv) {
         have_version = true;
         if (info_t < 0) info_t = t;
         unsupported = pr::natnet_version_supported(version);
-        if (!unsupported.empty() && warn.fault(DeviceFault::UnsupportedVersion, t, unsupported))
-          LOG_ERROR(unsupported);
+        if (!unsupported.empty() && warn.fault(DeviceFault::UnsupportedVersion, t, unsupported)) LOG_ERROR(unsupported);
       } else if (id == pr::kNatFrameOfData) {
         if (command_socket) ++on_command_socket;
         on_frame(buf, size, t);
       } else if (id >= 0 && !command_socket) {
-        warn.fault(DeviceFault::MalformedData, t, "unexpected NatNet message " + std::to_string(id) + " on the data port");
+        warn.fault(DeviceFault::MalformedData, t,
+                   "unexpected NatNet message " + std::to_string(id) + " on the data port");
       }
     };
 
@@ -205,12 +206,13 @@ int main(int argc, char** argv) {
         cmd.send_to(cmd_addr, c.data(), c.size());
         if (!lost && frames > 0) {
           lost = true;
-          order.forget();       // it may come back counting from anywhere
+          order.forget();        // it may come back counting from anywhere
           have_version = false;  // and be another server: learn its version again
           info_t = -1;
           have_prev = false;
-          warn.fault(DeviceFault::NoData, t, "OptiTrack stream silent for " + std::to_string(timeout) +
-                                                 " s; state feedback from mocap lost, reconnecting to " + where);
+          warn.fault(DeviceFault::NoData, t,
+                     "OptiTrack stream silent for " + std::to_string(timeout) +
+                         " s; state feedback from mocap lost, reconnecting to " + where);
           LOG_WARN("no NatNet frames for " << timeout << " s: reconnecting");
         }
       }
@@ -218,8 +220,10 @@ int main(int argc, char** argv) {
         if (!have_version)
           warn.fault(DeviceFault::NoAnswer, t, "no NatNet server answers at " + where);
         else if (t - info_t > timeout)
-          warn.fault(DeviceFault::NoData, t, "Motive at " + where + " answers but streams no frames (streaming off, "
-                                             "or frames sent elsewhere?)");
+          warn.fault(DeviceFault::NoData, t,
+                     "Motive at " + where +
+                         " answers but streams no frames (streaming off, "
+                         "or frames sent elsewhere?)");
       }
       if (frames > 0 && t - last_body_t > timeout && t - last_frame_t <= timeout) {
         std::ostringstream os;
@@ -244,8 +248,8 @@ int main(int argc, char** argv) {
     stats << "{\"frames\":" << frames << ",\"published\":" << published << ",\"gaps\":" << gaps
           << ",\"out_of_order\":" << order.stale() << ",\"untracked\":" << untracked
           << ",\"before_version\":" << before_version << ",\"on_command_socket\":" << on_command_socket
-          << ",\"natnet\":\"" << (have_version ? std::to_string(version.major) + "." + std::to_string(version.minor) : "")
-          << "\"}";
+          << ",\"natnet\":\""
+          << (have_version ? std::to_string(version.major) + "." + std::to_string(version.minor) : "") << "\"}";
     node.set_exit_stat("device", stats.str());
     LOG_INFO("NatNet: " << stats.str() << "; faults " << warn.log().json());
     return 0;

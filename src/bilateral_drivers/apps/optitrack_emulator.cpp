@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
   p.option("--stream-to", "data|command",
            "send frames to the client's data port (default) or back to the address its CONNECT came from", &stream_to);
   p.option("--burst", "N", "send frames N at a time, back to back (their timestamps stay 1/rate apart)", &burst);
-  p.option("--expire", "SECONDS", "stop streaming to a client silent (no CONNECT, no KEEPALIVE) this long (default 0: never)",
-           &expire);
+  p.option("--expire", "SECONDS",
+           "stop streaming to a client silent (no CONNECT, no KEEPALIVE) this long (default 0: never)", &expire);
   p.flag("--no-stream", "answer CONNECT but never stream a frame", &no_stream);
   p.option("--untracked-every", "N", "every Nth frame marks the body untracked (default 0: never)", &untracked_every);
   p.option("--drop-every", "N", "skip every Nth frame number (default 0: never)", &drop_every);
@@ -72,8 +72,8 @@ int main(int argc, char** argv) {
       while ((n = cmd.receive(buf, sizeof buf, 0, &from)) >= 0) {
         const auto size = static_cast<std::size_t>(n);
         if (dev::natnet_is_message(buf, size, 0)) {  // NAT_CONNECT
-          const auto info =
-              dev::natnet_server_info("Motive (bilateral emulator)", static_cast<uint8_t>(major), static_cast<uint8_t>(minor));
+          const auto info = dev::natnet_server_info("Motive (bilateral emulator)", static_cast<uint8_t>(major),
+                                                    static_cast<uint8_t>(minor));
           cmd.send_to(from, info.data(), info.size());
           client_cmd = from;
           client = from;

@@ -112,10 +112,9 @@ int main(int argc, char** argv) {
           ps.point(app::point({map.x(), map.y()}, map.z()));
           hand_pub.publish(ps);
           if (with_orientation) {
-            const Eigen::Quaterniond q =
-                to_map * Eigen::Quaterniond(with_orientation->qw, with_orientation->qx, with_orientation->qy,
-                                            with_orientation->qz)
-                             .normalized();
+            const Eigen::Quaterniond q = to_map * Eigen::Quaterniond(with_orientation->qw, with_orientation->qx,
+                                                                     with_orientation->qy, with_orientation->qz)
+                                                      .normalized();
             geometry_msgs::msg::PoseStamped pose;
             pose.header(ps.header());
             pose.pose().position(ps.point());

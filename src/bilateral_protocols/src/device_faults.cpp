@@ -4,14 +4,22 @@ namespace bilateral::protocols {
 
 const char* device_fault_name(DeviceFault f) {
   switch (f) {
-    case DeviceFault::NoAnswer: return "no_answer";
-    case DeviceFault::NoData: return "no_data";
-    case DeviceFault::ItemAbsent: return "item_absent";
-    case DeviceFault::WrongUpAxis: return "wrong_up_axis";
-    case DeviceFault::MalformedData: return "malformed_data";
-    case DeviceFault::DeviceEmergency: return "device_emergency";
-    case DeviceFault::UnsupportedVersion: return "unsupported_version";
-    case DeviceFault::LateReplies: return "late_replies";
+    case DeviceFault::NoAnswer:
+      return "no_answer";
+    case DeviceFault::NoData:
+      return "no_data";
+    case DeviceFault::ItemAbsent:
+      return "item_absent";
+    case DeviceFault::WrongUpAxis:
+      return "wrong_up_axis";
+    case DeviceFault::MalformedData:
+      return "malformed_data";
+    case DeviceFault::DeviceEmergency:
+      return "device_emergency";
+    case DeviceFault::UnsupportedVersion:
+      return "unsupported_version";
+    case DeviceFault::LateReplies:
+      return "late_replies";
   }
   return "unknown";
 }

@@ -20,7 +20,18 @@ std::optional<MvnDatagram> fail(std::string* e, const std::string& why) {
 }
 bool documented_not_used(int type) {
   switch (type) {
-    case 4: case 5: case 10: case 11: case 12: case 13: case 20: case 21: case 22: case 23: case 24: case 25:
+    case 4:
+    case 5:
+    case 10:
+    case 11:
+    case 12:
+    case 13:
+    case 20:
+    case 21:
+    case 22:
+    case 23:
+    case 24:
+    case 25:
       return true;
     default:
       return false;

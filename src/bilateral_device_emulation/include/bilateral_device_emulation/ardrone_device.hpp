@@ -11,7 +11,7 @@
 namespace bilateral::device_side {
 
 struct DroneTelemetry {
-  uint32_t state_bits = 0;   // bit 0 flying, 6 command ACK, 31 emergency, ...
+  uint32_t state_bits = 0;  // bit 0 flying, 6 command ACK, 31 emergency, ...
   uint32_t sequence = 0;
   uint32_t control_state = 2;  // major control state (2 landed, 3 flying, 4 hovering, 6 taking off, 8 landing)
   uint32_t battery_percent = 100;

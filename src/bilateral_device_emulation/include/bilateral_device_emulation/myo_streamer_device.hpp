@@ -9,9 +9,9 @@
 namespace bilateral::device_side {
 
 struct MyoReading {
-  std::string pose = "rest";  // rest, fist, waveIn, waveOut, fingersSpread, doubleTap, unknown, Not on arm
-  std::string arm = "Right Arm";  // Right Arm, Left Arm, None
-  std::string lock = "Unlocked";  // Unlocked, Locked, Nothing
+  std::string pose = "rest";         // rest, fist, waveIn, waveOut, fingersSpread, doubleTap, unknown, Not on arm
+  std::string arm = "Right Arm";     // Right Arm, Left Arm, None
+  std::string lock = "Unlocked";     // Unlocked, Locked, Nothing
   int roll = 9, pitch = 9, yaw = 9;  // 0..18
 };
 

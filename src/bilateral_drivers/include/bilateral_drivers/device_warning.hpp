@@ -24,7 +24,9 @@ static_assert(static_cast<uint8_t>(DeviceFault::LateReplies) == WC::REASON_LATE_
 class DeviceWarnings {
  public:
   DeviceWarnings(dds::Node& node, std::string source, double report_interval_s = 5.0)
-      : node_(node), pub_(node, "/uav/warning", dds::QosClass::Event), source_(std::move(source)),
+      : node_(node),
+        pub_(node, "/uav/warning", dds::QosClass::Event),
+        source_(std::move(source)),
         log_(report_interval_s) {}
   ~DeviceWarnings() { node_.set_exit_stat("device_faults", log_.json()); }
 
@@ -43,8 +45,8 @@ class DeviceWarnings {
   /// A condition that ended (the device answers again, the body is back): severity info, inactive.
   void cleared(DeviceFault f, const std::string& text) {
     const bool lost = f == DeviceFault::NoAnswer || f == DeviceFault::NoData;
-    auto w = app::make_warning(lost ? WC::DEVICE_LOST : WC::DEVICE_FAULT, WC::SEVERITY_INFO, false, {0, 0}, source_,
-                               text);
+    auto w =
+        app::make_warning(lost ? WC::DEVICE_LOST : WC::DEVICE_FAULT, WC::SEVERITY_INFO, false, {0, 0}, source_, text);
     w.reason(static_cast<uint8_t>(f));
     pub_.publish(w);
   }

@@ -27,12 +27,12 @@
 
 namespace bilateral::protocols {
 
-inline constexpr uint16_t kMvnDefaultPort = 9763;  // MVN's default; the thesis used 25114
-inline constexpr int32_t kMvnRightHand = 11;       // segment ID (index 10 + 1) in the 23-segment model
+inline constexpr uint16_t kMvnDefaultPort = 9763;      // MVN's default; the thesis used 25114
+inline constexpr int32_t kMvnRightHand = 11;           // segment ID (index 10 + 1) in the 23-segment model
 inline constexpr std::size_t kMvnMaxDatagram = 65507;  // the largest UDP/IPv4 payload
 
 struct MvnItem {
-  int32_t id = 0;          // segment ID, or point ID for type 03
+  int32_t id = 0;             // segment ID, or point ID for type 03
   float x = 0, y = 0, z = 0;  // Z-up
   bool has_orientation = false;
   float qw = 1, qx = 0, qy = 0, qz = 0;  // Z-up
