@@ -183,3 +183,37 @@ TEST(OptitrackDriver, DeviceFaultsReachUavWarningWithTheirReason) {
     EXPECT_GT(json_number(faults, names[c.reason]), 0) << c.tag << ": " << faults;
   }
 }
+
+// After a reconnect another server may answer (Motive upgraded, another PC): its frames must
+// be parsed with its version, learned from its server info, never with the old one's.
+TEST(OptitrackDriver, AfterAReconnectTheNewServersVersionIsLearnedBeforeItsFramesAreParsed) {
+  const int base = bilateral::test::test_port(45000, 40);
+  const std::string cmd = std::to_string(base), data = std::to_string(base + 1);
+  const std::string stats = temp_path("ot_reconnect.json");
+  ChildProcess driver(
+      {OPTITRACK_DRIVER, "--command-port", cmd, "--data-port", data, "--bind", "127.0.0.1", "--stats", stats},
+      temp_path("ot_reconnect_driver.log"));
+  {
+    ChildProcess old_server({OPTITRACK_EMULATOR, "--command-port", cmd, "--data-port", data, "--natnet-major", "3"},
+                            temp_path("ot_reconnect_old.log"));
+    ChildProcess echo({BILATERAL_TOPIC, "echo", "/uav/state", "--json", "--count", "5", "--timeout", "10"},
+                      temp_path("ot_reconnect_echo1.log"));
+    ASSERT_EQ(echo.wait(15), 0) << echo.log() << driver.log();
+    old_server.stop();
+  }
+  ChildProcess warnings({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "5", "--timeout", "10"},
+                        temp_path("ot_reconnect_warn.log"));
+  EXPECT_FALSE(wait_for_reason(warnings, 2, 10).empty()) << "the stream went silent: " << warnings.log();
+  ChildProcess new_server(
+      {OPTITRACK_EMULATOR, "--command-port", cmd, "--data-port", data, "--natnet-major", "4", "--natnet-minor", "1"},
+      temp_path("ot_reconnect_new.log"));
+  ChildProcess echo({BILATERAL_TOPIC, "echo", "/uav/state", "--json", "--count", "5", "--timeout", "10"},
+                    temp_path("ot_reconnect_echo2.log"));
+  ASSERT_EQ(echo.wait(15), 0) << echo.log() << driver.log();
+  EXPECT_EQ(driver.stop(), 0);
+  new_server.stop();
+  const std::string s = read_file(stats);
+  EXPECT_NE(s.find("\"natnet\":\"4.1\""), std::string::npos) << s;
+  EXPECT_EQ(json_number(json_section(s, "device_faults"), "malformed_data"), 0)
+      << "no 4.1 frame was parsed as 3.0: " << s;
+}
