@@ -157,7 +157,9 @@ int main(int argc, char** argv) {
 
     LOG_INFO("profile '" << profile << "', " << plan.targets.size() << " target(s), input " << input);
     double last_myo_t = 0;
-    app::run_periodic(std::chrono::milliseconds(10), [&] {
+    // One cycle per hand sample (hand_rate_hz, the suit's stream rate); the supervisor's
+    // decisions and the Myo are evaluated in the same cycle.
+    app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(1e6 / cfg.hand_rate_hz)), [&] {
       std::lock_guard<std::mutex> lock(m);
       const double t = app::mono_now();
       // Targets, one after the other: the next one once the UAV reports the last reached.
