@@ -12,8 +12,16 @@ find_package(bilateral_protocols REQUIRED)
 find_package(bilateral_device_emulation REQUIRED)
 find_package(bilateral_config REQUIRED)
 
+# The node classes (src/nodes, include/bilateral_nodes): every component's behaviour without DDS,
+# shared by the executables (thin shells), the lockstep runner and the unit tests.
+set(NODES setpoint_selector_node position_controller_node uav_sim_node path_generator_node parameter_handler_node
+  feedback_generator_node task_manager_node)
+set(NODE_SOURCES)
+foreach(n ${NODES})
+  list(APPEND NODE_SOURCES src/nodes/${n}.cpp)
+endforeach()
 add_library(bilateral_app SHARED src/scenario.cpp src/convert.cpp src/component.cpp src/params.cpp src/lockstep.cpp
-  src/target_analysis.cpp src/trial_referee.cpp src/run_summary.cpp)
+  src/target_analysis.cpp src/trial_referee.cpp src/run_summary.cpp ${NODE_SOURCES})
 target_include_directories(bilateral_app PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(bilateral_app PUBLIC bilateral_core::bilateral_io bilateral_dds::bilateral_dds)
@@ -48,4 +56,5 @@ if(BUILD_TESTING)
   set(cfg "${bilateral_config_SHARE_DIR}")
   bilateral_add_gtest(test_trial_referee SOURCES test/test_trial_referee.cpp LIBS bilateral_app)
   bilateral_add_gtest(test_lockstep SOURCES test/test_lockstep.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}")
+  bilateral_add_gtest(test_nodes SOURCES test/test_nodes.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}")
 endif()

@@ -163,4 +163,54 @@ OperatorConfig operator_config(const io::YamlDoc& doc, const Scenario& sc, const
   return c;
 }
 
+ParameterHandlerConfig parameter_handler_config(const io::YamlDoc& doc, const Scenario& sc) {
+  doc.reject_unknown("", {"initial_level", "roll_steps_per_level", "invert_roll"});
+  ParameterHandlerConfig c;
+  auto& p = c.params;
+  p.r_i = sc.r_i;
+  p.r_o = sc.r_o;
+  p.levels = sc.levels;
+  p.initial_level = doc.get_int("initial_level", -1);
+  p.roll_steps_per_level = doc.get_int("roll_steps_per_level", 1);
+  p.invert_roll = doc.get_bool("invert_roll", false);
+  validated(doc, "", [&] { core::ParameterHandler check(p); });
+  return c;
+}
+
+FeedbackConfig feedback_config(const io::YamlDoc& doc) {
+  doc.reject_unknown("", {"period", "intensity", "tick_hz", "cue_codes"});
+  FeedbackConfig c;
+  c.params.period = doc.get_double("period", 3.0);
+  const int intensity = doc.get_int("intensity", 255);
+  if (intensity < 1 || intensity > 255) doc.fail("intensity", "must be in 1..255");
+  c.params.intensity = static_cast<uint8_t>(intensity);
+  c.tick_hz = doc.get_double("tick_hz", 20);
+  if (!(c.tick_hz > 0 && c.tick_hz <= 1000)) doc.fail("tick_hz", "must be in (0, 1000]");
+  // Warning_Constants HELP_REQUESTED_BLOCKED 1, STATE_LOST 4, DEVICE_LOST 5, COLLISION 7.
+  c.cue_codes = {1, 4, 5, 7};
+  if (doc.has("cue_codes")) {
+    c.cue_codes.clear();
+    for (const auto& code : doc.at("cue_codes")) {
+      const int v = code.as<int>();
+      if (v < 1 || v > 255) doc.fail("cue_codes", "warning codes are 1..255");
+      c.cue_codes.push_back(v);
+    }
+  }
+  validated(doc, "", [&] { core::HapticScheduler check(c.params); });
+  return c;
+}
+
+TaskManagerConfig task_manager_config(const io::YamlDoc& doc) {
+  doc.reject_unknown("", {"hand_timeout", "hand_to_map"});
+  doc.reject_unknown("hand_to_map", {"offset", "scale", "yaw"});
+  TaskManagerConfig c;
+  c.params.hand_timeout = doc.get_double("hand_timeout", 0.5);
+  if (doc.has("hand_to_map.offset")) c.hand_offset = doc.require_vec2("hand_to_map.offset");
+  c.hand_scale = doc.get_double("hand_to_map.scale", 1.0);
+  c.hand_yaw = doc.get_double("hand_to_map.yaw", 0.0);
+  if (!(c.hand_scale > 0)) doc.fail("hand_to_map.scale", "must be positive");
+  validated(doc, "", [&] { core::TaskManager check(c.params); });
+  return c;
+}
+
 }  // namespace bilateral::app

@@ -15,6 +15,8 @@ namespace bilateral::app {
 /// Seconds on a monotonic clock: the injected time of the cores inside components.
 double mono_now();
 builtin_interfaces::msg::Time stamp_now();
+/// The node classes' Stamper of the live system: wall-clock stamps (t, monotonic, is not a date).
+inline builtin_interfaces::msg::Time wall_stamp(double /*t*/) { return stamp_now(); }
 double stamp_seconds(const builtin_interfaces::msg::Time& t);
 std_msgs::msg::Header header(const std::string& frame = "map");
 

@@ -6,7 +6,10 @@
 #include <string>
 
 #include "bilateral_app/scenario.hpp"
+#include <vector>
+
 #include "bilateral_core/astar.hpp"
+#include "bilateral_core/operator_logic.hpp"
 #include "bilateral_core/position_controller.hpp"
 #include "bilateral_core/quadrotor_model.hpp"
 #include "bilateral_core/setpoint_selector.hpp"
@@ -65,5 +68,27 @@ struct OperatorConfig {
 };
 /// profile: attentive, slow or absent (absent: reaction_time < 0).
 OperatorConfig operator_config(const io::YamlDoc& doc, const Scenario& sc, const std::string& profile);
+
+struct ParameterHandlerConfig {
+  core::ParameterHandlerParams params;  // r_i, r_o, levels from the scenario
+};
+ParameterHandlerConfig parameter_handler_config(const io::YamlDoc& doc, const Scenario& sc);
+
+struct FeedbackConfig {
+  core::HapticSchedulerParams params;
+  double tick_hz = 20;
+  /// The warning codes the operator feels (default: help requests, state and device loss,
+  /// collisions); breaches and target-reached are on the screen only.
+  std::vector<int> cue_codes;
+};
+FeedbackConfig feedback_config(const io::YamlDoc& doc);
+
+struct TaskManagerConfig {
+  core::TaskManagerParams params;
+  core::Vec2 hand_offset{0, 0};  // hand_to_map: map = offset + scale * R(yaw) * hand
+  double hand_scale = 1.0;
+  double hand_yaw = 0.0;
+};
+TaskManagerConfig task_manager_config(const io::YamlDoc& doc);
 
 }  // namespace bilateral::app

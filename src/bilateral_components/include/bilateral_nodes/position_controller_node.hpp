@@ -1,0 +1,42 @@
+// position_controller's behaviour (paper IV): /uav/setpoint + /uav/state -> /uav/cmd_vel.
+// trigger "setpoint" (the thesis's order): a command on each setpoint with the latest state;
+// trigger "state": on state samples (at most rate_hz) with the latest setpoint. tick() is the
+// watchdog: while the setpoint or the state is older than the timeout, the all-zero hover
+// command at watchdog_hz.
+#pragma once
+#include <memory>
+#include <optional>
+
+#include "bilateral_app/params.hpp"
+#include "bilateral_core/position_controller.hpp"
+#include "bilateral_core/stream_watchdog.hpp"
+#include "bilateral_nodes/node_io.hpp"
+
+namespace bilateral::nodes {
+
+class PositionControllerNode {
+ public:
+  struct Outputs {
+    Output<geometry_msgs::msg::Twist> cmd_vel;
+  };
+  PositionControllerNode(const app::ControllerConfig& cfg, Outputs out);
+
+  void on_setpoint(const bilateral_msgs::msg::Setpoint& s, double t);
+  void on_state(const nav_msgs::msg::Odometry& o, double t);
+  void tick(double t);
+  double tick_period() const { return 1.0 / cfg_.watchdog_hz; }
+  bool hovering() const { return hovering_; }
+
+ private:
+  void command(double t);
+  const app::ControllerConfig cfg_;
+  Outputs out_;
+  std::unique_ptr<core::PositionController> pc_;
+  core::StreamWatchdog setpoint_watch_, state_watch_;
+  std::optional<core::UavState> state_;
+  std::optional<core::Vec2> x_sp_;
+  double last_cmd_t_ = -1e9;
+  bool hovering_ = true;
+};
+
+}  // namespace bilateral::nodes

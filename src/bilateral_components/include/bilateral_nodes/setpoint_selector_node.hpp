@@ -1,0 +1,51 @@
+// setpoint_selector's behaviour (paper IV-A): /uav/state, /uav/path, /uav/safety_distance ->
+// /uav/setpoint (at most rate_hz, computed on the state sample) and /uav/warning (help
+// requests, breaches, target reached, refused r_s naming its writer, state loss). On state loss
+// (no sample for state_timeout) it holds the last position: hover setpoints at rate_hz from
+// tick() and one STATE_LOST warning; the core is not stepped on stale state.
+#pragma once
+#include <optional>
+#include <string>
+
+#include "bilateral_app/params.hpp"
+#include "bilateral_app/scenario.hpp"
+#include "bilateral_core/setpoint_selector.hpp"
+#include "bilateral_core/stream_watchdog.hpp"
+#include "bilateral_nodes/node_io.hpp"
+
+namespace bilateral::nodes {
+
+class SetpointSelectorNode {
+ public:
+  struct Outputs {
+    Output<bilateral_msgs::msg::Setpoint> setpoint;
+    Output<bilateral_msgs::msg::Warning> warning;
+  };
+  SetpointSelectorNode(const app::Scenario& sc, const app::SelectorConfig& cfg, Outputs out, Stamper stamp);
+
+  void on_state(const nav_msgs::msg::Odometry& o, double t);
+  void on_path(const nav_msgs::msg::Path& p, double t);
+  /// writer: who sent it (the DDS writer's GUID live), named in a refusal.
+  void on_safety_distance(const bilateral_msgs::msg::SafetyDistance& r, const std::string& writer, double t);
+  /// The state watchdog, every tick_period().
+  void tick(double t);
+  double tick_period() const { return period_; }
+
+  const core::SetpointSelector& selector() const { return sel_; }
+  bool state_lost() const { return watchdog_.lost(); }
+
+ private:
+  void select(double t);
+  void warn(uint8_t code, uint8_t severity, bool active, const core::Vec2& where, const std::string& text, double t);
+  const app::SelectorConfig cfg_;
+  Outputs out_;
+  Stamper stamp_;
+  core::SetpointSelector sel_;
+  core::StreamWatchdog watchdog_;
+  std::optional<core::Vec2> x_c_;
+  double z_ = 1.0;
+  double last_publish_t_ = -1e9;
+  double period_;
+};
+
+}  // namespace bilateral::nodes

@@ -1,0 +1,277 @@
+// The components' behaviour without DDS, in milliseconds: the node classes the executables,
+// the lockstep runner and these tests share, driven with injected time and messages. Each
+// watchdog (state-loss hover, stale input zero cmd_vel, cmd_timeout hover), target rejection,
+// the r_s bounds with the publisher named, the re-plan on r_s, haptic cue filtering and target
+// selection by gesture.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "bilateral_app/convert.hpp"
+#include "bilateral_app/params.hpp"
+#include "bilateral_nodes/feedback_generator_node.hpp"
+#include "bilateral_nodes/parameter_handler_node.hpp"
+#include "bilateral_nodes/path_generator_node.hpp"
+#include "bilateral_nodes/position_controller_node.hpp"
+#include "bilateral_nodes/setpoint_selector_node.hpp"
+#include "bilateral_nodes/task_manager_node.hpp"
+#include "bilateral_nodes/uav_sim_node.hpp"
+
+namespace app = bilateral::app;
+namespace core = bilateral::core;
+namespace nodes = bilateral::nodes;
+namespace msg = bilateral_msgs::msg;
+namespace WC = bilateral_msgs::msg::Warning_Constants;
+
+namespace {
+const std::string kConfig = std::string(CONFIG_DIR) + "/components/";
+app::Scenario door() { return app::load_scenario(std::string(CONFIG_DIR) + "/scenarios/door.yaml"); }
+bilateral::io::YamlDoc cfg(const std::string& component) {
+  return bilateral::io::YamlDoc::load(kConfig + component + ".yaml");
+}
+
+nav_msgs::msg::Odometry odom(double x, double y) {
+  core::UavState s;
+  s.position = {x, y, 1.0};
+  return app::to_odometry(s, nodes::stamp_from_seconds(0));
+}
+geometry_msgs::msg::PointStamped point(double x, double y) {
+  geometry_msgs::msg::PointStamped p;
+  p.point(app::point({x, y}));
+  return p;
+}
+msg::SafetyDistance r_s(double v, const std::string& by) {
+  msg::SafetyDistance s;
+  s.r_s(v);
+  s.set_by(by);
+  return s;
+}
+template <class T>
+struct Sink {
+  std::vector<T> got;
+  nodes::Output<T> out() {
+    return [this](const T& m) { got.push_back(m); };
+  }
+};
+int count_code(const std::vector<msg::Warning>& ws, uint8_t code, bool active) {
+  int n = 0;
+  for (const auto& w : ws) n += (w.code() == code && w.active() == active) ? 1 : 0;
+  return n;
+}
+}  // namespace
+
+TEST(SetpointSelectorNode, StateLossHoversAtTheLastPositionWithOneWarningAndRecovers) {
+  const app::Scenario sc = door();
+  Sink<msg::Setpoint> sp;
+  Sink<msg::Warning> warn;
+  nodes::SetpointSelectorNode n(sc, app::selector_config(cfg("setpoint_selector")), {sp.out(), warn.out()},
+                                nodes::stamp_from_seconds);
+  nav_msgs::msg::Path path;
+  for (double y : {1.2, 2.0, 3.0, 4.0, 4.8}) {
+    geometry_msgs::msg::PoseStamped ps;
+    ps.pose().position(app::point({2.5, y}, 1.0));
+    path.poses().push_back(ps);
+  }
+  n.on_path(path, 0.0);
+  for (int k = 0; k < 50; ++k) n.on_state(odom(2.5, 1.2 + 0.004 * k), 0.01 * k);  // 0.5 s of state
+  const std::size_t live = sp.got.size();
+  EXPECT_GE(live, 20u) << "50 Hz of setpoints from 100 Hz of state";
+  EXPECT_FALSE(sp.got.back().hover());
+  for (double t = 0.5; t < 2.0; t += n.tick_period()) n.tick(t);  // no state for 1.5 s
+  EXPECT_TRUE(n.state_lost());
+  EXPECT_EQ(count_code(warn.got, WC::STATE_LOST, true), 1) << "one warning per loss";
+  ASSERT_GT(sp.got.size(), live + 50);
+  for (std::size_t k = live + 10; k < sp.got.size(); ++k) {
+    EXPECT_TRUE(sp.got[k].hover());
+    EXPECT_NEAR(sp.got[k].x_sp().y(), 1.2 + 0.004 * 49, 1e-9) << "holds the last known position";
+  }
+  n.on_state(odom(2.5, 1.4), 2.0);
+  EXPECT_FALSE(n.state_lost());
+  EXPECT_EQ(count_code(warn.got, WC::STATE_LOST, false), 1) << "restored once";
+}
+
+TEST(SetpointSelectorNode, AnRsOutsideTheLimitsIsRefusedWithThePublisherNamedAndNeverReachesTheCore) {
+  const app::Scenario sc = door();
+  Sink<msg::Setpoint> sp;
+  Sink<msg::Warning> warn;
+  nodes::SetpointSelectorNode n(sc, app::selector_config(cfg("setpoint_selector")), {sp.out(), warn.out()},
+                                nodes::stamp_from_seconds);
+  n.on_state(odom(2.5, 1.2), 0.0);
+  EXPECT_DOUBLE_EQ(n.selector().r_s(), sc.r_o) << "conservative until told otherwise";
+  for (double bad : {0.05, 0.30, 0.63, std::nan(""), -1.0}) {
+    n.on_safety_distance(r_s(bad, "ros2_tool"), "01.0f.aa.bb", 0.1);
+    EXPECT_DOUBLE_EQ(n.selector().r_s(), sc.r_o) << bad;
+  }
+  ASSERT_EQ(count_code(warn.got, WC::UNSAFE_VALUE_REFUSED, true), 5);
+  EXPECT_NE(warn.got[0].text().find("'ros2_tool' (DDS writer 01.0f.aa.bb)"), std::string::npos) << warn.got[0].text();
+  n.on_safety_distance(r_s(0.40, "parameter_handler"), "", 0.2);
+  EXPECT_DOUBLE_EQ(n.selector().r_s(), 0.40);
+  EXPECT_EQ(count_code(warn.got, WC::UNSAFE_VALUE_REFUSED, true), 5);
+}
+
+TEST(PositionControllerNode, StaleSetpointOrStateGivesTheZeroHoverCommand) {
+  Sink<geometry_msgs::msg::Twist> cmd;
+  nodes::PositionControllerNode n(app::controller_config(cfg("position_controller")), {cmd.out()});
+  msg::Setpoint s;
+  s.x_sp(app::point({3.5, 1.2}, 1.0));
+  n.on_state(odom(2.5, 1.2), 0.00);
+  n.on_setpoint(s, 0.01);
+  ASSERT_EQ(cmd.got.size(), 1u);
+  EXPECT_GT(cmd.got.back().linear().x(), 0.05) << "1 m ahead: forward";
+  n.tick(0.05);
+  EXPECT_EQ(cmd.got.size(), 1u) << "fresh input: the watchdog is quiet";
+  n.tick(0.5);  // nothing for 0.49 s (timeout 0.2 s)
+  ASSERT_EQ(cmd.got.size(), 2u);
+  EXPECT_EQ(cmd.got.back().linear().x(), 0.0);
+  EXPECT_EQ(cmd.got.back().linear().y(), 0.0);
+  EXPECT_EQ(cmd.got.back().angular().z(), 0.0);
+  EXPECT_TRUE(n.hovering());
+  n.on_setpoint(s, 0.6);  // the setpoint returns, the state is still stale: no command from it
+  EXPECT_EQ(cmd.got.size(), 2u);
+}
+
+TEST(UavSimNode, ACommandOlderThanTheTimeoutIsAHoverAndAContactIsOneCollision) {
+  const app::Scenario sc = door();
+  app::SimConfig sim = app::sim_config(cfg("uav_sim"), sc);
+  sim.model.disturbance_intensity = 0;
+  Sink<nav_msgs::msg::Odometry> state;
+  Sink<msg::Warning> warn;
+  nodes::UavSimNode n(sc, sim, 1, {2.5, 1.2, 1.0}, {state.out(), warn.out()}, nodes::stamp_from_seconds);
+  geometry_msgs::msg::Twist fwd;
+  fwd.linear().x(0.5);
+  int ticks = 0;
+  double t = 0;
+  auto step = [&] {
+    n.tick(t);
+    ++ticks;
+    t = ticks * n.tick_period();
+  };
+  while (t < 1.0) {
+    n.on_cmd_vel(fwd, t);
+    step();
+  }
+  const double v_flying = n.model().state().velocity.norm();
+  EXPECT_GT(v_flying, 0.2);
+  while (t < 4.0) step();  // commands stop
+  EXPECT_LT(n.model().state().velocity.norm(), 0.05) << "the cmd_timeout hover stops it";
+  EXPECT_EQ(count_code(warn.got, WC::COLLISION, true), 0);
+  geometry_msgs::msg::Twist north;
+  north.linear().y(1.0);  // into the wall at y = 3
+  while (t < 12.0) {
+    n.on_cmd_vel(north, t);
+    step();
+  }
+  EXPECT_TRUE(n.model().crashed());
+  EXPECT_EQ(count_code(warn.got, WC::COLLISION, true), 1) << "reported once";
+  EXPECT_EQ(state.got.size(), static_cast<std::size_t>(ticks)) << "the crashed state keeps coming";
+}
+
+TEST(PathGeneratorNode, TargetsInAWallOrOutsideTheMapAreRejectedAndThePreviousPathKept) {
+  const app::Scenario sc = door();
+  Sink<nav_msgs::msg::OccupancyGrid> map;
+  Sink<nav_msgs::msg::Path> path;
+  Sink<msg::Warning> warn;
+  nodes::PathGeneratorNode n(sc, app::planner_config(cfg("path_generator"), sc), {map.out(), path.out(), warn.out()},
+                             nodes::stamp_from_seconds);
+  n.start(0);
+  EXPECT_EQ(map.got.size(), 1u);
+  n.on_target(point(2.5, 4.8), 0.1);
+  EXPECT_TRUE(path.got.empty()) << "no state yet: the target waits";
+  n.on_state(odom(2.5, 1.2), 0.2);
+  ASSERT_EQ(path.got.size(), 1u);
+  for (auto bad : {point(1.0, 3.0), point(1.0, 3.1), point(7.0, 1.0), point(0.1, 0.1)}) n.on_target(bad, 0.3);
+  EXPECT_EQ(path.got.size(), 1u);
+  EXPECT_EQ(count_code(warn.got, WC::TARGET_REJECTED, true), 4);
+  EXPECT_EQ(n.rejected_targets(), 4);
+  n.on_safety_distance(r_s(0.40, "parameter_handler"), 0.4);
+  EXPECT_EQ(path.got.size(), 1u) << "aware mode: r_s does not move the path";
+  const double end_y = path.got.back().poses().back().pose().position().y();
+  EXPECT_NEAR(end_y, 4.8, 0.05) << "the kept path still goes to the accepted target";
+}
+
+TEST(PathGeneratorNode, InTheInfluencedModeEveryAcceptedChangeOfRsReplansAndAnUnsafeOneIsIgnored) {
+  const app::Scenario sc = door();
+  app::PlannerConfig pc = app::planner_config(cfg("path_generator"), sc);
+  pc.mode = core::RsMode::InfluencedByRs;
+  Sink<nav_msgs::msg::OccupancyGrid> map;
+  Sink<nav_msgs::msg::Path> path;
+  Sink<msg::Warning> warn;
+  nodes::PathGeneratorNode n(sc, pc, {map.out(), path.out(), warn.out()}, nodes::stamp_from_seconds);
+  n.on_state(odom(2.5, 1.2), 0.0);
+  n.on_target(point(2.5, 4.8), 0.0);
+  ASSERT_EQ(path.got.size(), 1u);
+  n.on_safety_distance(r_s(0.40, "parameter_handler"), 1.0);
+  EXPECT_EQ(path.got.size(), 2u);
+  EXPECT_EQ(n.replans_on_r_s(), 1);
+  EXPECT_DOUBLE_EQ(n.r_s(), 0.40);
+  n.on_safety_distance(r_s(0.05, "ros2_tool"), 2.0);
+  EXPECT_EQ(path.got.size(), 2u) << "an r_s below r_i never reaches the planner";
+  EXPECT_DOUBLE_EQ(n.r_s(), 0.40);
+}
+
+TEST(ParameterHandlerNode, AFistWithArmRollMovesTheLevelAndReleasingKeepsIt) {
+  const app::Scenario sc = door();
+  Sink<msg::SafetyDistance> out;
+  nodes::ParameterHandlerNode n(app::parameter_handler_config(cfg("parameter_handler"), sc), {out.out()},
+                                nodes::stamp_from_seconds);
+  n.start(0);
+  ASSERT_EQ(out.got.size(), 1u);
+  EXPECT_DOUBLE_EQ(out.got[0].r_s(), sc.r_o) << "starts conservative";
+  msg::MyoState m;
+  m.on_arm(true);
+  m.pose(static_cast<uint8_t>(core::Pose::Fist));
+  m.roll(9);
+  n.on_myo(m, 0.1);
+  for (int roll = 10; roll <= 15; ++roll) {  // a higher roll value lowers r_s (invert_roll false)
+    m.roll(static_cast<uint8_t>(roll));
+    n.on_myo(m, 0.2);
+  }
+  m.pose(static_cast<uint8_t>(core::Pose::Rest));
+  n.on_myo(m, 0.3);
+  ASSERT_GE(out.got.size(), 2u);
+  EXPECT_LT(out.got.back().r_s(), sc.r_o);
+  EXPECT_GE(out.got.back().r_s(), sc.r_i);
+  const double kept = out.got.back().r_s();
+  m.roll(3);
+  n.on_myo(m, 0.4);  // rolling without a fist changes nothing
+  EXPECT_DOUBLE_EQ(out.got.back().r_s(), kept);
+}
+
+TEST(FeedbackGeneratorNode, OnlyTheConfiguredCodesAreFeltRepeatedWhileTheyHold) {
+  Sink<msg::HapticCue> cues;
+  nodes::FeedbackGeneratorNode n(app::feedback_config(cfg("feedback_generator")), {cues.out()},
+                                 nodes::stamp_from_seconds);
+  msg::Warning breach;
+  breach.code(WC::SAFETY_DISTANCE_BREACHED);
+  breach.active(true);
+  msg::Warning help;
+  help.code(WC::HELP_REQUESTED_BLOCKED);
+  help.active(true);
+  n.on_warning(breach, 0.0);
+  n.on_warning(help, 0.0);
+  for (double t = 0; t < 7.0; t += n.tick_period()) n.tick(t);
+  ASSERT_EQ(cues.got.size(), 3u) << "at 0, 3 and 6 s";
+  for (const auto& c : cues.got) EXPECT_EQ(c.warning_code(), WC::HELP_REQUESTED_BLOCKED);
+  help.active(false);
+  n.on_warning(help, 7.0);
+  for (double t = 7.0; t < 12.0; t += n.tick_period()) n.tick(t);
+  EXPECT_EQ(cues.got.size(), 3u) << "solved: no more cues";
+}
+
+TEST(TaskManagerNode, FingersSpreadSelectsTheFreshHandPositionInTheMapFrame) {
+  Sink<geometry_msgs::msg::PointStamped> targets;
+  app::TaskManagerConfig tc = app::task_manager_config(cfg("task_manager"));
+  tc.hand_offset = {1.0, 2.0};
+  nodes::TaskManagerNode n(tc, {targets.out()}, nodes::stamp_from_seconds);
+  msg::Gesture spread;
+  spread.gesture(static_cast<uint8_t>(core::Pose::FingersSpread));
+  n.on_gesture(spread, 0.0);
+  EXPECT_TRUE(targets.got.empty()) << "no hand position yet";
+  n.on_hand(point(0.5, 0.25), 1.0);
+  n.on_gesture(spread, 1.1);
+  ASSERT_EQ(targets.got.size(), 1u);
+  EXPECT_DOUBLE_EQ(targets.got[0].point().x(), 1.5);
+  EXPECT_DOUBLE_EQ(targets.got[0].point().y(), 2.25);
+  n.on_gesture(spread, 3.0);  // the hand is 2 s old
+  EXPECT_EQ(targets.got.size(), 1u);
+}
