@@ -35,6 +35,8 @@
 #   --domain ID          ROS_DOMAIN_ID for this run (default $ROS_DOMAIN_ID or 0)
 #   --profile NAME       DDS profile (default localhost)
 #   --disturbance X      disturbance intensity of the simulated UAV (default 1.0)
+#   --param C.KEY=VALUE  override a component's parameter (repeatable; the keys, defaults and
+#                        ranges: install/bin/bilateral_params), e.g. setpoint_selector.r_max=0.5
 #   --trial-timeout S    per-trial limit in seconds (default: the scenario's trial_timeout_s)
 #   --record             record every contract topic into DIR/recording.mcap (ros2 profile) and
 #                        draw the thesis's Fig. 11/12 from it into DIR (the default)
@@ -60,6 +62,7 @@ if [ ! -x "$bin/mission_monitor" ] && command -v mission_monitor >/dev/null 2>&1
 fi
 hardware=sim drone_ip="" motive_host="" xsens=0 xsens_port=9763 myo_host="" myo_port=5000 armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
+param_args=()
 usage() { sed -n '2,52p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -76,6 +79,7 @@ while [ $# -gt 0 ]; do
     --domain) domain="${2:?}"; shift ;;
     --profile) profile="${2:?}"; shift ;;
     --disturbance) disturbance="${2:?}"; shift ;;
+    --param) param_args+=(--param "${2:?--param needs COMPONENT.KEY=VALUE}"); shift ;;
     --trial-timeout) trial_timeout="${2:?}"; shift ;;
     --record) record=1 ;;
     --no-record) record=0 ;;
@@ -131,14 +135,14 @@ monitor_check=(--scenario "$scenario" --trials "$trials" --seed "$seed" --operat
 [ -n "$trial_timeout" ] && monitor_check+=(--trial-timeout "$trial_timeout")
 check mission_monitor "${monitor_check[@]}"
 [ "$check_failed" = 0 ] || exit 2
-[ "$hardware" = sim ] && check uav_sim --scenario "$scenario" --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --trials "$trials" --seed "$seed"
-check path_generator --scenario "$scenario" --config "$cfg_dir/path_generator.yaml"
-check setpoint_selector --scenario "$scenario" --config "$cfg_dir/setpoint_selector.yaml"
-check position_controller --config "$cfg_dir/position_controller.yaml"
-check parameter_handler --scenario "$scenario" --config "$cfg_dir/parameter_handler.yaml"
-check task_manager --config "$cfg_dir/task_manager.yaml"
-check feedback_generator --config "$cfg_dir/feedback_generator.yaml"
-[ "$operator" != human ] && check operator_sim --scenario "$scenario" --config "$cfg_dir/operator_sim.yaml" --operator "$operator" --trials "$trials" --seed "$seed"
+[ "$hardware" = sim ] && check uav_sim --scenario "$scenario" --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --trials "$trials" --seed "$seed" "${param_args[@]}"
+check path_generator --scenario "$scenario" --config "$cfg_dir/path_generator.yaml" "${param_args[@]}"
+check setpoint_selector --scenario "$scenario" --config "$cfg_dir/setpoint_selector.yaml" "${param_args[@]}"
+check position_controller --config "$cfg_dir/position_controller.yaml" "${param_args[@]}"
+check parameter_handler --scenario "$scenario" --config "$cfg_dir/parameter_handler.yaml" "${param_args[@]}"
+check task_manager --config "$cfg_dir/task_manager.yaml" "${param_args[@]}"
+check feedback_generator --config "$cfg_dir/feedback_generator.yaml" "${param_args[@]}"
+[ "$operator" != human ] && check operator_sim --scenario "$scenario" --config "$cfg_dir/operator_sim.yaml" --operator "$operator" --trials "$trials" --seed "$seed" "${param_args[@]}"
 [ "$check_failed" = 0 ] || exit 2
 [ -n "$out" ] || out="$root/runs/$env_name-$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$out/logs" || die "cannot create $out"
@@ -218,14 +222,14 @@ elif [ "$hardware" = real ]; then
     die "no /uav/state from optitrack_driver within 10 s (Motive at $motive_host streaming rigid body 1?): not taking off"
   fi
 else
-  start uav_sim "${common[@]}" --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --trials "$trials" --seed "$seed"
+  start uav_sim "${common[@]}" --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --trials "$trials" --seed "$seed" "${param_args[@]}"
 fi
-start path_generator "${common[@]}" --config "$cfg_dir/path_generator.yaml"
-start setpoint_selector "${common[@]}" --config "$cfg_dir/setpoint_selector.yaml"
-start position_controller --config "$cfg_dir/position_controller.yaml"
-start parameter_handler "${common[@]}" --config "$cfg_dir/parameter_handler.yaml"
-start task_manager --config "$cfg_dir/task_manager.yaml"
-start feedback_generator --config "$cfg_dir/feedback_generator.yaml"
+start path_generator "${common[@]}" --config "$cfg_dir/path_generator.yaml" "${param_args[@]}"
+start setpoint_selector "${common[@]}" --config "$cfg_dir/setpoint_selector.yaml" "${param_args[@]}"
+start position_controller --config "$cfg_dir/position_controller.yaml" "${param_args[@]}"
+start parameter_handler "${common[@]}" --config "$cfg_dir/parameter_handler.yaml" "${param_args[@]}"
+start task_manager --config "$cfg_dir/task_manager.yaml" "${param_args[@]}"
+start feedback_generator --config "$cfg_dir/feedback_generator.yaml" "${param_args[@]}"
 if [ "$xsens" = 1 ]; then
   start xsens_driver --bind 0.0.0.0 --port "$xsens_port"
 fi
@@ -236,7 +240,7 @@ if [ "$operator" != human ]; then
   device_args=()
   [ "$hardware" = emulated ] && device_args=(--devices --device-host 127.0.0.1 --mvn-port 9763 --myo-port 5000)
   start operator_sim "${common[@]}" --config "$cfg_dir/operator_sim.yaml" \
-    --operator "$operator" --trials "$trials" --seed "$seed" "${device_args[@]}"
+    --operator "$operator" --trials "$trials" --seed "$seed" "${device_args[@]}" "${param_args[@]}"
 fi
 if [ "$armband" = sim ]; then
   "$bin/haptic_sim" --elf "$bin/../share/haptic_firmware/haptic_armband.elf" --pty "$out/armband_pty" \

@@ -114,32 +114,30 @@ int main(int argc, char** argv) {
     o.name = "bench_latency";
     o.profile = profile;
     bd::Node node(o);
-    bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, "/uav/state", bd::QosClass::StateStream);
-    bd::Publisher<geometry_msgs::msg::PointStamped> target_pub(node, "/uav/target", bd::QosClass::Latched);
-    bd::Publisher<bilateral_msgs::msg::SafetyDistance> rs_pub(node, "/uav/safety_distance", bd::QosClass::Latched);
+    bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, bd::topics::kState);
+    bd::Publisher<geometry_msgs::msg::PointStamped> target_pub(node, bd::topics::kTarget);
+    bd::Publisher<bilateral_msgs::msg::SafetyDistance> rs_pub(node, bd::topics::kSafetyDistance);
     std::mutex m;
     std::condition_variable cv;
     Clock::time_point last_cmd{}, last_path{}, last_setpoint{};
     uint64_t cmds = 0, paths = 0;
-    bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(node, "/uav/cmd_vel", bd::QosClass::CommandStream,
-                                                      [&](const geometry_msgs::msg::Twist&) {
-                                                        std::lock_guard<std::mutex> l(m);
-                                                        last_cmd = Clock::now();
-                                                        ++cmds;
-                                                        cv.notify_all();
-                                                      });
-    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(node, "/uav/setpoint", bd::QosClass::CommandStream,
+    bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(node, bd::topics::kCmdVel, [&](const geometry_msgs::msg::Twist&) {
+      std::lock_guard<std::mutex> l(m);
+      last_cmd = Clock::now();
+      ++cmds;
+      cv.notify_all();
+    });
+    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(node, bd::topics::kSetpoint,
                                                          [&](const bilateral_msgs::msg::Setpoint&) {
                                                            std::lock_guard<std::mutex> l(m);
                                                            last_setpoint = Clock::now();
                                                          });
-    bd::Subscriber<nav_msgs::msg::Path> path_sub(node, "/uav/path", bd::QosClass::Latched,
-                                                 [&](const nav_msgs::msg::Path&) {
-                                                   std::lock_guard<std::mutex> l(m);
-                                                   last_path = Clock::now();
-                                                   ++paths;
-                                                   cv.notify_all();
-                                                 });
+    bd::Subscriber<nav_msgs::msg::Path> path_sub(node, bd::topics::kPath, [&](const nav_msgs::msg::Path&) {
+      std::lock_guard<std::mutex> l(m);
+      last_path = Clock::now();
+      ++paths;
+      cv.notify_all();
+    });
     bilateral::core::UavState s;
     s.position = {1.0, 1.0, 1.0};
     auto send_state = [&] { state_pub.publish(app::to_odometry(s, app::stamp_now())); };

@@ -15,13 +15,14 @@ find_package(bilateral_config REQUIRED)
 # The node classes (src/nodes, include/bilateral_nodes): every component's behaviour without DDS,
 # shared by the executables (thin shells), the lockstep runner and the unit tests.
 set(NODES setpoint_selector_node position_controller_node uav_sim_node path_generator_node parameter_handler_node
-  feedback_generator_node task_manager_node)
+  feedback_generator_node task_manager_node operator_sim_node mission_monitor_node lockstep_bus)
 set(NODE_SOURCES)
 foreach(n ${NODES})
   list(APPEND NODE_SOURCES src/nodes/${n}.cpp)
 endforeach()
 add_library(bilateral_app SHARED src/scenario.cpp src/convert.cpp src/component.cpp src/params.cpp src/lockstep.cpp
-  src/target_analysis.cpp src/trial_referee.cpp src/run_summary.cpp ${NODE_SOURCES})
+  src/target_analysis.cpp src/trial_referee.cpp src/run_summary.cpp src/param_tables.cpp src/param_values.cpp
+  ${NODE_SOURCES})
 target_include_directories(bilateral_app PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(bilateral_app PUBLIC bilateral_core::bilateral_io bilateral_dds::bilateral_dds)
@@ -29,7 +30,7 @@ target_link_libraries(bilateral_app PUBLIC bilateral_core::bilateral_io bilatera
 target_compile_definitions(bilateral_app PRIVATE BILATERAL_CONFIG_DIR="${bilateral_config_SHARE_DIR}")
 
 set(COMPONENTS path_generator setpoint_selector position_controller parameter_handler task_manager
-  feedback_generator uav_sim operator_sim mission_monitor monte_carlo)
+  feedback_generator uav_sim operator_sim mission_monitor monte_carlo bilateral_params)
 foreach(c ${COMPONENTS})
   add_executable(${c} apps/${c}.cpp)
   target_link_libraries(${c} PRIVATE bilateral_app)
@@ -57,4 +58,7 @@ if(BUILD_TESTING)
   bilateral_add_gtest(test_trial_referee SOURCES test/test_trial_referee.cpp LIBS bilateral_app)
   bilateral_add_gtest(test_lockstep SOURCES test/test_lockstep.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}")
   bilateral_add_gtest(test_nodes SOURCES test/test_nodes.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}")
+  get_filename_component(docs "${CMAKE_CURRENT_SOURCE_DIR}/../../docs" ABSOLUTE)
+  bilateral_add_gtest(test_param_tables SOURCES test/test_param_tables.cpp LIBS bilateral_app
+    DEFINES CONFIG_DIR="${cfg}" DOCS_DIR="${docs}")
 endif()

@@ -37,7 +37,7 @@ TEST(DdsLatched, LateJoinerInAnotherProcessReceivesTheLatchedSafetyDistance) {
   bd::Node node(options("late_joiner"));
   std::atomic<int> count{0};
   std::atomic<double> r_s{0};
-  bd::Subscriber<bilateral_msgs::msg::SafetyDistance> sub(node, "/uav/safety_distance", bd::QosClass::Latched,
+  bd::Subscriber<bilateral_msgs::msg::SafetyDistance> sub(node, bd::topics::kSafetyDistance,
                                                           [&](const bilateral_msgs::msg::SafetyDistance& m) {
                                                             r_s = m.r_s();
                                                             ++count;

@@ -11,11 +11,13 @@
 #include <thread>
 
 #include "child_process.hpp"
+#include "driver_run.hpp"
 #include "json_line.hpp"
 #include "text_file.hpp"
 
 using bilateral::test::ChildProcess;
 using bilateral::test::json_number;
+using bilateral::test::json_section;
 using bilateral::test::last_json_line;
 using bilateral::test::read_file;
 using bilateral::test::temp_path;
@@ -42,11 +44,6 @@ ScriptRun run_script(const std::vector<std::string>& extra, double timeout_s,
   const int rc = p.wait(timeout_s);
   if (rc == -1) p.stop(10);  // the script's own trap stops its children
   return {rc, last_json_line(p.log()), out, p.log()};
-}
-// The number after `key` in a log line, e.g. log_count("replies 186, ...", "replies ").
-double log_count(const std::string& log, const std::string& key) {
-  const auto pos = log.rfind(key);
-  return pos == std::string::npos ? -1 : std::strtod(log.c_str() + pos + key.size(), nullptr);
 }
 
 // The component set started one by one, so single components can be killed and restarted.
@@ -132,13 +129,13 @@ TEST(DoorSystem, EmulatedHardwareRunWithEveryDriverInTheLoopReachesTheTargetAndL
   EXPECT_GE(json_number(r.json, "help_requests"), 1);
   EXPECT_NE(read_file(r.out_dir + "/logs/ardrone_emulator.log").find("taking off"), std::string::npos)
       << read_file(r.out_dir + "/logs/ardrone_emulator.log");
-  // The operator side went through the drivers, not DDS shortcuts.
-  const std::string xsens = read_file(r.out_dir + "/logs/xsens_driver.log");
-  const std::string myo = read_file(r.out_dir + "/logs/myo_driver.log");
-  EXPECT_GT(log_count(xsens, "hand samples "), 500) << "100 Hz over the whole run: " << xsens;
-  EXPECT_EQ(log_count(xsens, "malformed datagrams "), 0) << xsens;
-  EXPECT_GT(log_count(myo, "replies "), 50) << "10 Hz over the whole run: " << myo;
-  EXPECT_EQ(log_count(myo, "malformed "), 0) << myo;
+  // The operator side went through the drivers, not DDS shortcuts (their exit statistics).
+  const std::string xsens = read_file(r.out_dir + "/stats/xsens_driver.json");
+  const std::string myo = read_file(r.out_dir + "/stats/myo_driver.json");
+  EXPECT_GT(json_number(json_section(xsens, "device"), "published"), 500) << "100 Hz over the whole run: " << xsens;
+  EXPECT_EQ(json_number(json_section(xsens, "device_faults"), "malformed_data"), 0) << xsens;
+  EXPECT_GT(json_number(json_section(myo, "device"), "replies"), 50) << "10 Hz over the whole run: " << myo;
+  EXPECT_EQ(json_number(json_section(myo, "device_faults"), "malformed_data"), 0) << myo;
   EXPECT_NE(read_file(r.out_dir + "/logs/task_manager.log").find("from hand + fingers-spread"), std::string::npos)
       << "the target came from the MVN hand and the Myo gesture";
   EXPECT_NE(read_file(r.out_dir + "/logs/operator_sim.log").find("devices: MVN stream"), std::string::npos);
@@ -228,23 +225,16 @@ TEST(DoorSystem, RestartingPathGeneratorAndSetpointSelectorMidRunRecoversFromLat
 }
 
 TEST(DoorSystem, ControllerTriggeredByStateFliesTheDoorExperimentToo) {
-  // trigger: state (cmd_vel on state samples with the latest setpoint) instead of the default.
+  // trigger: state (cmd_vel on state samples with the latest setpoint) instead of the default,
+  // as a --param override of the shipped file.
   const std::string dir = temp_path("trigger_state");
   std::filesystem::create_directories(dir);
-  const std::string cfg = dir + "/position_controller.yaml";
-  {
-    std::string text = read_file(kConfig + "/components/position_controller.yaml");
-    const auto pos = text.find("trigger: setpoint");
-    ASSERT_NE(pos, std::string::npos);
-    text.replace(pos, std::string("trigger: setpoint").size(), "trigger: state   ");
-    std::ofstream(cfg) << text;
-  }
   ProcessSet set(dir);
   for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "parameter_handler", "task_manager",
                         "feedback_generator", "operator_sim"}) {
     set.start(c);
   }
-  set.start("position_controller", {"--config", cfg}, {"BILATERAL_LOG_LEVEL=info"});  // the later --config wins
+  set.start("position_controller", {"--param", "position_controller.trigger=state"}, {"BILATERAL_LOG_LEVEL=info"});
   ChildProcess monitor({kBin + "/mission_monitor", "--scenario", kScenario, "--out", dir}, dir + "/monitor.log");
   const int rc = monitor.wait(90);
   const std::string json = last_json_line(monitor.log());
@@ -263,7 +253,7 @@ TEST(DoorSystem, InvalidConfigNamesFileKeyAndReasonAndExitsNonZero) {
   ChildProcess p({kBin + "/setpoint_selector", "--scenario", kScenario, "--config", bad}, temp_path("bad.log"));
   EXPECT_EQ(p.wait(15), 2);
   EXPECT_NE(p.log().find(bad + ": r_max: "), std::string::npos) << p.log();
-  EXPECT_NE(p.log().find("must be a positive finite number"), std::string::npos) << p.log();
+  EXPECT_NE(p.log().find("must be in (0, 10], got -1"), std::string::npos) << p.log();
 
   const std::string typo = temp_path("typo.yaml");
   std::ofstream(typo) << "alpha: 49\nbetaa: 50\n";
@@ -275,7 +265,12 @@ TEST(DoorSystem, InvalidConfigNamesFileKeyAndReasonAndExitsNonZero) {
   std::ofstream(trig) << "trigger: sometimes\n";
   ChildProcess c({kBin + "/position_controller", "--config", trig}, temp_path("trig.log"));
   EXPECT_EQ(c.wait(15), 2);
-  EXPECT_NE(c.log().find(trig + ": trigger: must be 'state' or 'setpoint'"), std::string::npos) << c.log();
+  EXPECT_NE(c.log().find(trig + ": trigger: 'sometimes' is not one of setpoint, state"), std::string::npos) << c.log();
+  // The same checks for a --param override, which names --param.
+  ChildProcess o({kBin + "/setpoint_selector", "--scenario", kScenario, "--param", "setpoint_selector.r_max=20"},
+                 temp_path("bad_param.log"));
+  EXPECT_EQ(o.wait(15), 2);
+  EXPECT_NE(o.log().find("--param: r_max: must be in (0, 10], got 20"), std::string::npos) << o.log();
 
   const std::string scen = temp_path("scen.yaml");
   std::ofstream(scen) << "name: x\nmap: {bounds: {min: [0, 0], max: [5, 6]}, obstacles: [[[0, 1], [1]]]}\n"
@@ -286,15 +281,38 @@ TEST(DoorSystem, InvalidConfigNamesFileKeyAndReasonAndExitsNonZero) {
 }
 
 TEST(DoorSystem, EveryExecutableHasHelp) {
-  for (const char* c : {"uav_sim",           "path_generator", "setpoint_selector",  "position_controller",
-                        "parameter_handler", "task_manager",   "feedback_generator", "operator_sim",
-                        "mission_monitor",   "monte_carlo",    "bilateral_topic",    "bilateral_planner",
-                        "recorder",          "replay",         "bilateral_plots",    "gui",
-                        "haptic_driver",     "myo_driver",     "myo_emulator",       "xsens_driver",
-                        "xsens_emulator",    "ardrone_driver", "ardrone_emulator",   "optitrack_driver",
-                        "optitrack_emulator"}) {
+  for (const char* c : {"uav_sim",
+                        "path_generator",
+                        "setpoint_selector",
+                        "position_controller",
+                        "parameter_handler",
+                        "task_manager",
+                        "feedback_generator",
+                        "operator_sim",
+                        "mission_monitor",
+                        "monte_carlo",
+                        "bilateral_topic",
+                        "bilateral_planner",
+                        "recorder",
+                        "replay",
+                        "bilateral_plots",
+                        "gui",
+                        "haptic_driver",
+                        "myo_driver",
+                        "myo_emulator",
+                        "xsens_driver",
+                        "xsens_emulator",
+                        "ardrone_driver",
+                        "ardrone_emulator",
+                        "optitrack_driver",
+                        "optitrack_emulator",
+                        "bilateral_params"}) {
     ChildProcess p({kBin + "/" + std::string(c), "--help"}, temp_path("help.log"));
     EXPECT_EQ(p.wait(10), 0) << c;
     EXPECT_NE(p.log().find("usage: "), std::string::npos) << c << ": " << p.log();
   }
+  // The components' --help lists their parameter table.
+  ChildProcess sel({kBin + "/setpoint_selector", "--help"}, temp_path("help_params.log"));
+  EXPECT_EQ(sel.wait(10), 0);
+  EXPECT_NE(sel.log().find("r_max = 0.6 m  (0, 10]"), std::string::npos) << sel.log();
 }

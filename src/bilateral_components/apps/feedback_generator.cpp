@@ -18,16 +18,18 @@ int main(int argc, char** argv) {
   std::string config = app::default_config("feedback_generator");
   bd::ArgParser p("feedback_generator", "Warnings -> periodic haptic cues for the armband (paper VI).");
   p.option("--config", "FILE", "parameters (default " + config + ")", &config);
+  std::vector<std::string> overrides;
+  app::param_options(p, "feedback_generator", &overrides);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("feedback_generator", [&] {
-    const app::FeedbackConfig cfg = app::feedback_config(bilateral::io::YamlDoc::load(config));
+    const app::FeedbackConfig cfg = app::feedback_config(bilateral::io::YamlDoc::load(config), overrides);
     bd::Node node(opts);
-    bd::Publisher<bilateral_msgs::msg::HapticCue> cue_pub(node, "/operator/haptic", bd::QosClass::Event);
+    bd::Publisher<bilateral_msgs::msg::HapticCue> cue_pub(node, bd::topics::kHaptic);
     std::mutex m;
-    bilateral::nodes::FeedbackGeneratorNode n(cfg, {[&](const bilateral_msgs::msg::HapticCue& c) { cue_pub.publish(c); }},
-                                              app::wall_stamp);
-    bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(node, "/uav/warning", bd::QosClass::Event,
+    bilateral::nodes::FeedbackGeneratorNode n(
+        cfg, {[&](const bilateral_msgs::msg::HapticCue& c) { cue_pub.publish(c); }}, app::wall_stamp);
+    bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(node, bd::topics::kWarning,
                                                           [&](const bilateral_msgs::msg::Warning& w) {
                                                             std::lock_guard<std::mutex> lock(m);
                                                             n.on_warning(w, app::mono_now());

@@ -1,6 +1,6 @@
-// monte_carlo: many trials of a scenario in lockstep simulated time with the same core classes,
-// the same parameter files and the same referee as the DDS components, far faster than real
-// time. Reports the launch scripts' JSON line plus the crash rate with its 95 % Wilson
+// monte_carlo: many trials of a scenario in lockstep simulated time with the same node classes,
+// the same parameter files and the same referee as the DDS components (LockstepRunner), far
+// faster than real time. Reports the launch scripts' JSON line plus the crash rate with its 95 % Wilson
 // interval, passages and help requests per trial; --sweep repeats it over disturbance
 // intensities. Runs on every core (--threads) and, started by mpirun, shards the trials over
 // the ranks and prints one merged table. Every trial is seeded by (seed, trial index) only, so
@@ -76,7 +76,7 @@ app::TrialVerdict unpack(const double* f) {
 
 // Trials k = rank, rank + ranks, ... of this process, on `threads` threads; verdicts by index.
 std::vector<double> run_shard(const app::Scenario& sc, const app::LockstepConfig& cfg, int trials, uint64_t seed,
-                              int rank, int ranks, int threads) {
+                              int rank, int ranks, int threads, bool plan) {
   std::vector<double> packed(static_cast<std::size_t>(trials) * kFields, 0.0);
   std::atomic<int> next{rank};
   std::vector<std::thread> pool;
@@ -87,7 +87,8 @@ std::vector<double> run_shard(const app::Scenario& sc, const app::LockstepConfig
       try {
         app::LockstepRunner runner(sc, cfg);
         for (int k = next.fetch_add(ranks); k < trials; k = next.fetch_add(ranks)) {
-          pack(runner.run_trial(k, seed), &packed[static_cast<std::size_t>(k) * kFields]);
+          pack(plan ? runner.run_plan_trial(k, trials, seed) : runner.run_trial(k, seed),
+               &packed[static_cast<std::size_t>(k) * kFields]);
         }
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_m);
@@ -112,7 +113,7 @@ int main(int argc, char** argv) {
   int trials = 1000, seed = 1, threads = 0;
   double timeout = -1;
   bd::ArgParser p("monte_carlo",
-                  "Lockstep Monte Carlo runner (no DDS): N random trials of a scenario with the core classes,\n"
+                  "Lockstep Monte Carlo runner (no DDS): N random trials of a scenario with the node classes,\n"
                   "the parameter files and the referee of the components. One JSON line per intensity.\n"
                   "Under mpirun the trials are sharded over the ranks; rank 0 prints the merged table.");
   p.option("--scenario", "FILE", "any scenario file with trial_regions (default " + scenario_file + ")",
@@ -128,14 +129,22 @@ int main(int argc, char** argv) {
   p.option("--threads", "N", "worker threads per process (default 0: every core, shared by the ranks of a host)",
            &threads);
   p.option("--csv", "FILE", "per-trial table", &csv_path);
-  bool trace = false, hold = false;
+  std::vector<std::string> overrides;
+  p.option("--param", "COMPONENT.KEY=VALUE",
+           "override a component's parameter (repeatable), as the components and launch scripts take it", &overrides);
+  bool trace = false, hold = false, plan = false;
+  p.flag("--plan",
+         "fly the plan of a live run instead of independent random pairs: run_scenario.sh --trials N --seed S's\n"
+         "start and targets, each trial from the previous target (to compare the two, trial for trial)",
+         &plan);
   p.flag("--hold",
          "every trial lasts its whole timeout: after arriving the UAV must hold its goal (a later contact "
          "still counts)",
          &hold);
-  p.flag("--trace", "print the events and the state once per simulated second of every trial (use --threads 1)",
-         &trace);
+  p.flag("--trace", "print every warning, r_s change and target of every trial (use --threads 1)", &trace);
   p.parse(argc, argv);
+  // The nodes log as the components do; over thousands of trials only warnings are news.
+  if (std::getenv("BILATERAL_LOG_LEVEL") == nullptr) bd::set_log_level(bd::LogLevel::Warn);
 
   int rank = 0, ranks = 1;
 #ifdef BILATERAL_WITH_MPI
@@ -155,17 +164,18 @@ int main(int argc, char** argv) {
       threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / std::max(1, local));
     }
     const app::Scenario sc = app::load_scenario(scenario_file);
-    if (sc.regions.size() != 2) throw bilateral::io::ConfigError(sc.file, "trial_regions", "needed by monte_carlo");
-    app::LockstepConfig cfg = app::load_lockstep_config(sc, config_dir, profile);
+    if (sc.regions.size() != 2 && !(plan && trials == 1))
+      throw bilateral::io::ConfigError(sc.file, "trial_regions", "needed by monte_carlo");
+    app::LockstepConfig cfg = app::load_lockstep_config(sc, config_dir, profile, overrides);
     if (timeout != -1 && !(timeout > 0)) throw bilateral::io::ConfigError("--timeout", "", "must be positive");
     if (timeout > 0) cfg.timeout = timeout;
     cfg.run_to_timeout = hold;
-    if (!intensity.empty()) cfg.model.disturbance_intensity = app::parse_disturbance(intensity);
+    if (!intensity.empty()) cfg.sim.model.disturbance_intensity = app::parse_disturbance(intensity);
     if (trace) cfg.trace = &std::cerr;
 
     std::vector<double> intensities;
     if (sweep.empty()) {
-      intensities.push_back(cfg.model.disturbance_intensity);
+      intensities.push_back(cfg.sim.model.disturbance_intensity);
     } else {
       std::stringstream ss(sweep);
       std::string item;
@@ -182,9 +192,9 @@ int main(int argc, char** argv) {
     }
     int result = 0;
     for (double x : intensities) {
-      cfg.model.disturbance_intensity = x;
+      cfg.sim.model.disturbance_intensity = x;
       const auto t0 = std::chrono::steady_clock::now();
-      std::vector<double> packed = run_shard(sc, cfg, trials, static_cast<uint64_t>(seed), rank, ranks, threads);
+      std::vector<double> packed = run_shard(sc, cfg, trials, static_cast<uint64_t>(seed), rank, ranks, threads, plan);
 #ifdef BILATERAL_WITH_MPI
       if (ranks > 1) {
         std::vector<double> merged(packed.size(), 0.0);

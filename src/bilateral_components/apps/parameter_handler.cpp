@@ -20,27 +20,28 @@ int main(int argc, char** argv) {
   bd::ArgParser p("parameter_handler", "Myo gestures + arm roll -> /uav/safety_distance in discrete levels (paper V).");
   p.option("--config", "FILE", "parameters (default " + config + ")", &config);
   p.option("--scenario", "FILE", "scenario: r_i, r_o and level count (default " + scenario_file + ")", &scenario_file);
+  std::vector<std::string> overrides;
+  app::param_options(p, "parameter_handler", &overrides);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("parameter_handler", [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
-    const app::ParameterHandlerConfig cfg = app::parameter_handler_config(bilateral::io::YamlDoc::load(config), sc);
+    const app::ParameterHandlerConfig cfg =
+        app::parameter_handler_config(bilateral::io::YamlDoc::load(config), sc, overrides);
     bd::Node node(opts);
-    bd::Publisher<msg::SafetyDistance> rs_pub(node, "/uav/safety_distance", bd::QosClass::Latched);
+    bd::Publisher<msg::SafetyDistance> rs_pub(node, bd::topics::kSafetyDistance);
     std::mutex m;
     bilateral::nodes::ParameterHandlerNode n(cfg, {[&](const msg::SafetyDistance& s) { rs_pub.publish(s); }},
                                              app::wall_stamp);
     n.start(app::mono_now());
-    bd::Subscriber<msg::MyoState> myo_sub(node, "/operator/myo", bd::QosClass::CommandStream,
-                                          [&](const msg::MyoState& s) {
-                                            std::lock_guard<std::mutex> lock(m);
-                                            n.on_myo(s, app::mono_now());
-                                          });
-    bd::Subscriber<msg::Gesture> gesture_sub(node, "/operator/gesture", bd::QosClass::EventKeepAll,
-                                             [&](const msg::Gesture& g) {
-                                               std::lock_guard<std::mutex> lock(m);
-                                               n.on_gesture(g, app::mono_now());
-                                             });
+    bd::Subscriber<msg::MyoState> myo_sub(node, bd::topics::kMyo, [&](const msg::MyoState& s) {
+      std::lock_guard<std::mutex> lock(m);
+      n.on_myo(s, app::mono_now());
+    });
+    bd::Subscriber<msg::Gesture> gesture_sub(node, bd::topics::kGesture, [&](const msg::Gesture& g) {
+      std::lock_guard<std::mutex> lock(m);
+      n.on_gesture(g, app::mono_now());
+    });
     while (!bd::wait_for_shutdown(std::chrono::milliseconds(200))) {
     }
     return 0;

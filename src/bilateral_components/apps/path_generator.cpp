@@ -19,15 +19,17 @@ int main(int argc, char** argv) {
                   "A* path generator (paper III): /uav/target, /uav/state, /uav/safety_distance -> /uav/path, /map.");
   p.option("--config", "FILE", "parameters (default " + config + ")", &config);
   p.option("--scenario", "FILE", "scenario with the map (default " + scenario_file + ")", &scenario_file);
+  std::vector<std::string> overrides;
+  app::param_options(p, "path_generator", &overrides);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("path_generator", [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
-    const app::PlannerConfig pc = app::planner_config(bilateral::io::YamlDoc::load(config), sc);
+    const app::PlannerConfig pc = app::planner_config(bilateral::io::YamlDoc::load(config), sc, overrides);
     bd::Node node(opts);
-    bd::Publisher<nav_msgs::msg::OccupancyGrid> map_pub(node, "/map", bd::QosClass::Latched);
-    bd::Publisher<nav_msgs::msg::Path> path_pub(node, "/uav/path", bd::QosClass::Latched);
-    bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, "/uav/warning", bd::QosClass::Event);
+    bd::Publisher<nav_msgs::msg::OccupancyGrid> map_pub(node, bd::topics::kMap);
+    bd::Publisher<nav_msgs::msg::Path> path_pub(node, bd::topics::kPath);
+    bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, bd::topics::kWarning);
     std::mutex m;
     bilateral::nodes::PathGeneratorNode n(sc, pc,
                                           {[&](const nav_msgs::msg::OccupancyGrid& g) { map_pub.publish(g); },
@@ -35,17 +37,16 @@ int main(int argc, char** argv) {
                                            [&](const bilateral_msgs::msg::Warning& w) { warn_pub.publish(w); }},
                                           app::wall_stamp);
     n.start(app::mono_now());
-    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, "/uav/state", bd::QosClass::StateStream,
-                                                      [&](const nav_msgs::msg::Odometry& o) {
-                                                        std::lock_guard<std::mutex> lock(m);
-                                                        n.on_state(o, app::mono_now());
-                                                      });
-    bd::Subscriber<geometry_msgs::msg::PointStamped> target_sub(node, "/uav/target", bd::QosClass::Latched,
+    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, bd::topics::kState, [&](const nav_msgs::msg::Odometry& o) {
+      std::lock_guard<std::mutex> lock(m);
+      n.on_state(o, app::mono_now());
+    });
+    bd::Subscriber<geometry_msgs::msg::PointStamped> target_sub(node, bd::topics::kTarget,
                                                                 [&](const geometry_msgs::msg::PointStamped& t) {
                                                                   std::lock_guard<std::mutex> lock(m);
                                                                   n.on_target(t, app::mono_now());
                                                                 });
-    bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(node, "/uav/safety_distance", bd::QosClass::Latched,
+    bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(node, bd::topics::kSafetyDistance,
                                                                [&](const bilateral_msgs::msg::SafetyDistance& s) {
                                                                  std::lock_guard<std::mutex> lock(m);
                                                                  n.on_safety_distance(s, app::mono_now());

@@ -17,28 +17,29 @@ int main(int argc, char** argv) {
   std::string config = app::default_config("position_controller");
   bd::ArgParser p("position_controller", "PD position controller: /uav/setpoint, /uav/state -> /uav/cmd_vel.");
   p.option("--config", "FILE", "parameters (default " + config + ")", &config);
+  std::vector<std::string> overrides;
+  app::param_options(p, "position_controller", &overrides);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("position_controller", [&] {
-    const app::ControllerConfig cfg = app::controller_config(bilateral::io::YamlDoc::load(config));
+    const app::ControllerConfig cfg = app::controller_config(bilateral::io::YamlDoc::load(config), overrides);
     if (cfg.on_setpoint)
       LOG_INFO("cmd_vel on each setpoint (trigger: setpoint)");
     else
       LOG_INFO("cmd_vel on state samples, at most " << cfg.rate_hz << " Hz (trigger: state)");
     bd::Node node(opts);
-    bd::Publisher<geometry_msgs::msg::Twist> cmd_pub(node, "/uav/cmd_vel", bd::QosClass::CommandStream);
+    bd::Publisher<geometry_msgs::msg::Twist> cmd_pub(node, bd::topics::kCmdVel);
     std::mutex m;
     bilateral::nodes::PositionControllerNode n(cfg, {[&](const geometry_msgs::msg::Twist& c) { cmd_pub.publish(c); }});
-    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(node, "/uav/setpoint", bd::QosClass::CommandStream,
+    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(node, bd::topics::kSetpoint,
                                                          [&](const bilateral_msgs::msg::Setpoint& s) {
                                                            std::lock_guard<std::mutex> lock(m);
                                                            n.on_setpoint(s, app::mono_now());
                                                          });
-    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, "/uav/state", bd::QosClass::StateStream,
-                                                      [&](const nav_msgs::msg::Odometry& o) {
-                                                        std::lock_guard<std::mutex> lock(m);
-                                                        n.on_state(o, app::mono_now());
-                                                      });
+    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, bd::topics::kState, [&](const nav_msgs::msg::Odometry& o) {
+      std::lock_guard<std::mutex> lock(m);
+      n.on_state(o, app::mono_now());
+    });
     app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(n.tick_period() * 1e6)), [&] {
       std::lock_guard<std::mutex> lock(m);
       n.tick(app::mono_now());

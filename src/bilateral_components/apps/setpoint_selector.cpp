@@ -21,34 +21,35 @@ int main(int argc, char** argv) {
                   "/uav/state, /uav/path, /uav/safety_distance -> /uav/setpoint, /uav/warning.");
   p.option("--config", "FILE", "parameters (default " + config + ")", &config);
   p.option("--scenario", "FILE", "scenario with the map (default " + scenario_file + ")", &scenario_file);
+  std::vector<std::string> overrides;
+  app::param_options(p, "setpoint_selector", &overrides);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("setpoint_selector", [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
-    const app::SelectorConfig cfg = app::selector_config(bilateral::io::YamlDoc::load(config));
+    const app::SelectorConfig cfg = app::selector_config(bilateral::io::YamlDoc::load(config), overrides);
     bd::Node node(opts);
-    bd::Publisher<msg::Setpoint> sp_pub(node, "/uav/setpoint", bd::QosClass::CommandStream);
-    bd::Publisher<msg::Warning> warn_pub(node, "/uav/warning", bd::QosClass::Event);
+    bd::Publisher<msg::Setpoint> sp_pub(node, bd::topics::kSetpoint);
+    bd::Publisher<msg::Warning> warn_pub(node, bd::topics::kWarning);
     std::mutex m;
     bilateral::nodes::SetpointSelectorNode n(
-        sc, cfg, {[&](const msg::Setpoint& s) { sp_pub.publish(s); }, [&](const msg::Warning& w) { warn_pub.publish(w); }},
+        sc, cfg,
+        {[&](const msg::Setpoint& s) { sp_pub.publish(s); }, [&](const msg::Warning& w) { warn_pub.publish(w); }},
         app::wall_stamp);
-    bd::Subscriber<nav_msgs::msg::Path> path_sub(node, "/uav/path", bd::QosClass::Latched,
-                                                 [&](const nav_msgs::msg::Path& path) {
-                                                   std::lock_guard<std::mutex> lock(m);
-                                                   n.on_path(path, app::mono_now());
-                                                 });
+    bd::Subscriber<nav_msgs::msg::Path> path_sub(node, bd::topics::kPath, [&](const nav_msgs::msg::Path& path) {
+      std::lock_guard<std::mutex> lock(m);
+      n.on_path(path, app::mono_now());
+    });
     std::unique_ptr<bd::Subscriber<msg::SafetyDistance>> rs_sub;
     rs_sub = std::make_unique<bd::Subscriber<msg::SafetyDistance>>(
-        node, "/uav/safety_distance", bd::QosClass::Latched, [&](const msg::SafetyDistance& r) {
+        node, bd::topics::kSafetyDistance, [&](const msg::SafetyDistance& r) {
           std::lock_guard<std::mutex> lock(m);
           n.on_safety_distance(r, rs_sub->current_writer(), app::mono_now());
         });
-    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, "/uav/state", bd::QosClass::StateStream,
-                                                      [&](const nav_msgs::msg::Odometry& o) {
-                                                        std::lock_guard<std::mutex> lock(m);
-                                                        n.on_state(o, app::mono_now());
-                                                      });
+    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, bd::topics::kState, [&](const nav_msgs::msg::Odometry& o) {
+      std::lock_guard<std::mutex> lock(m);
+      n.on_state(o, app::mono_now());
+    });
     app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(n.tick_period() * 1e6)), [&] {
       std::lock_guard<std::mutex> lock(m);
       n.tick(app::mono_now());

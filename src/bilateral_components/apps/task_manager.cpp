@@ -20,29 +20,29 @@ int main(int argc, char** argv) {
   bd::ArgParser p("task_manager",
                   "Hand position + fingers-spread, or a GUI click -> /uav/target (single-task, paper II).");
   p.option("--config", "FILE", "parameters (default " + config + ")", &config);
+  std::vector<std::string> overrides;
+  app::param_options(p, "task_manager", &overrides);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("task_manager", [&] {
-    const app::TaskManagerConfig cfg = app::task_manager_config(bilateral::io::YamlDoc::load(config));
+    const app::TaskManagerConfig cfg = app::task_manager_config(bilateral::io::YamlDoc::load(config), overrides);
     bd::Node node(opts);
-    bd::Publisher<PointStamped> target_pub(node, "/uav/target", bd::QosClass::Latched);
+    bd::Publisher<PointStamped> target_pub(node, bd::topics::kTarget);
     std::mutex m;
     bilateral::nodes::TaskManagerNode n(cfg, {[&](const PointStamped& t) { target_pub.publish(t); }}, app::wall_stamp);
-    bd::Subscriber<PointStamped> hand_sub(node, "/operator/right_hand", bd::QosClass::StateStream,
-                                          [&](const PointStamped& h) {
-                                            std::lock_guard<std::mutex> lock(m);
-                                            n.on_hand(h, app::mono_now());
-                                          });
-    bd::Subscriber<bilateral_msgs::msg::Gesture> gesture_sub(node, "/operator/gesture", bd::QosClass::EventKeepAll,
+    bd::Subscriber<PointStamped> hand_sub(node, bd::topics::kRightHand, [&](const PointStamped& h) {
+      std::lock_guard<std::mutex> lock(m);
+      n.on_hand(h, app::mono_now());
+    });
+    bd::Subscriber<bilateral_msgs::msg::Gesture> gesture_sub(node, bd::topics::kGesture,
                                                              [&](const bilateral_msgs::msg::Gesture& g) {
                                                                std::lock_guard<std::mutex> lock(m);
                                                                n.on_gesture(g, app::mono_now());
                                                              });
-    bd::Subscriber<PointStamped> click_sub(node, "/operator/select_target", bd::QosClass::Event,
-                                           [&](const PointStamped& c) {
-                                             std::lock_guard<std::mutex> lock(m);
-                                             n.on_click(c, app::mono_now());
-                                           });
+    bd::Subscriber<PointStamped> click_sub(node, bd::topics::kSelectTarget, [&](const PointStamped& c) {
+      std::lock_guard<std::mutex> lock(m);
+      n.on_click(c, app::mono_now());
+    });
     while (!bd::wait_for_shutdown(std::chrono::milliseconds(200))) {
     }
     return 0;

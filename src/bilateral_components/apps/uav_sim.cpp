@@ -24,22 +24,24 @@ int main(int argc, char** argv) {
   p.option("--trials", "N", "trial plan the start is taken from (default 1: the scenario's start)", &trials);
   p.option("--seed", "N", "seed of the trial plan and of the disturbances (default 1)", &seed);
   p.option("--disturbance", "X", "disturbance intensity, overrides model.disturbance_intensity (0..100)", &disturbance);
+  std::vector<std::string> overrides;
+  app::param_options(p, "uav_sim", &overrides);
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("uav_sim", [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
-    app::SimConfig cfg = app::sim_config(bilateral::io::YamlDoc::load(config), sc);
+    app::SimConfig cfg = app::sim_config(bilateral::io::YamlDoc::load(config), sc, overrides);
     if (!disturbance.empty()) cfg.model.disturbance_intensity = app::parse_disturbance(disturbance);
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
     bd::Node node(opts);
-    bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, "/uav/state", bd::QosClass::StateStream);
-    bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, "/uav/warning", bd::QosClass::Event);
+    bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, bd::topics::kState);
+    bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, bd::topics::kWarning);
     std::mutex m;
     bilateral::nodes::UavSimNode n(sc, cfg, static_cast<uint64_t>(seed) * 7919 + 17, plan.start,
                                    {[&](const nav_msgs::msg::Odometry& o) { state_pub.publish(o); },
                                     [&](const bilateral_msgs::msg::Warning& w) { warn_pub.publish(w); }},
                                    app::wall_stamp);
-    bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(node, "/uav/cmd_vel", bd::QosClass::CommandStream,
+    bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(node, bd::topics::kCmdVel,
                                                       [&](const geometry_msgs::msg::Twist& t) {
                                                         std::lock_guard<std::mutex> lock(m);
                                                         n.on_cmd_vel(t, app::mono_now());

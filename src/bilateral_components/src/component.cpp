@@ -1,5 +1,7 @@
 #include "bilateral_app/component.hpp"
 
+#include "bilateral_app/param_table.hpp"
+
 #include <thread>
 
 #include "bilateral_core/errors.hpp"
@@ -10,6 +12,14 @@
 #endif
 
 namespace bilateral::app {
+
+void param_options(dds::ArgParser& p, const std::string& component, std::vector<std::string>* overrides) {
+  p.option("--param", "COMPONENT.KEY=VALUE",
+           "override a parameter of the file (repeatable, as ROS 2's -p), e.g. " + component + "." +
+               param_table(component).params.front().key + "=" + param_table(component).params.front().default_value,
+           overrides);
+  p.epilog(params_help(param_table(component)));
+}
 
 std::string default_config(const std::string& component) {
   return std::string(BILATERAL_CONFIG_DIR) + "/components/" + component + ".yaml";

@@ -3,27 +3,39 @@
 #include <cmath>
 
 #include "bilateral_app/component.hpp"
-#include "bilateral_core/operator_logic.hpp"
+#include "bilateral_nodes/feedback_generator_node.hpp"
+#include "bilateral_nodes/lockstep_bus.hpp"
+#include "bilateral_nodes/mission_monitor_node.hpp"
+#include "bilateral_nodes/operator_sim_node.hpp"
+#include "bilateral_nodes/parameter_handler_node.hpp"
+#include "bilateral_nodes/path_generator_node.hpp"
+#include "bilateral_nodes/position_controller_node.hpp"
+#include "bilateral_nodes/setpoint_selector_node.hpp"
+#include "bilateral_nodes/task_manager_node.hpp"
+#include "bilateral_nodes/uav_sim_node.hpp"
 
 namespace bilateral::app {
 
-LockstepConfig load_lockstep_config(const Scenario& sc, const std::string& config_dir, const std::string& profile) {
+LockstepConfig load_lockstep_config(const Scenario& sc, const std::string& config_dir, const std::string& profile,
+                                    const Overrides& overrides) {
   auto file = [&](const std::string& c) {
     return io::YamlDoc::load(config_dir.empty() ? default_config(c) : config_dir + "/" + c + ".yaml");
   };
   LockstepConfig cfg;
-  cfg.planner = planner_config(file("path_generator"), sc);
-  cfg.selector = selector_config(file("setpoint_selector")).params;
-  cfg.controller = controller_config(file("position_controller")).params;
-  cfg.model = sim_config(file("uav_sim"), sc).model;
-  cfg.op = operator_config(file("operator_sim"), sc, profile).params;
+  cfg.planner = planner_config(file("path_generator"), sc, overrides);
+  cfg.selector = selector_config(file("setpoint_selector"), overrides);
+  cfg.controller = controller_config(file("position_controller"), overrides);
+  cfg.sim = sim_config(file("uav_sim"), sc, overrides);
+  cfg.op = operator_config(file("operator_sim"), sc, profile, overrides);
+  cfg.parameter_handler = parameter_handler_config(file("parameter_handler"), sc, overrides);
+  cfg.feedback = feedback_config(file("feedback_generator"), overrides);
+  cfg.task_manager = task_manager_config(file("task_manager"), overrides);
   cfg.operator_absent = profile == "absent";
   cfg.timeout = sc.trial_timeout_s;
   return cfg;
 }
 
-LockstepRunner::LockstepRunner(const Scenario& sc, LockstepConfig cfg)
-    : sc_(sc), cfg_(std::move(cfg)), grid_(make_weight_grid(sc, cfg_.planner, sc.r_o)), analyser_(sc) {}
+LockstepRunner::LockstepRunner(const Scenario& sc, LockstepConfig cfg) : sc_(sc), cfg_(std::move(cfg)) {}
 
 TrialVerdict LockstepRunner::run_trial(int k, uint64_t seed) {
   const TrialPlan plan = make_trial_plan(sc_, 2, seed * 1000003ull + static_cast<uint64_t>(k));
@@ -36,86 +48,118 @@ TrialVerdict LockstepRunner::run_trial(int k, uint64_t seed) {
   return run(start, target, seed * 7919ull + static_cast<uint64_t>(k));
 }
 
-TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2& target, uint64_t seed) {
-  const LockstepConfig& cfg = cfg_;
-  core::AStarPlanner planner(grid_);
-  core::QuadrotorModel model(cfg.model, seed);
-  model.reset(start);
-  core::ParameterHandlerParams php;
-  php.r_i = sc_.r_i;
-  php.r_o = sc_.r_o;
-  php.levels = sc_.levels;
-  core::ParameterHandler ph(php);
-  core::SetpointSelector sel(sc_.map, cfg.selector, ph.r_s(), core::RsLimits{sc_.r_i, sc_.r_o});
-  core::PositionController pc(cfg.controller);
-  core::HapticSchedulerParams hsp;
-  hsp.period = cfg.haptic_period;
-  core::HapticScheduler haptic(hsp);
-  core::SimulatedOperatorParams opp = cfg.op;
-  opp.top_level = sc_.levels - 1;
-  opp.clear_distance = sc_.r_o + 0.05;
-  core::SimulatedOperator op(opp);
-  RefereeParams rp = RefereeParams::from(sc_, cfg.timeout);
-  rp.run_to_timeout = cfg.run_to_timeout;
-  TrialReferee referee(sc_, rp);
+TrialVerdict LockstepRunner::run_plan_trial(int k, int trials, uint64_t seed) {
+  const TrialPlan plan = make_trial_plan(sc_, trials, seed);
+  Eigen::Vector3d start = plan.start;
+  if (k > 0) start.head<2>() = plan.targets[static_cast<std::size_t>(k - 1)];
+  // uav_sim's disturbance seed for the run (seed * 7919 + 17), one per trial here.
+  return run(start, plan.targets[static_cast<std::size_t>(k)], seed * 7919ull + 17ull + static_cast<uint64_t>(k),
+             trials <= 1);
+}
 
-  const core::Vec2 start2 = start.head<2>();
-  const TargetAnalysis analysis = analyser_.analyse(start2, target);
-  referee.begin(0.0, start2, target, analysis, expected_outcome(sc_, false, analysis, cfg.operator_absent, analyser_));
-  referee.on_r_s(ph.r_s());
-  const auto plan = planner.plan(start2, target, cfg.planner.astar);
-  sel.set_path(plan.points, 0.0);
-  const int substeps = std::max(1, static_cast<int>(std::lround(cfg.control_dt / cfg.physics_dt)));
-  const double dt = cfg.control_dt / substeps;
-  core::TwistCommand cmd;
-  bool crash_reported = false;
-  int interventions_seen = 0;
-  double t = 0;
-  for (int step = 0; !referee.finished(); ++step) {
-    t = step * cfg.control_dt;
-    const core::Vec2 x_c = model.state().position.head<2>();
-    referee.on_state(t, x_c, model.state().velocity.head<2>().norm());
-    referee.tick(t);
-    if (referee.finished()) break;
-    const core::SetpointOutput o = sel.update(x_c, t);
-    for (const auto& e : sel.take_events()) {
-      if (cfg.trace)
-        *cfg.trace << "t=" << t << " event " << static_cast<int>(e.type) << " at " << e.position.transpose()
-                   << " r_s=" << sel.r_s() << "\n";
-      if (e.type == core::SelectorEventType::HelpRequested) {
-        referee.on_help(t, true);
-        haptic.on_warning(1, true, t);
-      } else if (e.type == core::SelectorEventType::HelpCleared || e.type == core::SelectorEventType::TargetReached) {
-        if (e.type == core::SelectorEventType::HelpCleared) referee.on_help(t, false);
-        haptic.on_warning(1, false, t);
-      }
-    }
-    for (const auto& cue : haptic.tick(t)) {
-      if (cue.warning_code == 1) op.on_help_cue(t);
-    }
-    const core::OperatorInputs in = op.update(t, x_c, o.x_p, o.d_obs, ph.level());
-    bool changed = false;
-    for (core::Pose g : in.gesture_events) changed = ph.on_myo(g, in.roll) || changed;
-    changed = ph.on_myo(in.pose, in.roll) || changed;
-    if (changed) {
-      sel.set_r_s(ph.r_s(), t);
-      referee.on_r_s(ph.r_s());
-    }
-    for (; interventions_seen < op.interventions(); ++interventions_seen) referee.on_intervention();
-    if (changed && cfg.trace) *cfg.trace << "t=" << t << " r_s=" << ph.r_s() << " level " << ph.level() << "\n";
-    if (cfg.trace && std::fmod(t + 1e-9, 1.0) < cfg.control_dt) {
-      *cfg.trace << "t=" << t << " x_c=" << x_c.transpose() << " x_p=" << o.x_p.transpose() << " d_obs=" << o.d_obs
-                 << " blocked=" << o.blocked << "\n";
-    }
-    cmd = pc.compute(o.x_sp, model.state());
-    for (int k = 0; k < substeps; ++k) model.step(cmd, dt, &sc_.map);
-    if (model.crashed() && !crash_reported) {  // what uav_sim reports on /uav/warning
-      crash_reported = true;
-      referee.on_collision_report(t + cfg.control_dt, model.impact_position(), model.impact_speed());
-    }
+TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2& target, uint64_t seed,
+                                 bool scenario_targets) {
+  namespace N = bilateral::nodes;
+  namespace M = bilateral_msgs::msg;
+  using geometry_msgs::msg::PointStamped;
+  const LockstepConfig& cfg = cfg_;
+  N::LockstepBus bus(cfg.hop_latency);
+  const N::Stamper stamp = N::stamp_from_seconds;
+  TrialPlan plan;
+  plan.start = start;
+  plan.targets = {target};
+
+  N::UavSimNode uav(sc_, cfg.sim, seed, start,
+                    {bus.publisher<nav_msgs::msg::Odometry>("/uav/state"), bus.publisher<M::Warning>("/uav/warning")},
+                    stamp);
+  N::PathGeneratorNode planner(
+      sc_, cfg.planner,
+      {bus.publisher<nav_msgs::msg::OccupancyGrid>("/map"), bus.publisher<nav_msgs::msg::Path>("/uav/path"),
+       bus.publisher<M::Warning>("/uav/warning")},
+      stamp);
+  N::SetpointSelectorNode selector(
+      sc_, cfg.selector, {bus.publisher<M::Setpoint>("/uav/setpoint"), bus.publisher<M::Warning>("/uav/warning")},
+      stamp);
+  N::PositionControllerNode controller(cfg.controller, {bus.publisher<geometry_msgs::msg::Twist>("/uav/cmd_vel")});
+  N::ParameterHandlerNode handler(cfg.parameter_handler, {bus.publisher<M::SafetyDistance>("/uav/safety_distance")},
+                                  stamp);
+  N::FeedbackGeneratorNode feedback(cfg.feedback, {bus.publisher<M::HapticCue>("/operator/haptic")}, stamp);
+  N::TaskManagerNode tasks(cfg.task_manager, {bus.publisher<PointStamped>("/uav/target")}, stamp);
+  N::OperatorSimNode op(
+      sc_, cfg.op, plan, false,
+      {bus.publisher<PointStamped>("/operator/select_target"), bus.publisher<PointStamped>("/operator/right_hand"),
+       bus.publisher<M::MyoState>("/operator/myo"), bus.publisher<M::Gesture>("/operator/gesture")},
+      stamp, 0.0);
+  N::MissionMonitorNode::Options mo;
+  mo.scenario_targets = scenario_targets;
+  mo.absent = cfg.operator_absent;
+  mo.trial_timeout = cfg.timeout;
+  mo.run_to_timeout = cfg.run_to_timeout;
+  mo.progress = false;
+  N::MissionMonitorNode monitor(sc_, plan, mo, 0.0);
+
+  // The subscriptions of each executable, topic for topic.
+  bus.subscribe<geometry_msgs::msg::Twist>("/uav/cmd_vel", [&](const auto& m, double t) { uav.on_cmd_vel(m, t); });
+  bus.subscribe<nav_msgs::msg::Odometry>("/uav/state", [&](const auto& m, double t) { planner.on_state(m, t); });
+  bus.subscribe<PointStamped>("/uav/target", [&](const auto& m, double t) { planner.on_target(m, t); });
+  bus.subscribe<M::SafetyDistance>("/uav/safety_distance",
+                                   [&](const auto& m, double t) { planner.on_safety_distance(m, t); });
+  bus.subscribe<nav_msgs::msg::Path>("/uav/path", [&](const auto& m, double t) { selector.on_path(m, t); });
+  bus.subscribe<M::SafetyDistance>("/uav/safety_distance",
+                                   [&](const auto& m, double t) { selector.on_safety_distance(m, "", t); });
+  bus.subscribe<nav_msgs::msg::Odometry>("/uav/state", [&](const auto& m, double t) { selector.on_state(m, t); });
+  bus.subscribe<M::Setpoint>("/uav/setpoint", [&](const auto& m, double t) { controller.on_setpoint(m, t); });
+  bus.subscribe<nav_msgs::msg::Odometry>("/uav/state", [&](const auto& m, double t) { controller.on_state(m, t); });
+  bus.subscribe<M::MyoState>("/operator/myo", [&](const auto& m, double t) { handler.on_myo(m, t); });
+  bus.subscribe<M::Gesture>("/operator/gesture", [&](const auto& m, double t) { handler.on_gesture(m, t); });
+  bus.subscribe<M::Warning>("/uav/warning", [&](const auto& m, double t) { feedback.on_warning(m, t); });
+  bus.subscribe<PointStamped>("/operator/right_hand", [&](const auto& m, double t) { tasks.on_hand(m, t); });
+  bus.subscribe<M::Gesture>("/operator/gesture", [&](const auto& m, double t) { tasks.on_gesture(m, t); });
+  bus.subscribe<PointStamped>("/operator/select_target", [&](const auto& m, double t) { tasks.on_click(m, t); });
+  bus.subscribe<M::Setpoint>("/uav/setpoint", [&](const auto& m, double t) { op.on_setpoint(m, t); });
+  bus.subscribe<M::SafetyDistance>("/uav/safety_distance",
+                                   [&](const auto& m, double t) { op.on_safety_distance(m, t); });
+  bus.subscribe<M::HapticCue>("/operator/haptic", [&](const auto& m, double t) { op.on_haptic(m, t); });
+  bus.subscribe<M::Warning>("/uav/warning", [&](const auto& m, double t) { op.on_warning(m, t); });
+  bus.subscribe<PointStamped>("/uav/target", [&](const auto& m, double t) { monitor.on_target(m, t); });
+  bus.subscribe<nav_msgs::msg::Odometry>("/uav/state", [&](const auto& m, double t) { monitor.on_state(m, t); });
+  bus.subscribe<M::Warning>("/uav/warning", [&](const auto& m, double t) { monitor.on_warning(m, t); });
+  bus.subscribe<M::Gesture>("/operator/gesture", [&](const auto& m, double t) { monitor.on_gesture(m, t); });
+  bus.subscribe<M::SafetyDistance>("/uav/safety_distance",
+                                   [&](const auto& m, double t) { monitor.on_safety_distance(m, t); });
+  if (cfg.trace) {
+    std::ostream& tr = *cfg.trace;
+    bus.subscribe<M::Warning>("/uav/warning", [&tr](const auto& w, double t) {
+      tr << "t=" << t << " warning " << int(w.code()) << (w.active() ? " on" : " off") << " (" << w.source() << ")\n";
+    });
+    bus.subscribe<M::SafetyDistance>("/uav/safety_distance", [&tr](const auto& s, double t) {
+      tr << "t=" << t << " r_s=" << s.r_s() << " level " << int(s.level()) << "\n";
+    });
+    bus.subscribe<PointStamped>("/uav/target", [&tr](const auto& p, double t) {
+      tr << "t=" << t << " target (" << p.point().x() << ", " << p.point().y() << ")\n";
+    });
   }
-  TrialVerdict v = referee.verdict();
-  v.impact_speed = model.impact_speed();
+
+  // Start-up as the launch script runs it, then every node's own schedule (small distinct
+  // phases: processes never tick at the same instant).
+  planner.start(0.0);
+  handler.start(0.0);
+  bus.every(uav.tick_period(), 0.0, [&](double t) { uav.tick(t); });
+  bus.every(selector.tick_period(), 0.0011, [&](double t) { selector.tick(t); });
+  bus.every(controller.tick_period(), 0.0023, [&](double t) { controller.tick(t); });
+  bus.every(feedback.tick_period(), 0.0031, [&](double t) { feedback.tick(t); });
+  bus.every(op.tick_period(), 0.0043, [&](double t) { op.tick(t); });
+  bool done = false;
+  bus.every(0.02, 0.0057, [&](double t) {  // mission_monitor's 20 ms loop
+    if (monitor.tick(t) != N::MissionMonitorNode::Status::Running) done = true;
+  });
+  // The target appears after the operator's start delay; the trial's own timeout runs from
+  // there. The bound is a guard against a monitor that never ends.
+  const double limit = cfg.op.start_delay + 1.0 + cfg.timeout + 10.0;
+  bus.run_until(limit, [&] { return done; });
+  if (!done) monitor.abort(bus.now());
+  TrialVerdict v = monitor.verdicts().front();
+  v.impact_speed = uav.model().impact_speed();
   return v;
 }
 

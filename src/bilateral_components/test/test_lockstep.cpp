@@ -70,7 +70,7 @@ TEST(Lockstep, SameSeedSameOutcome) {
 TEST(Lockstep, StrongerDisturbanceBreachesTheSafetyBandDeeper) {
   Fixture f("attentive");
   auto worst_incursion = [&](double intensity) {
-    f.cfg.model.disturbance_intensity = intensity;
+    f.cfg.sim.model.disturbance_intensity = intensity;
     double w = 0;
     for (int k = 0; k < 30; ++k) w = std::max(w, f.trial(k, 3).max_incursion);
     return w;

@@ -37,6 +37,16 @@ void ArgParser::option(const std::string& name, const std::string& metavar, cons
                    }});
 }
 
+void ArgParser::option(const std::string& name, const std::string& metavar, const std::string& help,
+                       std::vector<std::string>* target) {
+  opts_.push_back({name, metavar, help, [target](const std::string& v) {
+                     target->push_back(v);
+                     return true;
+                   }});
+}
+
+void ArgParser::epilog(const std::string& text) { epilog_ = text; }
+
 void ArgParser::flag(const std::string& name, const std::string& help, bool* target) {
   Opt o{name, "", help, [target](const std::string&) {
           *target = true;
@@ -84,6 +94,7 @@ std::string ArgParser::usage() const {
   for (const auto& o : opts_) {
     os << "  " << o.name << (o.metavar.empty() ? "" : " " + o.metavar) << "\n      " << o.help << "\n";
   }
+  if (!epilog_.empty()) os << "\n" << epilog_;
   return os.str();
 }
 

@@ -1,32 +1,23 @@
 #include "bilateral_dds/contract.hpp"
 
+#include <type_traits>
+
+#include "bilateral_dds/topics.hpp"
+
 #include <cctype>
 #include <stdexcept>
 
 namespace bilateral::dds {
 
 const std::vector<ContractTopic>& contract_topics() {
-  static const std::vector<ContractTopic> topics = {
-      {"/map", "nav_msgs/msg/OccupancyGrid", QosClass::Latched, "on change", "path_generator"},
-      {"/uav/state", "nav_msgs/msg/Odometry", QosClass::StateStream, "100 Hz", "uav_sim / optitrack_driver"},
-      {"/uav/target", "geometry_msgs/msg/PointStamped", QosClass::Latched, "event", "task_manager"},
-      {"/uav/path", "nav_msgs/msg/Path", QosClass::Latched, "event", "path_generator"},
-      {"/uav/safety_distance", "bilateral_msgs/msg/SafetyDistance", QosClass::Latched, "event", "parameter_handler"},
-      {"/uav/setpoint", "bilateral_msgs/msg/Setpoint", QosClass::CommandStream, "50 Hz", "setpoint_selector"},
-      {"/uav/warning", "bilateral_msgs/msg/Warning", QosClass::Event, "event", "any"},
-      {"/uav/cmd_vel", "geometry_msgs/msg/Twist", QosClass::CommandStream, "50 Hz", "position_controller"},
-      {"/uav/drone_status", "bilateral_msgs/msg/DroneStatus", QosClass::CommandStream, "15 Hz", "ardrone_driver"},
-      {"/uav/flight_command", "bilateral_msgs/msg/FlightCommand", QosClass::EventKeepAll, "event",
-       "gui / operator / any"},
-      {"/operator/right_hand", "geometry_msgs/msg/PointStamped", QosClass::StateStream, "100 Hz",
-       "xsens_driver / operator_sim"},
-      {"/operator/right_hand_pose", "geometry_msgs/msg/PoseStamped", QosClass::StateStream, "100 Hz",
-       "xsens_driver (position and orientation)"},
-      {"/operator/myo", "bilateral_msgs/msg/MyoState", QosClass::CommandStream, "10 Hz", "myo_driver / operator_sim"},
-      {"/operator/gesture", "bilateral_msgs/msg/Gesture", QosClass::EventKeepAll, "event", "myo_driver / operator_sim"},
-      {"/operator/haptic", "bilateral_msgs/msg/HapticCue", QosClass::Event, "event", "feedback_generator"},
-      {"/operator/select_target", "geometry_msgs/msg/PointStamped", QosClass::Event, "event", "gui / operator_sim"},
-  };
+  static const std::vector<ContractTopic> topics = [] {
+    std::vector<ContractTopic> v;
+    topics::for_each([&](const auto& t) {
+      using T = typename std::decay_t<decltype(t)>::Type;
+      v.push_back({t.name, bilateral_msgs_reflection::Reflect<T>::ros_name, t.qos, t.rate, t.publisher});
+    });
+    return v;
+  }();
   return topics;
 }
 

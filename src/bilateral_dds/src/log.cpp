@@ -41,6 +41,8 @@ void set_log_identity(const std::string& component) {
 
 void set_log_level(LogLevel level) { g_level = static_cast<int>(level); }
 
+bool log_enabled(LogLevel level) { return static_cast<int>(level) >= g_level; }
+
 void log_line(LogLevel level, const std::string& text) {
   if (static_cast<int>(level) < g_level) return;
   std::lock_guard<std::mutex> lock(g_mutex);

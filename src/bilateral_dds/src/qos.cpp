@@ -1,5 +1,7 @@
 #include "bilateral_dds/qos.hpp"
 
+#include <sstream>
+
 #include <stdexcept>
 
 namespace bilateral::dds {
@@ -96,6 +98,31 @@ fdds::DataReaderQos reader_qos(QosClass q, const QosTiming& t) {
   // Requested liveliness stays infinite: compatible with any writer's lease.
   qos.liveliness() = fdds::LivelinessQosPolicy();
   return qos;
+}
+
+namespace {
+void duration_yaml(std::ostringstream& os, const char* key, const eprosima::fastrtps::Duration_t& d) {
+  os << "  " << key << ":\n    sec: " << d.seconds << "\n    nsec: " << d.nanosec << "\n";
+}
+}  // namespace
+
+std::string offered_qos_yaml(QosClass q, const QosTiming& t) {
+  const fdds::DataWriterQos w = writer_qos(q, t);
+  std::ostringstream os;
+  os << "- history: " << (w.history().kind == fdds::KEEP_ALL_HISTORY_QOS ? "keep_all" : "keep_last") << "\n"
+     << "  depth: "
+     << (w.history().kind == fdds::KEEP_ALL_HISTORY_QOS ? w.resource_limits().max_samples : w.history().depth) << "\n"
+     << "  reliability: " << (w.reliability().kind == fdds::RELIABLE_RELIABILITY_QOS ? "reliable" : "best_effort")
+     << "\n"
+     << "  durability: "
+     << (w.durability().kind == fdds::TRANSIENT_LOCAL_DURABILITY_QOS ? "transient_local" : "volatile") << "\n";
+  duration_yaml(os, "deadline", w.deadline().period);
+  duration_yaml(os, "lifespan", w.lifespan().duration);
+  os << "  liveliness: " << (w.liveliness().kind == fdds::AUTOMATIC_LIVELINESS_QOS ? "automatic" : "manual_by_topic")
+     << "\n";
+  duration_yaml(os, "liveliness_lease_duration", w.liveliness().lease_duration);
+  os << "  avoid_ros_namespace_conventions: false\n";
+  return os.str();
 }
 
 }  // namespace bilateral::dds

@@ -49,12 +49,12 @@ int main(int argc, char** argv) {
     const sockaddr_in nav_addr = pr::UdpSocket::address(host, static_cast<uint16_t>(nav_port));
     pr::UdpSocket at("0.0.0.0", 0), nav("0.0.0.0", 0);
     bd::Node node(opts);
-    bd::Publisher<bilateral_msgs::msg::DroneStatus> status_pub(node, "/uav/drone_status", bd::QosClass::CommandStream);
+    bd::Publisher<bilateral_msgs::msg::DroneStatus> status_pub(node, bd::topics::kDroneStatus);
     drv::DeviceWarnings warn(node, "ardrone_driver");
     std::mutex m;
     geometry_msgs::msg::Twist cmd;
     double cmd_t = -1e9;
-    bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(node, "/uav/cmd_vel", bd::QosClass::CommandStream,
+    bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(node, bd::topics::kCmdVel,
                                                       [&](const geometry_msgs::msg::Twist& t) {
                                                         std::lock_guard<std::mutex> l(m);
                                                         cmd = t;
@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     if (takeoff) flight.request(pr::ArdroneFlight::Request::Takeoff);
     unsigned long refused = 0;
     bd::Subscriber<bilateral_msgs::msg::FlightCommand> fc_sub(
-        node, "/uav/flight_command", bd::QosClass::EventKeepAll, [&](const bilateral_msgs::msg::FlightCommand& c) {
+        node, bd::topics::kFlightCommand, [&](const bilateral_msgs::msg::FlightCommand& c) {
           std::lock_guard<std::mutex> l(m);
           const std::string who = c.source().empty() ? "an unnamed source" : c.source();
           using R = pr::ArdroneFlight::Request;

@@ -74,10 +74,10 @@ int main(int argc, char** argv) {
   p.parse(argc, argv);
   return app::run_component("haptic_driver", [&] {
     bd::Node node(opts);
-    bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, "/uav/warning", bd::QosClass::Event);
+    bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, bd::topics::kWarning);
     std::mutex m;
     std::deque<bilateral_msgs::msg::HapticCue> queue;
-    bd::Subscriber<bilateral_msgs::msg::HapticCue> cue_sub(node, "/operator/haptic", bd::QosClass::Event,
+    bd::Subscriber<bilateral_msgs::msg::HapticCue> cue_sub(node, bd::topics::kHaptic,
                                                            [&](const bilateral_msgs::msg::HapticCue& c) {
                                                              std::lock_guard<std::mutex> l(m);
                                                              if (queue.size() < 16) queue.push_back(c);

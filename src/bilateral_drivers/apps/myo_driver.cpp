@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
     const sockaddr_in server = pr::UdpSocket::address(host, static_cast<uint16_t>(port));
     pr::UdpSocket sock("0.0.0.0", 0);
     bd::Node node(opts);
-    bd::Publisher<bilateral_msgs::msg::MyoState> myo_pub(node, "/operator/myo", bd::QosClass::CommandStream);
-    bd::Publisher<bilateral_msgs::msg::Gesture> gesture_pub(node, "/operator/gesture", bd::QosClass::EventKeepAll);
+    bd::Publisher<bilateral_msgs::msg::MyoState> myo_pub(node, bd::topics::kMyo);
+    bd::Publisher<bilateral_msgs::msg::Gesture> gesture_pub(node, bd::topics::kGesture);
     drv::DeviceWarnings warn(node, "myo_driver");
     uint64_t good = 0, malformed = 0, timeouts = 0, late = 0, superseded = 0;
     uint32_t events = 0;

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
       LOG_INFO("joined multicast group " << multicast << " on " << bind << " port " << data_port);
     }
     bd::Node node(opts);
-    bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, "/uav/state", bd::QosClass::StateStream);
+    bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, bd::topics::kState);
     drv::DeviceWarnings warn(node, "optitrack_driver");
     const std::string where = server + ":" + std::to_string(command_port);
 

@@ -50,9 +50,8 @@ int main(int argc, char** argv) {
     if (!(scale > 0)) throw std::runtime_error("--scale must be positive");
     pr::UdpSocket sock(bind, static_cast<uint16_t>(port));
     bd::Node node(opts);
-    bd::Publisher<geometry_msgs::msg::PointStamped> hand_pub(node, "/operator/right_hand", bd::QosClass::StateStream);
-    bd::Publisher<geometry_msgs::msg::PoseStamped> pose_pub(node, "/operator/right_hand_pose",
-                                                            bd::QosClass::StateStream);
+    bd::Publisher<geometry_msgs::msg::PointStamped> hand_pub(node, bd::topics::kRightHand);
+    bd::Publisher<geometry_msgs::msg::PoseStamped> pose_pub(node, bd::topics::kRightHandPose);
     drv::DeviceWarnings warn(node, "xsens_driver");
     uint64_t datagrams = 0, samples = 0, published = 0, not_used = 0, other_character = 0, without_segment = 0;
     pr::SequenceFilter order;

@@ -34,36 +34,6 @@ struct HasHeader : std::false_type {};
 template <class T>
 struct HasHeader<T, std::void_t<decltype(std::declval<const T&>().header().stamp().sec())>> : std::true_type {};
 
-// The QoS a rosbag2 recording lists for a writer of this class (Jazzy's YAML form).
-std::string offered_qos(bd::QosClass q) {
-  const bool reliable = q == bd::QosClass::Latched || q == bd::QosClass::Event || q == bd::QosClass::EventKeepAll;
-  const bool latched = q == bd::QosClass::Latched;
-  std::ostringstream os;
-  os << "- history: " << (q == bd::QosClass::EventKeepAll ? "keep_all" : "keep_last") << "\n"
-     << "  depth: "
-     << (q == bd::QosClass::Event          ? 32
-         : q == bd::QosClass::EventKeepAll ? 256
-                                           : 1)
-     << "\n"
-     << "  reliability: " << (reliable ? "reliable" : "best_effort") << "\n"
-     << "  durability: " << (latched ? "transient_local" : "volatile") << "\n"
-     << "  deadline:\n    sec: "
-     << (q == bd::QosClass::StateStream     ? 0
-         : q == bd::QosClass::CommandStream ? 0
-                                            : 2147483647)
-     << "\n    nsec: "
-     << (q == bd::QosClass::StateStream     ? 100000000
-         : q == bd::QosClass::CommandStream ? 200000000
-                                            : 4294967295u)
-     << "\n"
-     << "  lifespan:\n    sec: 2147483647\n    nsec: 4294967295\n"
-     << "  liveliness: automatic\n"
-     << "  liveliness_lease_duration:\n    sec: " << (q == bd::QosClass::StateStream ? 1 : 2147483647)
-     << "\n    nsec: " << (q == bd::QosClass::StateStream ? 0 : 4294967295u) << "\n"
-     << "  avoid_ros_namespace_conventions: false\n";
-  return os.str();
-}
-
 class Recording {
  public:
   Recording(std::string base, mcap::WriterOptions o, double split_mb, double split_s)
@@ -122,7 +92,7 @@ class Recording {
     const auto& c = specs_[k];
     const uint16_t schema = writer_->add_schema(c.type, "ros2msg", c.schema);
     if (ids_.size() <= k) ids_.resize(k + 1);
-    ids_[k] = writer_->add_channel(schema, c.topic, "cdr", {{"offered_qos_profiles", offered_qos(c.qos)}});
+    ids_[k] = writer_->add_channel(schema, c.topic, "cdr", {{"offered_qos_profiles", bd::offered_qos_yaml(c.qos)}});
     if (sequence_.size() <= k) sequence_.resize(k + 1, 0);
   }
   std::string base_, path_;

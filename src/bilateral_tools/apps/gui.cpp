@@ -60,25 +60,23 @@ int main(int argc, char** argv) {
     const cv::Mat background = gui::render_background(sc.map, weights, view);
 
     bd::Node node(opts);
-    bd::Publisher<geometry_msgs::msg::PointStamped> click_pub(node, "/operator/select_target", bd::QosClass::Event);
-    bd::Publisher<bilateral_msgs::msg::Gesture> gesture_pub(node, "/operator/gesture", bd::QosClass::EventKeepAll);
+    bd::Publisher<geometry_msgs::msg::PointStamped> click_pub(node, bd::topics::kSelectTarget);
+    bd::Publisher<bilateral_msgs::msg::Gesture> gesture_pub(node, bd::topics::kGesture);
     std::mutex m;
     gui::GuiState st;
     st.levels = sc.levels;
     uint32_t gestures = 0;
-    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, "/uav/state", bd::QosClass::StateStream,
-                                                      [&](const nav_msgs::msg::Odometry& o) {
-                                                        const core::UavState u = app::from_odometry(o);
-                                                        std::lock_guard<std::mutex> l(m);
-                                                        st.x_c = u.position.head<2>();
-                                                        st.velocity = u.velocity.head<2>();
-                                                      });
-    bd::Subscriber<nav_msgs::msg::Path> path_sub(node, "/uav/path", bd::QosClass::Latched,
-                                                 [&](const nav_msgs::msg::Path& pm) {
-                                                   std::lock_guard<std::mutex> l(m);
-                                                   st.path = app::from_path(pm);
-                                                 });
-    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(node, "/uav/setpoint", bd::QosClass::CommandStream,
+    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, bd::topics::kState, [&](const nav_msgs::msg::Odometry& o) {
+      const core::UavState u = app::from_odometry(o);
+      std::lock_guard<std::mutex> l(m);
+      st.x_c = u.position.head<2>();
+      st.velocity = u.velocity.head<2>();
+    });
+    bd::Subscriber<nav_msgs::msg::Path> path_sub(node, bd::topics::kPath, [&](const nav_msgs::msg::Path& pm) {
+      std::lock_guard<std::mutex> l(m);
+      st.path = app::from_path(pm);
+    });
+    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(node, bd::topics::kSetpoint,
                                                          [&](const bilateral_msgs::msg::Setpoint& s) {
                                                            std::lock_guard<std::mutex> l(m);
                                                            st.x_p = app::vec2(s.x_p());
@@ -86,7 +84,7 @@ int main(int argc, char** argv) {
                                                            st.blocked = s.blocked();
                                                            st.hover = s.hover();
                                                          });
-    bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(node, "/uav/safety_distance", bd::QosClass::Latched,
+    bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(node, bd::topics::kSafetyDistance,
                                                                [&](const bilateral_msgs::msg::SafetyDistance& r) {
                                                                  std::lock_guard<std::mutex> l(m);
                                                                  if (!core::RsLimits{sc.r_i, sc.r_o}.accepts(r.r_s()))
@@ -94,12 +92,12 @@ int main(int argc, char** argv) {
                                                                  st.r_s = r.r_s();
                                                                  st.level = r.level();
                                                                });
-    bd::Subscriber<geometry_msgs::msg::PointStamped> target_sub(node, "/uav/target", bd::QosClass::Latched,
+    bd::Subscriber<geometry_msgs::msg::PointStamped> target_sub(node, bd::topics::kTarget,
                                                                 [&](const geometry_msgs::msg::PointStamped& t) {
                                                                   std::lock_guard<std::mutex> l(m);
                                                                   st.target = app::vec2(t.point());
                                                                 });
-    bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(node, "/uav/warning", bd::QosClass::Event,
+    bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(node, bd::topics::kWarning,
                                                           [&](const bilateral_msgs::msg::Warning& w) {
                                                             std::lock_guard<std::mutex> l(m);
                                                             st.status = w.source() + ": " + w.text();

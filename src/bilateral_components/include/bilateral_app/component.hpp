@@ -4,6 +4,7 @@
 #include <chrono>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "bilateral_dds/args.hpp"
 #include "bilateral_dds/log.hpp"
@@ -16,6 +17,11 @@ namespace bilateral::app {
 std::string default_config(const std::string& component);
 /// Default scenario (config/scenarios/door.yaml, installed).
 std::string default_scenario();
+
+/// Adds `--param COMPONENT.KEY=VALUE` (repeatable, collected in *overrides) and the
+/// component's parameter table to --help. Overrides naming another component are ignored (the
+/// launch scripts pass one list to all); a malformed one is refused when the config is loaded.
+void param_options(dds::ArgParser& p, const std::string& component, std::vector<std::string>* overrides);
 
 /// Runs body() with the error handling every component needs: configuration and DDS setup
 /// errors print one clear line and return 2; anything else returns 1.

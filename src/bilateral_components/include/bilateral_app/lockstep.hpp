@@ -1,7 +1,10 @@
-// The whole control loop in lockstep simulated time, with the same core classes the DDS
-// components use (planner, setpoint selector, controller, quadrotor model, parameter handler,
-// haptic scheduler, simulated operator), the same parameter files read by the same loaders,
-// and the same referee as mission_monitor; no DDS: far faster than real time, deterministic.
+// The whole system in lockstep simulated time: the same node classes the component executables
+// wrap (uav_sim, path_generator, setpoint_selector, position_controller, parameter_handler,
+// feedback_generator, task_manager, operator_sim, mission_monitor), built from the same
+// parameter files by the same loaders, wired by topic name on an in-memory bus that delivers
+// each message one DDS hop later and runs every node's periodic tick at its own rate (the
+// operator's Myo at 10 Hz, as the streamer is polled). No DDS, no wall clock: far faster than
+// real time and deterministic. The verdict is mission_monitor's (the TrialReferee).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -12,51 +15,56 @@
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_app/target_analysis.hpp"
 #include "bilateral_app/trial_referee.hpp"
-#include "bilateral_core/astar.hpp"
-#include "bilateral_core/position_controller.hpp"
-#include "bilateral_core/quadrotor_model.hpp"
-#include "bilateral_core/setpoint_selector.hpp"
-#include "bilateral_core/simulated_operator.hpp"
 
 namespace bilateral::app {
 
 struct LockstepConfig {
   PlannerConfig planner;
-  core::SetpointSelectorParams selector;
-  core::PositionControllerParams controller;
-  core::QuadrotorParams model;
-  core::SimulatedOperatorParams op;
+  SelectorConfig selector;
+  ControllerConfig controller;
+  SimConfig sim;
+  OperatorConfig op;
+  ParameterHandlerConfig parameter_handler;
+  FeedbackConfig feedback;
+  TaskManagerConfig task_manager;
   bool operator_absent = false;
-  double haptic_period = 3.0;
-  double physics_dt = 0.005;
-  double control_dt = 0.02;
+  // One DDS hop, publisher to subscriber: the loopback median of bench_latency's echo round
+  // trip halved (docs/performance.md).
+  double hop_latency = 0.0002;
   double timeout = 60;
   bool run_to_timeout = false;    // every trial lasts its whole timeout (RefereeParams)
-  std::ostream* trace = nullptr;  // when set: one line per event and per simulated second
+  std::ostream* trace = nullptr;  // when set: one line per warning, r_s change and target
 };
 
 /// Reads every component's parameter file from config_dir ("" = the installed config) with the
 /// components' own loaders. profile: attentive, slow or absent.
-LockstepConfig load_lockstep_config(const Scenario& sc, const std::string& config_dir, const std::string& profile);
+/// overrides: --param component.key=value, as the components take them.
+LockstepConfig load_lockstep_config(const Scenario& sc, const std::string& config_dir, const std::string& profile,
+                                    const Overrides& overrides = {});
 
-/// One thread's runner: its own planner grid and target analyser (they hold search state).
+/// One thread's runner (the nodes of a trial are built per trial; nothing is shared).
 class LockstepRunner {
  public:
   LockstepRunner(const Scenario& sc, LockstepConfig cfg);
-  /// One trial from start to target (the planner plans at t = 0 from the start), judged by the
-  /// TrialReferee against its expectation.
-  TrialVerdict run(const Eigen::Vector3d& start, const core::Vec2& target, uint64_t seed);
+  /// One trial: the UAV at start, the operator sets the target after its start delay (by hand
+  /// and fingers-spread, or a click, as configured); judged by mission_monitor's node against
+  /// the expectation derived from the map. seed: the model's disturbances.
+  /// scenario_targets: judged against the scenario's own `expect` (a one-trial run of the
+  /// scenario's target, as mission_monitor does) instead of the map-derived expectation.
+  TrialVerdict run(const Eigen::Vector3d& start, const core::Vec2& target, uint64_t seed,
+                   bool scenario_targets = false);
   /// Trial k of a Monte Carlo series: a random start/target pair on opposite sides
   /// (alternating direction), seeded by (seed, k) only, so any order or sharding of the trials
   /// gives the same verdicts.
   TrialVerdict run_trial(int k, uint64_t seed);
+  /// Trial k of the plan a live run flies (run_scenario.sh --trials N --seed S: the same
+  /// make_trial_plan; trial k starts at trial k-1's target), for comparing the two.
+  TrialVerdict run_plan_trial(int k, int trials, uint64_t seed);
   LockstepConfig& config() { return cfg_; }
 
  private:
   const Scenario& sc_;
   LockstepConfig cfg_;
-  core::WeightGrid grid_;
-  TargetAnalyser analyser_;
 };
 
 /// A passage: the trial ended in (0.5 m around) the trial region of its target.

@@ -1,10 +1,12 @@
-// Reading each component's parameter file (config/components/*.yaml) into the core's parameter
-// structs, in one place: the DDS components and the Monte Carlo runner use the same files and
-// therefore the same numbers. Unknown keys and out-of-range values are ConfigErrors naming the
-// file and the key.
+// Reading each component's parameter file (config/components/*.yaml) and its --param
+// overrides into the core's parameter structs, through the component's parameter table
+// (param_table.hpp: defaults, ranges, units, descriptions), in one place: the DDS components and
+// the Monte Carlo runner use the same files and therefore the same numbers. Unknown keys and
+// out-of-range values are ConfigErrors naming the file (or --param) and the key.
 #pragma once
 #include <string>
 
+#include "bilateral_app/param_table.hpp"
 #include "bilateral_app/scenario.hpp"
 #include <vector>
 
@@ -18,6 +20,9 @@
 
 namespace bilateral::app {
 
+/// --param component.key=value overrides (each component takes the ones naming it).
+using Overrides = std::vector<std::string>;
+
 struct PlannerConfig {
   core::TravelWeightParams weights;  // r_i, r_o from the scenario
   core::AStarOptions astar;          // redefined_clearance = the scenario's hold_clearance
@@ -25,7 +30,7 @@ struct PlannerConfig {
   double flight_height = 1.0;
   double hard_clearance = 0.31;  // the scenario's
 };
-PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc);
+PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides& overrides = {});
 /// The planning grid of the path generator (and of everything that must plan as it does):
 /// eq. (2) weights, the hard clearance, and r_s where the mode uses it.
 core::WeightGrid make_weight_grid(const Scenario& sc, const PlannerConfig& c, double r_s);
@@ -36,7 +41,7 @@ struct SelectorConfig {
   double state_timeout = 0.2;
   bool breach_warnings = true;
 };
-SelectorConfig selector_config(const io::YamlDoc& doc);
+SelectorConfig selector_config(const io::YamlDoc& doc, const Overrides& overrides = {});
 
 struct ControllerConfig {
   core::PositionControllerParams params;
@@ -45,7 +50,7 @@ struct ControllerConfig {
   double rate_hz = 50;      // cmd_vel rate: computed on state samples, at most this often
   bool on_setpoint = true;  // trigger "setpoint" (default) or "state" (compute on state samples)
 };
-ControllerConfig controller_config(const io::YamlDoc& doc);
+ControllerConfig controller_config(const io::YamlDoc& doc, const Overrides& overrides = {});
 
 struct SimConfig {
   core::QuadrotorParams model;  // uav_radius from the scenario
@@ -53,7 +58,7 @@ struct SimConfig {
   double physics_rate_hz = 200;
   double cmd_timeout = 0.3;
 };
-SimConfig sim_config(const io::YamlDoc& doc, const Scenario& sc);
+SimConfig sim_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides& overrides = {});
 /// The --disturbance option of uav_sim, the flight-lab emulator, the launch scripts and
 /// monte_carlo: a number in [0, 100]; ConfigError("--disturbance") otherwise.
 double parse_disturbance(const std::string& text);
@@ -67,12 +72,14 @@ struct OperatorConfig {
   double hand_rate_hz = 100;
 };
 /// profile: attentive, slow or absent (absent: reaction_time < 0).
-OperatorConfig operator_config(const io::YamlDoc& doc, const Scenario& sc, const std::string& profile);
+OperatorConfig operator_config(const io::YamlDoc& doc, const Scenario& sc, const std::string& profile,
+                               const Overrides& overrides = {});
 
 struct ParameterHandlerConfig {
   core::ParameterHandlerParams params;  // r_i, r_o, levels from the scenario
 };
-ParameterHandlerConfig parameter_handler_config(const io::YamlDoc& doc, const Scenario& sc);
+ParameterHandlerConfig parameter_handler_config(const io::YamlDoc& doc, const Scenario& sc,
+                                                const Overrides& overrides = {});
 
 struct FeedbackConfig {
   core::HapticSchedulerParams params;
@@ -81,7 +88,7 @@ struct FeedbackConfig {
   /// collisions); breaches and target-reached are on the screen only.
   std::vector<int> cue_codes;
 };
-FeedbackConfig feedback_config(const io::YamlDoc& doc);
+FeedbackConfig feedback_config(const io::YamlDoc& doc, const Overrides& overrides = {});
 
 struct TaskManagerConfig {
   core::TaskManagerParams params;
@@ -89,6 +96,6 @@ struct TaskManagerConfig {
   double hand_scale = 1.0;
   double hand_yaw = 0.0;
 };
-TaskManagerConfig task_manager_config(const io::YamlDoc& doc);
+TaskManagerConfig task_manager_config(const io::YamlDoc& doc, const Overrides& overrides = {});
 
 }  // namespace bilateral::app

@@ -7,8 +7,7 @@
 namespace bilateral::nodes {
 namespace WC = bilateral_msgs::msg::Warning_Constants;
 
-PathGeneratorNode::PathGeneratorNode(const app::Scenario& sc, const app::PlannerConfig& cfg, Outputs out,
-                                     Stamper stamp)
+PathGeneratorNode::PathGeneratorNode(const app::Scenario& sc, const app::PlannerConfig& cfg, Outputs out, Stamper stamp)
     : sc_(sc), cfg_(cfg), out_(std::move(out)), stamp_(std::move(stamp)), r_s_(sc.r_o) {
   rebuild();
 }
@@ -48,9 +47,8 @@ void PathGeneratorNode::plan(double t) {
   path.header().stamp(stamp_(t));
   for (auto& ps : path.poses()) ps.header().stamp(path.header().stamp());
   out_.path(path);
-  LOG_INFO("path to (" << r.points.back().x() << ", " << r.points.back().y() << "): " << r.points.size()
-                       << " points, " << r.length_m << " m, cost " << r.cost << ", " << r.expansions
-                       << " expansions");
+  LOG_INFO("path to (" << r.points.back().x() << ", " << r.points.back().y() << "): " << r.points.size() << " points, "
+                       << r.length_m << " m, cost " << r.cost << ", " << r.expansions << " expansions");
   if (r.status == core::PlanStatus::TargetRedefined) {
     warn(WC::TARGET_UNREACHABLE_REDEFINED, true, r.points.back(),
          "target unreachable: going to the closest reachable point", t);
@@ -66,8 +64,9 @@ void PathGeneratorNode::on_target(const geometry_msgs::msg::PointStamped& target
   const core::Vec2 x_t = app::vec2(target.point());
   if (!sc_.map.bounds().contains(x_t) || !grid_->clear_enough(sc_.map.d_obs(x_t))) {
     ++rejected_;
-    LOG_WARN("target (" << x_t.x() << ", " << x_t.y() << ") rejected: outside the map or closer than the hard clearance "
-                        << sc_.hard_clearance << " m to an obstacle");
+    LOG_WARN("target (" << x_t.x() << ", " << x_t.y()
+                        << ") rejected: outside the map or closer than the hard clearance " << sc_.hard_clearance
+                        << " m to an obstacle");
     warn(WC::TARGET_REJECTED, true, x_t,
          "target outside the map or within the hard clearance of an obstacle: ignored, previous path kept", t);
     return;

@@ -41,6 +41,7 @@ void UavSimNode::tick(double t) {
                                << " m/s: crashed, motors off");
     auto w = app::make_warning(WC::COLLISION, WC::SEVERITY_ERROR, true, where, "uav_sim", text);
     w.header().stamp(stamp_(t));
+    w.value(model_->impact_speed());
     out_.warning(w);
   }
 }

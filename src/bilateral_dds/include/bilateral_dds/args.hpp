@@ -16,7 +16,12 @@ class ArgParser {
   void option(const std::string& name, const std::string& metavar, const std::string& help, std::string* target);
   void option(const std::string& name, const std::string& metavar, const std::string& help, double* target);
   void option(const std::string& name, const std::string& metavar, const std::string& help, int* target);
+  /// A repeatable option: every occurrence appends its value.
+  void option(const std::string& name, const std::string& metavar, const std::string& help,
+              std::vector<std::string>* target);
   void flag(const std::string& name, const std::string& help, bool* target);
+  /// Text printed after the options by --help (e.g. the component's parameter table).
+  void epilog(const std::string& text);
   /// Positional arguments, in order; optional ones may be missing.
   void positional(const std::string& metavar, const std::string& help, std::string* target, bool required = true);
   /// Adds --profile, --profiles-file, --domain, --ns and --name bound to opts.
@@ -38,7 +43,7 @@ class ArgParser {
     std::string* target;
     bool required;
   };
-  std::string program_, description_;
+  std::string program_, description_, epilog_;
   std::vector<Opt> opts_;
   std::vector<Pos> pos_;
 };

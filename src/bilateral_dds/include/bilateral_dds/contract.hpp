@@ -1,5 +1,6 @@
-// The topic contract (docs/dds.md) as data: every ROS topic name with its type and QoS class.
-// Components, the command-line tool and the recorder all read this one table.
+// The topic contract (docs/dds.md) as data, built from the typed declarations of topics.hpp:
+// every ROS topic name with its type and QoS class, for the command-line tool, the recorder and
+// replay, which handle the topics by name.
 #pragma once
 #include <string>
 #include <vector>

@@ -10,11 +10,14 @@ enum class LogLevel { Debug = 0, Info = 1, Warn = 2, Error = 3 };
 void set_log_identity(const std::string& component);
 void set_log_level(LogLevel level);
 void log_line(LogLevel level, const std::string& text);
+/// False when lines of this level are filtered out (the macros then format nothing).
+bool log_enabled(LogLevel level);
 
 }  // namespace bilateral::dds
 
 #define BILATERAL_LOG(level, expr)                              \
   do {                                                          \
+    if (!::bilateral::dds::log_enabled(level)) break;           \
     std::ostringstream bilateral_log_os_;                       \
     bilateral_log_os_ << expr;                                  \
     ::bilateral::dds::log_line(level, bilateral_log_os_.str()); \

@@ -17,6 +17,7 @@
 
 #include "bilateral_dds/log.hpp"
 #include "bilateral_dds/node.hpp"
+#include "bilateral_dds/topics.hpp"
 #include "bilateral_dds/validate.hpp"
 #include "bilateral_msgs/reflection.hpp"
 
@@ -89,6 +90,9 @@ class Publisher {
  public:
   using PubSubType = typename bilateral_msgs_reflection::Reflect<T>::PubSubType;
 
+  /// A topic of the contract (topics.hpp): the components' only way to publish.
+  Publisher(Node& node, const Topic<T>& topic) : Publisher(node, topic.name, topic.qos) {}
+  /// By name: for tools that handle topics outside the contract.
   Publisher(Node& node, const std::string& ros_topic, QosClass qos)
       : node_(node),
         ros_topic_(ros_topic),
@@ -157,7 +161,11 @@ class Subscriber {
   using PubSubType = typename bilateral_msgs_reflection::Reflect<T>::PubSubType;
   using Callback = std::function<void(const T&)>;
 
-  /// callback runs on the DDS listener thread; keep it short and thread-safe.
+  /// A topic of the contract (topics.hpp); callback runs on the DDS listener thread: keep it
+  /// short and thread-safe.
+  Subscriber(Node& node, const Topic<T>& topic, Callback callback)
+      : Subscriber(node, topic.name, topic.qos, std::move(callback)) {}
+  /// By name: for tools that handle topics outside the contract.
   Subscriber(Node& node, const std::string& ros_topic, QosClass qos, Callback callback)
       : node_(node),
         ros_topic_(ros_topic),

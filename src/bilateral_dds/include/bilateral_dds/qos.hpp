@@ -42,4 +42,8 @@ struct QosTiming {
 eprosima::fastdds::dds::DataWriterQos writer_qos(QosClass q, const QosTiming& t = QosTiming{});
 eprosima::fastdds::dds::DataReaderQos reader_qos(QosClass q, const QosTiming& t = QosTiming{});
 
+/// What a writer of this class offers, in the YAML form rosbag2 (Jazzy) stores as a channel's
+/// offered_qos_profiles: read from writer_qos() itself, so a recording says what was offered.
+std::string offered_qos_yaml(QosClass q, const QosTiming& t = QosTiming{});
+
 }  // namespace bilateral::dds

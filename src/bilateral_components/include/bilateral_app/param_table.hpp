@@ -1,0 +1,75 @@
+// Declarative parameters: one table per component (key, kind, default, range, unit,
+// description) drives the parsing of its parameter file, the rejection of unknown keys, the
+// `--param component.key=value` overrides every component and launch script takes (as ROS 2's
+// `-p`), the parameter list of `--help` and the tables in docs/components.md
+// (`bilateral_params --markdown`). A value outside its range, of the wrong kind or under an
+// unknown key is a ConfigError naming the file (or --param), the key and the reason, before
+// anything starts.
+#pragma once
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bilateral_core/geometry.hpp"
+#include "bilateral_io/yaml_access.hpp"
+
+namespace bilateral::app {
+
+enum class ParamKind { Real, Integer, Boolean, Text, Vec2, IntList };
+
+struct ParamSpec {
+  std::string key;  // dotted: "r_max", "model.drag", "reaction_time.attentive"
+  ParamKind kind;
+  std::string default_value;                              // as YAML: "0.6", "true", "[0.0, 0.0]", "aware"
+  double min = -std::numeric_limits<double>::infinity();  // numbers (and each list element)
+  double max = std::numeric_limits<double>::infinity();
+  bool min_exclusive = false;  // (min, max] instead of [min, max]
+  std::string unit;            // "m", "s", "Hz", "1/s", "" ...
+  std::string description;
+  std::vector<std::string> choices;  // Text: the allowed values ("" = any)
+};
+
+struct ParamTable {
+  std::string component;
+  std::vector<ParamSpec> params;
+  const ParamSpec* find(const std::string& key) const;
+};
+
+/// The table of a component ("setpoint_selector", ...); std::out_of_range if there is none.
+const ParamTable& param_table(const std::string& component);
+/// Every component with a table, in the order of docs/components.md.
+const std::vector<std::string>& param_components();
+
+/// A component's parameters resolved: the file's value where it has one, else the default;
+/// then the --param overrides for this component; every value checked against its spec.
+class Params {
+ public:
+  /// overrides: "component.key=value" (others' components are ignored: the launch scripts pass
+  /// one list to every component; a key unknown to this component's table is an error).
+  static Params load(const ParamTable& table, const io::YamlDoc& file, const std::vector<std::string>& overrides = {});
+  double real(const std::string& key) const;
+  int integer(const std::string& key) const;
+  bool boolean(const std::string& key) const;
+  std::string text(const std::string& key) const;
+  core::Vec2 vec2(const std::string& key) const;
+  std::vector<int> int_list(const std::string& key) const;
+  /// Where the value of key came from, for error messages: the file, or --param.
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+  const std::string& file() const { return file_; }
+
+ private:
+  const YAML::Node& value(const std::string& key) const;
+  std::string file_;
+  std::map<std::string, YAML::Node> values_;
+  std::map<std::string, std::string> origin_;  // key -> file or "--param"
+};
+
+/// --help's parameter list of a component: key, default, range, unit, description.
+std::string params_help(const ParamTable& table);
+/// The markdown table docs/components.md carries for a component.
+std::string params_markdown(const ParamTable& table);
+/// Checks "component.key=value" syntax; the component must have a table with that key.
+void check_override(const std::string& override_text);
+
+}  // namespace bilateral::app

@@ -1,0 +1,60 @@
+// mission_monitor's behaviour: the experiment's referee over the topics. Each trial begins when
+// /uav/target names the plan's next target and is judged by the TrialReferee from every state
+// sample against the map and from uav_sim's reliable crash reports (impact speed in
+// Warning.value), against what it should end as (the scenario's `expect`, or derived from the
+// map; an absent operator implies `blocked` where the target needs help). After the last
+// arrival the run still waits (at most 3 s) for the executor's own TARGET_REACHED, so a
+// recording holds it. A crash ends the run.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bilateral_app/scenario.hpp"
+#include "bilateral_app/target_analysis.hpp"
+#include "bilateral_app/trial_referee.hpp"
+#include "bilateral_nodes/node_io.hpp"
+
+namespace bilateral::nodes {
+
+class MissionMonitorNode {
+ public:
+  enum class Status { Running, Done, NoStart };
+  struct Options {
+    bool scenario_targets = true;  // the scenario's own targets (its `expect`), not random trials
+    bool absent = false;           // the operator profile is "absent"
+    double trial_timeout = -1;     // < 0: the scenario's
+    double start_timeout = 20;     // for the first target
+    bool run_to_timeout = false;
+    bool progress = true;  // progress lines on stderr
+  };
+  MissionMonitorNode(const app::Scenario& sc, app::TrialPlan plan, Options o, double start_t);
+
+  void on_target(const geometry_msgs::msg::PointStamped& tp, double t);
+  void on_state(const nav_msgs::msg::Odometry& o, double t);
+  void on_warning(const bilateral_msgs::msg::Warning& w, double t);
+  void on_gesture(const bilateral_msgs::msg::Gesture& g, double t);
+  void on_safety_distance(const bilateral_msgs::msg::SafetyDistance& s, double t);
+  /// Judges; Done once every trial has its verdict (or a crash ended the run).
+  Status tick(double t);
+  /// Ends a trial in progress now (interrupted run).
+  void abort(double t);
+
+  const std::vector<app::TrialVerdict>& verdicts() const { return verdicts_; }
+  const app::TrialReferee& referee() const { return referee_; }
+
+ private:
+  const app::Scenario& sc_;
+  const app::TrialPlan plan_;
+  const Options o_;
+  app::TargetAnalyser analyser_;
+  app::TrialReferee referee_;
+  std::vector<app::TrialVerdict> verdicts_;
+  int current_ = -1, judged_ = -1;
+  int selector_reached_ = 0, settle_from_ = 0;  // the executor's TARGET_REACHED warnings
+  std::optional<core::Vec2> x_c_;
+  double r_s_;
+  double t0_, last_progress_ = 0, settle_until_ = -1;
+};
+
+}  // namespace bilateral::nodes

@@ -1,0 +1,68 @@
+// operator_sim's behaviour: a simulated supervisor. It sets the trial plan's targets one after
+// the other through the topics a real operator produces (hand position + fingers-spread, or a
+// click), the next once the executor reports TARGET_REACHED; it answers a help cue after its
+// reaction time by lowering r_s one level at a time with Myo gestures (hold a fist, roll the
+// arm) and raises r_s again once the UAV is through (core::SimulatedOperator). tick() is one
+// hand sample (hand_rate_hz); the Myo state goes out at myo_rate_hz, as the real Myo streamer
+// is polled. In device mode the shell serves the emulated devices from hand(), pose() and
+// roll() instead, and a fingers-spread is held 0.35 s so a 10 Hz poll sees it.
+#pragma once
+#include <memory>
+#include <optional>
+
+#include "bilateral_app/params.hpp"
+#include "bilateral_app/scenario.hpp"
+#include "bilateral_core/simulated_operator.hpp"
+#include "bilateral_nodes/node_io.hpp"
+
+namespace bilateral::nodes {
+
+class OperatorSimNode {
+ public:
+  struct Outputs {
+    Output<geometry_msgs::msg::PointStamped> click;  // /operator/select_target
+    Output<geometry_msgs::msg::PointStamped> hand;   // /operator/right_hand (not in device mode)
+    Output<bilateral_msgs::msg::MyoState> myo;       // /operator/myo (not in device mode)
+    Output<bilateral_msgs::msg::Gesture> gesture;    // /operator/gesture (not in device mode)
+  };
+  OperatorSimNode(const app::Scenario& sc, const app::OperatorConfig& cfg, app::TrialPlan plan, bool devices,
+                  Outputs out, Stamper stamp, double start_t);
+
+  void on_setpoint(const bilateral_msgs::msg::Setpoint& s, double t);
+  void on_safety_distance(const bilateral_msgs::msg::SafetyDistance& r, double t);
+  void on_haptic(const bilateral_msgs::msg::HapticCue& c, double t);
+  void on_warning(const bilateral_msgs::msg::Warning& w, double t);
+  void tick(double t);
+  double tick_period() const { return 1.0 / cfg_.hand_rate_hz; }
+
+  const core::Vec2& hand() const { return hand_; }
+  uint8_t pose() const { return pose_; }
+  int roll() const { return roll_; }
+  int interventions() const { return sim_->interventions(); }
+  std::size_t targets_set() const { return next_target_; }
+
+ private:
+  void set_pose(uint8_t new_pose, double t);
+  const app::Scenario& sc_;
+  const app::OperatorConfig cfg_;
+  const app::TrialPlan plan_;
+  const bool devices_;
+  Outputs out_;
+  Stamper stamp_;
+  std::unique_ptr<core::SimulatedOperator> sim_;
+  // What the operator sees (GUI) and feels (armband).
+  std::optional<core::Vec2> x_c_, x_p_;
+  int level_;
+  bool reached_ = false;
+  uint8_t pose_;
+  int roll_ = 9;
+  uint32_t gesture_number_ = 0;
+  std::size_t next_target_ = 0;
+  double next_target_t_;
+  core::Vec2 hand_;
+  double select_t_ = -1;   // fingers-spread pending at this time
+  double release_t_ = -1;  // back to rest at this time
+  double last_myo_t_ = -1e9;
+};
+
+}  // namespace bilateral::nodes

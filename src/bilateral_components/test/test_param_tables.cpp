@@ -1,0 +1,91 @@
+// The declarative parameters: the shipped files load through their tables, the defaults pass
+// their own ranges, --param overrides apply to their component only and are checked like file
+// values, errors name the file or --param with the key and the reason, and docs/components.md
+// carries exactly the tables the code has.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "bilateral_app/param_table.hpp"
+#include "bilateral_app/params.hpp"
+#include "bilateral_io/config_error.hpp"
+
+namespace app = bilateral::app;
+using bilateral::io::ConfigError;
+using bilateral::io::YamlDoc;
+
+namespace {
+YamlDoc file(const std::string& component) {
+  return YamlDoc::load(std::string(CONFIG_DIR) + "/components/" + component + ".yaml");
+}
+YamlDoc text(const std::string& yaml) { return YamlDoc("inline.yaml", YAML::Load(yaml)); }
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ParamTables, EveryShippedFileLoadsAndEveryDefaultIsInItsOwnRange) {
+  for (const auto& c : app::param_components()) {
+    EXPECT_NO_THROW(app::Params::load(app::param_table(c), file(c))) << c;
+    EXPECT_NO_THROW(app::Params::load(app::param_table(c), text("{}"))) << c << ": defaults";
+  }
+}
+
+TEST(ParamTables, OverridesApplyToTheirComponentAndAreCheckedLikeFileValues) {
+  const auto sel = app::selector_config(
+      file("setpoint_selector"), {"setpoint_selector.r_max=0.5", "position_controller.kp=9", "uav_sim.cmd_timeout=1"});
+  EXPECT_DOUBLE_EQ(sel.params.r_max, 0.5);
+  const auto pc =
+      app::controller_config(file("position_controller"), {"setpoint_selector.r_max=0.5", "position_controller.kp=9"});
+  EXPECT_DOUBLE_EQ(pc.params.kp, 9.0);
+  EXPECT_EQ(error_of([] { app::selector_config(file("setpoint_selector"), {"setpoint_selector.r_max=-1"}); }),
+            "--param: r_max: must be in (0, 10], got -1");
+  EXPECT_NE(error_of([] {
+              app::selector_config(file("setpoint_selector"), {"setpoint_selector.rmax=0.5"});
+            }).find("--param: setpoint_selector.rmax: unknown key of setpoint_selector"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              app::selector_config(file("setpoint_selector"), {"r_max=0.5"});
+            }).find("expected component.key=value"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              app::controller_config(file("position_controller"), {"position_controller.trigger=sometimes"});
+            }).find("'sometimes' is not one of setpoint, state"),
+            std::string::npos);
+}
+
+TEST(ParamTables, FileErrorsNameTheFileTheKeyAndTheReason) {
+  EXPECT_NE(error_of([] {
+              app::selector_config(text("r_max: 0.6\nrmax: 1"));
+            }).find("inline.yaml: rmax: unknown key of setpoint_selector"),
+            std::string::npos);
+  EXPECT_EQ(error_of([] { app::selector_config(text("r_max: [1, 2]")); }), "inline.yaml: r_max: must be a number");
+  EXPECT_NE(error_of([] { app::feedback_config(text("cue_codes: [1, 300]")); }).find("inline.yaml: cue_codes"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              app::task_manager_config(text("hand_to_map: {offset: [1], scale: 1}"));
+            }).find("inline.yaml: hand_to_map.offset: must be [x, y]"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              app::task_manager_config(text("hand_to_map: {shift: 1}"));
+            }).find("inline.yaml: hand_to_map.shift: unknown key"),
+            std::string::npos);
+}
+
+TEST(ParamTables, TheDocsCarryExactlyTheTablesOfTheCode) {
+  std::ifstream in(std::string(DOCS_DIR) + "/components.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string docs = ss.str();
+  for (const auto& c : app::param_components()) {
+    const std::string block = "#### " + c + "\n\n" + app::params_markdown(app::param_table(c));
+    EXPECT_NE(docs.find(block), std::string::npos)
+        << c << ": docs/components.md is out of date; regenerate with install/bin/bilateral_params --markdown";
+  }
+}
