@@ -1,5 +1,7 @@
 #include "bilateral_app/convert.hpp"
 
+#include "bilateral_app/codes_check.hpp"
+
 #include <cmath>
 
 #include "bilateral_core/travel_weight.hpp"

@@ -1,5 +1,7 @@
 #include "bilateral_core/operator_logic.hpp"
 
+#include "bilateral_core/codes.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -82,7 +84,10 @@ void HapticSchedulerParams::validate() const { require_positive("period", period
 
 HapticScheduler::HapticScheduler(HapticSchedulerParams p) : p_(p) { p_.validate(); }
 
-uint8_t HapticScheduler::pattern_for(uint8_t code) { return code == 1 ? 2 : 1; }
+// A help request is the travelling wave (thesis pattern 2); every other condition the pulse.
+uint8_t HapticScheduler::pattern_for(uint8_t warning) {
+  return warning == code(WarningCode::HelpRequestedBlocked) ? code(HapticPattern::Wave) : code(HapticPattern::Pulse);
+}
 
 void HapticScheduler::on_warning(uint8_t code, bool active, double t) {
   if (!active) {
