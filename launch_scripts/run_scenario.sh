@@ -135,14 +135,14 @@ monitor_check=(--scenario "$scenario" --trials "$trials" --seed "$seed" --operat
 [ -n "$trial_timeout" ] && monitor_check+=(--trial-timeout "$trial_timeout")
 check mission_monitor "${monitor_check[@]}"
 [ "$check_failed" = 0 ] || exit 2
-[ "$hardware" = sim ] && check uav_sim --scenario "$scenario" --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --trials "$trials" --seed "$seed" "${param_args[@]}"
-check path_generator --scenario "$scenario" --config "$cfg_dir/path_generator.yaml" "${param_args[@]}"
-check setpoint_selector --scenario "$scenario" --config "$cfg_dir/setpoint_selector.yaml" "${param_args[@]}"
-check position_controller --config "$cfg_dir/position_controller.yaml" "${param_args[@]}"
-check parameter_handler --scenario "$scenario" --config "$cfg_dir/parameter_handler.yaml" "${param_args[@]}"
-check task_manager --config "$cfg_dir/task_manager.yaml" "${param_args[@]}"
-check feedback_generator --config "$cfg_dir/feedback_generator.yaml" "${param_args[@]}"
-[ "$operator" != human ] && check operator_sim --scenario "$scenario" --config "$cfg_dir/operator_sim.yaml" --operator "$operator" --trials "$trials" --seed "$seed" "${param_args[@]}"
+# The components of this run: the launch manifest (config/launch/system.yaml) resolved for
+# its mode, operator and options, one "NAME<TAB>ARGS..." line each, in start order.
+plan="$("$bin/bilateral_launch_plan" --manifest "$root/config/launch/system.yaml" --scenario "$scenario" \
+  --config-dir "$cfg_dir" --hardware "$hardware" --operator "$operator" --trials "$trials" --seed "$seed" \
+  --disturbance "$disturbance" "${param_args[@]}" 2>&1)" || { echo "$plan" | grep -v '^(see ' >&2; exit 2; }
+while IFS=$'\t' read -r -a entry; do
+  if [ "${#entry[@]}" -gt 0 ]; then check "${entry[@]}"; fi
+done <<< "$plan"
 [ "$check_failed" = 0 ] || exit 2
 [ -n "$out" ] || out="$root/runs/$env_name-$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$out/logs" || die "cannot create $out"
@@ -200,16 +200,11 @@ if [ "$record" = 1 ]; then
 fi
 echo "run_scenario: $env_name, $trials trial(s), operator $operator, domain $domain, output $out" >&2
 if [ "$hardware" = emulated ]; then
-
   # The flight lab flies the scenario's room with uav_sim's model and disturbance: it crashes
-  # into the same walls.
+  # into the same walls. Its drivers are in the manifest.
   "$bin/ardrone_emulator" --natnet-command-port 1510 --natnet-data-port 1511 --scenario "$scenario" \
     --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --seed "$seed" > "$out/logs/ardrone_emulator.log" 2>&1 &
   pids+=("$!"); echo "ardrone_emulator $!" >> "$out/pids.txt"
-  start ardrone_driver --host 127.0.0.1 --takeoff
-  start optitrack_driver --server 127.0.0.1 --bind 127.0.0.1
-  start xsens_driver --bind 127.0.0.1 --port 9763
-  start myo_driver --host 127.0.0.1 --port 5000
 elif [ "$hardware" = real ]; then
   # The drone stays landed until the mocap state arrives; then the script asks for take-off.
   start ardrone_driver --host "$drone_ip"
@@ -221,26 +216,15 @@ elif [ "$hardware" = real ]; then
   else
     die "no /uav/state from optitrack_driver within 10 s (Motive at $motive_host streaming rigid body 1?): not taking off"
   fi
-else
-  start uav_sim "${common[@]}" --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --trials "$trials" --seed "$seed" "${param_args[@]}"
 fi
-start path_generator "${common[@]}" --config "$cfg_dir/path_generator.yaml" "${param_args[@]}"
-start setpoint_selector "${common[@]}" --config "$cfg_dir/setpoint_selector.yaml" "${param_args[@]}"
-start position_controller --config "$cfg_dir/position_controller.yaml" "${param_args[@]}"
-start parameter_handler "${common[@]}" --config "$cfg_dir/parameter_handler.yaml" "${param_args[@]}"
-start task_manager --config "$cfg_dir/task_manager.yaml" "${param_args[@]}"
-start feedback_generator --config "$cfg_dir/feedback_generator.yaml" "${param_args[@]}"
+while IFS=$'\t' read -r -a entry; do
+  if [ "${#entry[@]}" -gt 0 ]; then start "${entry[@]}"; fi
+done <<< "$plan"
 if [ "$xsens" = 1 ]; then
   start xsens_driver --bind 0.0.0.0 --port "$xsens_port"
 fi
 if [ -n "$myo_host" ]; then
   start myo_driver --host "$myo_host" --port "$myo_port"
-fi
-if [ "$operator" != human ]; then
-  device_args=()
-  [ "$hardware" = emulated ] && device_args=(--devices --device-host 127.0.0.1 --mvn-port 9763 --myo-port 5000)
-  start operator_sim "${common[@]}" --config "$cfg_dir/operator_sim.yaml" \
-    --operator "$operator" --trials "$trials" --seed "$seed" "${device_args[@]}" "${param_args[@]}"
 fi
 if [ "$armband" = sim ]; then
   "$bin/haptic_sim" --elf "$bin/../share/haptic_firmware/haptic_armband.elf" --pty "$out/armband_pty" \

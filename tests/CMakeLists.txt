@@ -60,7 +60,8 @@ get_filename_component(REPO_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
 set(CONFIG_DIR "${bilateral_config_SHARE_DIR}")
 set(SYSTEM_DEFINES INSTALL_BIN="${INSTALL_BIN}" CONFIG_DIR="${CONFIG_DIR}"
   LAUNCH_SCRIPTS="${REPO_ROOT}/launch_scripts")
-bilateral_add_test(test_door_system bilateral_components SOURCES system/test_door_system.cpp DEFINES ${SYSTEM_DEFINES})
+bilateral_add_test(test_door_system bilateral_components SOURCES system/test_door_system.cpp
+  LIBS bilateral_components::bilateral_app DEFINES ${SYSTEM_DEFINES})
 bilateral_add_test(test_honest_flight bilateral_components SOURCES system/test_honest_flight.cpp LIBS yaml-cpp DEFINES ${SYSTEM_DEFINES})
 bilateral_add_test(test_differential bilateral_components SOURCES system/test_differential.cpp DEFINES ${SYSTEM_DEFINES})
 bilateral_add_test(test_recording_complete bilateral_record SOURCES system/test_recording_complete.cpp

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "bilateral_app/convert.hpp"
+#include "bilateral_app/launch_manifest.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_dds/shutdown.hpp"
 
@@ -100,14 +101,19 @@ int main(int argc, char** argv) {
   }
   bd::install_shutdown_handlers();
   if (echo) return run_echo(profile);
-  const std::string scen = config + "/scenarios/door.yaml";
-  std::vector<pid_t> kids = {spawn({bin + "/path_generator", "--profile", profile, "--scenario", scen, "--config",
-                                    config + "/components/path_generator.yaml"}),
-                             spawn({bin + "/setpoint_selector", "--profile", profile, "--scenario", scen, "--config",
-                                    config + "/components/setpoint_selector.yaml"}),
-                             spawn({bin + "/position_controller", "--profile", profile, "--config",
-                                    config + "/components/position_controller.yaml"}),
-                             spawn({"/proc/self/exe", "--echo", "--profile", profile})};
+  // The three components of the hop chain as the launch manifest starts them.
+  bilateral::app::LaunchVars lv;
+  lv.scenario = config + "/scenarios/door.yaml";
+  lv.config_dir = config + "/components";
+  const std::string manifest = config + "/launch/system.yaml";
+  std::vector<pid_t> kids;
+  for (const char* name : {"path_generator", "setpoint_selector", "position_controller"}) {
+    const auto e = bilateral::app::launch_entry(manifest, lv, name);
+    std::vector<std::string> argv = {bin + "/" + name, "--profile", profile};
+    argv.insert(argv.end(), e.args.begin(), e.args.end());
+    kids.push_back(spawn(argv));
+  }
+  kids.push_back(spawn({"/proc/self/exe", "--echo", "--profile", profile}));
   int rc = 0;
   {
     bd::NodeOptions o;

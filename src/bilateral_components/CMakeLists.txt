@@ -22,6 +22,7 @@ foreach(n ${NODES})
 endforeach()
 add_library(bilateral_app SHARED src/scenario.cpp src/convert.cpp src/component.cpp src/params.cpp src/lockstep.cpp
   src/target_analysis.cpp src/trial_referee.cpp src/run_summary.cpp src/param_tables.cpp src/param_values.cpp
+  src/launch_manifest.cpp
   ${NODE_SOURCES})
 target_include_directories(bilateral_app PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
@@ -30,7 +31,7 @@ target_link_libraries(bilateral_app PUBLIC bilateral_core::bilateral_io bilatera
 target_compile_definitions(bilateral_app PRIVATE BILATERAL_CONFIG_DIR="${bilateral_config_SHARE_DIR}")
 
 set(COMPONENTS path_generator setpoint_selector position_controller parameter_handler task_manager
-  feedback_generator uav_sim operator_sim mission_monitor monte_carlo bilateral_params)
+  feedback_generator uav_sim operator_sim mission_monitor monte_carlo bilateral_params bilateral_launch_plan)
 foreach(c ${COMPONENTS})
   add_executable(${c} apps/${c}.cpp)
   target_link_libraries(${c} PRIVATE bilateral_app)

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "bilateral_app/launch_manifest.hpp"
 #include "child_process.hpp"
 #include "driver_run.hpp"
 #include "json_line.hpp"
@@ -28,6 +29,7 @@ const std::string kBin = INSTALL_BIN;
 const std::string kConfig = CONFIG_DIR;
 const std::string kScript = LAUNCH_SCRIPTS "/run_scenario.sh";
 const std::string kScenario = kConfig + "/scenarios/door.yaml";
+const std::string kManifest = kConfig + "/launch/system.yaml";
 
 struct ScriptRun {
   int rc;
@@ -50,19 +52,27 @@ ScriptRun run_script(const std::vector<std::string>& extra, double timeout_s,
 class ProcessSet {
  public:
   explicit ProcessSet(std::string dir) : dir_(std::move(dir)) {}
-  void start(const std::string& name, std::vector<std::string> args = {}, std::vector<std::string> env = {}) {
+  // Every component of a simulated run, as the launch manifest starts them (with --param
+  // overrides for the components they name).
+  void start_all(const std::vector<std::string>& params = {}, std::vector<std::string> env = {}) {
+    for (const auto& e : bilateral::app::launch_plan(kManifest, vars(params))) start(e.name, params, env);
+  }
+  // One component as the launch manifest starts it, plus args.
+  void start(const std::string& name, std::vector<std::string> params = {}, std::vector<std::string> env = {}) {
+    const auto entry = bilateral::app::launch_entry(kManifest, vars(params), name);
     std::vector<std::string> argv = {kBin + "/" + name};
-    if (name != "position_controller" && name != "task_manager" && name != "feedback_generator") {
-      argv.push_back("--scenario");
-      argv.push_back(kScenario);
-    }
-    argv.push_back("--config");
-    argv.push_back(kConfig + "/components/" + name + ".yaml");
-    argv.insert(argv.end(), args.begin(), args.end());
+    argv.insert(argv.end(), entry.args.begin(), entry.args.end());
     procs_[name] =
         std::make_unique<ChildProcess>(argv, dir_ + "/" + name + "." + std::to_string(++starts_) + ".log", env);
   }
   int stop(const std::string& name) { return procs_.at(name)->stop(); }
+  static bilateral::app::LaunchVars vars(const std::vector<std::string>& params) {
+    bilateral::app::LaunchVars v;
+    v.scenario = kScenario;
+    v.config_dir = kConfig + "/components";
+    v.params = params;
+    return v;
+  }
   bool running(const std::string& name) { return procs_.at(name)->running(); }
   std::string log(const std::string& name) { return procs_.at(name)->log(); }
   ~ProcessSet() {
@@ -202,10 +212,7 @@ TEST(DoorSystem, RestartingPathGeneratorAndSetpointSelectorMidRunRecoversFromLat
   const std::string dir = temp_path("restart");
   std::filesystem::create_directories(dir);
   ProcessSet set(dir);
-  for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "position_controller", "parameter_handler",
-                        "task_manager", "feedback_generator", "operator_sim"}) {
-    set.start(c);
-  }
+  set.start_all();
   ChildProcess monitor({kBin + "/mission_monitor", "--scenario", kScenario, "--out", dir}, dir + "/monitor.log");
   std::this_thread::sleep_for(4s);  // target set at 1.5 s; flying towards the door
   EXPECT_EQ(set.stop("path_generator"), 0) << "clean exit on SIGTERM";
@@ -230,11 +237,7 @@ TEST(DoorSystem, ControllerTriggeredByStateFliesTheDoorExperimentToo) {
   const std::string dir = temp_path("trigger_state");
   std::filesystem::create_directories(dir);
   ProcessSet set(dir);
-  for (const char* c : {"uav_sim", "path_generator", "setpoint_selector", "parameter_handler", "task_manager",
-                        "feedback_generator", "operator_sim"}) {
-    set.start(c);
-  }
-  set.start("position_controller", {"--param", "position_controller.trigger=state"}, {"BILATERAL_LOG_LEVEL=info"});
+  set.start_all({"position_controller.trigger=state"}, {"BILATERAL_LOG_LEVEL=info"});
   ChildProcess monitor({kBin + "/mission_monitor", "--scenario", kScenario, "--out", dir}, dir + "/monitor.log");
   const int rc = monitor.wait(90);
   const std::string json = last_json_line(monitor.log());

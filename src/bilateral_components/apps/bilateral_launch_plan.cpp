@@ -1,0 +1,41 @@
+// bilateral_launch_plan: the launch manifest resolved for one run, one component per line,
+// its name and arguments separated by tabs, for the launch scripts to start in order.
+#include <cstdio>
+
+#include "bilateral_app/component.hpp"
+#include "bilateral_app/launch_manifest.hpp"
+#include "bilateral_app/param_table.hpp"
+
+namespace app = bilateral::app;
+
+int main(int argc, char** argv) {
+  app::LaunchVars v;
+  std::string manifest = app::default_manifest();
+  v.scenario = app::default_scenario();
+  bilateral::dds::ArgParser p("bilateral_launch_plan",
+                              "The components of a run from the launch manifest, in start order: one line each,\n"
+                              "NAME<TAB>ARG<TAB>ARG...");
+  p.option("--manifest", "FILE", "launch manifest (default " + manifest + ")", &manifest);
+  p.option("--scenario", "FILE", "scenario (default " + v.scenario + ")", &v.scenario);
+  p.option("--config-dir", "DIR", "the components' parameter files (default: the installed ones)", &v.config_dir);
+  p.option("--hardware", "MODE", "sim (default), emulated or real", &v.hardware);
+  p.option("--operator", "PROFILE", "attentive (default), slow, absent or human", &v.operator_profile);
+  p.option("--trials", "N", "(default 1)", &v.trials);
+  p.option("--seed", "N", "(default 1)", &v.seed);
+  p.option("--disturbance", "X", "(default 1.0)", &v.disturbance);
+  p.option("--param", "COMPONENT.KEY=VALUE", "passed to every component with parameters (repeatable)", &v.params);
+  p.parse(argc, argv);
+  return app::run_component("bilateral_launch_plan", [&] {
+    for (const auto& o : v.params) app::check_override(o);
+    for (const auto& e : app::launch_plan(manifest, v)) {
+      std::string line = e.name;
+      for (const auto& a : e.args) {
+        if (a.find('\t') != std::string::npos || a.find('\n') != std::string::npos)
+          throw std::runtime_error("argument with a tab or newline: '" + a + "'");
+        line += "\t" + a;
+      }
+      std::printf("%s\n", line.c_str());
+    }
+    return 0;
+  });
+}
