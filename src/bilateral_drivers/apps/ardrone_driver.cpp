@@ -10,6 +10,7 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_dds/pubsub.hpp"
+#include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_protocols/ardrone.hpp"
 #include "bilateral_protocols/ardrone_flight.hpp"
@@ -104,8 +105,8 @@ int main(int argc, char** argv) {
     nav.send_to(nav_addr, trigger, 4);
     send(pr::at_config(++seq, "general:navdata_demo", "TRUE"));
     send(pr::at_ref(++seq, pr::kRefBase));
-    double last_nav = app::mono_now(), last_trigger = last_nav, last_wdg = last_nav;
-    bool lost = false;
+    double last_trigger = app::mono_now(), last_wdg = last_trigger;
+    bilateral::core::StreamWatchdog nav_watch(nav_timeout, last_trigger);  // armed: a drone that never answers
     uint32_t nav_errors = 0;
     pr::SequenceFilter nav_order;
     app::run_periodic(std::chrono::milliseconds(30), [&] {
@@ -140,11 +141,8 @@ int main(int argc, char** argv) {
                                                      << nav_order.stale() << " so far");
           continue;
         }
-        last_nav = t;
-        if (lost) {
-          lost = false;
+        if (nav_watch.feed(t) == bilateral::core::StreamWatchdog::Edge::Back)
           warn.cleared(DeviceFault::NoData, "navdata from the AR.Drone again");
-        }
         bilateral_msgs::msg::DroneStatus s;
         s.header(app::header("base_link"));
         s.state(static_cast<uint8_t>(d->ctrl_state >> 16));
@@ -170,9 +168,8 @@ int main(int argc, char** argv) {
         s.navdata_errors(nav_errors);
         status_pub.publish(s);
       }
-      if (t - last_nav > nav_timeout) {
-        if (!lost) {
-          lost = true;
+      if (!nav_watch.fresh(t)) {
+        if (nav_watch.check(t) == bilateral::core::StreamWatchdog::Edge::Lost) {
           nav_order.forget();  // it may come back counting from anywhere
           {
             std::lock_guard<std::mutex> l(m);

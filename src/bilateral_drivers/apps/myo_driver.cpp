@@ -12,6 +12,7 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_dds/pubsub.hpp"
+#include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_protocols/myo_streamer.hpp"
 #include "bilateral_protocols/udp.hpp"
@@ -49,8 +50,9 @@ int main(int argc, char** argv) {
     uint64_t good = 0, malformed = 0, timeouts = 0, late = 0, superseded = 0;
     uint32_t events = 0;
     uint8_t last_pose = 0;
-    bool have_pose = false, lost = false;
-    double last_good = app::mono_now();
+    bool have_pose = false;
+    // Armed at start: a streamer that never answers is lost too.
+    bilateral::core::StreamWatchdog watch(timeout, app::mono_now());
     const int window_ms = static_cast<int>(500 / rate);
     auto from_streamer = [&](const sockaddr_in& from) {
       return from.sin_addr.s_addr == server.sin_addr.s_addr && from.sin_port == server.sin_port;
@@ -93,9 +95,7 @@ int main(int argc, char** argv) {
       t = app::mono_now();
       if (s) {
         ++good;
-        last_good = t;
-        if (lost) {
-          lost = false;
+        if (watch.feed(t) == bilateral::core::StreamWatchdog::Edge::Back) {
           LOG_INFO("Myo streamer back");
           warn.cleared(DeviceFault::NoData, "Myo streamer answering again");
         }
@@ -121,8 +121,7 @@ int main(int argc, char** argv) {
         last_pose = s->pose;
         have_pose = true;
       }
-      if (!lost && t - last_good > timeout) {
-        lost = true;
+      if (watch.check(t) == bilateral::core::StreamWatchdog::Edge::Lost) {
         LOG_WARN("no valid reply from the Myo streamer at " << host << ":" << port << " for " << timeout << " s");
         warn.fault(DeviceFault::NoData, t, "Myo streamer silent at " + host + ":" + std::to_string(port));
       }

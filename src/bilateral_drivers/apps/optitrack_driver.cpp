@@ -16,6 +16,7 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_dds/pubsub.hpp"
+#include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_protocols/natnet.hpp"
 #include "bilateral_protocols/sequence_filter.hpp"
@@ -73,10 +74,11 @@ int main(int argc, char** argv) {
     const std::string where = server + ":" + std::to_string(command_port);
 
     pr::NatNetVersion version;
-    bool have_version = false, lost = false, have_prev = false, body_present = false;
-    std::string unsupported;  // why the server's version cannot be parsed ("" = it can)
+    bool have_version = false, have_prev = false, body_present = false;
+    bilateral::core::StreamWatchdog frame_watch(timeout);  // lost only once frames came
+    std::string unsupported;                               // why the server's version cannot be parsed ("" = it can)
     const double start = app::mono_now();
-    double last_frame_t = start, last_body_t = start, last_connect = -1e9, last_keepalive = start, info_t = -1;
+    double last_body_t = start, last_connect = -1e9, last_keepalive = start, info_t = -1;
     double prev_ts = 0, tilted_since = -1;
     int32_t last_frame = 0;
     uint64_t frames = 0, gaps = 0, untracked = 0, published = 0, before_version = 0, on_command_socket = 0;
@@ -110,9 +112,7 @@ int main(int argc, char** argv) {
       if (frames > 0 && f->frame > last_frame + 1) gaps += static_cast<uint64_t>(f->frame - last_frame - 1);
       last_frame = f->frame;
       ++frames;
-      last_frame_t = t;
-      if (lost) {
-        lost = false;
+      if (frame_watch.feed(t) == bilateral::core::StreamWatchdog::Edge::Back) {
         warn.cleared(DeviceFault::NoData, "OptiTrack stream back");
       }
       for (const auto& b : f->bodies) {
@@ -200,12 +200,11 @@ int main(int argc, char** argv) {
 
     while (!bd::shutdown_requested()) {
       const double t = app::mono_now();
-      if ((frames == 0 || t - last_frame_t > timeout) && t - last_connect > 1.0) {  // (re)connect
+      if (!frame_watch.fresh(t) && t - last_connect > 1.0) {  // (re)connect
         last_connect = t;
         const auto c = pr::encode_connect();
         cmd.send_to(cmd_addr, c.data(), c.size());
-        if (!lost && frames > 0) {
-          lost = true;
+        if (frame_watch.check(t) == bilateral::core::StreamWatchdog::Edge::Lost) {
           order.forget();        // it may come back counting from anywhere
           have_version = false;  // and be another server: learn its version again
           info_t = -1;
@@ -225,7 +224,7 @@ int main(int argc, char** argv) {
                          " answers but streams no frames (streaming off, "
                          "or frames sent elsewhere?)");
       }
-      if (frames > 0 && t - last_body_t > timeout && t - last_frame_t <= timeout) {
+      if (frames > 0 && t - last_body_t > timeout && frame_watch.fresh(t)) {
         std::ostringstream os;
         os << "rigid body " << body << " absent from the stream; bodies present:";
         for (int32_t id : bodies_seen) os << " " << id;

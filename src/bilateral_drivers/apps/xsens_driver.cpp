@@ -15,6 +15,7 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_dds/pubsub.hpp"
+#include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_protocols/mvn.hpp"
 #include "bilateral_protocols/sequence_filter.hpp"
@@ -57,8 +58,8 @@ int main(int argc, char** argv) {
     pr::SequenceFilter order;
     pr::MvnSampleAssembler assembler;
     const double start = app::mono_now();
-    double last_good = start, last_datagram = -1;
-    bool lost = false;
+    double last_datagram = -1;
+    bilateral::core::StreamWatchdog hand_watch(timeout, start);  // armed: a port that never streams is lost
     std::set<int> characters_seen;
     const double c = std::cos(yaw), s = std::sin(yaw);
     const Eigen::Quaterniond to_map(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
@@ -99,11 +100,8 @@ int main(int argc, char** argv) {
             continue;
           }
           pos /= found;
-          last_good = t;
-          if (lost) {
-            lost = false;
+          if (hand_watch.feed(t) == bilateral::core::StreamWatchdog::Edge::Back)
             warn.cleared(DeviceFault::NoData, "MVN stream back");
-          }
           const double x = scale * pos.x(), y = scale * pos.y();
           const Eigen::Vector3d map(ox + c * x - s * y, oy + s * x + c * y, scale * pos.z());
           geometry_msgs::msg::PointStamped ps;
@@ -126,7 +124,7 @@ int main(int argc, char** argv) {
           ++published;
         }
       }
-      if (t - last_good > timeout && t - start > timeout) {
+      if (!hand_watch.fresh(t) && t - start > timeout) {
         if (last_datagram >= 0 && t - last_datagram <= timeout) {
           std::ostringstream os;
           os << "MVN datagrams arrive on port " << port << " but none with segment " << segment << " of character "
@@ -135,8 +133,7 @@ int main(int argc, char** argv) {
           if (characters_seen.empty()) os << " none";
           os << ")";
           if (warn.fault(DeviceFault::ItemAbsent, t, os.str())) LOG_WARN(os.str());
-        } else if (!lost) {
-          lost = true;
+        } else if (hand_watch.check(t) == bilateral::core::StreamWatchdog::Edge::Lost) {
           order.forget();  // it may come back counting from anywhere
           LOG_WARN("no MVN data on port " << port << " for " << timeout << " s");
           warn.fault(DeviceFault::NoData, t, "XSens MVN stream silent on port " + std::to_string(port));
