@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
   int samples = 2000;
   bool echo = false;
   std::string bin = BILATERAL_BIN_DIR, config = BILATERAL_CONFIG_DIR, profile = "localhost";
+  std::vector<std::string> params;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--samples" && i + 1 < argc)
@@ -91,9 +92,12 @@ int main(int argc, char** argv) {
       echo = true;
     else if (a == "--config-dir" && i + 1 < argc)
       config = argv[++i];
+    else if (a == "--param" && i + 1 < argc)
+      params.push_back(argv[++i]);
     else {
       std::printf(
-          "usage: bench_latency [--samples N] [--bin DIR] [--config-dir DIR] [--profile NAME]\n\nEnd-to-end latency "
+          "usage: bench_latency [--samples N] [--bin DIR] [--config-dir DIR] [--profile NAME] [--param C.KEY=VALUE]\n\n"
+          "End-to-end latency "
           "state -> cmd_vel and target -> path through the component processes, and\nthe bare 2-hop round trip of this "
           "host as its floor (--echo is the helper it spawns).\n");
       return a == "-h" || a == "--help" ? 0 : 2;
@@ -105,6 +109,7 @@ int main(int argc, char** argv) {
   bilateral::app::LaunchVars lv;
   lv.scenario = config + "/scenarios/door.yaml";
   lv.config_dir = config + "/components";
+  lv.params = params;  // e.g. position_controller.trigger=state
   const std::string manifest = config + "/launch/system.yaml";
   std::vector<pid_t> kids;
   for (const char* name : {"path_generator", "setpoint_selector", "position_controller"}) {
