@@ -15,7 +15,7 @@ target_link_libraries(bench_planner PRIVATE bilateral_core::bilateral_io Boost::
 target_compile_definitions(bench_planner PRIVATE BILATERAL_MOVINGAI_DIR="${bilateral_core_MOVINGAI_DIR}")
 
 add_executable(bench_latency bench_latency.cpp)
-target_link_libraries(bench_latency PRIVATE bilateral_components::bilateral_app)
+target_link_libraries(bench_latency PRIVATE bilateral_components::bilateral_app bilateral_components::bilateral_shells)
 target_compile_definitions(bench_latency PRIVATE BILATERAL_CONFIG_DIR="${bilateral_config_SHARE_DIR}"
   BILATERAL_BIN_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}")
 

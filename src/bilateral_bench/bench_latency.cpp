@@ -23,6 +23,7 @@
 
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/launch_manifest.hpp"
+#include "bilateral_shells/shells.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_dds/shutdown.hpp"
 
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
   bool echo = false;
   std::string bin = BILATERAL_BIN_DIR, config = BILATERAL_CONFIG_DIR, profile = "localhost";
   std::vector<std::string> params;
+  bool composed = false, intraprocess = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--samples" && i + 1 < argc)
@@ -94,12 +96,20 @@ int main(int argc, char** argv) {
       config = argv[++i];
     else if (a == "--param" && i + 1 < argc)
       params.push_back(argv[++i]);
+    else if (a == "--composed")
+      composed = true;
+    else if (a == "--intraprocess")
+      intraprocess = true;
     else {
       std::printf(
-          "usage: bench_latency [--samples N] [--bin DIR] [--config-dir DIR] [--profile NAME] [--param C.KEY=VALUE]\n\n"
+          "usage: bench_latency [--samples N] [--bin DIR] [--config-dir DIR] [--profile NAME] [--param C.KEY=VALUE]\n"
+          "                     [--composed [--intraprocess]]\n\n"
           "End-to-end latency "
           "state -> cmd_vel and target -> path through the component processes, and\nthe bare 2-hop round trip of this "
-          "host as its floor (--echo is the helper it spawns).\n");
+          "host as its floor (--echo is the helper it spawns).\n--composed: the components and the echo run as threads "
+          "of this "
+          "process (the shells of\nbilateral_container, each its own participant); --intraprocess: with Fast DDS "
+          "intra-process delivery\n(see bilateral_container --help for its risk).\n");
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }
@@ -112,13 +122,35 @@ int main(int argc, char** argv) {
   lv.params = params;  // e.g. position_controller.trigger=state
   const std::string manifest = config + "/launch/system.yaml";
   std::vector<pid_t> kids;
+  std::vector<std::thread> composed_threads;
+  std::vector<std::vector<std::string>> composed_args;
   for (const char* name : {"path_generator", "setpoint_selector", "position_controller"}) {
     const auto e = bilateral::app::launch_entry(manifest, lv, name);
     std::vector<std::string> argv = {bin + "/" + name, "--profile", profile};
     argv.insert(argv.end(), e.args.begin(), e.args.end());
-    kids.push_back(spawn(argv));
+    if (composed) {
+      argv[0] = name;
+      composed_args.push_back(argv);
+    } else {
+      kids.push_back(spawn(argv));
+    }
   }
-  kids.push_back(spawn({"/proc/self/exe", "--echo", "--profile", profile}));
+  if (composed) {
+    bd::set_intraprocess_delivery(intraprocess);
+    bd::set_log_identity("bench_latency");
+    bd::lock_log_identity();
+    for (auto& argv : composed_args) {
+      composed_threads.emplace_back([&argv] {
+        std::vector<char*> a;
+        for (auto& x : argv) a.push_back(x.data());
+        a.push_back(nullptr);
+        bilateral::shells::find(argv[0])(static_cast<int>(a.size() - 1), a.data());
+      });
+    }
+    composed_threads.emplace_back([&profile] { run_echo(profile); });
+  } else {
+    kids.push_back(spawn({"/proc/self/exe", "--echo", "--profile", profile}));
+  }
   int rc = 0;
   {
     bd::NodeOptions o;
@@ -188,8 +220,10 @@ int main(int argc, char** argv) {
     }
     // 1. state -> cmd_vel, at 100 Hz. path_generator is no longer needed (the latched path stays
     // with the selector): stopping it leaves the two processes under test a core each.
-    stop(kids[0]);
-    kids[0] = -1;
+    if (!composed) {  // (composed: it stays, idle, in its thread)
+      stop(kids[0]);
+      kids[0] = -1;
+    }
     std::vector<double> lat_us, sp_us;
     auto next = Clock::now();
     for (int k = 0; k < samples && !bd::shutdown_requested(); ++k) {
@@ -247,12 +281,14 @@ int main(int argc, char** argv) {
         "\"state_to_cmd_vel_p99_us\":%.1f,\"state_to_cmd_vel_max_us\":%.1f,\"target_to_path_p50_ms\":%.3f,"
         "\"target_to_path_p99_ms\":%.3f,\"plans\":%zu,\"state_to_setpoint_p50_us\":%.1f,"
         "\"state_to_setpoint_p99_us\":%.1f,\"round_trip_p50_us\":%.1f,\"round_trip_p99_us\":%.1f,"
-        "\"profile\":\"%s\"}\n",
+        "\"profile\":\"%s\",\"composed\":%s,\"intraprocess\":%s}\n",
         samples, lat_us.size(), pct(lat_us, 0.5), pct(lat_us, 0.99), pct(lat_us, 1.0), pct(plan_ms, 0.5),
         pct(plan_ms, 0.99), plan_ms.size(), pct(sp_us, 0.5), pct(sp_us, 0.99), pct(rtt_us, 0.5), pct(rtt_us, 0.99),
-        profile.c_str());
+        profile.c_str(), composed ? "true" : "false", composed && intraprocess ? "true" : "false");
     if (lat_us.empty() || plan_ms.empty()) rc = 1;
   }
   for (pid_t p : kids) stop(p);
+  bd::request_shutdown();  // the composed components' loops end
+  for (auto& t : composed_threads) t.join();
   return rc;
 }

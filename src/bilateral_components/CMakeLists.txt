@@ -30,11 +30,22 @@ target_link_libraries(bilateral_app PUBLIC bilateral_core::bilateral_io bilatera
 # Default parameter files and scenarios: the installed ones of bilateral_config.
 target_compile_definitions(bilateral_app PRIVATE BILATERAL_CONFIG_DIR="${bilateral_config_SHARE_DIR}")
 
-set(COMPONENTS path_generator setpoint_selector position_controller parameter_handler task_manager
-  feedback_generator uav_sim operator_sim mission_monitor monte_carlo bilateral_params bilateral_launch_plan)
+# The components' DDS shells (src/shells): each executable's main() is one call into this
+# library, and bilateral_container runs several of them in one process.
+set(SHELLS uav_sim path_generator setpoint_selector position_controller parameter_handler task_manager
+  feedback_generator operator_sim)
+set(SHELL_SOURCES src/shells/registry.cpp)
+foreach(c ${SHELLS})
+  list(APPEND SHELL_SOURCES src/shells/${c}_shell.cpp)
+endforeach()
+add_library(bilateral_shells SHARED ${SHELL_SOURCES})
+target_link_libraries(bilateral_shells PUBLIC bilateral_app PRIVATE bilateral_protocols::bilateral_protocols
+  bilateral_device_emulation::bilateral_device_emulation)
+
+set(COMPONENTS ${SHELLS} mission_monitor monte_carlo bilateral_params bilateral_launch_plan bilateral_container)
 foreach(c ${COMPONENTS})
   add_executable(${c} apps/${c}.cpp)
-  target_link_libraries(${c} PRIVATE bilateral_app)
+  target_link_libraries(${c} PRIVATE bilateral_app bilateral_shells)
 endforeach()
 # monte_carlo shards its trials over MPI ranks when started by mpirun (Open MPI from Debian).
 option(BILATERAL_WITH_MPI "monte_carlo with MPI (mpirun -n N monte_carlo ...)" ON)
@@ -47,12 +58,9 @@ if(BILATERAL_WITH_MPI)
     message(WARNING "MPI not found: monte_carlo runs on threads only (launch_scripts/setup.sh installs Open MPI)")
   endif()
 endif()
-# The simulated operator can wear emulated devices (--devices): it speaks their protocols.
-target_link_libraries(operator_sim PRIVATE bilateral_protocols::bilateral_protocols
-  bilateral_device_emulation::bilateral_device_emulation)
 
 install(DIRECTORY include/ DESTINATION include)
-bilateral_install_package(TARGETS bilateral_app ${COMPONENTS} DEPENDENCIES bilateral_core bilateral_dds bilateral_config)
+bilateral_install_package(TARGETS bilateral_app bilateral_shells ${COMPONENTS} DEPENDENCIES bilateral_core bilateral_dds bilateral_config)
 
 if(BUILD_TESTING)
   set(cfg "${bilateral_config_SHARE_DIR}")

@@ -250,6 +250,30 @@ TEST(DoorSystem, ControllerTriggeredByStateFliesTheDoorExperimentToo) {
       << set.log("position_controller");
 }
 
+TEST(DoorSystem, AllComponentsInOneContainerFlyTheDoorExperimentToo) {
+  // bilateral_container: the launch manifest's components as threads of one process, each its
+  // own participant; the monitor outside it, as always.
+  const std::string dir = temp_path("container");
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> argv = {kBin + "/bilateral_container"};
+  for (const auto& e : bilateral::app::launch_plan(kManifest, ProcessSet::vars({}))) {
+    if (argv.size() > 1) argv.push_back("--");
+    argv.push_back(e.name);
+    argv.insert(argv.end(), e.args.begin(), e.args.end());
+  }
+  ChildProcess container(argv, dir + "/container.log");
+  ChildProcess monitor({kBin + "/mission_monitor", "--scenario", kScenario, "--out", dir}, dir + "/monitor.log");
+  const int rc = monitor.wait(90);
+  const std::string json = last_json_line(monitor.log());
+  ASSERT_FALSE(json.empty()) << monitor.log() << container.log();
+  EXPECT_EQ(rc, 0) << json;
+  EXPECT_EQ(json_number(json, "reached"), 1);
+  EXPECT_EQ(json_number(json, "collisions"), 0);
+  EXPECT_GE(json_number(json, "help_requests"), 1);
+  EXPECT_TRUE(container.running());
+  EXPECT_EQ(container.stop(), 0) << "every component exits 0 on SIGTERM: " << container.log();
+}
+
 TEST(DoorSystem, InvalidConfigNamesFileKeyAndReasonAndExitsNonZero) {
   const std::string bad = temp_path("bad_selector.yaml");
   std::ofstream(bad) << "r_max: -1\n";

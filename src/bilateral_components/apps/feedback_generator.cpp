@@ -1,43 +1,5 @@
-// feedback_generator: the DDS shell of FeedbackGeneratorNode
-// (bilateral_nodes/feedback_generator_node.hpp, paper VI): /uav/warning -> /operator/haptic. A
-// warning that holds gives one cue at once and one every period (3 s) while it holds; none once
-// solved (active = false).
-#include <mutex>
+// feedback_generator: the executable. Its shell (src/shells/feedback_generator_shell.cpp) binds the node class to DDS;
+// bilateral_container runs the same shell in a thread of a shared process.
+#include "bilateral_shells/shells.hpp"
 
-#include "bilateral_app/component.hpp"
-#include "bilateral_app/convert.hpp"
-#include "bilateral_dds/pubsub.hpp"
-#include "bilateral_nodes/feedback_generator_node.hpp"
-
-namespace bd = bilateral::dds;
-namespace app = bilateral::app;
-
-int main(int argc, char** argv) {
-  bd::NodeOptions opts;
-  opts.name = "feedback_generator";
-  std::string config = app::default_config("feedback_generator");
-  bd::ArgParser p("feedback_generator", "Warnings -> periodic haptic cues for the armband (paper VI).");
-  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
-  std::vector<std::string> overrides;
-  app::param_options(p, "feedback_generator", &overrides);
-  p.dds_options(&opts);
-  p.parse(argc, argv);
-  return app::run_component("feedback_generator", [&] {
-    const app::FeedbackConfig cfg = app::feedback_config(bilateral::io::YamlDoc::load(config), overrides);
-    bd::Node node(opts);
-    bd::Publisher<bilateral_msgs::msg::HapticCue> cue_pub(node, bd::topics::kHaptic);
-    std::mutex m;
-    bilateral::nodes::FeedbackGeneratorNode n(
-        cfg, {[&](const bilateral_msgs::msg::HapticCue& c) { cue_pub.publish(c); }}, app::wall_stamp);
-    bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(node, bd::topics::kWarning,
-                                                          [&](const bilateral_msgs::msg::Warning& w) {
-                                                            std::lock_guard<std::mutex> lock(m);
-                                                            n.on_warning(w, app::mono_now());
-                                                          });
-    app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(n.tick_period() * 1e6)), [&] {
-      std::lock_guard<std::mutex> lock(m);
-      n.tick(app::mono_now());
-    });
-    return 0;
-  });
-}
+int main(int argc, char** argv) { return bilateral::shells::feedback_generator_main(argc, argv); }

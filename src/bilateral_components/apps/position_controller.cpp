@@ -1,49 +1,5 @@
-// position_controller: the DDS shell of PositionControllerNode
-// (bilateral_nodes/position_controller_node.hpp, paper IV): /uav/setpoint + /uav/state ->
-// /uav/cmd_vel (AR.Drone convention, core/position_controller.hpp); hover on stale input.
-#include <mutex>
+// position_controller: the executable. Its shell (src/shells/position_controller_shell.cpp) binds the node class to
+// DDS; bilateral_container runs the same shell in a thread of a shared process.
+#include "bilateral_shells/shells.hpp"
 
-#include "bilateral_app/component.hpp"
-#include "bilateral_app/convert.hpp"
-#include "bilateral_dds/pubsub.hpp"
-#include "bilateral_nodes/position_controller_node.hpp"
-
-namespace bd = bilateral::dds;
-namespace app = bilateral::app;
-
-int main(int argc, char** argv) {
-  bd::NodeOptions opts;
-  opts.name = "position_controller";
-  std::string config = app::default_config("position_controller");
-  bd::ArgParser p("position_controller", "PD position controller: /uav/setpoint, /uav/state -> /uav/cmd_vel.");
-  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
-  std::vector<std::string> overrides;
-  app::param_options(p, "position_controller", &overrides);
-  p.dds_options(&opts);
-  p.parse(argc, argv);
-  return app::run_component("position_controller", [&] {
-    const app::ControllerConfig cfg = app::controller_config(bilateral::io::YamlDoc::load(config), overrides);
-    if (cfg.on_setpoint)
-      LOG_INFO("cmd_vel on each setpoint (trigger: setpoint)");
-    else
-      LOG_INFO("cmd_vel on state samples, at most " << cfg.rate_hz << " Hz (trigger: state)");
-    bd::Node node(opts);
-    bd::Publisher<geometry_msgs::msg::Twist> cmd_pub(node, bd::topics::kCmdVel);
-    std::mutex m;
-    bilateral::nodes::PositionControllerNode n(cfg, {[&](const geometry_msgs::msg::Twist& c) { cmd_pub.publish(c); }});
-    bd::Subscriber<bilateral_msgs::msg::Setpoint> sp_sub(node, bd::topics::kSetpoint,
-                                                         [&](const bilateral_msgs::msg::Setpoint& s) {
-                                                           std::lock_guard<std::mutex> lock(m);
-                                                           n.on_setpoint(s, app::mono_now());
-                                                         });
-    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, bd::topics::kState, [&](const nav_msgs::msg::Odometry& o) {
-      std::lock_guard<std::mutex> lock(m);
-      n.on_state(o, app::mono_now());
-    });
-    app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(n.tick_period() * 1e6)), [&] {
-      std::lock_guard<std::mutex> lock(m);
-      n.tick(app::mono_now());
-    });
-    return 0;
-  });
-}
+int main(int argc, char** argv) { return bilateral::shells::position_controller_main(argc, argv); }

@@ -1,50 +1,5 @@
-// task_manager: the DDS shell of TaskManagerNode (bilateral_nodes/task_manager_node.hpp, paper
-// II): /operator/right_hand + a fingers-spread /operator/gesture, or a clicked
-// /operator/select_target -> /uav/target (latched). The hand position is transformed into the
-// map frame by a configurable offset/scale/rotation (the XSens frame is not ours).
-#include <mutex>
+// task_manager: the executable. Its shell (src/shells/task_manager_shell.cpp) binds the node class to DDS;
+// bilateral_container runs the same shell in a thread of a shared process.
+#include "bilateral_shells/shells.hpp"
 
-#include "bilateral_app/component.hpp"
-#include "bilateral_app/convert.hpp"
-#include "bilateral_dds/pubsub.hpp"
-#include "bilateral_nodes/task_manager_node.hpp"
-
-namespace bd = bilateral::dds;
-namespace app = bilateral::app;
-using geometry_msgs::msg::PointStamped;
-
-int main(int argc, char** argv) {
-  bd::NodeOptions opts;
-  opts.name = "task_manager";
-  std::string config = app::default_config("task_manager");
-  bd::ArgParser p("task_manager",
-                  "Hand position + fingers-spread, or a GUI click -> /uav/target (single-task, paper II).");
-  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
-  std::vector<std::string> overrides;
-  app::param_options(p, "task_manager", &overrides);
-  p.dds_options(&opts);
-  p.parse(argc, argv);
-  return app::run_component("task_manager", [&] {
-    const app::TaskManagerConfig cfg = app::task_manager_config(bilateral::io::YamlDoc::load(config), overrides);
-    bd::Node node(opts);
-    bd::Publisher<PointStamped> target_pub(node, bd::topics::kTarget);
-    std::mutex m;
-    bilateral::nodes::TaskManagerNode n(cfg, {[&](const PointStamped& t) { target_pub.publish(t); }}, app::wall_stamp);
-    bd::Subscriber<PointStamped> hand_sub(node, bd::topics::kRightHand, [&](const PointStamped& h) {
-      std::lock_guard<std::mutex> lock(m);
-      n.on_hand(h, app::mono_now());
-    });
-    bd::Subscriber<bilateral_msgs::msg::Gesture> gesture_sub(node, bd::topics::kGesture,
-                                                             [&](const bilateral_msgs::msg::Gesture& g) {
-                                                               std::lock_guard<std::mutex> lock(m);
-                                                               n.on_gesture(g, app::mono_now());
-                                                             });
-    bd::Subscriber<PointStamped> click_sub(node, bd::topics::kSelectTarget, [&](const PointStamped& c) {
-      std::lock_guard<std::mutex> lock(m);
-      n.on_click(c, app::mono_now());
-    });
-    while (!bd::wait_for_shutdown(std::chrono::milliseconds(200))) {
-    }
-    return 0;
-  });
-}
+int main(int argc, char** argv) { return bilateral::shells::task_manager_main(argc, argv); }

@@ -10,6 +10,7 @@ namespace bilateral::dds {
 namespace {
 std::mutex g_mutex;
 std::string g_identity = "bilateral";
+bool g_identity_locked = false;
 std::atomic<int> g_level{[] {
   const char* env = std::getenv("BILATERAL_LOG_LEVEL");
   if (env == nullptr) return static_cast<int>(LogLevel::Info);
@@ -36,7 +37,12 @@ const char* level_name(LogLevel level) {
 
 void set_log_identity(const std::string& component) {
   std::lock_guard<std::mutex> lock(g_mutex);
-  g_identity = component;
+  if (!g_identity_locked) g_identity = component;
+}
+
+void lock_log_identity() {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_identity_locked = true;
 }
 
 void set_log_level(LogLevel level) { g_level = static_cast<int>(level); }

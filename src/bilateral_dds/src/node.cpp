@@ -1,5 +1,11 @@
 #include "bilateral_dds/node.hpp"
 
+#include <mutex>
+#include <set>
+
+#include <fastrtps/attributes/LibrarySettingsAttributes.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -17,6 +23,12 @@
 
 namespace bilateral::dds {
 namespace fdds = eprosima::fastdds::dds;
+
+void set_intraprocess_delivery(bool enabled) {
+  eprosima::fastrtps::LibrarySettingsAttributes att;
+  att.intraprocess_delivery = enabled ? eprosima::fastrtps::INTRAPROCESS_FULL : eprosima::fastrtps::INTRAPROCESS_OFF;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(att);
+}
 
 std::string default_profiles_file() {
   const char* env = std::getenv("BILATERAL_DDS_PROFILES");
@@ -49,10 +61,20 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   const std::string file = options_.profiles_file.empty() ? default_profiles_file() : options_.profiles_file;
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   // Fast DDS only logs a bad profile and falls back to multicast defaults (docs/platform_notes.md, trap 1):
-  // load explicitly and refuse to start on any failure.
-  if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
-    throw DdsSetupError("cannot load DDS profiles file '" + file +
-                        "' (missing, unreadable or not valid Fast DDS XML); refusing to start");
+  // load explicitly and refuse to start on any failure. Once per file and process: several
+  // participants in one process (bilateral_container) share the loaded profiles, and a second
+  // load of the same file only makes Fast DDS log every profile as a duplicate.
+  {
+    static std::mutex loaded_mutex;
+    static std::set<std::string> loaded;
+    std::lock_guard<std::mutex> lock(loaded_mutex);
+    if (loaded.count(file) == 0) {
+      if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
+        throw DdsSetupError("cannot load DDS profiles file '" + file +
+                            "' (missing, unreadable or not valid Fast DDS XML); refusing to start");
+      }
+      loaded.insert(file);
+    }
   }
   fdds::DomainParticipantQos pqos;
   if (factory->get_participant_qos_from_profile(options_.profile, pqos) != ReturnCode_t::RETCODE_OK) {

@@ -8,6 +8,8 @@ namespace bilateral::dds {
 enum class LogLevel { Debug = 0, Info = 1, Warn = 2, Error = 3 };
 
 void set_log_identity(const std::string& component);
+/// Later set_log_identity calls change nothing (several components in one process).
+void lock_log_identity();
 void set_log_level(LogLevel level);
 void log_line(LogLevel level, const std::string& text);
 /// False when lines of this level are filtered out (the macros then format nothing).

@@ -44,6 +44,13 @@ struct NodeOptions {
   std::chrono::milliseconds ack_timeout{2000};
 };
 
+/// Fast DDS's delivery between participants of one process (default: on). Call before the
+/// first participant. Several components in one process (bilateral_container) turn it off by
+/// default: Fast DDS 2.9 can deadlock two participants of one process on their liveliness
+/// announcements (an ABBA between their PDP mutexes, eProsima/Fast-DDS pull request 3115, fixed
+/// after 2.9); they then talk over loopback as separate processes do.
+void set_intraprocess_delivery(bool enabled);
+
 /// The installed default profiles file (config/dds/profiles.xml).
 std::string default_profiles_file();
 /// Resolves the domain: explicit value if >= 0, else $ROS_DOMAIN_ID, else 0. Valid: 0..232.
