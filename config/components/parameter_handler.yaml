@@ -1,4 +1,6 @@
-# parameter_handler: r_i, r_o and the number of levels come from the scenario.
-initial_level: -1          # -1 = top level (r_o), conservative; 0 = r_i
-roll_steps_per_level: 1    # quantised Myo roll steps (0..18) per level
-invert_roll: false         # false: rolling to a higher roll value lowers r_s
+# parameter_handler: the values of its parameters. Each key's default, range, unit and meaning are in
+# its table: install/bin/bilateral_params --component parameter_handler (or parameter_handler --help, docs/components.md).
+# Override one at launch with --param parameter_handler.KEY=VALUE.
+initial_level: -1
+roll_steps_per_level: 1
+invert_roll: false
