@@ -65,8 +65,11 @@ bilateral_install_package(TARGETS bilateral_app bilateral_shells ${COMPONENTS} D
 if(BUILD_TESTING)
   set(cfg "${bilateral_config_SHARE_DIR}")
   bilateral_add_gtest(test_trial_referee SOURCES test/test_trial_referee.cpp LIBS bilateral_app)
-  bilateral_add_gtest(test_lockstep SOURCES test/test_lockstep.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}")
-  bilateral_add_gtest(test_nodes SOURCES test/test_nodes.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}")
+  # The nodes log as the components do (info); thousands of simulated trials only need warnings.
+  bilateral_add_gtest(test_lockstep SOURCES test/test_lockstep.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}"
+    ENVIRONMENT "BILATERAL_LOG_LEVEL=warn")
+  bilateral_add_gtest(test_nodes SOURCES test/test_nodes.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}"
+    ENVIRONMENT "BILATERAL_LOG_LEVEL=warn")
   get_filename_component(docs "${CMAKE_CURRENT_SOURCE_DIR}/../../docs" ABSOLUTE)
   bilateral_add_gtest(test_param_tables SOURCES test/test_param_tables.cpp LIBS bilateral_app
     DEFINES CONFIG_DIR="${cfg}" DOCS_DIR="${docs}")
