@@ -137,12 +137,21 @@ check mission_monitor "${monitor_check[@]}"
 [ "$check_failed" = 0 ] || exit 2
 # The components of this run: the launch manifest (config/launch/system.yaml) resolved for
 # its mode, operator and options, one "NAME<TAB>ARGS..." line each, in start order.
-plan="$("$bin/bilateral_launch_plan" --manifest "$root/config/launch/system.yaml" --scenario "$scenario" \
-  --config-dir "$cfg_dir" --hardware "$hardware" --operator "$operator" --trials "$trials" --seed "$seed" \
-  --disturbance "$disturbance" "${param_args[@]}" 2>&1)" || { echo "$plan" | grep -v '^(see ' >&2; exit 2; }
+device_args=()
+[ "$xsens" = 1 ] && device_args+=(--device xsens)
+[ -n "$myo_host" ] && device_args+=(--device myo)
+plan_of() {  # plan_of STAGE: the manifest's lines of that stage
+  "$bin/bilateral_launch_plan" --manifest "$root/config/launch/system.yaml" --scenario "$scenario" \
+    --config-dir "$cfg_dir" --hardware "$hardware" --operator "$operator" --trials "$trials" --seed "$seed" \
+    --disturbance "$disturbance" --stage "$1" --set "drone_ip=$drone_ip" --set "motive_host=$motive_host" \
+    --set "xsens_port=$xsens_port" --set "myo_host=$myo_host" --set "myo_port=$myo_port" \
+    "${device_args[@]}" "${param_args[@]}" 2>&1
+}
+devices_plan="$(plan_of devices)" || { echo "$devices_plan" | grep -v '^(see ' >&2; exit 2; }
+system_plan="$(plan_of system)" || { echo "$system_plan" | grep -v '^(see ' >&2; exit 2; }
 while IFS=$'\t' read -r -a entry; do
   if [ "${#entry[@]}" -gt 0 ]; then check "${entry[@]}"; fi
-done <<< "$plan"
+done <<< "$devices_plan"$'\n'"$system_plan"
 [ "$check_failed" = 0 ] || exit 2
 [ -n "$out" ] || out="$root/runs/$env_name-$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$out/logs" || die "cannot create $out"
@@ -205,10 +214,12 @@ if [ "$hardware" = emulated ]; then
   "$bin/ardrone_emulator" --natnet-command-port 1510 --natnet-data-port 1511 --scenario "$scenario" \
     --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --seed "$seed" > "$out/logs/ardrone_emulator.log" 2>&1 &
   pids+=("$!"); echo "ardrone_emulator $!" >> "$out/pids.txt"
-elif [ "$hardware" = real ]; then
+fi
+while IFS=$'\t' read -r -a entry; do
+  if [ "${#entry[@]}" -gt 0 ]; then start "${entry[@]}"; fi
+done <<< "$devices_plan"
+if [ "$hardware" = real ]; then
   # The drone stays landed until the mocap state arrives; then the script asks for take-off.
-  start ardrone_driver --host "$drone_ip"
-  start optitrack_driver --server "$motive_host"
   if "$bin/bilateral_topic" --profile "$profile" echo /uav/state --count 1 --timeout 10 > /dev/null 2>&1; then
     "$bin/bilateral_topic" --profile "$profile" pub /uav/flight_command '{command: 1, source: run_scenario}' \
       > "$out/logs/takeoff_request.log" 2>&1
@@ -219,13 +230,7 @@ elif [ "$hardware" = real ]; then
 fi
 while IFS=$'\t' read -r -a entry; do
   if [ "${#entry[@]}" -gt 0 ]; then start "${entry[@]}"; fi
-done <<< "$plan"
-if [ "$xsens" = 1 ]; then
-  start xsens_driver --bind 0.0.0.0 --port "$xsens_port"
-fi
-if [ -n "$myo_host" ]; then
-  start myo_driver --host "$myo_host" --port "$myo_port"
-fi
+done <<< "$system_plan"
 if [ "$armband" = sim ]; then
   "$bin/haptic_sim" --elf "$bin/../share/haptic_firmware/haptic_armband.elf" --pty "$out/armband_pty" \
     --trace "$out/armband_motors.csv" > "$out/logs/haptic_sim.log" 2>&1 &

@@ -24,9 +24,18 @@ int main(int argc, char** argv) {
   p.option("--seed", "N", "(default 1)", &v.seed);
   p.option("--disturbance", "X", "(default 1.0)", &v.disturbance);
   p.option("--param", "COMPONENT.KEY=VALUE", "passed to every component with parameters (repeatable)", &v.params);
+  std::vector<std::string> sets;
+  p.option("--set", "KEY=VALUE", "a further placeholder, e.g. drone_ip=192.168.1.1 (repeatable)", &sets);
+  p.option("--device", "NAME", "a real operator device in use: xsens or myo (repeatable)", &v.devices);
+  p.option("--stage", "STAGE", "only the devices (started first) or the system stage (default: both)", &v.stage);
   p.parse(argc, argv);
   return app::run_component("bilateral_launch_plan", [&] {
     for (const auto& o : v.params) app::check_override(o);
+    for (const auto& kv : sets) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) throw std::runtime_error("--set needs KEY=VALUE, got '" + kv + "'");
+      v.values[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
     for (const auto& e : app::launch_plan(manifest, v)) {
       std::string line = e.name;
       for (const auto& a : e.args) {

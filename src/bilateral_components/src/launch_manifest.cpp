@@ -32,9 +32,13 @@ std::string expand(const std::string& text, const LaunchVars& v, const std::stri
       out += v.operator_profile;
     else if (name == "disturbance")
       out += v.disturbance;
+    else if (v.values.count(name))
+      out += v.values.at(name);
     else
-      throw io::ConfigError(
-          file, key, "unknown placeholder {" + name + "} (known: scenario, trials, seed, operator, disturbance)");
+      throw io::ConfigError(file, key,
+                            "placeholder {" + name +
+                                "} has no value (known: scenario, trials, seed, operator, "
+                                "disturbance, and what the caller sets)");
     i = end + 1;
   }
   return out;
@@ -81,8 +85,8 @@ std::vector<LaunchEntry> launch_plan(const std::string& manifest_file, const Lau
     for (const auto& kv : c) {
       const std::string key = kv.first.as<std::string>();
       if (key != "name" && key != "hardware" && key != "operator" && key != "config" && key != "args" &&
-          key != "args_in")
-        doc.fail(at + "." + key, "unknown key (known: name, hardware, operator, config, args, args_in)");
+          key != "args_in" && key != "stage" && key != "needs")
+        doc.fail(at + "." + key, "unknown key (known: name, stage, hardware, operator, needs, config, args, args_in)");
     }
     if (!c["name"] || !c["name"].IsScalar()) doc.fail(at + ".name", "missing");
     LaunchEntry e;
@@ -91,6 +95,15 @@ std::vector<LaunchEntry> launch_plan(const std::string& manifest_file, const Lau
     const auto profiles = words(c["operator"], doc.file(), at + ".operator");
     require_known(modes, kModes, doc.file(), at + ".hardware");
     require_known(profiles, kProfiles, doc.file(), at + ".operator");
+    const std::string stage = c["stage"] ? c["stage"].as<std::string>() : "system";
+    if (stage != "devices" && stage != "system") doc.fail(at + ".stage", "must be devices or system");
+    if (!v.stage.empty() && stage != v.stage) continue;
+    bool needs_met = true;
+    for (const auto& d : words(c["needs"], doc.file(), at + ".needs")) {
+      require_known({d}, {"xsens", "myo"}, doc.file(), at + ".needs");
+      needs_met = needs_met && std::find(v.devices.begin(), v.devices.end(), d) != v.devices.end();
+    }
+    if (!needs_met) continue;
     if (!modes.empty() && std::find(modes.begin(), modes.end(), v.hardware) == modes.end()) continue;
     if (!profiles.empty() && std::find(profiles.begin(), profiles.end(), v.operator_profile) == profiles.end())
       continue;

@@ -3,6 +3,7 @@
 // loader for the launch scripts (through bilateral_launch_plan), the system tests and
 // bench_latency, so the wiring is written once.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,10 @@ struct LaunchVars {
   std::string operator_profile = "attentive";
   int trials = 1, seed = 1;
   std::string disturbance = "1.0";
-  std::vector<std::string> params;  // --param overrides, for the components that have parameters
+  std::vector<std::string> params;            // --param overrides, for the components that have parameters
+  std::map<std::string, std::string> values;  // further placeholders: drone_ip, motive_host, xsens_port, ...
+  std::vector<std::string> devices;           // the operator's real devices in use: xsens, myo
+  std::string stage;                          // "devices", "system" or "" (both)
 };
 
 struct LaunchEntry {
