@@ -2,27 +2,21 @@
 // the experiment's referee, the same node the Monte Carlo runner judges with. Prints progress,
 // writes trials.csv and summary.json to --out, prints one JSON line, and exits 0 exactly when
 // every trial ended as expected and no trial had a contact. A crash ends the run.
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <optional>
 
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/run_summary.hpp"
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_nodes/mission_monitor_node.hpp"
-#include "bilateral_core/safety_limits.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_io/config_error.hpp"
 
 namespace bd = bilateral::dds;
-namespace core = bilateral::core;
 namespace app = bilateral::app;
-namespace WC = bilateral_msgs::msg::Warning_Constants;
-namespace GC = bilateral_msgs::msg::Gesture_Constants;
 
 int main(int argc, char** argv) {
   bd::NodeOptions opts;

@@ -27,49 +27,6 @@ int32_t float_as_int(float f) {
   return i;
 }
 
-float int_as_float(int32_t i) {
-  float f;
-  std::memcpy(&f, &i, 4);
-  return f;
-}
-
-std::vector<AtCommand> parse_at(const uint8_t* data, std::size_t size, std::size_t* errors) {
-  std::vector<AtCommand> out;
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\r', pos);
-    if (end == std::string::npos) end = text.size();
-    const std::string line = text.substr(pos, end - pos);
-    pos = end + 1;
-    if (line.empty()) continue;
-    const std::size_t eq = line.find('=');
-    bool ok = line.rfind("AT*", 0) == 0 && eq != std::string::npos && eq > 3;
-    AtCommand c;
-    if (ok) {
-      c.name = line.substr(3, eq - 3);
-      std::vector<std::string> fields;
-      std::size_t s = eq + 1;
-      while (true) {
-        const std::size_t comma = line.find(',', s);
-        fields.push_back(line.substr(s, comma == std::string::npos ? std::string::npos : comma - s));
-        if (comma == std::string::npos) break;
-        s = comma + 1;
-      }
-      char* e = nullptr;
-      const unsigned long seq = std::strtoul(fields[0].c_str(), &e, 10);
-      ok = !fields[0].empty() && *e == '\0';
-      c.seq = static_cast<uint32_t>(seq);
-      c.args.assign(fields.begin() + 1, fields.end());
-    }
-    if (ok)
-      out.push_back(std::move(c));
-    else if (errors)
-      ++*errors;
-  }
-  return out;
-}
-
 std::string at_ref(uint32_t seq, uint32_t bits) {
   return "AT*REF=" + std::to_string(seq) + "," + std::to_string(bits) + "\r";
 }

@@ -7,6 +7,8 @@
 #include <mutex>
 #include <vector>
 
+#include "bilateral_app/component.hpp"
+#include "bilateral_app/convert.hpp"
 #include "bilateral_nodes/node_io.hpp"
 
 namespace bilateral::app {
@@ -45,5 +47,12 @@ class GuardedNode {
   std::mutex node_mutex_, queue_mutex_;
   std::vector<std::function<void()>> queue_;
 };
+
+/// The node's tick() every tick_period() under the guard, until shutdown.
+template <class Node>
+void run_ticks(GuardedNode& guard, Node& n) {
+  run_periodic(std::chrono::microseconds(static_cast<int64_t>(n.tick_period() * 1e6)),
+               [&] { guard.run([&] { n.tick(mono_now()); }); });
+}
 
 }  // namespace bilateral::app

@@ -39,8 +39,7 @@ int feedback_generator_main(int argc, char** argv) {
     bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(
         node, bd::topics::kWarning,
         [&](const bilateral_msgs::msg::Warning& w) { guard.run([&] { n.on_warning(w, app::mono_now()); }); });
-    app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(n.tick_period() * 1e6)),
-                      [&] { guard.run([&] { n.tick(app::mono_now()); }); });
+    app::run_ticks(guard, n);
     return 0;
   });
 }

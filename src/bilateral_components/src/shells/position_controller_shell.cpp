@@ -42,8 +42,7 @@ int position_controller_main(int argc, char** argv) {
     bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, bd::topics::kState, [&](const nav_msgs::msg::Odometry& o) {
       guard.run([&] { n.on_state(o, app::mono_now()); });
     });
-    app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(n.tick_period() * 1e6)),
-                      [&] { guard.run([&] { n.tick(app::mono_now()); }); });
+    app::run_ticks(guard, n);
     return 0;
   });
 }

@@ -51,8 +51,7 @@ int uav_sim_main(int argc, char** argv) {
         [&](const geometry_msgs::msg::Twist& t) { guard.run([&] { n.on_cmd_vel(t, app::mono_now()); }); });
     LOG_INFO("UAV at (" << plan.start.x() << ", " << plan.start.y() << ", " << plan.start.z() << ") in '" << sc.name
                         << "', disturbance x" << cfg.model.disturbance_intensity);
-    app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(n.tick_period() * 1e6)),
-                      [&] { guard.run([&] { n.tick(app::mono_now()); }); });
+    app::run_ticks(guard, n);
     return 0;
   });
 }

@@ -34,17 +34,6 @@ std::string at_pcmd(uint32_t seq, double linear_x, double linear_y, double linea
 std::string at_comwdg(uint32_t seq);
 std::string at_config(uint32_t seq, const std::string& key, const std::string& value);
 
-/// One AT command of a datagram ("AT*PCMD=5,1,0,-1085485875,0,0\r").
-struct AtCommand {
-  std::string name;  // "REF", "PCMD", "COMWDG", "CONFIG", ...
-  uint32_t seq = 0;
-  std::vector<std::string> args;  // after the sequence number
-};
-/// Splits a datagram into its commands; malformed ones are skipped and counted in *errors.
-std::vector<AtCommand> parse_at(const uint8_t* data, std::size_t size, std::size_t* errors);
-/// An integer argument as sent (floats: their bits) back to a float.
-float int_as_float(int32_t i);
-
 struct Navdata {
   uint32_t state = 0;
   uint32_t sequence = 0;
