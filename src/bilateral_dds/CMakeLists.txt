@@ -30,4 +30,5 @@ bilateral_install_package(TARGETS bilateral_dds bilateral_topic DEPENDENCIES bil
 
 if(BUILD_TESTING)
   bilateral_add_gtest(test_message_text SOURCES test/test_message_text.cpp LIBS bilateral_dds)
+  bilateral_add_gtest(test_crash_report SOURCES test/test_crash_report.cpp LIBS bilateral_dds)
 endif()

@@ -266,11 +266,11 @@ TEST(DoorSystem, AllComponentsInOneContainerFlyTheDoorExperimentToo) {
   const int rc = monitor.wait(90);
   const std::string json = last_json_line(monitor.log());
   ASSERT_FALSE(json.empty()) << monitor.log() << container.log();
-  EXPECT_EQ(rc, 0) << json;
+  EXPECT_EQ(rc, 0) << json << "\n" << container.log();
   EXPECT_EQ(json_number(json, "reached"), 1);
   EXPECT_EQ(json_number(json, "collisions"), 0);
   EXPECT_GE(json_number(json, "help_requests"), 1);
-  EXPECT_TRUE(container.running());
+  EXPECT_TRUE(container.running()) << container.log();
   EXPECT_EQ(container.stop(), 0) << "every component exits 0 on SIGTERM: " << container.log();
 }
 

@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
     }
   }
   bilateral::dds::install_shutdown_handlers();
+  bilateral::dds::install_crash_report();  // a crash names the component's thread
   bilateral::dds::set_intraprocess_delivery(intraprocess);
   bilateral::dds::set_log_identity("bilateral_container");
   bilateral::dds::lock_log_identity();  // the components' own names would overwrite each other
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
   std::vector<std::thread> threads;
   for (std::size_t k = 0; k < groups.size(); ++k) {
     threads.emplace_back([&, k] {
+      bilateral::dds::name_this_thread(groups[k].front());  // inherited by its Fast DDS threads
       std::vector<char*> args;
       for (auto& a : groups[k]) args.push_back(a.data());
       args.push_back(nullptr);

@@ -29,6 +29,7 @@ std::string default_scenario() { return std::string(BILATERAL_CONFIG_DIR) + "/sc
 int run_component(const std::string& name, const std::function<int()>& body) {
   dds::set_log_identity(name);
   dds::install_shutdown_handlers();
+  dds::install_crash_report();
   try {
     return body();
   } catch (const dds::CheckOnlyDone&) {

@@ -24,6 +24,13 @@
 namespace bilateral::dds {
 namespace fdds = eprosima::fastdds::dds;
 
+namespace {
+std::mutex& factory_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
+
 void set_intraprocess_delivery(bool enabled) {
   eprosima::fastrtps::LibrarySettingsAttributes att;
   att.intraprocess_delivery = enabled ? eprosima::fastrtps::INTRAPROCESS_FULL : eprosima::fastrtps::INTRAPROCESS_OFF;
@@ -60,15 +67,20 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   domain_id_ = resolve_domain_id(options_.domain_id);
   const std::string file = options_.profiles_file.empty() ? default_profiles_file() : options_.profiles_file;
   auto* factory = fdds::DomainParticipantFactory::get_instance();
+  // The whole use of the factory is serialised per process: in Fast DDS 2.9 the first
+  // create_participant() loads the default profiles and rewrites the factory's default
+  // participant QoS without a lock, while get_participant_qos_from_profile() copies that QoS
+  // (fixed later upstream with a mutex in load_profiles). One participant per process never
+  // meets it; several participants started at once by bilateral_container can.
+  std::lock_guard<std::mutex> factory_lock(factory_mutex());
   // Fast DDS only logs a bad profile and falls back to multicast defaults (docs/platform_notes.md, trap 1):
   // load explicitly and refuse to start on any failure. Once per file and process: several
   // participants in one process (bilateral_container) share the loaded profiles, and a second
   // load of the same file only makes Fast DDS log every profile as a duplicate.
   {
-    static std::mutex loaded_mutex;
-    static std::set<std::string> loaded;
-    std::lock_guard<std::mutex> lock(loaded_mutex);
+    static std::set<std::string> loaded;  // guarded by factory_mutex()
     if (loaded.count(file) == 0) {
+      factory->load_profiles();  // the default profiles first, under the lock (see above)
       if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
         throw DdsSetupError("cannot load DDS profiles file '" + file +
                             "' (missing, unreadable or not valid Fast DDS XML); refusing to start");
@@ -107,6 +119,7 @@ Node::~Node() {
     if (!out) LOG_WARN("cannot write the exit statistics to '" << options_.stats_file << "'");
   }
   if (participant_ != nullptr) {
+    std::lock_guard<std::mutex> factory_lock(factory_mutex());  // see the constructor
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
