@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_dds/topics.hpp"
 #include "bilateral_nodes/feedback_generator_node.hpp"
 #include "bilateral_nodes/lockstep_bus.hpp"
 #include "bilateral_nodes/mission_monitor_node.hpp"
@@ -61,7 +62,7 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
                                  bool scenario_targets) {
   namespace N = bilateral::nodes;
   namespace M = bilateral_msgs::msg;
-  using geometry_msgs::msg::PointStamped;
+  namespace T = bilateral::dds::topics;  // the same declarations the shells publish and subscribe with
   const LockstepConfig& cfg = cfg_;
   N::LockstepBus bus(cfg.hop_latency);
   const N::Stamper stamp = N::stamp_from_seconds;
@@ -69,27 +70,18 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
   plan.start = start;
   plan.targets = {target};
 
-  N::UavSimNode uav(sc_, cfg.sim, seed, start,
-                    {bus.publisher<nav_msgs::msg::Odometry>("/uav/state"), bus.publisher<M::Warning>("/uav/warning")},
-                    stamp);
-  N::PathGeneratorNode planner(
-      sc_, cfg.planner,
-      {bus.publisher<nav_msgs::msg::OccupancyGrid>("/map"), bus.publisher<nav_msgs::msg::Path>("/uav/path"),
-       bus.publisher<M::Warning>("/uav/warning")},
-      stamp);
-  N::SetpointSelectorNode selector(
-      sc_, cfg.selector, {bus.publisher<M::Setpoint>("/uav/setpoint"), bus.publisher<M::Warning>("/uav/warning")},
-      stamp);
-  N::PositionControllerNode controller(cfg.controller, {bus.publisher<geometry_msgs::msg::Twist>("/uav/cmd_vel")});
-  N::ParameterHandlerNode handler(cfg.parameter_handler, {bus.publisher<M::SafetyDistance>("/uav/safety_distance")},
-                                  stamp);
-  N::FeedbackGeneratorNode feedback(cfg.feedback, {bus.publisher<M::HapticCue>("/operator/haptic")}, stamp);
-  N::TaskManagerNode tasks(cfg.task_manager, {bus.publisher<PointStamped>("/uav/target")}, stamp);
-  N::OperatorSimNode op(
-      sc_, cfg.op, plan, false,
-      {bus.publisher<PointStamped>("/operator/select_target"), bus.publisher<PointStamped>("/operator/right_hand"),
-       bus.publisher<M::MyoState>("/operator/myo"), bus.publisher<M::Gesture>("/operator/gesture")},
-      stamp, 0.0);
+  N::UavSimNode uav(sc_, cfg.sim, seed, start, {bus.publisher(T::kState), bus.publisher(T::kWarning)}, stamp);
+  N::PathGeneratorNode planner(sc_, cfg.planner,
+                               {bus.publisher(T::kMap), bus.publisher(T::kPath), bus.publisher(T::kWarning)}, stamp);
+  N::SetpointSelectorNode selector(sc_, cfg.selector, {bus.publisher(T::kSetpoint), bus.publisher(T::kWarning)}, stamp);
+  N::PositionControllerNode controller(cfg.controller, {bus.publisher(T::kCmdVel)});
+  N::ParameterHandlerNode handler(cfg.parameter_handler, {bus.publisher(T::kSafetyDistance)}, stamp);
+  N::FeedbackGeneratorNode feedback(cfg.feedback, {bus.publisher(T::kHaptic)}, stamp);
+  N::TaskManagerNode tasks(cfg.task_manager, {bus.publisher(T::kTarget)}, stamp);
+  N::OperatorSimNode op(sc_, cfg.op, plan, false,
+                        {bus.publisher(T::kSelectTarget), bus.publisher(T::kRightHand), bus.publisher(T::kMyo),
+                         bus.publisher(T::kGesture)},
+                        stamp, 0.0);
   N::MissionMonitorNode::Options mo;
   mo.scenario_targets = scenario_targets;
   mo.absent = cfg.operator_absent;
@@ -99,43 +91,39 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
   N::MissionMonitorNode monitor(sc_, plan, mo, 0.0);
 
   // The subscriptions of each executable, topic for topic.
-  bus.subscribe<geometry_msgs::msg::Twist>("/uav/cmd_vel", [&](const auto& m, double t) { uav.on_cmd_vel(m, t); });
-  bus.subscribe<nav_msgs::msg::Odometry>("/uav/state", [&](const auto& m, double t) { planner.on_state(m, t); });
-  bus.subscribe<PointStamped>("/uav/target", [&](const auto& m, double t) { planner.on_target(m, t); });
-  bus.subscribe<M::SafetyDistance>("/uav/safety_distance",
-                                   [&](const auto& m, double t) { planner.on_safety_distance(m, t); });
-  bus.subscribe<nav_msgs::msg::Path>("/uav/path", [&](const auto& m, double t) { selector.on_path(m, t); });
-  bus.subscribe<M::SafetyDistance>("/uav/safety_distance",
-                                   [&](const auto& m, double t) { selector.on_safety_distance(m, "", t); });
-  bus.subscribe<nav_msgs::msg::Odometry>("/uav/state", [&](const auto& m, double t) { selector.on_state(m, t); });
-  bus.subscribe<M::Setpoint>("/uav/setpoint", [&](const auto& m, double t) { controller.on_setpoint(m, t); });
-  bus.subscribe<nav_msgs::msg::Odometry>("/uav/state", [&](const auto& m, double t) { controller.on_state(m, t); });
-  bus.subscribe<M::MyoState>("/operator/myo", [&](const auto& m, double t) { handler.on_myo(m, t); });
-  bus.subscribe<M::Gesture>("/operator/gesture", [&](const auto& m, double t) { handler.on_gesture(m, t); });
-  bus.subscribe<M::Warning>("/uav/warning", [&](const auto& m, double t) { feedback.on_warning(m, t); });
-  bus.subscribe<PointStamped>("/operator/right_hand", [&](const auto& m, double t) { tasks.on_hand(m, t); });
-  bus.subscribe<M::Gesture>("/operator/gesture", [&](const auto& m, double t) { tasks.on_gesture(m, t); });
-  bus.subscribe<PointStamped>("/operator/select_target", [&](const auto& m, double t) { tasks.on_click(m, t); });
-  bus.subscribe<M::Setpoint>("/uav/setpoint", [&](const auto& m, double t) { op.on_setpoint(m, t); });
-  bus.subscribe<M::SafetyDistance>("/uav/safety_distance",
-                                   [&](const auto& m, double t) { op.on_safety_distance(m, t); });
-  bus.subscribe<M::HapticCue>("/operator/haptic", [&](const auto& m, double t) { op.on_haptic(m, t); });
-  bus.subscribe<M::Warning>("/uav/warning", [&](const auto& m, double t) { op.on_warning(m, t); });
-  bus.subscribe<PointStamped>("/uav/target", [&](const auto& m, double t) { monitor.on_target(m, t); });
-  bus.subscribe<nav_msgs::msg::Odometry>("/uav/state", [&](const auto& m, double t) { monitor.on_state(m, t); });
-  bus.subscribe<M::Warning>("/uav/warning", [&](const auto& m, double t) { monitor.on_warning(m, t); });
-  bus.subscribe<M::Gesture>("/operator/gesture", [&](const auto& m, double t) { monitor.on_gesture(m, t); });
-  bus.subscribe<M::SafetyDistance>("/uav/safety_distance",
-                                   [&](const auto& m, double t) { monitor.on_safety_distance(m, t); });
+  bus.subscribe(T::kCmdVel, [&](const auto& m, double t) { uav.on_cmd_vel(m, t); });
+  bus.subscribe(T::kState, [&](const auto& m, double t) { planner.on_state(m, t); });
+  bus.subscribe(T::kTarget, [&](const auto& m, double t) { planner.on_target(m, t); });
+  bus.subscribe(T::kSafetyDistance, [&](const auto& m, double t) { planner.on_safety_distance(m, t); });
+  bus.subscribe(T::kPath, [&](const auto& m, double t) { selector.on_path(m, t); });
+  bus.subscribe(T::kSafetyDistance, [&](const auto& m, double t) { selector.on_safety_distance(m, "", t); });
+  bus.subscribe(T::kState, [&](const auto& m, double t) { selector.on_state(m, t); });
+  bus.subscribe(T::kSetpoint, [&](const auto& m, double t) { controller.on_setpoint(m, t); });
+  bus.subscribe(T::kState, [&](const auto& m, double t) { controller.on_state(m, t); });
+  bus.subscribe(T::kMyo, [&](const auto& m, double t) { handler.on_myo(m, t); });
+  bus.subscribe(T::kGesture, [&](const auto& m, double t) { handler.on_gesture(m, t); });
+  bus.subscribe(T::kWarning, [&](const auto& m, double t) { feedback.on_warning(m, t); });
+  bus.subscribe(T::kRightHand, [&](const auto& m, double t) { tasks.on_hand(m, t); });
+  bus.subscribe(T::kGesture, [&](const auto& m, double t) { tasks.on_gesture(m, t); });
+  bus.subscribe(T::kSelectTarget, [&](const auto& m, double t) { tasks.on_click(m, t); });
+  bus.subscribe(T::kSetpoint, [&](const auto& m, double t) { op.on_setpoint(m, t); });
+  bus.subscribe(T::kSafetyDistance, [&](const auto& m, double t) { op.on_safety_distance(m, t); });
+  bus.subscribe(T::kHaptic, [&](const auto& m, double t) { op.on_haptic(m, t); });
+  bus.subscribe(T::kWarning, [&](const auto& m, double t) { op.on_warning(m, t); });
+  bus.subscribe(T::kTarget, [&](const auto& m, double t) { monitor.on_target(m, t); });
+  bus.subscribe(T::kState, [&](const auto& m, double t) { monitor.on_state(m, t); });
+  bus.subscribe(T::kWarning, [&](const auto& m, double t) { monitor.on_warning(m, t); });
+  bus.subscribe(T::kGesture, [&](const auto& m, double t) { monitor.on_gesture(m, t); });
+  bus.subscribe(T::kSafetyDistance, [&](const auto& m, double t) { monitor.on_safety_distance(m, t); });
   if (cfg.trace) {
     std::ostream& tr = *cfg.trace;
-    bus.subscribe<M::Warning>("/uav/warning", [&tr](const auto& w, double t) {
+    bus.subscribe(T::kWarning, [&tr](const auto& w, double t) {
       tr << "t=" << t << " warning " << int(w.code()) << (w.active() ? " on" : " off") << " (" << w.source() << ")\n";
     });
-    bus.subscribe<M::SafetyDistance>("/uav/safety_distance", [&tr](const auto& s, double t) {
+    bus.subscribe(T::kSafetyDistance, [&tr](const auto& s, double t) {
       tr << "t=" << t << " r_s=" << s.r_s() << " level " << int(s.level()) << "\n";
     });
-    bus.subscribe<PointStamped>("/uav/target", [&tr](const auto& p, double t) {
+    bus.subscribe(T::kTarget, [&tr](const auto& p, double t) {
       tr << "t=" << t << " target (" << p.point().x() << ", " << p.point().y() << ")\n";
     });
   }

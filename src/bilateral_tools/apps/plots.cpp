@@ -19,6 +19,7 @@
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_dds/args.hpp"
 #include "bilateral_dds/cdr.hpp"
+#include "bilateral_dds/topics.hpp"
 #include "bilateral_mcap/mcap.hpp"
 #include "bilateral_msgs/reflection.hpp"
 #include "bilateral_plots/axes.hpp"
@@ -26,6 +27,7 @@
 namespace app = bilateral::app;
 namespace core = bilateral::core;
 namespace bp = bilateral::plots;
+namespace T = bilateral::dds::topics;
 namespace WC = bilateral_msgs::msg::Warning_Constants;
 namespace GC = bilateral_msgs::msg::Gesture_Constants;
 
@@ -156,7 +158,7 @@ int main(int argc, char** argv) {
     Series dobs{"d_obs(x_c)", kBlue, {}}, rs{"r_s", kRed, {}, true}, fb{"haptic", kRed, {}, true};
     double t0 = -1;
     for (const auto& m : rec.messages) {
-      if (topic[m.channel_id] == "/uav/target" && t0 < 0) t0 = m.log_time * 1e-9;
+      if (topic[m.channel_id] == T::kTarget.name && t0 < 0) t0 = m.log_time * 1e-9;
     }
     if (t0 < 0) t0 = rec.messages.front().log_time * 1e-9;
     double t_end = 0;
@@ -168,10 +170,10 @@ int main(int argc, char** argv) {
       const std::string& tp = topic[m.channel_id];
       if (t < 0) {  // the state before the target: only r_s and the path carry over
         bilateral_msgs::msg::SafetyDistance s;
-        if (tp == "/uav/safety_distance" && decode(m.data, s)) rs.s = {{0.0, s.r_s()}};
+        if (tp == T::kSafetyDistance.name && decode(m.data, s)) rs.s = {{0.0, s.r_s()}};
         continue;
       }
-      if (tp == "/uav/state") {
+      if (tp == T::kState.name) {
         nav_msgs::msg::Odometry o;
         if (!decode(m.data, o)) continue;
         const core::Vec2 q(o.pose().pose().position().x(), o.pose().pose().position().y());
@@ -181,29 +183,29 @@ int main(int argc, char** argv) {
         y.s.push_back({t, q.y()});
         dobs.s.push_back({t, sc.map.d_obs(q)});
         t_end = std::max(t_end, t);
-      } else if (tp == "/uav/path") {
+      } else if (tp == T::kPath.name) {
         nav_msgs::msg::Path pm;
         if (!decode(m.data, pm)) continue;
         path.clear();
         for (const auto& ps : pm.poses()) path.push_back({ps.pose().position().x(), ps.pose().position().y()});
-      } else if (tp == "/uav/setpoint") {
+      } else if (tp == T::kSetpoint.name) {
         bilateral_msgs::msg::Setpoint s;
         if (!decode(m.data, s)) continue;
         xsp.s.push_back({t, s.x_sp().x()});
         ysp.s.push_back({t, s.x_sp().y()});
-      } else if (tp == "/uav/safety_distance") {
+      } else if (tp == T::kSafetyDistance.name) {
         bilateral_msgs::msg::SafetyDistance s;
         if (!decode(m.data, s) || !(s.r_s() >= sc.r_i - 1e-9 && s.r_s() <= sc.r_o + 1e-9)) continue;
         rs.s.push_back({t, s.r_s()});
         char l[16];
         std::snprintf(l, sizeof l, "%.2f", s.r_s());
         rs_changes.push_back({t, last_pos, l});
-      } else if (tp == "/operator/haptic") {
+      } else if (tp == T::kHaptic.name) {
         cues.push_back(t);
-      } else if (tp == "/operator/gesture") {
+      } else if (tp == T::kGesture.name) {
         bilateral_msgs::msg::Gesture g;
         if (decode(m.data, g) && g.gesture() != GC::REST) gestures.push_back({t, last_pos, gesture_name(g.gesture())});
-      } else if (tp == "/uav/warning") {
+      } else if (tp == T::kWarning.name) {
         bilateral_msgs::msg::Warning w;
         if (!decode(m.data, w) || !w.active()) continue;
         const core::Vec2 at(w.position().x(), w.position().y());

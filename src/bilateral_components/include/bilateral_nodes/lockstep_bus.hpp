@@ -22,6 +22,17 @@ class LockstepBus {
  public:
   explicit LockstepBus(double hop_latency_s) : latency_(hop_latency_s) {}
 
+  /// A topic of the contract (anything with a Type and a name, e.g. bilateral_dds/topics.hpp's
+  /// descriptors): the name and the message type come from one declaration, as on DDS.
+  template <class TopicT>
+  Output<typename TopicT::Type> publisher(const TopicT& topic) {
+    return publisher<typename TopicT::Type>(std::string(topic.name));
+  }
+  template <class TopicT>
+  void subscribe(const TopicT& topic, std::function<void(const typename TopicT::Type&, double)> f) {
+    subscribe<typename TopicT::Type>(std::string(topic.name), std::move(f));
+  }
+
   template <class T>
   Output<T> publisher(const std::string& topic) {
     Topic& tp = topic_of<T>(topic);

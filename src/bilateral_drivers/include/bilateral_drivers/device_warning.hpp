@@ -24,10 +24,7 @@ static_assert(static_cast<uint8_t>(DeviceFault::LateReplies) == WC::REASON_LATE_
 class DeviceWarnings {
  public:
   DeviceWarnings(dds::Node& node, std::string source, double report_interval_s = 5.0)
-      : node_(node),
-        pub_(node, "/uav/warning", dds::QosClass::Event),
-        source_(std::move(source)),
-        log_(report_interval_s) {}
+      : node_(node), pub_(node, dds::topics::kWarning), source_(std::move(source)), log_(report_interval_s) {}
   ~DeviceWarnings() { node_.set_exit_stat("device_faults", log_.json()); }
 
   /// Counts the fault; publishes DEVICE_FAULT (or DEVICE_LOST for NoAnswer / NoData) with the
