@@ -185,7 +185,9 @@ TEST(OptitrackDriver, DeviceFaultsReachUavWarningWithTheirReason) {
 }
 
 // After a reconnect another server may answer (Motive upgraded, another PC): its frames must
-// be parsed with its version, learned from its server info, never with the old one's.
+// be parsed with its version, learned from its server info, never with the old one's. The new
+// server streams unasked (as a multicast server does), so its 4.1 frames reach the driver
+// before its server info: a driver that kept the old 3.0 parses them as 3.0.
 TEST(OptitrackDriver, AfterAReconnectTheNewServersVersionIsLearnedBeforeItsFramesAreParsed) {
   const int base = bilateral::test::test_port(45000, 40);
   const std::string cmd = std::to_string(base), data = std::to_string(base + 1);
@@ -204,9 +206,9 @@ TEST(OptitrackDriver, AfterAReconnectTheNewServersVersionIsLearnedBeforeItsFrame
   ChildProcess warnings({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "5", "--timeout", "10"},
                         temp_path("ot_reconnect_warn.log"));
   EXPECT_FALSE(wait_for_reason(warnings, 2, 10).empty()) << "the stream went silent: " << warnings.log();
-  ChildProcess new_server(
-      {OPTITRACK_EMULATOR, "--command-port", cmd, "--data-port", data, "--natnet-major", "4", "--natnet-minor", "1"},
-      temp_path("ot_reconnect_new.log"));
+  ChildProcess new_server({OPTITRACK_EMULATOR, "--command-port", cmd, "--data-port", data, "--natnet-major", "4",
+                           "--natnet-minor", "1", "--stream-unasked"},
+                          temp_path("ot_reconnect_new.log"));
   ChildProcess echo({BILATERAL_TOPIC, "echo", "/uav/state", "--json", "--count", "5", "--timeout", "10"},
                     temp_path("ot_reconnect_echo2.log"));
   ASSERT_EQ(echo.wait(15), 0) << echo.log() << driver.log();
@@ -216,4 +218,8 @@ TEST(OptitrackDriver, AfterAReconnectTheNewServersVersionIsLearnedBeforeItsFrame
   EXPECT_NE(s.find("\"natnet\":\"4.1\""), std::string::npos) << s;
   EXPECT_EQ(json_number(json_section(s, "device_faults"), "malformed_data"), 0)
       << "no 4.1 frame was parsed as 3.0: " << s;
+  // The new server's frames until the driver's next CONNECT (once a second) are dropped, not
+  // parsed: about 120 at 120 Hz (measured 120-122; without the fix 1, the old server's first).
+  EXPECT_GE(json_number(json_section(s, "device"), "before_version"), 10)
+      << "the frames before the new server's info were dropped, not parsed as 3.0: " << s;
 }

@@ -4,7 +4,8 @@
 // --period, centred at --centre-x/--centre-y, 1 m high, heading along the circle) or hovering
 // (--radius 0). Faults and modes to try a client with: other stream versions, Y-up, frames sent
 // to the CONNECT's address, bursts, a silent server, an absent body, a unicast subscription that
-// expires without keep-alives.
+// expires without keep-alives, frames that reach a client before any server info (as a
+// multicast server streams to everyone, asked or not).
 #include <arpa/inet.h>
 
 #include <chrono>
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   int command_port = 1510, data_port = 1511, body = 1, major = 3, minor = 0;
   int untracked_every = 0, drop_every = 0, stale_every = 0, burst = 1;
   double rate = 120, radius = 1.0, period = 10.0, cx = 2.5, cy = 3.0, expire = 0;
-  bool no_stream = false;
+  bool no_stream = false, unasked = false;
   bilateral::dds::ArgParser p("optitrack_emulator", "NatNet server emulator: one rigid body on a circle.");
   p.option("--bind", "IPV4", "address of the command port (default 127.0.0.1)", &bind);
   p.option("--command-port", "PORT", "command port (default 1510)", &command_port);
@@ -46,6 +47,10 @@ int main(int argc, char** argv) {
   p.option("--expire", "SECONDS",
            "stop streaming to a client silent (no CONNECT, no KEEPALIVE) this long (default 0: never)", &expire);
   p.flag("--no-stream", "answer CONNECT but never stream a frame", &no_stream);
+  p.flag("--stream-unasked",
+         "stream to --bind:--data-port from the start, before any CONNECT (as a multicast server\n"
+         "streams to everyone): a client gets frames before the server info",
+         &unasked);
   p.option("--untracked-every", "N", "every Nth frame marks the body untracked (default 0: never)", &untracked_every);
   p.option("--drop-every", "N", "skip every Nth frame number (default 0: never)", &drop_every);
   p.option("--stale-every", "N", "after every Nth frame, send the previous one again (default 0: never)", &stale_every);
@@ -55,9 +60,11 @@ int main(int argc, char** argv) {
     if (up_axis != "z" && up_axis != "y") throw std::runtime_error("--up-axis must be z or y");
     if (stream_to != "data" && stream_to != "command") throw std::runtime_error("--stream-to must be data or command");
     if (burst < 1) throw std::runtime_error("--burst must be at least 1");
+    if (unasked && stream_to == "command")
+      throw std::runtime_error("--stream-unasked streams to the data port: not with --stream-to command");
     UdpSocket cmd(bind, static_cast<uint16_t>(command_port)), out("0.0.0.0", 0);
-    bool have_client = false;
-    sockaddr_in client{}, client_cmd{};
+    bool have_client = unasked, connected = false;
+    sockaddr_in client = UdpSocket::address(bind, static_cast<uint16_t>(data_port)), client_cmd{};
     const auto start = std::chrono::steady_clock::now();
     auto next = start;
     double last_heard = 0;
@@ -78,8 +85,8 @@ int main(int argc, char** argv) {
           client_cmd = from;
           client = from;
           client.sin_port = htons(static_cast<uint16_t>(data_port));
-          if (!have_client) std::fprintf(stderr, "optitrack_emulator: client connected\n");
-          have_client = true;
+          if (!connected) std::fprintf(stderr, "optitrack_emulator: client connected\n");
+          connected = have_client = true;
           last_heard = t;
         } else if (dev::natnet_is_message(buf, size, 10)) {  // NAT_KEEPALIVE
           last_heard = t;
