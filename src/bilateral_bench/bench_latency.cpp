@@ -76,9 +76,66 @@ int run_echo(const std::string& profile) {
   return 0;
 }
 
+// --hop-floor: one intra-process hop (two participants of this process, Fast DDS delivering in
+// the writer's thread), the same Odometry sample and QoS, measured back to back (the core
+// stays busy and warm) and at 100 Hz (the core idles 10 ms between samples, as in the system).
+// Their ratio is what the host's idle costs a hop, with no socket and no thread hand-off.
+// Returns the figures as JSON members ("" when nothing was delivered).
+std::string hop_floor_json(const std::string& profile, int samples) {
+  bd::set_intraprocess_delivery(true);
+  bd::NodeOptions oa, ob;
+  oa.name = "bench_hop_writer";
+  ob.name = "bench_hop_reader";
+  oa.profile = ob.profile = profile;
+  bd::Node a(oa), b(ob);
+  std::atomic<uint64_t> got{0};
+  std::atomic<bool> other_thread{false};
+  Clock::time_point got_t{};
+  const auto writer_thread = std::this_thread::get_id();
+  bd::Subscriber<nav_msgs::msg::Odometry> sub(b, "/bench/hop", bd::QosClass::StateStream,
+                                              [&](const nav_msgs::msg::Odometry&) {
+                                                got_t = Clock::now();
+                                                if (std::this_thread::get_id() != writer_thread) other_thread = true;
+                                                ++got;
+                                              });
+  bd::Publisher<nav_msgs::msg::Odometry> pub(a, "/bench/hop", bd::QosClass::StateStream);
+  const auto deadline = Clock::now() + std::chrono::seconds(10);
+  while ((pub.counters().matched < 1 || sub.counters().matched < 1) && Clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  bilateral::core::UavState s;
+  s.position = {1.0, 1.0, 1.0};
+  auto measure = [&](bool idle_between) {
+    std::vector<double> us;
+    auto next = Clock::now();
+    for (int k = 0; k < samples && !bd::shutdown_requested(); ++k) {
+      const uint64_t before = got;
+      const auto msg = app::to_odometry(s, app::stamp_now());
+      const auto t0 = Clock::now();
+      pub.publish(msg);
+      const auto wait_end = t0 + std::chrono::milliseconds(5);
+      while (got == before && Clock::now() < wait_end) {
+      }
+      if (got > before) us.push_back(std::chrono::duration<double, std::micro>(got_t - t0).count());
+      if (idle_between) {
+        next += std::chrono::milliseconds(10);
+        std::this_thread::sleep_until(next);
+      }
+    }
+    return us;
+  };
+  const auto warm = measure(false), idle = measure(true);
+  if (warm.empty() || idle.empty()) return "";
+  char out[256];
+  std::snprintf(out, sizeof out,
+                "\"hop_back_to_back_p50_us\":%.1f,\"hop_back_to_back_p99_us\":%.1f,\"hop_at_100hz_p50_us\":%.1f,"
+                "\"hop_at_100hz_p99_us\":%.1f,\"delivered_in_writer_thread\":%s",
+                pct(warm, 0.5), pct(warm, 0.99), pct(idle, 0.5), pct(idle, 0.99), other_thread ? "false" : "true");
+  return out;
+}
+
 int main(int argc, char** argv) {
   int samples = 2000;
-  bool echo = false;
+  bool echo = false, hop_floor = false;
   std::string bin = BILATERAL_BIN_DIR, config = BILATERAL_CONFIG_DIR, profile = "localhost";
   std::vector<std::string> params;
   bool composed = false, intraprocess = false;
@@ -100,21 +157,30 @@ int main(int argc, char** argv) {
       composed = true;
     else if (a == "--intraprocess")
       intraprocess = true;
+    else if (a == "--hop-floor")
+      hop_floor = true;
     else {
       std::printf(
           "usage: bench_latency [--samples N] [--bin DIR] [--config-dir DIR] [--profile NAME] [--param C.KEY=VALUE]\n"
-          "                     [--composed [--intraprocess]]\n\n"
+          "                     [--composed [--intraprocess]] [--hop-floor]\n\n"
           "End-to-end latency "
           "state -> cmd_vel and target -> path through the component processes, and\nthe bare 2-hop round trip of this "
           "host as its floor (--echo is the helper it spawns).\n--composed: the components and the echo run as threads "
           "of this "
           "process (the shells of\nbilateral_container, each its own participant); --intraprocess: with Fast DDS "
-          "intra-process delivery\n(see bilateral_container --help for its risk).\n");
+          "intra-process delivery\n(see bilateral_container --help for its risk).\n--hop-floor: only one "
+          "intra-process hop between two participants of this process, back to back\nand at 100 Hz (what the "
+          "idle host costs a hop).\n");
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }
   bd::install_shutdown_handlers();
   if (echo) return run_echo(profile);
+  if (hop_floor) {
+    const std::string hop = hop_floor_json(profile, samples);
+    std::printf("{\"hop_samples\":%d%s%s}\n", samples, hop.empty() ? "" : ",", hop.c_str());
+    return hop.empty() ? 1 : 0;
+  }
   // The three components of the hop chain as the launch manifest starts them.
   bilateral::app::LaunchVars lv;
   lv.scenario = config + "/scenarios/door.yaml";
@@ -276,15 +342,18 @@ int main(int argc, char** argv) {
       next += std::chrono::milliseconds(10);
       std::this_thread::sleep_until(next);
     }
+    // Composed with intra-process delivery: the one-hop floor too, in the same run.
+    const std::string hop = composed && intraprocess ? hop_floor_json(profile, samples) : "";
     std::printf(
         "{\"state_samples\":%d,\"cmd_vel_responses\":%zu,\"state_to_cmd_vel_p50_us\":%.1f,"
         "\"state_to_cmd_vel_p99_us\":%.1f,\"state_to_cmd_vel_max_us\":%.1f,\"target_to_path_p50_ms\":%.3f,"
         "\"target_to_path_p99_ms\":%.3f,\"plans\":%zu,\"state_to_setpoint_p50_us\":%.1f,"
         "\"state_to_setpoint_p99_us\":%.1f,\"round_trip_p50_us\":%.1f,\"round_trip_p99_us\":%.1f,"
-        "\"profile\":\"%s\",\"composed\":%s,\"intraprocess\":%s}\n",
+        "\"profile\":\"%s\",\"composed\":%s,\"intraprocess\":%s%s%s}\n",
         samples, lat_us.size(), pct(lat_us, 0.5), pct(lat_us, 0.99), pct(lat_us, 1.0), pct(plan_ms, 0.5),
         pct(plan_ms, 0.99), plan_ms.size(), pct(sp_us, 0.5), pct(sp_us, 0.99), pct(rtt_us, 0.5), pct(rtt_us, 0.99),
-        profile.c_str(), composed ? "true" : "false", composed && intraprocess ? "true" : "false");
+        profile.c_str(), composed ? "true" : "false", composed && intraprocess ? "true" : "false",
+        hop.empty() ? "" : ",", hop.c_str());
     if (lat_us.empty() || plan_ms.empty()) rc = 1;
   }
   for (pid_t p : kids) stop(p);
