@@ -19,9 +19,6 @@ void write_text(const char* text) {
   (void)ignored;
 }
 
-// Only async-signal-safe calls: write(2), prctl(2) (the thread's name: threads inherit it from the
-// thread that created them, so a Fast DDS thread carries its component's name in
-// bilateral_container), and backtrace_symbols_fd (its library was loaded at installation).
 const char* signal_name(int sig) {
   switch (sig) {
     case SIGSEGV:
@@ -37,6 +34,9 @@ const char* signal_name(int sig) {
   }
 }
 
+// Only async-signal-safe calls: write(2), prctl(2) (the thread's name: threads inherit it from the
+// thread that created them, so a Fast DDS thread carries its component's name in
+// bilateral_container), and backtrace_symbols_fd (its library was loaded at installation).
 extern "C" void on_fatal_signal(int sig) {
   char name[17] = {0};
   prctl(PR_GET_NAME, name, 0, 0, 0);

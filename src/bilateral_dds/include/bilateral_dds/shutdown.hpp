@@ -1,4 +1,5 @@
 // Clean shutdown on SIGINT/SIGTERM: handlers only set a flag; loops poll it or wait on it.
+// And the crash report: a fatal signal named with its thread before the process dies of it.
 #pragma once
 #include <chrono>
 #include <string>
