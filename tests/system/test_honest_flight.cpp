@@ -12,6 +12,7 @@
 
 #include "child_process.hpp"
 #include "json_line.hpp"
+#include "scenario_variant.hpp"
 #include "text_file.hpp"
 #include "wait_until.hpp"
 
@@ -19,6 +20,7 @@ using bilateral::test::ChildProcess;
 using bilateral::test::json_number;
 using bilateral::test::last_json_line;
 using bilateral::test::read_file;
+using bilateral::test::scenario_variant;
 using bilateral::test::temp_path;
 namespace fs = std::filesystem;
 
@@ -50,12 +52,7 @@ ScriptRun run_script(const std::vector<std::string>& extra, double timeout_s) {
   return {rc, last_json_line(p.log()), out, p.log(), s};
 }
 std::string scenario_with_start(const std::string& start) {
-  std::string text = read_file(kConfig + "/scenarios/door.yaml");
-  const auto pos = text.find("start: [2.5, 1.2, 1.0]");
-  text.replace(pos, std::string("start: [2.5, 1.2, 1.0]").size(), "start: " + start);
-  const std::string path = temp_path("start.yaml");
-  std::ofstream(path) << text;
-  return path;
+  return scenario_variant(kConfig + "/scenarios/door.yaml", {{"start", start}}, temp_path("start.yaml"));
 }
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -72,11 +69,9 @@ TEST(HonestFlight, FlownIntoAWallTheUavStopsThereCrashedAndTheTrialFails) {
   // map +y at yaw 0) from (1.0, 1.2); the target lies behind the wall.
   const std::string dir = temp_path("crash");
   fs::create_directories(dir);
-  std::string text = read_file(kConfig + "/scenarios/door.yaml");
-  text.replace(text.find("start: [2.5, 1.2, 1.0]"), 22, "start: [1.0, 1.2, 1.0]");
-  text.replace(text.find("  - [2.5, 4.8]"), 14, "  - [1.0, 4.8]");
-  const std::string scen = dir + "/crash.yaml";
-  std::ofstream(scen) << text;
+  const std::string scen =
+      scenario_variant(kConfig + "/scenarios/door.yaml",
+                       {{"start", "[1.0, 1.2, 1.0]"}, {"targets", "[[1.0, 4.8], [1.5, 1.2]]"}}, dir + "/crash.yaml");
   ChildProcess sim({kBin + "/uav_sim", "--scenario", scen, "--stats", dir + "/uav_sim.json"}, dir + "/uav_sim.log");
   ChildProcess monitor({kBin + "/mission_monitor", "--scenario", scen, "--out", dir}, dir + "/monitor.log");
   ChildProcess target(
@@ -160,10 +155,9 @@ TEST(HonestFlight, BadOptionsAndTargetsInWallsAreRefusedBeforeAnythingStarts) {
   EXPECT_NE(dl[0].find("--disturbance: 'abc'"), std::string::npos) << dl[0];
   EXPECT_FALSE(fs::exists(d.out));
 
-  std::string text = read_file(kConfig + "/scenarios/door.yaml");
-  text.replace(text.find("  - [2.5, 4.8]"), 14, "  - [4.0, 3.0]");  // inside the wall
-  const std::string scen = temp_path("target_in_wall.yaml");
-  std::ofstream(scen) << text;
+  const std::string scen =
+      scenario_variant(kConfig + "/scenarios/door.yaml", {{"targets", "[[4.0, 3.0], [1.5, 1.2]]"}},  // inside the wall
+                       temp_path("target_in_wall.yaml"));
   const auto t = run_script({"--environment", scen}, 30);
   EXPECT_EQ(t.rc, 2);
   EXPECT_LT(t.seconds, 10.0) << "not after a whole trial timeout";
