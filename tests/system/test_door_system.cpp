@@ -274,6 +274,25 @@ TEST(DoorSystem, AllComponentsInOneContainerFlyTheDoorExperimentToo) {
   EXPECT_EQ(container.stop(), 0) << "every component exits 0 on SIGTERM: " << container.log();
 }
 
+TEST(DoorSystem, AComponentThatCannotStartStopsTheWholeContainerWithItsExitCode) {
+  // One component refused (an undefined DDS profile) while the others are creating their
+  // participants: the container stops them all and exits with that component's code, never a
+  // crash, however the start-ups and teardowns interleave (five times).
+  for (int run = 0; run < 5; ++run) {
+    std::vector<std::string> argv = {kBin + "/bilateral_container"};
+    for (const auto& e : bilateral::app::launch_plan(kManifest, ProcessSet::vars({}))) {
+      if (argv.size() > 1) argv.push_back("--");
+      argv.push_back(e.name);
+      argv.insert(argv.end(), e.args.begin(), e.args.end());
+      if (e.name == "feedback_generator") argv.insert(argv.end(), {"--profile", "nosuch"});
+    }
+    ChildProcess container(argv, temp_path("container_fails.log"));
+    const int rc = container.wait(30);
+    EXPECT_EQ(rc, 2) << container.log();
+    EXPECT_NE(container.log().find("feedback_generator exited 2"), std::string::npos) << container.log();
+  }
+}
+
 TEST(DoorSystem, InvalidConfigNamesFileKeyAndReasonAndExitsNonZero) {
   const std::string bad = temp_path("bad_selector.yaml");
   std::ofstream(bad) << "r_max: -1\n";
