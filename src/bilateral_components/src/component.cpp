@@ -21,6 +21,18 @@ void param_options(dds::ArgParser& p, const std::string& component, std::vector<
   p.epilog(params_help(param_table(component)));
 }
 
+ComponentArgs::ComponentArgs(const std::string& component, const std::string& description)
+    : name(component), parser(component, description), config(default_config(component)) {
+  node.name = component;
+  parser.option("--config", "FILE", "parameters (default " + config + ")", &config);
+}
+
+void ComponentArgs::parse(int argc, char** argv) {
+  param_options(parser, name, &overrides);
+  parser.dds_options(&node);
+  parser.parse(argc, argv);
+}
+
 std::string default_config(const std::string& component) {
   return std::string(BILATERAL_CONFIG_DIR) + "/components/" + component + ".yaml";
 }

@@ -23,6 +23,24 @@ std::string default_scenario();
 /// launch scripts pass one list to all); a malformed one is refused when the config is loaded.
 void param_options(dds::ArgParser& p, const std::string& component, std::vector<std::string>* overrides);
 
+/// The command line every component shares, in the order --help shows it: --config (default:
+/// the component's installed file), the component's own options (added to `parser` by its
+/// shell), then --param overrides and the DDS options, added by parse(). `name` is also the
+/// participant's name.
+struct ComponentArgs {
+  ComponentArgs(const std::string& component, const std::string& description);
+  ComponentArgs(const ComponentArgs&) = delete;  // the parser holds pointers to the members
+  ComponentArgs& operator=(const ComponentArgs&) = delete;
+  /// Exits 0 on --help, 2 on a bad argument (ArgParser::parse).
+  void parse(int argc, char** argv);
+
+  std::string name;
+  dds::ArgParser parser;
+  dds::NodeOptions node;
+  std::string config;
+  std::vector<std::string> overrides;
+};
+
 /// Runs body() with the error handling every component needs: configuration and DDS setup
 /// errors print one clear line and return 2; anything else returns 1.
 int run_component(const std::string& name, const std::function<int()>& body);

@@ -17,18 +17,11 @@ namespace app = bilateral::app;
 namespace bilateral::shells {
 
 int feedback_generator_main(int argc, char** argv) {
-  bd::NodeOptions opts;
-  opts.name = "feedback_generator";
-  std::string config = app::default_config("feedback_generator");
-  bd::ArgParser p("feedback_generator", "Warnings -> periodic haptic cues for the armband (paper VI).");
-  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
-  std::vector<std::string> overrides;
-  app::param_options(p, "feedback_generator", &overrides);
-  p.dds_options(&opts);
-  p.parse(argc, argv);
-  return app::run_component("feedback_generator", [&] {
-    const app::FeedbackConfig cfg = app::feedback_config(bilateral::io::YamlDoc::load(config), overrides);
-    bd::Node node(opts);
+  app::ComponentArgs args("feedback_generator", "Warnings -> periodic haptic cues for the armband (paper VI).");
+  args.parse(argc, argv);
+  return app::run_component(args.name, [&] {
+    const app::FeedbackConfig cfg = app::feedback_config(bilateral::io::YamlDoc::load(args.config), args.overrides);
+    bd::Node node(args.node);
     bd::Publisher<bilateral_msgs::msg::HapticCue> cue_pub(node, bd::topics::kHaptic);
     app::GuardedNode guard;
     bilateral::nodes::FeedbackGeneratorNode n(

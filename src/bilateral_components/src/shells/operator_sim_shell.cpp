@@ -37,43 +37,39 @@ namespace GC = bilateral_msgs::msg::Gesture_Constants;
 namespace bilateral::shells {
 
 int operator_sim_main(int argc, char** argv) {
-  bd::NodeOptions opts;
-  opts.name = "operator_sim";
-  std::string config = app::default_config("operator_sim"), scenario_file = app::default_scenario();
+  std::string scenario_file = app::default_scenario();
   std::string profile = "attentive";
   int trials = 1, seed = 1;
   bool devices = false;
   std::string device_host = "127.0.0.1";
   int mvn_port = pr::kMvnDefaultPort, myo_port = pr::kMyoDefaultPort;
-  bd::ArgParser p("operator_sim",
-                  "Simulated supervisor: targets via /operator/right_hand + /operator/gesture (or\n"
-                  "/operator/select_target), r_s via /operator/myo + /operator/gesture, in answer to\n"
-                  "/operator/haptic help cues.");
-  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
-  p.option("--scenario", "FILE", "scenario (default " + scenario_file + ")", &scenario_file);
-  p.option("--operator", "PROFILE", "attentive (default), slow or absent", &profile);
-  p.option("--trials", "N", "number of trials of the plan (default 1)", &trials);
-  p.option("--seed", "N", "seed of the trial plan (default 1)", &seed);
-  p.flag("--devices",
-         "wear emulated devices: the hand as an MVN stream, the Myo as a Myo streamer\n"
-         "(run xsens_driver and myo_driver against them) instead of publishing the operator topics",
-         &devices);
-  p.option("--device-host", "IPV4",
-           "--devices: where xsens_driver listens and the Myo streamer binds (default 127.0.0.1)", &device_host);
-  p.option("--mvn-port", "PORT", "--devices: xsens_driver's UDP port (default 9763)", &mvn_port);
-  p.option("--myo-port", "PORT", "--devices: the Myo streamer's UDP port (default 5000)", &myo_port);
-  std::vector<std::string> overrides;
-  app::param_options(p, "operator_sim", &overrides);
-  p.dds_options(&opts);
-  p.parse(argc, argv);
-  return app::run_component("operator_sim", [&] {
+  app::ComponentArgs args("operator_sim",
+                          "Simulated supervisor: targets via /operator/right_hand + /operator/gesture (or\n"
+                          "/operator/select_target), r_s via /operator/myo + /operator/gesture, in answer to\n"
+                          "/operator/haptic help cues.");
+  args.parser.option("--scenario", "FILE", "scenario (default " + scenario_file + ")", &scenario_file);
+  args.parser.option("--operator", "PROFILE", "attentive (default), slow or absent", &profile);
+  args.parser.option("--trials", "N", "number of trials of the plan (default 1)", &trials);
+  args.parser.option("--seed", "N", "seed of the trial plan (default 1)", &seed);
+  args.parser.flag("--devices",
+                   "wear emulated devices: the hand as an MVN stream, the Myo as a Myo streamer\n"
+                   "(run xsens_driver and myo_driver against them) instead of publishing the operator topics",
+                   &devices);
+  args.parser.option("--device-host", "IPV4",
+                     "--devices: where xsens_driver listens and the Myo streamer binds (default 127.0.0.1)",
+                     &device_host);
+  args.parser.option("--mvn-port", "PORT", "--devices: xsens_driver's UDP port (default 9763)", &mvn_port);
+  args.parser.option("--myo-port", "PORT", "--devices: the Myo streamer's UDP port (default 5000)", &myo_port);
+  args.parse(argc, argv);
+  return app::run_component(args.name, [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
-    const app::OperatorConfig cfg = app::operator_config(bilateral::io::YamlDoc::load(config), sc, profile, overrides);
+    const app::OperatorConfig cfg =
+        app::operator_config(bilateral::io::YamlDoc::load(args.config), sc, profile, args.overrides);
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
 
     for (int port : {mvn_port, myo_port})
       if (port < 1 || port > 65535) throw std::runtime_error("--mvn-port/--myo-port must be 1..65535");
-    bd::Node node(opts);
+    bd::Node node(args.node);
     bd::Publisher<geometry_msgs::msg::PointStamped> click_pub(node, bd::topics::kSelectTarget);
     // The operator topics come either from here or, with --devices, from the drivers.
     std::unique_ptr<bd::Publisher<geometry_msgs::msg::PointStamped>> hand_pub;

@@ -18,21 +18,17 @@ namespace msg = bilateral_msgs::msg;
 namespace bilateral::shells {
 
 int parameter_handler_main(int argc, char** argv) {
-  bd::NodeOptions opts;
-  opts.name = "parameter_handler";
-  std::string config = app::default_config("parameter_handler"), scenario_file = app::default_scenario();
-  bd::ArgParser p("parameter_handler", "Myo gestures + arm roll -> /uav/safety_distance in discrete levels (paper V).");
-  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
-  p.option("--scenario", "FILE", "scenario: r_i, r_o and level count (default " + scenario_file + ")", &scenario_file);
-  std::vector<std::string> overrides;
-  app::param_options(p, "parameter_handler", &overrides);
-  p.dds_options(&opts);
-  p.parse(argc, argv);
-  return app::run_component("parameter_handler", [&] {
+  std::string scenario_file = app::default_scenario();
+  app::ComponentArgs args("parameter_handler",
+                          "Myo gestures + arm roll -> /uav/safety_distance in discrete levels (paper V).");
+  args.parser.option("--scenario", "FILE", "scenario: r_i, r_o and level count (default " + scenario_file + ")",
+                     &scenario_file);
+  args.parse(argc, argv);
+  return app::run_component(args.name, [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
     const app::ParameterHandlerConfig cfg =
-        app::parameter_handler_config(bilateral::io::YamlDoc::load(config), sc, overrides);
-    bd::Node node(opts);
+        app::parameter_handler_config(bilateral::io::YamlDoc::load(args.config), sc, args.overrides);
+    bd::Node node(args.node);
     bd::Publisher<msg::SafetyDistance> rs_pub(node, bd::topics::kSafetyDistance);
     app::GuardedNode guard;
     bilateral::nodes::ParameterHandlerNode n(

@@ -16,21 +16,16 @@ namespace app = bilateral::app;
 namespace bilateral::shells {
 
 int path_generator_main(int argc, char** argv) {
-  bd::NodeOptions opts;
-  opts.name = "path_generator";
-  std::string config = app::default_config("path_generator"), scenario_file = app::default_scenario();
-  bd::ArgParser p("path_generator",
-                  "A* path generator (paper III): /uav/target, /uav/state, /uav/safety_distance -> /uav/path, /map.");
-  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
-  p.option("--scenario", "FILE", "scenario with the map (default " + scenario_file + ")", &scenario_file);
-  std::vector<std::string> overrides;
-  app::param_options(p, "path_generator", &overrides);
-  p.dds_options(&opts);
-  p.parse(argc, argv);
-  return app::run_component("path_generator", [&] {
+  std::string scenario_file = app::default_scenario();
+  app::ComponentArgs args(
+      "path_generator",
+      "A* path generator (paper III): /uav/target, /uav/state, /uav/safety_distance -> /uav/path, /map.");
+  args.parser.option("--scenario", "FILE", "scenario with the map (default " + scenario_file + ")", &scenario_file);
+  args.parse(argc, argv);
+  return app::run_component(args.name, [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
-    const app::PlannerConfig pc = app::planner_config(bilateral::io::YamlDoc::load(config), sc, overrides);
-    bd::Node node(opts);
+    const app::PlannerConfig pc = app::planner_config(bilateral::io::YamlDoc::load(args.config), sc, args.overrides);
+    bd::Node node(args.node);
     bd::Publisher<nav_msgs::msg::OccupancyGrid> map_pub(node, bd::topics::kMap);
     bd::Publisher<nav_msgs::msg::Path> path_pub(node, bd::topics::kPath);
     bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, bd::topics::kWarning);

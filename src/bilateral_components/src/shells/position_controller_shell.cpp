@@ -16,22 +16,15 @@ namespace app = bilateral::app;
 namespace bilateral::shells {
 
 int position_controller_main(int argc, char** argv) {
-  bd::NodeOptions opts;
-  opts.name = "position_controller";
-  std::string config = app::default_config("position_controller");
-  bd::ArgParser p("position_controller", "PD position controller: /uav/setpoint, /uav/state -> /uav/cmd_vel.");
-  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
-  std::vector<std::string> overrides;
-  app::param_options(p, "position_controller", &overrides);
-  p.dds_options(&opts);
-  p.parse(argc, argv);
-  return app::run_component("position_controller", [&] {
-    const app::ControllerConfig cfg = app::controller_config(bilateral::io::YamlDoc::load(config), overrides);
+  app::ComponentArgs args("position_controller", "PD position controller: /uav/setpoint, /uav/state -> /uav/cmd_vel.");
+  args.parse(argc, argv);
+  return app::run_component(args.name, [&] {
+    const app::ControllerConfig cfg = app::controller_config(bilateral::io::YamlDoc::load(args.config), args.overrides);
     if (cfg.on_setpoint)
       LOG_INFO("cmd_vel on each setpoint (trigger: setpoint)");
     else
       LOG_INFO("cmd_vel on state samples, at most " << cfg.rate_hz << " Hz (trigger: state)");
-    bd::Node node(opts);
+    bd::Node node(args.node);
     bd::Publisher<geometry_msgs::msg::Twist> cmd_pub(node, bd::topics::kCmdVel);
     app::GuardedNode guard;
     bilateral::nodes::PositionControllerNode n(

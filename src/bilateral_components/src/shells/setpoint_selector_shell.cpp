@@ -17,22 +17,16 @@ namespace msg = bilateral_msgs::msg;
 namespace bilateral::shells {
 
 int setpoint_selector_main(int argc, char** argv) {
-  bd::NodeOptions opts;
-  opts.name = "setpoint_selector";
-  std::string config = app::default_config("setpoint_selector"), scenario_file = app::default_scenario();
-  bd::ArgParser p("setpoint_selector",
-                  "Line-of-sight setpoint selection (Algorithm 1, R_max, relocation, help requests):\n"
-                  "/uav/state, /uav/path, /uav/safety_distance -> /uav/setpoint, /uav/warning.");
-  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
-  p.option("--scenario", "FILE", "scenario with the map (default " + scenario_file + ")", &scenario_file);
-  std::vector<std::string> overrides;
-  app::param_options(p, "setpoint_selector", &overrides);
-  p.dds_options(&opts);
-  p.parse(argc, argv);
-  return app::run_component("setpoint_selector", [&] {
+  std::string scenario_file = app::default_scenario();
+  app::ComponentArgs args("setpoint_selector",
+                          "Line-of-sight setpoint selection (Algorithm 1, R_max, relocation, help requests):\n"
+                          "/uav/state, /uav/path, /uav/safety_distance -> /uav/setpoint, /uav/warning.");
+  args.parser.option("--scenario", "FILE", "scenario with the map (default " + scenario_file + ")", &scenario_file);
+  args.parse(argc, argv);
+  return app::run_component(args.name, [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
-    const app::SelectorConfig cfg = app::selector_config(bilateral::io::YamlDoc::load(config), overrides);
-    bd::Node node(opts);
+    const app::SelectorConfig cfg = app::selector_config(bilateral::io::YamlDoc::load(args.config), args.overrides);
+    bd::Node node(args.node);
     bd::Publisher<msg::Setpoint> sp_pub(node, bd::topics::kSetpoint);
     bd::Publisher<msg::Warning> warn_pub(node, bd::topics::kWarning);
     app::GuardedNode guard;

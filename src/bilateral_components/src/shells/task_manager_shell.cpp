@@ -18,19 +18,13 @@ using geometry_msgs::msg::PointStamped;
 namespace bilateral::shells {
 
 int task_manager_main(int argc, char** argv) {
-  bd::NodeOptions opts;
-  opts.name = "task_manager";
-  std::string config = app::default_config("task_manager");
-  bd::ArgParser p("task_manager",
-                  "Hand position + fingers-spread, or a GUI click -> /uav/target (single-task, paper II).");
-  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
-  std::vector<std::string> overrides;
-  app::param_options(p, "task_manager", &overrides);
-  p.dds_options(&opts);
-  p.parse(argc, argv);
-  return app::run_component("task_manager", [&] {
-    const app::TaskManagerConfig cfg = app::task_manager_config(bilateral::io::YamlDoc::load(config), overrides);
-    bd::Node node(opts);
+  app::ComponentArgs args("task_manager",
+                          "Hand position + fingers-spread, or a GUI click -> /uav/target (single-task, paper II).");
+  args.parse(argc, argv);
+  return app::run_component(args.name, [&] {
+    const app::TaskManagerConfig cfg =
+        app::task_manager_config(bilateral::io::YamlDoc::load(args.config), args.overrides);
+    bd::Node node(args.node);
     bd::Publisher<PointStamped> target_pub(node, bd::topics::kTarget);
     app::GuardedNode guard;
     bilateral::nodes::TaskManagerNode n(

@@ -17,27 +17,22 @@ namespace app = bilateral::app;
 namespace bilateral::shells {
 
 int uav_sim_main(int argc, char** argv) {
-  bd::NodeOptions opts;
-  opts.name = "uav_sim";
-  std::string config = app::default_config("uav_sim"), scenario_file = app::default_scenario();
+  std::string scenario_file = app::default_scenario();
   int trials = 1, seed = 1;
   std::string disturbance;
-  bd::ArgParser p("uav_sim", "Simulated AR.Drone: /uav/cmd_vel -> /uav/state (100 Hz); collision warnings.");
-  p.option("--config", "FILE", "parameters (default " + config + ")", &config);
-  p.option("--scenario", "FILE", "scenario: map and start (default " + scenario_file + ")", &scenario_file);
-  p.option("--trials", "N", "trial plan the start is taken from (default 1: the scenario's start)", &trials);
-  p.option("--seed", "N", "seed of the trial plan and of the disturbances (default 1)", &seed);
-  p.option("--disturbance", "X", "disturbance intensity, overrides model.disturbance_intensity (0..100)", &disturbance);
-  std::vector<std::string> overrides;
-  app::param_options(p, "uav_sim", &overrides);
-  p.dds_options(&opts);
-  p.parse(argc, argv);
-  return app::run_component("uav_sim", [&] {
+  app::ComponentArgs args("uav_sim", "Simulated AR.Drone: /uav/cmd_vel -> /uav/state (100 Hz); collision warnings.");
+  args.parser.option("--scenario", "FILE", "scenario: map and start (default " + scenario_file + ")", &scenario_file);
+  args.parser.option("--trials", "N", "trial plan the start is taken from (default 1: the scenario's start)", &trials);
+  args.parser.option("--seed", "N", "seed of the trial plan and of the disturbances (default 1)", &seed);
+  args.parser.option("--disturbance", "X", "disturbance intensity, overrides model.disturbance_intensity (0..100)",
+                     &disturbance);
+  args.parse(argc, argv);
+  return app::run_component(args.name, [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
-    app::SimConfig cfg = app::sim_config(bilateral::io::YamlDoc::load(config), sc, overrides);
+    app::SimConfig cfg = app::sim_config(bilateral::io::YamlDoc::load(args.config), sc, args.overrides);
     if (!disturbance.empty()) cfg.model.disturbance_intensity = app::parse_disturbance(disturbance);
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
-    bd::Node node(opts);
+    bd::Node node(args.node);
     bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, bd::topics::kState);
     bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, bd::topics::kWarning);
     app::GuardedNode guard;
