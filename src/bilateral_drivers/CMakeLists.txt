@@ -9,6 +9,13 @@ find_package(haptic_firmware REQUIRED)
 find_package(bilateral_protocols REQUIRED)
 find_package(bilateral_device_emulation REQUIRED)
 
+# The drivers' behaviour, DDS- and socket-free (node classes, unit tested without a device).
+add_library(bilateral_driver_nodes SHARED src/myo_poller_node.cpp)
+target_include_directories(bilateral_driver_nodes PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(bilateral_driver_nodes PUBLIC bilateral_protocols::bilateral_protocols
+  bilateral_components::bilateral_app)
+
 # Drivers speak through bilateral_protocols; emulators through bilateral_device_emulation (the
 # devices' side, written independently from the same documents).
 set(DRIVERS myo_driver ardrone_driver xsens_driver optitrack_driver)
@@ -16,7 +23,7 @@ set(EMULATORS myo_emulator ardrone_emulator xsens_emulator optitrack_emulator)
 foreach(app ${DRIVERS})
   add_executable(${app} apps/${app}.cpp)
   target_include_directories(${app} PRIVATE include)
-  target_link_libraries(${app} PRIVATE bilateral_protocols::bilateral_protocols bilateral_components::bilateral_app)
+  target_link_libraries(${app} PRIVATE bilateral_driver_nodes)
 endforeach()
 foreach(app ${EMULATORS})
   add_executable(${app} apps/${app}.cpp)
@@ -28,4 +35,10 @@ set(APPS ${DRIVERS} ${EMULATORS})
 add_executable(haptic_driver apps/haptic_driver.cpp)
 target_link_libraries(haptic_driver PRIVATE bilateral_components::bilateral_app haptic_firmware::haptic_common)
 
-bilateral_install_package(TARGETS haptic_driver ${APPS} DEPENDENCIES bilateral_components)
+install(DIRECTORY include/ DESTINATION include)
+bilateral_install_package(TARGETS bilateral_driver_nodes haptic_driver ${APPS}
+  DEPENDENCIES bilateral_components bilateral_protocols)
+
+if(BUILD_TESTING)
+  bilateral_add_gtest(test_myo_poller_node SOURCES test/test_myo_poller_node.cpp LIBS bilateral_driver_nodes)
+endif()

@@ -12,5 +12,6 @@
   <depend>bilateral_protocols</depend>
   <depend>bilateral_device_emulation</depend>
   <depend>haptic_firmware</depend>
+  <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

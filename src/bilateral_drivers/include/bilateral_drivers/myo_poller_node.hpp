@@ -1,0 +1,85 @@
+// myo_driver's behaviour without DDS, sockets or a clock: one poll cycle of the thesis's Myo
+// streamer (appendix D) at a time. The protocol has no request IDs, so a reply cannot be matched
+// to its request: what waits before a request is a late or stray reply (counted, reported as
+// LateReplies, discarded); of the replies that follow this cycle's request the newest valid one
+// is published, so the lag is bounded by the request's window. Malformed replies are counted and
+// reported; a streamer without a valid reply for the timeout is lost (NoData), cleared when it
+// answers again. /operator/gesture gets an event on every pose change, before the state that
+// carries the new pose, so no handler of the state misses the event.
+// The shell (apps/myo_driver.cpp) owns the socket and calls, per cycle:
+//   on_stray_replies(n) -> send the request -> on_reply(...) for each reply -> end_cycle(t).
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "bilateral_core/stream_watchdog.hpp"
+#include "bilateral_nodes/node_io.hpp"
+#include "bilateral_protocols/device_faults.hpp"
+#include "bilateral_protocols/myo_streamer.hpp"
+
+namespace bilateral::drivers {
+
+class MyoPollerNode {
+ public:
+  struct Config {
+    double rate_hz = 10;   // poll rate, (0, 100]
+    double timeout_s = 1;  // silence before NoData, > 0
+  };
+  struct Outputs {
+    nodes::Output<bilateral_msgs::msg::MyoState> myo;
+    nodes::Output<bilateral_msgs::msg::Gesture> gesture;
+    /// A counted fault (DeviceWarnings::fault): returns true when it was reported now.
+    std::function<bool(protocols::DeviceFault, double t, const std::string& text, uint64_t n)> fault;
+    /// A fault condition that ended (DeviceWarnings::cleared).
+    std::function<void(protocols::DeviceFault, const std::string& text)> cleared;
+  };
+  struct Counters {
+    uint64_t replies = 0;     // cycles that published a valid reply
+    uint64_t malformed = 0;   // replies dropped as malformed
+    uint64_t timeouts = 0;    // requests without any reply in their window
+    uint64_t late = 0;        // replies found waiting before a request (discarded)
+    uint64_t superseded = 0;  // valid replies replaced by a newer one of the same cycle
+  };
+
+  /// Throws std::invalid_argument for a rate outside (0, 100] or a timeout <= 0. `where` names the
+  /// streamer in warnings ("host:port"). The streamer counts as lost timeout_s after t0 if it
+  /// never answers.
+  MyoPollerNode(const Config& cfg, Outputs out, nodes::Stamper stamp, std::string where, double t0);
+
+  /// How long to wait for this cycle's reply, ms (half the poll period).
+  int window_ms() const;
+  /// The poll period, s.
+  double period() const { return 1.0 / cfg_.rate_hz; }
+
+  /// n replies from the streamer were waiting before this cycle's request.
+  void on_stray_replies(uint64_t n, double t);
+  /// A datagram from the streamer after this cycle's request.
+  void on_reply(const uint8_t* data, std::size_t size, double t);
+  /// The window passed without any reply.
+  void on_window_timeout();
+  /// Ends the cycle: publishes the newest valid reply, then checks for a silent streamer.
+  void end_cycle(double t);
+
+  const Counters& counters() const { return n_; }
+  /// {"replies":..,"malformed":..,"timeouts":..,"late":..,"superseded":..}
+  std::string stats_json() const;
+
+ private:
+  void publish(const protocols::MyoSample& s, double t);
+
+  const Config cfg_;
+  Outputs out_;
+  nodes::Stamper stamp_;
+  std::string where_;
+  core::StreamWatchdog watch_;
+  Counters n_;
+  std::optional<protocols::MyoSample> newest_;  // of this cycle
+  uint8_t last_pose_ = 0;
+  bool have_pose_ = false;
+  uint32_t events_ = 0;
+};
+
+}  // namespace bilateral::drivers
