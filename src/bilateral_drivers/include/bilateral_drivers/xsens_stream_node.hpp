@@ -1,0 +1,82 @@
+// xsens_driver's behaviour without DDS, sockets or a clock: the XSens MVN network stream of one
+// character -> its hand (one segment) in the map frame (map = offset + scale * R(yaw) * (x, y),
+// z scaled) and, when the stream carries it, the segment's orientation. Every documented datagram
+// type is either converted (01 Euler, 02 quaternion, 03 point positions: the mean of the
+// segment's points) or skipped as not used; split samples are reassembled, out-of-order samples
+// dropped. Faults: malformed datagrams, datagrams arriving without the configured character or
+// segment (ItemAbsent, naming the characters seen), silence (NoData, cleared when the hand is
+// back). The shell (apps/xsens_driver.cpp) owns the socket: on_datagram() for each datagram,
+// check() at least every 100 ms.
+#pragma once
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <set>
+#include <string>
+
+#include "bilateral_core/stream_watchdog.hpp"
+#include "bilateral_nodes/node_io.hpp"
+#include "bilateral_protocols/device_faults.hpp"
+#include "bilateral_protocols/mvn.hpp"
+#include "bilateral_protocols/sequence_filter.hpp"
+
+namespace bilateral::drivers {
+
+class XsensStreamNode {
+ public:
+  struct Config {
+    int port = protocols::kMvnDefaultPort;  // only named in warnings
+    int character = 0;                      // MVN character ID, 0..255
+    int segment = protocols::kMvnRightHand;
+    double scale = 1;                   // stream units to metres, > 0
+    double yaw = 0;                     // rotation of the MVN frame into the map frame, rad
+    double offset_x = 0, offset_y = 0;  // map position of the MVN origin, m
+    double timeout_s = 1;               // silence before NoData, > 0
+  };
+  struct Outputs {
+    nodes::Output<geometry_msgs::msg::PointStamped> hand;
+    nodes::Output<geometry_msgs::msg::PoseStamped> pose;
+    /// A counted fault (DeviceWarnings::fault): returns true when it was reported now.
+    std::function<bool(protocols::DeviceFault, double t, const std::string& text, uint64_t n)> fault;
+    /// A fault condition that ended (DeviceWarnings::cleared).
+    std::function<void(protocols::DeviceFault, const std::string& text)> cleared;
+  };
+  struct Counters {
+    uint64_t datagrams = 0;        // every datagram, valid or not
+    uint64_t samples = 0;          // complete, in-order samples of the character
+    uint64_t published = 0;        // samples that carried the segment
+    uint64_t not_used = 0;         // documented datagram types that are not poses
+    uint64_t other_character = 0;  // pose datagrams of other characters
+    uint64_t without_segment = 0;  // samples of the character without the segment
+  };
+
+  /// Throws std::invalid_argument for a character outside 0..255, scale <= 0 or timeout <= 0.
+  /// A port that never streams counts as silent timeout_s after t0.
+  XsensStreamNode(const Config& cfg, Outputs out, nodes::Stamper stamp, double t0);
+
+  void on_datagram(const uint8_t* data, std::size_t size, double t);
+  /// Silence and absent-item checks.
+  void check(double t);
+
+  const Counters& counters() const { return n_; }
+  /// The counters plus the reassembler's incomplete samples and the out-of-order ones.
+  std::string stats_json() const;
+
+ private:
+  void on_sample(const protocols::MvnSampleAssembler::Sample& sample, double t);
+
+  const Config cfg_;
+  Outputs out_;
+  nodes::Stamper stamp_;
+  const double start_;
+  double last_datagram_ = -1;
+  core::StreamWatchdog hand_watch_;
+  protocols::SequenceFilter order_;
+  protocols::MvnSampleAssembler assembler_;
+  std::set<int> characters_seen_;
+  const Eigen::Quaterniond to_map_;
+  Counters n_;
+};
+
+}  // namespace bilateral::drivers

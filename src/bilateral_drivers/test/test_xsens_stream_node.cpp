@@ -1,0 +1,204 @@
+// XsensStreamNode without a socket, DDS or a clock. The datagrams come from the device side
+// (bilateral_device_emulation, written from the MVN real-time network streaming protocol
+// specification and pinned to hand-written bytes in test_wire_golden), never from the parser
+// under test; the expected map positions are computed here by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "bilateral_device_emulation/mvn_streamer.hpp"
+#include "bilateral_drivers/xsens_stream_node.hpp"
+
+namespace drv = bilateral::drivers;
+namespace dev = bilateral::device_side;
+using bilateral::protocols::DeviceFault;
+
+namespace {
+
+constexpr int kHand = 11;  // MVN's right hand in the 23-segment model
+
+/// 23 body segments at distinct places; the right hand at `hand`, rotated by `hand_yaw`.
+std::vector<dev::MvnSegmentPose> body(double hx, double hy, double hz, double hand_yaw = 0) {
+  std::vector<dev::MvnSegmentPose> s;
+  for (int id = 1; id <= 23; ++id) {
+    dev::MvnSegmentPose p;
+    p.segment_id = id;
+    p.x = 0.01 * id;
+    p.y = -0.02 * id;
+    p.z = 1.0;
+    if (id == kHand) {
+      p.x = hx;
+      p.y = hy;
+      p.z = hz;
+      p.qw = std::cos(hand_yaw / 2);
+      p.qz = std::sin(hand_yaw / 2);
+    }
+    s.push_back(p);
+  }
+  return s;
+}
+
+struct Fault {
+  DeviceFault fault;
+  std::string text;
+  bool cleared;
+};
+
+struct Harness {
+  std::vector<geometry_msgs::msg::PointStamped> hands;
+  std::vector<geometry_msgs::msg::PoseStamped> poses;
+  std::vector<Fault> faults;
+  drv::XsensStreamNode node;
+
+  explicit Harness(const drv::XsensStreamNode::Config& cfg = {})
+      : node(cfg,
+             {[this](const geometry_msgs::msg::PointStamped& h) { hands.push_back(h); },
+              [this](const geometry_msgs::msg::PoseStamped& p) { poses.push_back(p); },
+              [this](DeviceFault f, double, const std::string& text, uint64_t) {
+                faults.push_back({f, text, false});
+                return true;
+              },
+              [this](DeviceFault f, const std::string& text) {
+                faults.push_back({f, text, true});
+              }},
+             bilateral::nodes::stamp_from_seconds, 0.0) {}
+
+  void send(const std::vector<std::vector<uint8_t>>& datagrams, double t) {
+    for (const auto& d : datagrams) node.on_datagram(d.data(), d.size(), t);
+    node.check(t);
+  }
+  void sample(int type, uint32_t number, const std::vector<dev::MvnSegmentPose>& segments, double t,
+              uint8_t character = 0, std::size_t max_bytes = 1500) {
+    dev::MvnStreamSettings s;
+    s.message_type = type;
+    s.character = character;
+    s.max_datagram_bytes = max_bytes;
+    send(dev::mvn_pose_datagrams(s, number, static_cast<uint32_t>(1000 * t), segments), t);
+  }
+  std::size_t count(DeviceFault f, bool cleared = false) const {
+    std::size_t k = 0;
+    for (const auto& x : faults) k += (x.fault == f && x.cleared == cleared) ? 1 : 0;
+    return k;
+  }
+};
+
+}  // namespace
+
+TEST(XsensStreamNode, TheHandGoesIntoTheMapFrameByOffsetScaleAndYaw) {
+  drv::XsensStreamNode::Config cfg;
+  cfg.scale = 0.5;
+  cfg.yaw = M_PI / 2;
+  cfg.offset_x = 3;
+  cfg.offset_y = 4;
+  Harness h(cfg);
+  h.sample(2, 1, body(2.0, 4.0, 3.0), 0.01);
+  ASSERT_EQ(h.hands.size(), 1u);
+  // scaled (1, 2, 1.5); rotated by 90 degrees: (-2, 1); shifted: (1, 5).
+  EXPECT_NEAR(h.hands[0].point().x(), 1.0, 1e-5);
+  EXPECT_NEAR(h.hands[0].point().y(), 5.0, 1e-5);
+  EXPECT_NEAR(h.hands[0].point().z(), 1.5, 1e-5);
+  EXPECT_EQ(h.hands[0].header().frame_id(), "map");
+  EXPECT_EQ(h.hands[0].header().stamp().nanosec(), 10000000u);
+  // Type 02 carries the orientation: the hand's own 30 degrees plus the frame's 90.
+  ASSERT_EQ(h.poses.size(), 1u);
+  const auto& q = h.poses[0].pose().orientation();
+  const double yaw = 2 * std::atan2(q.z(), q.w());
+  EXPECT_NEAR(yaw, M_PI / 2, 1e-5);
+}
+
+TEST(XsensStreamNode, EulerQuaternionAndPointTypesGiveTheSameHand) {
+  for (int type : {1, 2, 3}) {
+    Harness h;
+    h.sample(type, 1, body(0.4, -0.7, 1.2, 0.3), 0.01);
+    ASSERT_EQ(h.hands.size(), 1u) << "type " << type;
+    EXPECT_NEAR(h.hands[0].point().x(), 0.4, 1e-4) << "type " << type;
+    EXPECT_NEAR(h.hands[0].point().y(), -0.7, 1e-4) << "type " << type << " (Y-up types turned Z-up)";
+    EXPECT_NEAR(h.hands[0].point().z(), 1.2, 1e-4) << "type " << type;
+    EXPECT_EQ(h.poses.size(), type == 3 ? 0u : 1u) << "type 03 carries no orientation";
+  }
+}
+
+TEST(XsensStreamNode, ASplitSampleIsPublishedOnceWhenItsLastPartArrives) {
+  Harness h;
+  dev::MvnStreamSettings s;
+  s.max_datagram_bytes = 200;  // a few segments per datagram
+  const auto parts = dev::mvn_pose_datagrams(s, 7, 10, body(0.5, 0.5, 1.0));
+  ASSERT_GT(parts.size(), 2u);
+  for (std::size_t k = 0; k + 1 < parts.size(); ++k) h.node.on_datagram(parts[k].data(), parts[k].size(), 0.01);
+  EXPECT_TRUE(h.hands.empty());
+  h.node.on_datagram(parts.back().data(), parts.back().size(), 0.01);
+  ASSERT_EQ(h.hands.size(), 1u);
+  EXPECT_NEAR(h.hands[0].point().x(), 0.5, 1e-5);
+  EXPECT_EQ(h.node.counters().samples, 1u);
+  EXPECT_EQ(h.node.counters().datagrams, parts.size());
+}
+
+TEST(XsensStreamNode, AnOlderSampleAfterANewerOneIsDropped) {
+  Harness h;
+  h.sample(2, 10, body(1, 0, 1), 0.01);
+  h.sample(2, 9, body(2, 0, 1), 0.02);
+  h.sample(2, 11, body(3, 0, 1), 0.03);
+  ASSERT_EQ(h.hands.size(), 2u);
+  EXPECT_NEAR(h.hands[1].point().x(), 3.0, 1e-5);
+  EXPECT_NE(h.node.stats_json().find("\"out_of_order\":1"), std::string::npos) << h.node.stats_json();
+}
+
+TEST(XsensStreamNode, OtherCharactersAreIgnoredAndTheOperatorsAbsenceIsReportedWithTheOnesSeen) {
+  drv::XsensStreamNode::Config cfg;
+  cfg.character = 0;
+  Harness h(cfg);
+  for (int k = 1; k <= 15; ++k) h.sample(2, static_cast<uint32_t>(k), body(1, 1, 1), 0.1 * k, /*character=*/1);
+  EXPECT_TRUE(h.hands.empty());
+  EXPECT_EQ(h.node.counters().other_character, 15u);
+  ASSERT_GE(h.count(DeviceFault::ItemAbsent), 1u);
+  EXPECT_EQ(h.count(DeviceFault::NoData), 0u) << "datagrams arrive: the port is not silent";
+  for (const auto& f : h.faults) {
+    if (f.fault == DeviceFault::ItemAbsent) {
+      EXPECT_NE(f.text.find("characters seen: 1)"), std::string::npos) << f.text;
+    }
+  }
+}
+
+TEST(XsensStreamNode, NonPoseTypesAreSkippedAsNotUsedNotMalformed) {
+  Harness h;
+  const auto meta = dev::mvn_meta_datagram(0, 1, "operator");
+  const auto code = dev::mvn_time_code_datagram(0, 1, 12345);
+  h.send({meta, code}, 0.01);
+  EXPECT_EQ(h.node.counters().not_used, 2u);
+  EXPECT_EQ(h.count(DeviceFault::MalformedData), 0u);
+  const std::vector<uint8_t> junk = {'M', 'X', 'T', 'P', '9', '9', 0, 0};
+  h.send({junk}, 0.02);
+  EXPECT_EQ(h.count(DeviceFault::MalformedData), 1u);
+  EXPECT_TRUE(h.hands.empty());
+}
+
+TEST(XsensStreamNode, ASilentPortIsLostOnceAndClearedWhenTheHandIsBack) {
+  Harness h;
+  for (int k = 1; k <= 10; ++k) h.node.check(0.1 * k);
+  EXPECT_EQ(h.count(DeviceFault::NoData), 0u) << "not before the timeout";
+  for (int k = 11; k <= 30; ++k) h.node.check(0.1 * k);
+  EXPECT_EQ(h.count(DeviceFault::NoData), 1u);
+  h.sample(2, 1, body(1, 1, 1), 3.05);
+  EXPECT_EQ(h.count(DeviceFault::NoData, /*cleared=*/true), 1u);
+  EXPECT_EQ(h.hands.size(), 1u);
+  // After the loss the stream may restart its sample counter anywhere: a lower number is accepted.
+  for (int k = 1; k <= 20; ++k) h.node.check(3.05 + 0.1 * k);
+  EXPECT_EQ(h.count(DeviceFault::NoData), 2u);
+  h.sample(2, 1, body(2, 1, 1), 6.0);
+  EXPECT_EQ(h.hands.size(), 2u);
+}
+
+TEST(XsensStreamNode, BadSettingsAreRefused) {
+  const drv::XsensStreamNode::Outputs none{};
+  drv::XsensStreamNode::Config c;
+  c.character = 256;
+  EXPECT_THROW(drv::XsensStreamNode(c, none, bilateral::nodes::stamp_from_seconds, 0), std::invalid_argument);
+  c = {};
+  c.scale = 0;
+  EXPECT_THROW(drv::XsensStreamNode(c, none, bilateral::nodes::stamp_from_seconds, 0), std::invalid_argument);
+  c = {};
+  c.timeout_s = 0;
+  EXPECT_THROW(drv::XsensStreamNode(c, none, bilateral::nodes::stamp_from_seconds, 0), std::invalid_argument);
+}
