@@ -10,7 +10,8 @@ find_package(bilateral_protocols REQUIRED)
 find_package(bilateral_device_emulation REQUIRED)
 
 # The drivers' behaviour, DDS- and socket-free (node classes, unit tested without a device).
-add_library(bilateral_driver_nodes SHARED src/myo_poller_node.cpp src/xsens_stream_node.cpp)
+add_library(bilateral_driver_nodes SHARED src/myo_poller_node.cpp src/xsens_stream_node.cpp
+  src/natnet_client_node.cpp)
 target_include_directories(bilateral_driver_nodes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(bilateral_driver_nodes PUBLIC bilateral_protocols::bilateral_protocols
@@ -41,8 +42,10 @@ bilateral_install_package(TARGETS bilateral_driver_nodes haptic_driver ${APPS}
 
 if(BUILD_TESTING)
   bilateral_add_gtest(test_myo_poller_node SOURCES test/test_myo_poller_node.cpp LIBS bilateral_driver_nodes)
-  # MVN datagrams from the device side (written from the MVN specification, pinned by its golden
-  # vectors), not from the parser's package.
+  # Datagrams from the device side (written from the vendors' documents, pinned by golden
+  # vectors), not from the parsers' package.
   bilateral_add_gtest(test_xsens_stream_node SOURCES test/test_xsens_stream_node.cpp
+    LIBS bilateral_driver_nodes bilateral_device_emulation::bilateral_device_emulation)
+  bilateral_add_gtest(test_natnet_client_node SOURCES test/test_natnet_client_node.cpp
     LIBS bilateral_driver_nodes bilateral_device_emulation::bilateral_device_emulation)
 endif()

@@ -1,0 +1,94 @@
+// optitrack_driver's behaviour without DDS, sockets or a clock: a NatNet client of OptiTrack
+// Motive. It asks for the stream (NAT_CONNECT, again every second while no frames arrive and
+// after a loss), learns the stream version from the server info (again after every reconnect),
+// keeps the unicast subscription alive (NAT_KEEPALIVE every second), reads frames from either
+// socket (servers that answer the CONNECT's address send them to the command socket), and
+// turns the configured rigid body into the UAV's state: full orientation, Y-up streams turned
+// Z-up, velocity from the frames' own timestamps (low-pass filtered, never across a tracking
+// loss, a restart or another server). Faults: no server, server silent, body absent, wrong up
+// axis, malformed packets, unsupported version. The shell (apps/optitrack_driver.cpp) owns the
+// sockets: tick() every few ms, on_packet() for each datagram, command() sent to the server.
+#pragma once
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "bilateral_core/stream_watchdog.hpp"
+#include "bilateral_nodes/node_io.hpp"
+#include "bilateral_protocols/device_faults.hpp"
+#include "bilateral_protocols/natnet.hpp"
+#include "bilateral_protocols/sequence_filter.hpp"
+
+namespace bilateral::drivers {
+
+class NatNetClientNode {
+ public:
+  struct Config {
+    int32_t rigid_body = 1;       // streaming ID of the UAV's rigid body
+    bool y_up = false;            // Motive streams Y-up (its default): (x, y, z) -> (x, -z, y)
+    double velocity_alpha = 0.3;  // low-pass factor of the velocity estimate, (0, 1]
+    double timeout_s = 1;         // silence before NoData and reconnecting, > 0
+    std::string where;            // the server, "host:port", named in warnings
+  };
+  struct Outputs {
+    nodes::Output<nav_msgs::msg::Odometry> state;
+    /// A packet for the server's command port (connect, keep-alive).
+    nodes::Output<std::vector<uint8_t>> command;
+    /// A counted fault (DeviceWarnings::fault): returns true when it was reported now.
+    std::function<bool(protocols::DeviceFault, double t, const std::string& text, uint64_t n)> fault;
+    /// A fault condition that ended (DeviceWarnings::cleared).
+    std::function<void(protocols::DeviceFault, const std::string& text)> cleared;
+  };
+  struct Counters {
+    uint64_t frames = 0;             // frames parsed and in order
+    uint64_t published = 0;          // states published
+    uint64_t gaps = 0;               // frame numbers skipped
+    uint64_t untracked = 0;          // frames with the body present but not tracked
+    uint64_t before_version = 0;     // frames dropped before the server info told the layout
+    uint64_t on_command_socket = 0;  // frames that came on the command socket
+  };
+
+  /// Throws std::invalid_argument for alpha outside (0, 1] or timeout <= 0.
+  NatNetClientNode(const Config& cfg, Outputs out, nodes::Stamper stamp, double t0);
+
+  /// Connection upkeep and the stream checks; call at least every 10 ms.
+  void tick(double t);
+  /// A datagram from the server, on the command socket or the data port.
+  void on_packet(const uint8_t* data, std::size_t size, double t, bool command_socket);
+
+  const Counters& counters() const { return n_; }
+  /// "major.minor" of the server's stream, "" before its server info.
+  std::string version() const;
+  /// The counters plus out-of-order frames and the version.
+  std::string stats_json() const;
+
+ private:
+  void on_server_info(const uint8_t* data, std::size_t size, double t);
+  void on_frame(const uint8_t* data, std::size_t size, double t);
+  void on_body(const protocols::NatNetRigidBody& b, double timestamp_s, double t);
+
+  const Config cfg_;
+  Outputs out_;
+  nodes::Stamper stamp_;
+  const double start_;
+  protocols::NatNetVersion version_;
+  bool have_version_ = false;
+  std::string unsupported_;           // why the server's version cannot be parsed ("" = it can)
+  core::StreamWatchdog frame_watch_;  // lost only once frames came
+  protocols::SequenceFilter order_;
+  double last_body_t_, last_connect_ = -1e9, last_keepalive_, info_t_ = -1;
+  bool body_present_ = false;
+  double tilted_since_ = -1;
+  int32_t last_frame_ = 0;
+  bool have_prev_ = false;
+  double prev_ts_ = 0;
+  Eigen::Vector3d prev_pos_{0, 0, 0}, vel_{0, 0, 0};
+  std::set<int32_t> bodies_seen_;
+  Counters n_;
+};
+
+}  // namespace bilateral::drivers

@@ -1,0 +1,243 @@
+// NatNetClientNode without sockets, DDS or a clock. The server's packets come from the device side
+// (bilateral_device_emulation, written from the NatNet SDK's packet description and pinned to
+// hand-written bytes in test_wire_golden), never from the parser under test; expected positions,
+// velocities and verdicts are worked out here by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "bilateral_device_emulation/natnet_server.hpp"
+#include "bilateral_drivers/natnet_client_node.hpp"
+
+namespace drv = bilateral::drivers;
+namespace dev = bilateral::device_side;
+using bilateral::protocols::DeviceFault;
+
+namespace {
+
+struct Fault {
+  DeviceFault fault;
+  std::string text;
+  bool cleared;
+};
+
+struct Harness {
+  std::vector<nav_msgs::msg::Odometry> states;
+  std::vector<std::vector<uint8_t>> commands;
+  std::vector<Fault> faults;
+  drv::NatNetClientNode node;
+  uint8_t major = 3, minor = 0;
+
+  explicit Harness(drv::NatNetClientNode::Config cfg = {})
+      : node(with_where(cfg),
+             {[this](const nav_msgs::msg::Odometry& o) { states.push_back(o); },
+              [this](const std::vector<uint8_t>& c) { commands.push_back(c); },
+              [this](DeviceFault f, double, const std::string& text, uint64_t) {
+                faults.push_back({f, text, false});
+                return true;
+              },
+              [this](DeviceFault f, const std::string& text) {
+                faults.push_back({f, text, true});
+              }},
+             bilateral::nodes::stamp_from_seconds, 0.0) {}
+  static drv::NatNetClientNode::Config with_where(drv::NatNetClientNode::Config c) {
+    c.where = "10.0.0.2:1510";
+    return c;
+  }
+
+  void server_info(double t, uint8_t maj = 3, uint8_t min = 0) {
+    major = maj;
+    minor = min;
+    const auto p = dev::natnet_server_info("Motive", maj, min);
+    node.on_packet(p.data(), p.size(), t, true);
+  }
+  void frame(double t, int32_t number, double timestamp_s, const std::vector<dev::MocapRigidBody>& bodies,
+             bool command_socket = false) {
+    dev::MocapFrame f;
+    f.number = number;
+    f.timestamp_s = timestamp_s;
+    f.bodies = bodies;
+    const auto p = dev::natnet_frame(f, major, minor);
+    node.on_packet(p.data(), p.size(), t, command_socket);
+  }
+  std::size_t count(DeviceFault f, bool cleared = false) const {
+    std::size_t k = 0;
+    for (const auto& x : faults) k += (x.fault == f && x.cleared == cleared) ? 1 : 0;
+    return k;
+  }
+  std::size_t sent(uint16_t id) const {
+    std::size_t k = 0;
+    for (const auto& c : commands) k += dev::natnet_is_message(c.data(), c.size(), id) ? 1 : 0;
+    return k;
+  }
+};
+
+dev::MocapRigidBody body_at(float x, float y, float z, int32_t id = 1) {
+  dev::MocapRigidBody b;
+  b.id = id;
+  b.x = x;
+  b.y = y;
+  b.z = z;
+  return b;
+}
+
+}  // namespace
+
+TEST(NatNetClientNode, ConnectsLearnsTheVersionThenPublishesTheBodyAndKeepsTheSubscriptionAlive) {
+  Harness h;
+  h.node.tick(0.0);
+  EXPECT_EQ(h.sent(0), 1u) << "NAT_CONNECT at once";
+  h.frame(0.01, 1, 0.01, {body_at(1, 2, 1)});
+  EXPECT_TRUE(h.states.empty()) << "no layout before the server info";
+  EXPECT_EQ(h.node.counters().before_version, 1u);
+  h.server_info(0.02);
+  EXPECT_EQ(h.node.version(), "3.0");
+  h.frame(0.03, 2, 0.02, {body_at(1, 2, 1)});
+  ASSERT_EQ(h.states.size(), 1u);
+  EXPECT_NEAR(h.states[0].pose().pose().position().x(), 1.0, 1e-6);
+  EXPECT_NEAR(h.states[0].pose().pose().position().y(), 2.0, 1e-6);
+  EXPECT_NEAR(h.states[0].pose().pose().position().z(), 1.0, 1e-6);
+  EXPECT_EQ(h.sent(10), 0u);
+  for (int k = 1; k <= 110; ++k) {
+    h.node.tick(0.03 + 0.01 * k);
+    h.frame(0.03 + 0.01 * k, 2 + k, 0.02 + 0.01 * k, {body_at(1, 2, 1)});
+  }
+  EXPECT_EQ(h.sent(10), 1u) << "NAT_KEEPALIVE once a second";
+  EXPECT_EQ(h.sent(0), 1u) << "no reconnect while frames arrive";
+  EXPECT_EQ(h.node.counters().gaps, 0u);
+}
+
+TEST(NatNetClientNode, VelocityComesFromTheFramesTimestampsNotFromArrival) {
+  drv::NatNetClientNode::Config cfg;
+  cfg.velocity_alpha = 1.0;  // no filtering: the estimate is the last difference quotient
+  Harness h(cfg);
+  h.server_info(0.0);
+  // Two frames 10 ms apart on Motive's clock that arrive 0.1 ms apart; 15.7 mm moved.
+  h.frame(1.0000, 1, 5.000, {body_at(0.0f, 0, 1)});
+  h.frame(1.0001, 2, 5.010, {body_at(0.0157f, 0, 1)});
+  ASSERT_EQ(h.states.size(), 2u);
+  EXPECT_NEAR(h.states[1].twist().twist().linear().x(), 1.57, 1e-3);
+}
+
+TEST(NatNetClientNode, NoVelocityAcrossATrackingLossAndUntrackedFramesPublishNothing) {
+  drv::NatNetClientNode::Config cfg;
+  cfg.velocity_alpha = 1.0;
+  Harness h(cfg);
+  h.server_info(0.0);
+  h.frame(0.01, 1, 0.01, {body_at(0, 0, 1)});
+  auto lost = body_at(5, 5, 1);
+  lost.tracked = false;
+  h.frame(0.02, 2, 0.02, {lost});
+  EXPECT_EQ(h.states.size(), 1u);
+  EXPECT_EQ(h.node.counters().untracked, 1u);
+  h.frame(0.03, 3, 0.03, {body_at(1, 0, 1)});  // 1 m in 20 ms would be 50 m/s
+  ASSERT_EQ(h.states.size(), 2u);
+  EXPECT_NEAR(h.states[1].twist().twist().linear().x(), 0.0, 1e-9);
+}
+
+TEST(NatNetClientNode, AYUpStreamIsTurnedZUpAndAYUpStreamReadAsZUpIsReported) {
+  drv::NatNetClientNode::Config cfg;
+  cfg.y_up = true;
+  Harness h(cfg);
+  h.server_info(0.0);
+  h.frame(0.01, 1, 0.01, {body_at(1.0f, 1.5f, -2.0f)});  // Y-up: 1.5 m high, 2 m along +y of the map
+  ASSERT_EQ(h.states.size(), 1u);
+  EXPECT_NEAR(h.states[0].pose().pose().position().x(), 1.0, 1e-6);
+  EXPECT_NEAR(h.states[0].pose().pose().position().y(), 2.0, 1e-6);
+  EXPECT_NEAR(h.states[0].pose().pose().position().z(), 1.5, 1e-6);
+
+  Harness z;  // configured Z-up, but the stream is Y-up: the body sits 2 m under the floor
+  z.server_info(0.0);
+  for (int k = 1; k <= 60; ++k) z.frame(0.015 * k, k, 0.015 * k, {body_at(1.0f, 1.5f, -2.0f)});
+  EXPECT_EQ(z.count(DeviceFault::WrongUpAxis), 0u) << "not within the first second";
+  z.frame(1.5, 61, 1.5, {body_at(1.0f, 1.5f, -2.0f)});
+  ASSERT_EQ(z.count(DeviceFault::WrongUpAxis), 1u);
+  bool names_fix = false;
+  for (const auto& f : z.faults) names_fix |= f.text.find("--up-axis y") != std::string::npos;
+  EXPECT_TRUE(names_fix);
+}
+
+TEST(NatNetClientNode, AnAbsentBodyIsReportedWithTheBodiesPresent) {
+  Harness h;
+  h.server_info(0.0);
+  for (int k = 1; k <= 150; ++k) {
+    h.node.tick(0.01 * k);
+    h.frame(0.01 * k, k, 0.01 * k, {body_at(0, 0, 1, 2), body_at(0, 0, 1, 7)});
+  }
+  EXPECT_TRUE(h.states.empty());
+  ASSERT_GE(h.count(DeviceFault::ItemAbsent), 1u);
+  EXPECT_NE(h.faults.back().text.find("bodies present: 2 7"), std::string::npos) << h.faults.back().text;
+  EXPECT_EQ(h.count(DeviceFault::NoData), 0u);
+}
+
+TEST(NatNetClientNode, NoServerAndASilentServerAreToldApart) {
+  Harness none;
+  for (int k = 0; k <= 15; ++k) none.node.tick(0.1 * k);
+  EXPECT_GE(none.count(DeviceFault::NoAnswer), 1u);
+  EXPECT_GE(none.sent(0), 2u) << "CONNECT repeated every second";
+
+  Harness quiet;
+  quiet.node.tick(0.0);
+  quiet.server_info(0.05);
+  for (int k = 1; k <= 15; ++k) quiet.node.tick(0.1 * k);
+  EXPECT_EQ(quiet.count(DeviceFault::NoAnswer), 0u);
+  ASSERT_GE(quiet.count(DeviceFault::NoData), 1u);
+  EXPECT_NE(quiet.faults.back().text.find("answers but streams no frames"), std::string::npos);
+}
+
+TEST(NatNetClientNode, AfterALossTheVersionIsLearnedAgainFromTheNextServer) {
+  Harness h;
+  h.node.tick(0.0);
+  h.server_info(0.01, 3, 0);
+  for (int k = 1; k <= 10; ++k) h.frame(0.01 * k, k, 0.01 * k, {body_at(1, 1, 1)});
+  EXPECT_EQ(h.states.size(), 10u);
+  for (int k = 1; k <= 20; ++k) h.node.tick(0.1 + 0.1 * k);  // silent for 2 s
+  EXPECT_EQ(h.count(DeviceFault::NoData), 1u);
+  EXPECT_GE(h.sent(0), 2u) << "reconnecting";
+  // A 4.1 server streams before its server info: its frames wait for the version.
+  h.major = 4;
+  h.minor = 1;
+  h.frame(2.2, 1, 0.01, {body_at(2, 2, 1)});
+  EXPECT_EQ(h.node.counters().before_version, 1u);
+  EXPECT_EQ(h.states.size(), 10u);
+  h.server_info(2.21, 4, 1);
+  h.frame(2.22, 2, 0.02, {body_at(2, 2, 1)}, /*command_socket=*/true);
+  ASSERT_EQ(h.states.size(), 11u) << "4.1 frames parsed once the version is known, counting from 2 again";
+  EXPECT_NEAR(h.states.back().pose().pose().position().x(), 2.0, 1e-6);
+  EXPECT_EQ(h.count(DeviceFault::NoData, /*cleared=*/true), 1u);
+  EXPECT_EQ(h.node.counters().on_command_socket, 1u);
+  EXPECT_EQ(h.count(DeviceFault::MalformedData), 0u);
+}
+
+TEST(NatNetClientNode, AnUnsupportedVersionIsRefusedByNameAndMalformedFramesAreCounted) {
+  Harness h;
+  h.server_info(0.0, 9, 0);
+  EXPECT_EQ(h.count(DeviceFault::UnsupportedVersion), 1u);
+  h.major = 3;  // whatever it sends is not parsed
+  h.frame(0.01, 1, 0.01, {body_at(1, 1, 1)});
+  EXPECT_TRUE(h.states.empty());
+  EXPECT_EQ(h.count(DeviceFault::UnsupportedVersion), 2u);
+
+  Harness m;
+  m.server_info(0.0);
+  dev::MocapFrame f;
+  f.number = 1;
+  f.bodies = {body_at(1, 1, 1)};
+  auto p = dev::natnet_frame(f, 3, 0);
+  p.resize(p.size() / 2);  // truncated
+  m.node.on_packet(p.data(), p.size(), 0.01, false);
+  EXPECT_EQ(m.count(DeviceFault::MalformedData), 1u);
+  EXPECT_TRUE(m.states.empty());
+}
+
+TEST(NatNetClientNode, BadSettingsAreRefused) {
+  const drv::NatNetClientNode::Outputs none{};
+  drv::NatNetClientNode::Config c;
+  c.velocity_alpha = 0;
+  EXPECT_THROW(drv::NatNetClientNode(c, none, bilateral::nodes::stamp_from_seconds, 0), std::invalid_argument);
+  c = {};
+  c.timeout_s = 0;
+  EXPECT_THROW(drv::NatNetClientNode(c, none, bilateral::nodes::stamp_from_seconds, 0), std::invalid_argument);
+}
