@@ -1,0 +1,88 @@
+// ardrone_driver's behaviour without DDS, sockets or a clock: the AR.Drone 2.0 link. Every 30 ms
+// cycle sends the flight state's AT commands (protocols::ArdroneFlight: REF levels, the emergency
+// edge only where it applies, FTRIM, CTRL ack) and one AT*PCMD: the latest /uav/cmd_vel while
+// the drone is meant to fly and the command is fresh, else hover (all zero); AT*COMWDG every
+// second. Navdata (demo mode, checksum checked, out-of-order dropped) becomes /uav/drone_status
+// and drives the flight state. Faults: malformed navdata, the drone's own emergency, silence
+// (NoData, with the navdata trigger and the demo-mode CONFIG re-sent every second). Refused
+// flight commands are published as UNSAFE_VALUE_REFUSED naming the requester.
+// The shell (apps/ardrone_driver.cpp) owns the sockets and serialises every call with one mutex:
+//   start(t), then cycle(t), on_navdata(...) for each datagram, check(t) every 30 ms;
+//   on_cmd_vel / on_flight_command from the subscribers; land_on_exit() at shutdown.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "bilateral_core/stream_watchdog.hpp"
+#include "bilateral_nodes/node_io.hpp"
+#include "bilateral_protocols/ardrone_flight.hpp"
+#include "bilateral_protocols/device_faults.hpp"
+#include "bilateral_protocols/sequence_filter.hpp"
+
+namespace bilateral::drivers {
+
+class ArdroneLinkNode {
+ public:
+  struct Config {
+    double cmd_timeout_s = 0.3;  // hover when cmd_vel is older, > 0
+    double nav_timeout_s = 1;    // DEVICE_LOST after this long without navdata, > 0
+    bool takeoff = false;        // take off on start, without a flight command
+    std::string host;            // the drone, named in warnings
+  };
+  struct Outputs {
+    nodes::Output<bilateral_msgs::msg::DroneStatus> status;
+    /// AT commands for the drone's port 5556 (one or more, each ending in CR).
+    nodes::Output<std::string> at;
+    /// Ask the drone to (re)start navdata: the 4-byte trigger to its port 5554.
+    std::function<void()> navdata_trigger;
+    /// A warning that is no device fault (a refused flight command).
+    nodes::Output<bilateral_msgs::msg::Warning> warning;
+    /// A counted fault (DeviceWarnings::fault): returns true when it was reported now.
+    std::function<bool(protocols::DeviceFault, double t, const std::string& text, uint64_t n)> fault;
+    /// A fault condition that ended (DeviceWarnings::cleared).
+    std::function<void(protocols::DeviceFault, const std::string& text)> cleared;
+  };
+
+  /// Throws std::invalid_argument for a timeout <= 0.
+  ArdroneLinkNode(const Config& cfg, Outputs out, nodes::Stamper stamp);
+
+  /// Starts the link at t: navdata trigger, demo mode, landed.
+  void start(double t);
+  void on_cmd_vel(const geometry_msgs::msg::Twist& cmd, double t);
+  void on_flight_command(const bilateral_msgs::msg::FlightCommand& c, double t);
+  /// One 30 ms cycle of AT commands.
+  void cycle(double t);
+  /// A navdata datagram from the drone.
+  void on_navdata(const uint8_t* data, std::size_t size, double t);
+  /// The navdata watchdog; call after the cycle's navdata.
+  void check(double t);
+  /// The landing sent at shutdown (REF base, repeated: UDP may drop one).
+  void land_on_exit();
+
+  const protocols::ArdroneFlight& flight() const { return flight_; }
+  uint64_t malformed() const { return nav_errors_; }
+  uint64_t refused() const { return refused_; }
+  uint64_t out_of_order() const { return nav_order_.stale(); }
+  /// {"malformed":..,"out_of_order":..,"refused_commands":..}
+  std::string stats_json() const;
+
+ private:
+  void send_demo_config();
+
+  const Config cfg_;
+  Outputs out_;
+  nodes::Stamper stamp_;
+  protocols::ArdroneFlight flight_;
+  uint32_t seq_ = 0;
+  geometry_msgs::msg::Twist cmd_;
+  double cmd_t_ = -1e9;
+  double last_trigger_ = 0, last_wdg_ = 0;
+  core::StreamWatchdog nav_watch_;
+  protocols::SequenceFilter nav_order_;
+  uint32_t nav_errors_ = 0;
+  uint64_t refused_ = 0;
+};
+
+}  // namespace bilateral::drivers
