@@ -11,11 +11,11 @@ find_package(bilateral_device_emulation REQUIRED)
 
 # The drivers' behaviour, DDS- and socket-free (node classes, unit tested without a device).
 add_library(bilateral_driver_nodes SHARED src/myo_poller_node.cpp src/xsens_stream_node.cpp
-  src/natnet_client_node.cpp src/ardrone_link_node.cpp)
+  src/natnet_client_node.cpp src/ardrone_link_node.cpp src/armband_link_node.cpp)
 target_include_directories(bilateral_driver_nodes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(bilateral_driver_nodes PUBLIC bilateral_protocols::bilateral_protocols
-  bilateral_components::bilateral_app)
+  bilateral_components::bilateral_app haptic_firmware::haptic_common)
 
 # Drivers speak through bilateral_protocols; emulators through bilateral_device_emulation (the
 # devices' side, written independently from the same documents).
@@ -34,7 +34,7 @@ endforeach()
 set(APPS ${DRIVERS} ${EMULATORS})
 
 add_executable(haptic_driver apps/haptic_driver.cpp)
-target_link_libraries(haptic_driver PRIVATE bilateral_components::bilateral_app haptic_firmware::haptic_common)
+target_link_libraries(haptic_driver PRIVATE bilateral_driver_nodes)
 
 install(DIRECTORY include/ DESTINATION include)
 bilateral_install_package(TARGETS bilateral_driver_nodes haptic_driver ${APPS}
@@ -50,4 +50,6 @@ if(BUILD_TESTING)
     LIBS bilateral_driver_nodes bilateral_device_emulation::bilateral_device_emulation)
   bilateral_add_gtest(test_ardrone_link_node SOURCES test/test_ardrone_link_node.cpp
     LIBS bilateral_driver_nodes bilateral_device_emulation::bilateral_device_emulation)
+  # Against the armband's own firmware logic (armband.c, what the AVR runs) and hand-written frames.
+  bilateral_add_gtest(test_armband_link_node SOURCES test/test_armband_link_node.cpp LIBS bilateral_driver_nodes)
 endif()

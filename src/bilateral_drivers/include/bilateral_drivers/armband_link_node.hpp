@@ -1,0 +1,79 @@
+// haptic_driver's behaviour without DDS, a serial port or a clock: the host side of the armband's
+// framed serial protocol (firmware/haptic_armband/common/protocol.h). On a newly opened port it
+// says HELLO and waits up to 0.5 s for VERSION (another protocol version, or silence, is a lost
+// armband); then each /operator/haptic cue becomes START (pattern, intensity) or STOP with a
+// sequence number, PING keeps the firmware's 0.5 s watchdog fed every 200 ms, and ACK, NACK and
+// DONE replies are counted. A lost armband (cannot open, port gone, no answer, write failed) is
+// one DEVICE_LOST warning, the port is given up and retried every second; its return is one
+// DEVICE_LOST warning with active = false.
+// The shell (apps/haptic_driver.cpp) owns the port and serialises every call with one mutex:
+// every 5 ms, wants_open() -> open -> on_opened() / on_open_failed(); on_bytes() with what was
+// read (on_port_gone() when the read fails); tick(); close its port when port_open() is false.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <string>
+
+#include "bilateral_nodes/node_io.hpp"
+
+extern "C" {
+#include "protocol.h"
+}
+
+namespace bilateral::drivers {
+
+class ArmbandLinkNode {
+ public:
+  struct Config {
+    std::string port_name;  // named in warnings
+  };
+  struct Outputs {
+    /// Bytes for the armband; false when the write failed.
+    std::function<bool(const uint8_t* data, std::size_t n)> write;
+    nodes::Output<bilateral_msgs::msg::Warning> warning;
+  };
+  struct Counters {
+    uint64_t acks = 0, nacks = 0, dones = 0, garbled = 0;
+    uint64_t cues_sent = 0, cues_dropped = 0;  // dropped: more than 16 waiting
+  };
+  static constexpr double kRetryS = 1.0;         // between attempts to open the port
+  static constexpr double kHelloTimeoutS = 0.5;  // HELLO -> VERSION
+  static constexpr double kPingPeriodS = 0.2;    // below the firmware's 0.5 s watchdog
+  static constexpr std::size_t kQueueMax = 16;
+
+  ArmbandLinkNode(const Config& cfg, Outputs out, double t0);
+
+  bool wants_open(double t) const { return !open_ && t >= next_try_; }
+  void on_opened(double t);
+  void on_open_failed(const std::string& why, double t);
+  void on_port_gone(double t);
+  void on_bytes(const uint8_t* data, std::size_t n, double t);
+  void on_cue(const bilateral_msgs::msg::HapticCue& c);
+  /// Handshake timeout, queued cues, keep-alive.
+  void tick(double t);
+  /// Leaves the armband quiet (STOP) at shutdown, if it is reachable.
+  void stop();
+
+  bool port_open() const { return open_; }
+  bool connected() const { return connected_; }
+  const Counters& counters() const { return n_; }
+
+ private:
+  bool send(uint8_t cmd, std::initializer_list<uint8_t> payload);
+  void lost(const std::string& why, double t);
+  uint32_t ms(double t) const { return static_cast<uint32_t>((t - t0_) * 1000); }
+
+  const Config cfg_;
+  Outputs out_;
+  const double t0_;
+  proto_parser parser_{};
+  bool open_ = false, connected_ = false, lost_reported_ = false;
+  double next_try_, hello_sent_ = 0, last_ping_ = 0;
+  uint8_t seq_ = 0;
+  std::deque<bilateral_msgs::msg::HapticCue> queue_;
+  Counters n_;
+};
+
+}  // namespace bilateral::drivers
