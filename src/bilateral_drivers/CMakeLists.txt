@@ -38,7 +38,7 @@ target_link_libraries(haptic_driver PRIVATE bilateral_driver_nodes)
 
 install(DIRECTORY include/ DESTINATION include)
 bilateral_install_package(TARGETS bilateral_driver_nodes haptic_driver ${APPS}
-  DEPENDENCIES bilateral_components bilateral_protocols)
+  DEPENDENCIES bilateral_components bilateral_protocols haptic_firmware)
 
 if(BUILD_TESTING)
   bilateral_add_gtest(test_myo_poller_node SOURCES test/test_myo_poller_node.cpp LIBS bilateral_driver_nodes)
