@@ -52,17 +52,14 @@ int main(int argc, char** argv) {
     bd::Publisher<bilateral_msgs::msg::DroneStatus> status_pub(node, bd::topics::kDroneStatus);
     drv::DeviceWarnings warn(node, "ardrone_driver");
     const uint8_t trigger[4] = {1, 0, 0, 0};
-    drv::ArdroneLinkNode link(
-        {cmd_timeout, nav_timeout, takeoff, host},
-        {[&](const bilateral_msgs::msg::DroneStatus& st) { status_pub.publish(st); },
-         [&](const std::string& cmds) {
-           if (!cmds.empty()) at.send_to(at_addr, cmds.data(), cmds.size());
-         },
-         [&] { nav.send_to(nav_addr, trigger, sizeof trigger); },
-         [&](const bilateral_msgs::msg::Warning& w) { warn.publish(w); },
-         [&](DeviceFault f, double t, const std::string& text, uint64_t n) { return warn.fault(f, t, text, n); },
-         [&](DeviceFault f, const std::string& text) { warn.cleared(f, text); }},
-        app::wall_stamp);
+    drv::ArdroneLinkNode link({cmd_timeout, nav_timeout, takeoff, host},
+                              {[&](const bilateral_msgs::msg::DroneStatus& st) { status_pub.publish(st); },
+                               [&](const std::string& cmds) {
+                                 if (!cmds.empty()) at.send_to(at_addr, cmds.data(), cmds.size());
+                               },
+                               [&] { nav.send_to(nav_addr, trigger, sizeof trigger); },
+                               [&](const bilateral_msgs::msg::Warning& w) { warn.publish(w); }, warn.outputs()},
+                              app::wall_stamp);
     std::mutex m;  // the subscribers' threads and the cycle share the link
     bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(node, bd::topics::kCmdVel,
                                                       [&](const geometry_msgs::msg::Twist& c) {

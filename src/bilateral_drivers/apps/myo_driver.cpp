@@ -45,13 +45,10 @@ int main(int argc, char** argv) {
     bd::Publisher<bilateral_msgs::msg::MyoState> myo_pub(node, bd::topics::kMyo);
     bd::Publisher<bilateral_msgs::msg::Gesture> gesture_pub(node, bd::topics::kGesture);
     drv::DeviceWarnings warn(node, "myo_driver");
-    drv::MyoPollerNode poller(
-        {rate, timeout},
-        {[&](const bilateral_msgs::msg::MyoState& m) { myo_pub.publish(m); },
-         [&](const bilateral_msgs::msg::Gesture& g) { gesture_pub.publish(g); },
-         [&](DeviceFault f, double t, const std::string& text, uint64_t n) { return warn.fault(f, t, text, n); },
-         [&](DeviceFault f, const std::string& text) { warn.cleared(f, text); }},
-        app::wall_stamp, host + ":" + std::to_string(port), app::mono_now());
+    drv::MyoPollerNode poller({rate, timeout},
+                              {[&](const bilateral_msgs::msg::MyoState& m) { myo_pub.publish(m); },
+                               [&](const bilateral_msgs::msg::Gesture& g) { gesture_pub.publish(g); }, warn.outputs()},
+                              app::wall_stamp, host + ":" + std::to_string(port), app::mono_now());
     auto from_streamer = [&](const sockaddr_in& from) {
       return from.sin_addr.s_addr == server.sin_addr.s_addr && from.sin_port == server.sin_port;
     };

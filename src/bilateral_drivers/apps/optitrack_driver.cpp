@@ -69,8 +69,7 @@ int main(int argc, char** argv) {
         {body, y_up, alpha, timeout, server + ":" + std::to_string(command_port)},
         {[&](const nav_msgs::msg::Odometry& o) { state_pub.publish(o); },
          [&](const std::vector<uint8_t>& packet) { cmd.send_to(cmd_addr, packet.data(), packet.size()); },
-         [&](DeviceFault f, double t, const std::string& text, uint64_t n) { return warn.fault(f, t, text, n); },
-         [&](DeviceFault f, const std::string& text) { warn.cleared(f, text); }},
+         warn.outputs()},
         app::wall_stamp, app::mono_now());
     std::vector<uint8_t> buf(65536);
     while (!bd::shutdown_requested()) {

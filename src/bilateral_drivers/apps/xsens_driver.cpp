@@ -55,9 +55,7 @@ int main(int argc, char** argv) {
     drv::XsensStreamNode stream(
         {port, character, segment, scale, yaw, ox, oy, timeout},
         {[&](const geometry_msgs::msg::PointStamped& h) { hand_pub.publish(h); },
-         [&](const geometry_msgs::msg::PoseStamped& q) { pose_pub.publish(q); },
-         [&](DeviceFault f, double t, const std::string& text, uint64_t n) { return warn.fault(f, t, text, n); },
-         [&](DeviceFault f, const std::string& text) { warn.cleared(f, text); }},
+         [&](const geometry_msgs::msg::PoseStamped& q) { pose_pub.publish(q); }, warn.outputs()},
         app::wall_stamp, app::mono_now());
     std::vector<uint8_t> buf(pr::kMvnMaxDatagram + 1);
     while (!bd::shutdown_requested()) {

@@ -91,7 +91,7 @@ void ArdroneLinkNode::on_navdata(const uint8_t* data, std::size_t size, double t
   if (!d || !d->has_demo) {
     ++nav_errors_;
     const std::string reason = d ? std::string("no demo option") : why;
-    if (out_.fault(DeviceFault::MalformedData, t, "malformed navdata dropped: " + reason, 1))
+    if (out_.faults.fault(DeviceFault::MalformedData, t, "malformed navdata dropped: " + reason, 1))
       LOG_WARN("dropped navdata (" << reason << "); " << nav_errors_ << " so far");
     return;
   }
@@ -102,13 +102,13 @@ void ArdroneLinkNode::on_navdata(const uint8_t* data, std::size_t size, double t
     return;
   }
   if (nav_watch_.feed(t) == core::StreamWatchdog::Edge::Back)
-    out_.cleared(DeviceFault::NoData, "navdata from the AR.Drone again");
+    out_.faults.cleared(DeviceFault::NoData, "navdata from the AR.Drone again");
   const bool was_emergency = flight_.in_emergency();
   flight_.on_navdata(d->state, d->ctrl_state >> 16);
   if (flight_.in_emergency() && !was_emergency)
-    out_.fault(DeviceFault::DeviceEmergency, t, "the AR.Drone reports emergency (motors off)", 1);
+    out_.faults.fault(DeviceFault::DeviceEmergency, t, "the AR.Drone reports emergency (motors off)", 1);
   else if (!flight_.in_emergency() && was_emergency)
-    out_.cleared(DeviceFault::DeviceEmergency, "the AR.Drone's emergency is cleared");
+    out_.faults.cleared(DeviceFault::DeviceEmergency, "the AR.Drone's emergency is cleared");
   bilateral_msgs::msg::DroneStatus s;
   s.header().stamp(stamp_(t));
   s.header().frame_id("base_link");
@@ -133,7 +133,7 @@ void ArdroneLinkNode::check(double t) {
     nav_order_.forget();           // it may come back counting from anywhere
     flight_.on_connection_lost();  // no take-off after it returns without a new request
     LOG_WARN("no navdata from " << cfg_.host << " for " << cfg_.nav_timeout_s << " s");
-    out_.fault(DeviceFault::NoData, t, "no navdata from the AR.Drone at " + cfg_.host, 1);
+    out_.faults.fault(DeviceFault::NoData, t, "no navdata from the AR.Drone at " + cfg_.host, 1);
   }
   if (t - last_trigger_ > 1.0) {  // ask again: the drone may have rebooted
     last_trigger_ = t;

@@ -29,8 +29,8 @@ int MyoPollerNode::window_ms() const { return static_cast<int>(500 / cfg_.rate_h
 void MyoPollerNode::on_stray_replies(uint64_t n, double t) {
   if (n == 0) return;
   n_.late += n;
-  out_.fault(DeviceFault::LateReplies, t,
-             std::to_string(n) + " late or stray Myo streamer replies discarded before a request", n);
+  out_.faults.fault(DeviceFault::LateReplies, t,
+                    std::to_string(n) + " late or stray Myo streamer replies discarded before a request", n);
 }
 
 void MyoPollerNode::on_reply(const uint8_t* data, std::size_t size, double t) {
@@ -38,7 +38,7 @@ void MyoPollerNode::on_reply(const uint8_t* data, std::size_t size, double t) {
   const auto r = protocols::parse_myo_reply(data, size, &why);
   if (!r) {
     ++n_.malformed;
-    if (out_.fault(DeviceFault::MalformedData, t, "malformed Myo streamer reply dropped: " + why, 1))
+    if (out_.faults.fault(DeviceFault::MalformedData, t, "malformed Myo streamer reply dropped: " + why, 1))
       LOG_WARN("dropped a malformed reply (" << why << ")");
     return;
   }
@@ -53,14 +53,14 @@ void MyoPollerNode::end_cycle(double t) {
     ++n_.replies;
     if (watch_.feed(t) == core::StreamWatchdog::Edge::Back) {
       LOG_INFO("Myo streamer back");
-      out_.cleared(DeviceFault::NoData, "Myo streamer answering again");
+      out_.faults.cleared(DeviceFault::NoData, "Myo streamer answering again");
     }
     publish(*newest_, t);
     newest_.reset();
   }
   if (watch_.check(t) == core::StreamWatchdog::Edge::Lost) {
     LOG_WARN("no valid reply from the Myo streamer at " << where_ << " for " << cfg_.timeout_s << " s");
-    out_.fault(DeviceFault::NoData, t, "Myo streamer silent at " + where_, 1);
+    out_.faults.fault(DeviceFault::NoData, t, "Myo streamer silent at " + where_, 1);
   }
 }
 

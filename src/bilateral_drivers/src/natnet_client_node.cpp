@@ -41,18 +41,18 @@ void NatNetClientNode::tick(double t) {
       have_version_ = false;  // and be another server: learn its version again
       info_t_ = -1;
       have_prev_ = false;
-      out_.fault(DeviceFault::NoData, t,
-                 "OptiTrack stream silent for " + std::to_string(cfg_.timeout_s) +
-                     " s; state feedback from mocap lost, reconnecting to " + cfg_.where,
-                 1);
+      out_.faults.fault(DeviceFault::NoData, t,
+                        "OptiTrack stream silent for " + std::to_string(cfg_.timeout_s) +
+                            " s; state feedback from mocap lost, reconnecting to " + cfg_.where,
+                        1);
       LOG_WARN("no NatNet frames for " << cfg_.timeout_s << " s: reconnecting");
     }
   }
   if (n_.frames == 0 && t - start_ > cfg_.timeout_s) {
     if (!have_version_)
-      out_.fault(DeviceFault::NoAnswer, t, "no NatNet server answers at " + cfg_.where, 1);
+      out_.faults.fault(DeviceFault::NoAnswer, t, "no NatNet server answers at " + cfg_.where, 1);
     else if (t - info_t_ > cfg_.timeout_s)
-      out_.fault(
+      out_.faults.fault(
           DeviceFault::NoData, t,
           "Motive at " + cfg_.where + " answers but streams no frames (streaming off, or frames sent elsewhere?)", 1);
   }
@@ -61,7 +61,7 @@ void NatNetClientNode::tick(double t) {
     os << "rigid body " << cfg_.rigid_body << " absent from the stream; bodies present:";
     for (int32_t id : bodies_seen_) os << " " << id;
     if (bodies_seen_.empty()) os << " none";
-    if (out_.fault(DeviceFault::ItemAbsent, t, os.str(), 1)) LOG_WARN(os.str());
+    if (out_.faults.fault(DeviceFault::ItemAbsent, t, os.str(), 1)) LOG_WARN(os.str());
     body_present_ = false;
   }
   if (have_version_ && t - last_keepalive_ >= 1.0) {  // unicast subscriptions expire without it
@@ -78,8 +78,8 @@ void NatNetClientNode::on_packet(const uint8_t* data, std::size_t size, double t
     if (command_socket) ++n_.on_command_socket;
     on_frame(data, size, t);
   } else if (id >= 0 && !command_socket) {
-    out_.fault(DeviceFault::MalformedData, t, "unexpected NatNet message " + std::to_string(id) + " on the data port",
-               1);
+    out_.faults.fault(DeviceFault::MalformedData, t,
+                      "unexpected NatNet message " + std::to_string(id) + " on the data port", 1);
   }
 }
 
@@ -87,7 +87,7 @@ void NatNetClientNode::on_server_info(const uint8_t* data, std::size_t size, dou
   std::string why;
   const auto v = pr::parse_server_info(data, size, &why);
   if (!v) {
-    out_.fault(DeviceFault::MalformedData, t, "malformed NatNet server info: " + why, 1);
+    out_.faults.fault(DeviceFault::MalformedData, t, "malformed NatNet server info: " + why, 1);
     return;
   }
   if (!have_version_ || v->major != version_.major || v->minor != version_.minor) {
@@ -98,7 +98,8 @@ void NatNetClientNode::on_server_info(const uint8_t* data, std::size_t size, dou
   have_version_ = true;
   if (info_t_ < 0) info_t_ = t;
   unsupported_ = pr::natnet_version_supported(version_);
-  if (!unsupported_.empty() && out_.fault(DeviceFault::UnsupportedVersion, t, unsupported_, 1)) LOG_ERROR(unsupported_);
+  if (!unsupported_.empty() && out_.faults.fault(DeviceFault::UnsupportedVersion, t, unsupported_, 1))
+    LOG_ERROR(unsupported_);
 }
 
 void NatNetClientNode::on_frame(const uint8_t* data, std::size_t size, double t) {
@@ -107,13 +108,13 @@ void NatNetClientNode::on_frame(const uint8_t* data, std::size_t size, double t)
     return;
   }
   if (!unsupported_.empty()) {
-    out_.fault(DeviceFault::UnsupportedVersion, t, unsupported_, 1);
+    out_.faults.fault(DeviceFault::UnsupportedVersion, t, unsupported_, 1);
     return;
   }
   std::string why;
   const auto f = pr::parse_frame(data, size, version_, &why);
   if (!f) {
-    if (out_.fault(DeviceFault::MalformedData, t, "malformed NatNet frame dropped: " + why, 1))
+    if (out_.faults.fault(DeviceFault::MalformedData, t, "malformed NatNet frame dropped: " + why, 1))
       LOG_WARN("dropped a malformed NatNet packet (" << why << ")");
     return;
   }
@@ -128,7 +129,7 @@ void NatNetClientNode::on_frame(const uint8_t* data, std::size_t size, double t)
   last_frame_ = f->frame;
   ++n_.frames;
   if (frame_watch_.feed(t) == core::StreamWatchdog::Edge::Back)
-    out_.cleared(DeviceFault::NoData, "OptiTrack stream back");
+    out_.faults.cleared(DeviceFault::NoData, "OptiTrack stream back");
   for (const auto& b : f->bodies) {
     bodies_seen_.insert(b.id);
     if (b.id == cfg_.rigid_body) on_body(b, f->timestamp_s, t);
@@ -163,7 +164,7 @@ void NatNetClientNode::on_body(const pr::NatNetRigidBody& b, double timestamp_s,
       os << "rigid body " << cfg_.rigid_body << " is " << std::lround(tilt_deg) << " deg from the configured up axis ("
          << (cfg_.y_up ? "y" : "z") << ") at height " << pos.z() << " m for over 1 s: is Motive streaming "
          << (cfg_.y_up ? "Z-up? (drop --up-axis y)" : "Y-up, its default? (--up-axis y)");
-      if (out_.fault(DeviceFault::WrongUpAxis, t, os.str(), 1)) LOG_WARN(os.str());
+      if (out_.faults.fault(DeviceFault::WrongUpAxis, t, os.str(), 1)) LOG_WARN(os.str());
     }
   } else {
     tilted_since_ = -1;

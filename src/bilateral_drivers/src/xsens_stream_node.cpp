@@ -34,7 +34,7 @@ void XsensStreamNode::on_datagram(const uint8_t* data, std::size_t size, double 
   std::string why;
   const auto d = protocols::parse_mvn(data, size, &why);
   if (!d) {
-    if (out_.fault(DeviceFault::MalformedData, t, "malformed MVN datagram dropped: " + why, 1))
+    if (out_.faults.fault(DeviceFault::MalformedData, t, "malformed MVN datagram dropped: " + why, 1))
       LOG_WARN("dropped a malformed MVN datagram (" << why << ")");
   } else if (!d->pose) {
     ++n_.not_used;  // documented, not a pose: skipped
@@ -66,7 +66,8 @@ void XsensStreamNode::on_sample(const protocols::MvnSampleAssembler::Sample& sam
     return;
   }
   pos /= found;
-  if (hand_watch_.feed(t) == core::StreamWatchdog::Edge::Back) out_.cleared(DeviceFault::NoData, "MVN stream back");
+  if (hand_watch_.feed(t) == core::StreamWatchdog::Edge::Back)
+    out_.faults.cleared(DeviceFault::NoData, "MVN stream back");
   const double c = std::cos(cfg_.yaw), s = std::sin(cfg_.yaw);
   const double x = cfg_.scale * pos.x(), y = cfg_.scale * pos.y();
   geometry_msgs::msg::PointStamped ps;
@@ -101,11 +102,11 @@ void XsensStreamNode::check(double t) {
     for (int ch : characters_seen_) os << " " << ch;
     if (characters_seen_.empty()) os << " none";
     os << ")";
-    if (out_.fault(DeviceFault::ItemAbsent, t, os.str(), 1)) LOG_WARN(os.str());
+    if (out_.faults.fault(DeviceFault::ItemAbsent, t, os.str(), 1)) LOG_WARN(os.str());
   } else if (hand_watch_.check(t) == core::StreamWatchdog::Edge::Lost) {
     order_.forget();  // it may come back counting from anywhere
     LOG_WARN("no MVN data on port " << cfg_.port << " for " << cfg_.timeout_s << " s");
-    out_.fault(DeviceFault::NoData, t, "XSens MVN stream silent on port " + std::to_string(cfg_.port), 1);
+    out_.faults.fault(DeviceFault::NoData, t, "XSens MVN stream silent on port " + std::to_string(cfg_.port), 1);
   }
 }
 

@@ -41,15 +41,16 @@ struct Harness {
   explicit Harness(bool takeoff = false)
       : node({0.3, 1.0, takeoff, "192.168.1.1"},
              {[this](const bilateral_msgs::msg::DroneStatus& s) { statuses.push_back(s); },
-              [this](const std::string& a) { at += a; }, [this] { ++triggers; },
+              [this](const std::string& a) { at += a; },
+              [this] { ++triggers; },
               [this](const bilateral_msgs::msg::Warning& w) { warnings.push_back(w); },
-              [this](DeviceFault f, double, const std::string&, uint64_t) {
-                faults.push_back({f, false});
-                return true;
-              },
-              [this](DeviceFault f, const std::string&) {
-                faults.push_back({f, true});
-              }},
+              {[this](DeviceFault f, double, const std::string&, uint64_t) {
+                 faults.push_back({f, false});
+                 return true;
+               },
+               [this](DeviceFault f, const std::string&) {
+                 faults.push_back({f, true});
+               }}},
              bilateral::nodes::stamp_from_seconds) {}
 
   void navdata(double t, uint32_t bits, uint32_t control_state, int32_t altitude_mm = 0) {

@@ -46,13 +46,13 @@ struct Harness {
                 gestures.push_back(g);
                 order.push_back("gesture");
               },
-              [this](DeviceFault f, double t, const std::string&, uint64_t n) {
-                faults.push_back({f, t, n, false});
-                return true;
-              },
-              [this](DeviceFault f, const std::string&) {
-                faults.push_back({f, 0, 0, true});
-              }},
+              {[this](DeviceFault f, double t, const std::string&, uint64_t n) {
+                 faults.push_back({f, t, n, false});
+                 return true;
+               },
+               [this](DeviceFault f, const std::string&) {
+                 faults.push_back({f, 0, 0, true});
+               }}},
              bilateral::nodes::stamp_from_seconds, "10.0.0.5:5000", 0.0) {}
 
   void cycle(double t, const std::vector<std::string>& replies, uint64_t stray = 0) {

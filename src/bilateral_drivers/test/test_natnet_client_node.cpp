@@ -34,13 +34,13 @@ struct Harness {
       : node(with_where(cfg),
              {[this](const nav_msgs::msg::Odometry& o) { states.push_back(o); },
               [this](const std::vector<uint8_t>& c) { commands.push_back(c); },
-              [this](DeviceFault f, double, const std::string& text, uint64_t) {
-                faults.push_back({f, text, false});
-                return true;
-              },
-              [this](DeviceFault f, const std::string& text) {
-                faults.push_back({f, text, true});
-              }},
+              {[this](DeviceFault f, double, const std::string& text, uint64_t) {
+                 faults.push_back({f, text, false});
+                 return true;
+               },
+               [this](DeviceFault f, const std::string& text) {
+                 faults.push_back({f, text, true});
+               }}},
              bilateral::nodes::stamp_from_seconds, 0.0) {}
   static drv::NatNetClientNode::Config with_where(drv::NatNetClientNode::Config c) {
     c.where = "10.0.0.2:1510";

@@ -56,13 +56,13 @@ struct Harness {
       : node(cfg,
              {[this](const geometry_msgs::msg::PointStamped& h) { hands.push_back(h); },
               [this](const geometry_msgs::msg::PoseStamped& p) { poses.push_back(p); },
-              [this](DeviceFault f, double, const std::string& text, uint64_t) {
-                faults.push_back({f, text, false});
-                return true;
-              },
-              [this](DeviceFault f, const std::string& text) {
-                faults.push_back({f, text, true});
-              }},
+              {[this](DeviceFault f, double, const std::string& text, uint64_t) {
+                 faults.push_back({f, text, false});
+                 return true;
+               },
+               [this](DeviceFault f, const std::string& text) {
+                 faults.push_back({f, text, true});
+               }}},
              bilateral::nodes::stamp_from_seconds, 0.0) {}
 
   void send(const std::vector<std::vector<uint8_t>>& datagrams, double t) {

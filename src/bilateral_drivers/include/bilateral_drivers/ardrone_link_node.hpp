@@ -16,6 +16,7 @@
 #include <string>
 
 #include "bilateral_core/stream_watchdog.hpp"
+#include "bilateral_drivers/fault_outputs.hpp"
 #include "bilateral_nodes/node_io.hpp"
 #include "bilateral_protocols/ardrone_flight.hpp"
 #include "bilateral_protocols/device_faults.hpp"
@@ -39,10 +40,7 @@ class ArdroneLinkNode {
     std::function<void()> navdata_trigger;
     /// A warning that is no device fault (a refused flight command).
     nodes::Output<bilateral_msgs::msg::Warning> warning;
-    /// A counted fault (DeviceWarnings::fault): returns true when it was reported now.
-    std::function<bool(protocols::DeviceFault, double t, const std::string& text, uint64_t n)> fault;
-    /// A fault condition that ended (DeviceWarnings::cleared).
-    std::function<void(protocols::DeviceFault, const std::string& text)> cleared;
+    FaultOutputs faults;
   };
 
   /// Throws std::invalid_argument for a timeout <= 0.

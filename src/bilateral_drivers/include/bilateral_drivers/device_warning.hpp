@@ -6,6 +6,7 @@
 #include "bilateral_app/convert.hpp"
 #include "bilateral_dds/node.hpp"
 #include "bilateral_dds/pubsub.hpp"
+#include "bilateral_drivers/fault_outputs.hpp"
 #include "bilateral_protocols/device_faults.hpp"
 
 namespace bilateral::drivers {
@@ -46,6 +47,11 @@ class DeviceWarnings {
         app::make_warning(lost ? WC::DEVICE_LOST : WC::DEVICE_FAULT, WC::SEVERITY_INFO, false, {0, 0}, source_, text);
     w.reason(static_cast<uint8_t>(f));
     pub_.publish(w);
+  }
+  /// fault() and cleared() as a node class's FaultOutputs.
+  FaultOutputs outputs() {
+    return {[this](DeviceFault f, double t, const std::string& text, uint64_t n) { return fault(f, t, text, n); },
+            [this](DeviceFault f, const std::string& text) { cleared(f, text); }};
   }
   /// Any other warning of this driver (refused commands, ...), through the same writer.
   void publish(bilateral_msgs::msg::Warning w) { pub_.publish(w); }

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "bilateral_core/stream_watchdog.hpp"
+#include "bilateral_drivers/fault_outputs.hpp"
 #include "bilateral_nodes/node_io.hpp"
 #include "bilateral_protocols/device_faults.hpp"
 #include "bilateral_protocols/myo_streamer.hpp"
@@ -31,10 +32,7 @@ class MyoPollerNode {
   struct Outputs {
     nodes::Output<bilateral_msgs::msg::MyoState> myo;
     nodes::Output<bilateral_msgs::msg::Gesture> gesture;
-    /// A counted fault (DeviceWarnings::fault): returns true when it was reported now.
-    std::function<bool(protocols::DeviceFault, double t, const std::string& text, uint64_t n)> fault;
-    /// A fault condition that ended (DeviceWarnings::cleared).
-    std::function<void(protocols::DeviceFault, const std::string& text)> cleared;
+    FaultOutputs faults;
   };
   struct Counters {
     uint64_t replies = 0;     // cycles that published a valid reply

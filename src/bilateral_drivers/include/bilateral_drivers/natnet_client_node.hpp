@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "bilateral_core/stream_watchdog.hpp"
+#include "bilateral_drivers/fault_outputs.hpp"
 #include "bilateral_nodes/node_io.hpp"
 #include "bilateral_protocols/device_faults.hpp"
 #include "bilateral_protocols/natnet.hpp"
@@ -38,10 +39,7 @@ class NatNetClientNode {
     nodes::Output<nav_msgs::msg::Odometry> state;
     /// A packet for the server's command port (connect, keep-alive).
     nodes::Output<std::vector<uint8_t>> command;
-    /// A counted fault (DeviceWarnings::fault): returns true when it was reported now.
-    std::function<bool(protocols::DeviceFault, double t, const std::string& text, uint64_t n)> fault;
-    /// A fault condition that ended (DeviceWarnings::cleared).
-    std::function<void(protocols::DeviceFault, const std::string& text)> cleared;
+    FaultOutputs faults;
   };
   struct Counters {
     uint64_t frames = 0;             // frames parsed and in order

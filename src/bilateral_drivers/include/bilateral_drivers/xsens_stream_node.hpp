@@ -16,6 +16,7 @@
 #include <string>
 
 #include "bilateral_core/stream_watchdog.hpp"
+#include "bilateral_drivers/fault_outputs.hpp"
 #include "bilateral_nodes/node_io.hpp"
 #include "bilateral_protocols/device_faults.hpp"
 #include "bilateral_protocols/mvn.hpp"
@@ -37,10 +38,7 @@ class XsensStreamNode {
   struct Outputs {
     nodes::Output<geometry_msgs::msg::PointStamped> hand;
     nodes::Output<geometry_msgs::msg::PoseStamped> pose;
-    /// A counted fault (DeviceWarnings::fault): returns true when it was reported now.
-    std::function<bool(protocols::DeviceFault, double t, const std::string& text, uint64_t n)> fault;
-    /// A fault condition that ended (DeviceWarnings::cleared).
-    std::function<void(protocols::DeviceFault, const std::string& text)> cleared;
+    FaultOutputs faults;
   };
   struct Counters {
     uint64_t datagrams = 0;        // every datagram, valid or not
