@@ -12,6 +12,7 @@
 
 #include "bilateral_device_emulation/ardrone_device.hpp"
 #include "bilateral_drivers/ardrone_link_node.hpp"
+#include "fault_recorder.hpp"
 
 namespace drv = bilateral::drivers;
 namespace dev = bilateral::device_side;
@@ -24,33 +25,20 @@ namespace {
 constexpr uint32_t kLanded = 2, kFlying = 3;  // navdata demo major control states
 constexpr uint32_t kFlyingBit = 1u << 0, kEmergencyBit = 1u << 31;
 
-struct Fault {
-  DeviceFault fault;
-  bool cleared;
-};
-
 struct Harness {
   std::vector<bilateral_msgs::msg::DroneStatus> statuses;
   std::string at;  // everything sent to port 5556, in order
   int triggers = 0;
   std::vector<bilateral_msgs::msg::Warning> warnings;
-  std::vector<Fault> faults;
+  drv::test::FaultRecorder faults;  // before the node, which reports to it
   drv::ArdroneLinkNode node;
   uint32_t nav_seq = 0;
 
   explicit Harness(bool takeoff = false)
       : node({0.3, 1.0, takeoff, "192.168.1.1"},
              {[this](const bilateral_msgs::msg::DroneStatus& s) { statuses.push_back(s); },
-              [this](const std::string& a) { at += a; },
-              [this] { ++triggers; },
-              [this](const bilateral_msgs::msg::Warning& w) { warnings.push_back(w); },
-              {[this](DeviceFault f, double, const std::string&, uint64_t) {
-                 faults.push_back({f, false});
-                 return true;
-               },
-               [this](DeviceFault f, const std::string&) {
-                 faults.push_back({f, true});
-               }}},
+              [this](const std::string& a) { at += a; }, [this] { ++triggers; },
+              [this](const bilateral_msgs::msg::Warning& w) { warnings.push_back(w); }, faults.outputs()},
              bilateral::nodes::stamp_from_seconds) {}
 
   void navdata(double t, uint32_t bits, uint32_t control_state, int32_t altitude_mm = 0) {
@@ -82,11 +70,6 @@ struct Harness {
     f.command(c);
     f.source(who);
     node.on_flight_command(f, 0);
-  }
-  std::size_t count(DeviceFault f, bool cleared = false) const {
-    std::size_t k = 0;
-    for (const auto& x : faults) k += (x.fault == f && x.cleared == cleared) ? 1 : 0;
-    return k;
   }
 };
 
@@ -164,7 +147,7 @@ TEST(ArdroneLinkNode, NavdataBecomesStatusOutOfOrderAndMalformedAreDropped) {
   std::vector<uint8_t> junk(40, 0x55);
   h.node.on_navdata(junk.data(), junk.size(), 0.03);
   EXPECT_EQ(h.node.malformed(), 1u);
-  EXPECT_EQ(h.count(DeviceFault::MalformedData), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::MalformedData), 1u);
   EXPECT_EQ(h.node.stats_json(), "{\"malformed\":1,\"out_of_order\":1,\"refused_commands\":0}");
 }
 
@@ -175,11 +158,11 @@ TEST(ArdroneLinkNode, SilentNavdataIsLostTheTriggerRepeatedAndNoTakeOffAfterItRe
   h.node.cycle(0.02);
   EXPECT_EQ(Harness::last(h.take(), "REF")->args, std::vector<std::string>{"290718208"});
   for (int k = 1; k <= 30; ++k) h.node.check(0.01 + 0.1 * k);  // 3 s of silence
-  EXPECT_EQ(h.count(DeviceFault::NoData), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 1u);
   EXPECT_GE(h.triggers, 3) << "the trigger is re-sent every second";
   h.take();
   h.navdata(3.2, 0, kLanded);  // back, e.g. after a battery swap, on the ground
-  EXPECT_EQ(h.count(DeviceFault::NoData, /*cleared=*/true), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData, /*cleared=*/true), 1u);
   h.node.cycle(3.21);
   EXPECT_EQ(Harness::last(h.take(), "REF")->args, std::vector<std::string>{"290717696"})
       << "no take-off without a new request";
@@ -203,12 +186,12 @@ TEST(ArdroneLinkNode, TheDronesOwnEmergencyIsReportedAndItsEndCleared) {
   h.node.start(0.0);
   h.navdata(0.01, 0, kLanded);
   h.navdata(0.02, kEmergencyBit, kLanded);
-  EXPECT_EQ(h.count(DeviceFault::DeviceEmergency), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::DeviceEmergency), 1u);
   EXPECT_TRUE(h.statuses.back().emergency());
   h.navdata(0.03, kEmergencyBit, kLanded);
-  EXPECT_EQ(h.count(DeviceFault::DeviceEmergency), 1u) << "once per emergency";
+  EXPECT_EQ(h.faults.count(DeviceFault::DeviceEmergency), 1u) << "once per emergency";
   h.navdata(0.04, 0, kLanded);
-  EXPECT_EQ(h.count(DeviceFault::DeviceEmergency, /*cleared=*/true), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::DeviceEmergency, /*cleared=*/true), 1u);
 }
 
 TEST(ArdroneLinkNode, ShutdownLandsWithRepeatedBaseReferences) {

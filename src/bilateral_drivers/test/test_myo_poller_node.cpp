@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bilateral_drivers/myo_poller_node.hpp"
+#include "fault_recorder.hpp"
 
 namespace drv = bilateral::drivers;
 namespace GC = bilateral_msgs::msg::Gesture_Constants;
@@ -22,18 +23,11 @@ std::vector<uint8_t> reply(const std::string& text) {
   return d;
 }
 
-struct Fault {
-  DeviceFault fault;
-  double t;
-  uint64_t n;
-  bool cleared;
-};
-
 struct Harness {
   std::vector<bilateral_msgs::msg::MyoState> states;
   std::vector<bilateral_msgs::msg::Gesture> gestures;
-  std::vector<Fault> faults;
-  std::vector<std::string> order;  // "state" / "gesture", in publication order
+  drv::test::FaultRecorder faults;  // before the node, which reports to it
+  std::vector<std::string> order;   // "state" / "gesture", in publication order
   drv::MyoPollerNode node;
 
   explicit Harness(double timeout_s = 1.0)
@@ -46,13 +40,7 @@ struct Harness {
                 gestures.push_back(g);
                 order.push_back("gesture");
               },
-              {[this](DeviceFault f, double t, const std::string&, uint64_t n) {
-                 faults.push_back({f, t, n, false});
-                 return true;
-               },
-               [this](DeviceFault f, const std::string&) {
-                 faults.push_back({f, 0, 0, true});
-               }}},
+              faults.outputs()},
              bilateral::nodes::stamp_from_seconds, "10.0.0.5:5000", 0.0) {}
 
   void cycle(double t, const std::vector<std::string>& replies, uint64_t stray = 0) {
@@ -63,11 +51,6 @@ struct Harness {
       node.on_reply(d.data(), d.size(), t);
     }
     node.end_cycle(t);
-  }
-  std::size_t count(DeviceFault f, bool cleared = false) const {
-    std::size_t k = 0;
-    for (const auto& x : faults) k += (x.fault == f && x.cleared == cleared) ? 1 : 0;
-    return k;
   }
 };
 
@@ -105,11 +88,11 @@ TEST(MyoPollerNode, RepliesWaitingBeforeTheRequestAreCountedAsLateAndReportedNot
   Harness h;
   h.cycle(0.1, {"rest ; Right Arm ; Locked ; 1 ; 1 ; 1"}, /*stray=*/3);
   EXPECT_EQ(h.node.counters().late, 3u);
-  ASSERT_EQ(h.count(DeviceFault::LateReplies), 1u);
-  EXPECT_EQ(h.faults[0].n, 3u);
+  ASSERT_EQ(h.faults.count(DeviceFault::LateReplies), 1u);
+  EXPECT_EQ(h.faults.all[0].n, 3u);
   EXPECT_EQ(h.states.size(), 1u) << "this cycle's own reply is still published";
   h.cycle(0.2, {"rest ; Right Arm ; Locked ; 1 ; 1 ; 1"}, 0);
-  EXPECT_EQ(h.count(DeviceFault::LateReplies), 1u) << "no report for a cycle without strays";
+  EXPECT_EQ(h.faults.count(DeviceFault::LateReplies), 1u) << "no report for a cycle without strays";
 }
 
 TEST(MyoPollerNode, MalformedRepliesAreCountedReportedAndDoNotHideAValidOne) {
@@ -118,7 +101,7 @@ TEST(MyoPollerNode, MalformedRepliesAreCountedReportedAndDoNotHideAValidOne) {
   h.cycle(0.1, {"fist ; Right Arm ; Locked ; 1 ; 1", "fist ; Right Arm ; Locked ; 1 ; 1 ; 19",
                 "dance ; Right Arm ; Locked ; 1 ; 1 ; 1", "rest ; Left Arm ; Locked ; 4 ; 5 ; 6"});
   EXPECT_EQ(h.node.counters().malformed, 3u);
-  EXPECT_EQ(h.count(DeviceFault::MalformedData), 3u);
+  EXPECT_EQ(h.faults.count(DeviceFault::MalformedData), 3u);
   ASSERT_EQ(h.states.size(), 1u);
   EXPECT_EQ(h.states[0].arm(), 2);  // ARM_LEFT
   EXPECT_EQ(h.node.counters().superseded, 0u) << "a malformed reply is not a valid one superseded";
@@ -163,25 +146,25 @@ TEST(MyoPollerNode, ASilentStreamerIsLostOnceAfterTheTimeoutAndClearedWhenItAnsw
   Harness h(1.0);
   // It never answered: lost 1 s after start, not before, and only once.
   for (int k = 1; k <= 9; ++k) h.cycle(0.1 * k, {});
-  EXPECT_EQ(h.count(DeviceFault::NoData), 0u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u);
   for (int k = 10; k <= 25; ++k) h.cycle(0.1 * k + 0.001, {});
-  EXPECT_EQ(h.count(DeviceFault::NoData), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 1u);
   EXPECT_EQ(h.node.counters().timeouts, 25u);
   // It answers: cleared once, published.
   h.cycle(2.6, {"rest ; Right Arm ; Locked ; 1 ; 1 ; 1"});
-  EXPECT_EQ(h.count(DeviceFault::NoData, /*cleared=*/true), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData, /*cleared=*/true), 1u);
   EXPECT_EQ(h.states.size(), 1u);
   // Silent again after a reply: lost again only after the timeout from that reply.
   h.cycle(3.5, {});
-  EXPECT_EQ(h.count(DeviceFault::NoData), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 1u);
   h.cycle(3.7, {});
-  EXPECT_EQ(h.count(DeviceFault::NoData), 2u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 2u);
 }
 
 TEST(MyoPollerNode, OnlyMalformedRepliesKeepTheStreamerLost) {
   Harness h(1.0);
   for (int k = 1; k <= 15; ++k) h.cycle(0.1 * k, {"garbage"});
-  EXPECT_EQ(h.count(DeviceFault::NoData), 1u) << "a streamer that answers nothing valid is silent";
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 1u) << "a streamer that answers nothing valid is silent";
   EXPECT_EQ(h.node.counters().malformed, 15u);
   EXPECT_TRUE(h.states.empty());
 }

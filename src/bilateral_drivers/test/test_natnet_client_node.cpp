@@ -10,6 +10,7 @@
 
 #include "bilateral_device_emulation/natnet_server.hpp"
 #include "bilateral_drivers/natnet_client_node.hpp"
+#include "fault_recorder.hpp"
 
 namespace drv = bilateral::drivers;
 namespace dev = bilateral::device_side;
@@ -17,30 +18,17 @@ using bilateral::protocols::DeviceFault;
 
 namespace {
 
-struct Fault {
-  DeviceFault fault;
-  std::string text;
-  bool cleared;
-};
-
 struct Harness {
   std::vector<nav_msgs::msg::Odometry> states;
   std::vector<std::vector<uint8_t>> commands;
-  std::vector<Fault> faults;
+  drv::test::FaultRecorder faults;  // before the node, which reports to it
   drv::NatNetClientNode node;
   uint8_t major = 3, minor = 0;
 
   explicit Harness(drv::NatNetClientNode::Config cfg = {})
       : node(with_where(cfg),
              {[this](const nav_msgs::msg::Odometry& o) { states.push_back(o); },
-              [this](const std::vector<uint8_t>& c) { commands.push_back(c); },
-              {[this](DeviceFault f, double, const std::string& text, uint64_t) {
-                 faults.push_back({f, text, false});
-                 return true;
-               },
-               [this](DeviceFault f, const std::string& text) {
-                 faults.push_back({f, text, true});
-               }}},
+              [this](const std::vector<uint8_t>& c) { commands.push_back(c); }, faults.outputs()},
              bilateral::nodes::stamp_from_seconds, 0.0) {}
   static drv::NatNetClientNode::Config with_where(drv::NatNetClientNode::Config c) {
     c.where = "10.0.0.2:1510";
@@ -61,11 +49,6 @@ struct Harness {
     f.bodies = bodies;
     const auto p = dev::natnet_frame(f, major, minor);
     node.on_packet(p.data(), p.size(), t, command_socket);
-  }
-  std::size_t count(DeviceFault f, bool cleared = false) const {
-    std::size_t k = 0;
-    for (const auto& x : faults) k += (x.fault == f && x.cleared == cleared) ? 1 : 0;
-    return k;
   }
   std::size_t sent(uint16_t id) const {
     std::size_t k = 0;
@@ -151,11 +134,11 @@ TEST(NatNetClientNode, AYUpStreamIsTurnedZUpAndAYUpStreamReadAsZUpIsReported) {
   Harness z;  // configured Z-up, but the stream is Y-up: the body sits 2 m under the floor
   z.server_info(0.0);
   for (int k = 1; k <= 60; ++k) z.frame(0.015 * k, k, 0.015 * k, {body_at(1.0f, 1.5f, -2.0f)});
-  EXPECT_EQ(z.count(DeviceFault::WrongUpAxis), 0u) << "not within the first second";
+  EXPECT_EQ(z.faults.count(DeviceFault::WrongUpAxis), 0u) << "not within the first second";
   z.frame(1.5, 61, 1.5, {body_at(1.0f, 1.5f, -2.0f)});
-  ASSERT_EQ(z.count(DeviceFault::WrongUpAxis), 1u);
+  ASSERT_EQ(z.faults.count(DeviceFault::WrongUpAxis), 1u);
   bool names_fix = false;
-  for (const auto& f : z.faults) names_fix |= f.text.find("--up-axis y") != std::string::npos;
+  for (const auto& f : z.faults.all) names_fix |= f.text.find("--up-axis y") != std::string::npos;
   EXPECT_TRUE(names_fix);
 }
 
@@ -167,24 +150,24 @@ TEST(NatNetClientNode, AnAbsentBodyIsReportedWithTheBodiesPresent) {
     h.frame(0.01 * k, k, 0.01 * k, {body_at(0, 0, 1, 2), body_at(0, 0, 1, 7)});
   }
   EXPECT_TRUE(h.states.empty());
-  ASSERT_GE(h.count(DeviceFault::ItemAbsent), 1u);
-  EXPECT_NE(h.faults.back().text.find("bodies present: 2 7"), std::string::npos) << h.faults.back().text;
-  EXPECT_EQ(h.count(DeviceFault::NoData), 0u);
+  ASSERT_GE(h.faults.count(DeviceFault::ItemAbsent), 1u);
+  EXPECT_NE(h.faults.all.back().text.find("bodies present: 2 7"), std::string::npos) << h.faults.all.back().text;
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u);
 }
 
 TEST(NatNetClientNode, NoServerAndASilentServerAreToldApart) {
   Harness none;
   for (int k = 0; k <= 15; ++k) none.node.tick(0.1 * k);
-  EXPECT_GE(none.count(DeviceFault::NoAnswer), 1u);
+  EXPECT_GE(none.faults.count(DeviceFault::NoAnswer), 1u);
   EXPECT_GE(none.sent(0), 2u) << "CONNECT repeated every second";
 
   Harness quiet;
   quiet.node.tick(0.0);
   quiet.server_info(0.05);
   for (int k = 1; k <= 15; ++k) quiet.node.tick(0.1 * k);
-  EXPECT_EQ(quiet.count(DeviceFault::NoAnswer), 0u);
-  ASSERT_GE(quiet.count(DeviceFault::NoData), 1u);
-  EXPECT_NE(quiet.faults.back().text.find("answers but streams no frames"), std::string::npos);
+  EXPECT_EQ(quiet.faults.count(DeviceFault::NoAnswer), 0u);
+  ASSERT_GE(quiet.faults.count(DeviceFault::NoData), 1u);
+  EXPECT_NE(quiet.faults.all.back().text.find("answers but streams no frames"), std::string::npos);
 }
 
 TEST(NatNetClientNode, AfterALossTheVersionIsLearnedAgainFromTheNextServer) {
@@ -194,7 +177,7 @@ TEST(NatNetClientNode, AfterALossTheVersionIsLearnedAgainFromTheNextServer) {
   for (int k = 1; k <= 10; ++k) h.frame(0.01 * k, k, 0.01 * k, {body_at(1, 1, 1)});
   EXPECT_EQ(h.states.size(), 10u);
   for (int k = 1; k <= 20; ++k) h.node.tick(0.1 + 0.1 * k);  // silent for 2 s
-  EXPECT_EQ(h.count(DeviceFault::NoData), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 1u);
   EXPECT_GE(h.sent(0), 2u) << "reconnecting";
   // A 4.1 server streams before its server info: its frames wait for the version.
   h.major = 4;
@@ -206,19 +189,19 @@ TEST(NatNetClientNode, AfterALossTheVersionIsLearnedAgainFromTheNextServer) {
   h.frame(2.22, 2, 0.02, {body_at(2, 2, 1)}, /*command_socket=*/true);
   ASSERT_EQ(h.states.size(), 11u) << "4.1 frames parsed once the version is known, counting from 2 again";
   EXPECT_NEAR(h.states.back().pose().pose().position().x(), 2.0, 1e-6);
-  EXPECT_EQ(h.count(DeviceFault::NoData, /*cleared=*/true), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData, /*cleared=*/true), 1u);
   EXPECT_EQ(h.node.counters().on_command_socket, 1u);
-  EXPECT_EQ(h.count(DeviceFault::MalformedData), 0u);
+  EXPECT_EQ(h.faults.count(DeviceFault::MalformedData), 0u);
 }
 
 TEST(NatNetClientNode, AnUnsupportedVersionIsRefusedByNameAndMalformedFramesAreCounted) {
   Harness h;
   h.server_info(0.0, 9, 0);
-  EXPECT_EQ(h.count(DeviceFault::UnsupportedVersion), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::UnsupportedVersion), 1u);
   h.major = 3;  // whatever it sends is not parsed
   h.frame(0.01, 1, 0.01, {body_at(1, 1, 1)});
   EXPECT_TRUE(h.states.empty());
-  EXPECT_EQ(h.count(DeviceFault::UnsupportedVersion), 2u);
+  EXPECT_EQ(h.faults.count(DeviceFault::UnsupportedVersion), 2u);
 
   Harness m;
   m.server_info(0.0);
@@ -228,7 +211,7 @@ TEST(NatNetClientNode, AnUnsupportedVersionIsRefusedByNameAndMalformedFramesAreC
   auto p = dev::natnet_frame(f, 3, 0);
   p.resize(p.size() / 2);  // truncated
   m.node.on_packet(p.data(), p.size(), 0.01, false);
-  EXPECT_EQ(m.count(DeviceFault::MalformedData), 1u);
+  EXPECT_EQ(m.faults.count(DeviceFault::MalformedData), 1u);
   EXPECT_TRUE(m.states.empty());
 }
 

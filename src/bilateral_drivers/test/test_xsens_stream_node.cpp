@@ -10,6 +10,7 @@
 
 #include "bilateral_device_emulation/mvn_streamer.hpp"
 #include "bilateral_drivers/xsens_stream_node.hpp"
+#include "fault_recorder.hpp"
 
 namespace drv = bilateral::drivers;
 namespace dev = bilateral::device_side;
@@ -40,29 +41,16 @@ std::vector<dev::MvnSegmentPose> body(double hx, double hy, double hz, double ha
   return s;
 }
 
-struct Fault {
-  DeviceFault fault;
-  std::string text;
-  bool cleared;
-};
-
 struct Harness {
   std::vector<geometry_msgs::msg::PointStamped> hands;
   std::vector<geometry_msgs::msg::PoseStamped> poses;
-  std::vector<Fault> faults;
+  drv::test::FaultRecorder faults;  // before the node, which reports to it
   drv::XsensStreamNode node;
 
   explicit Harness(const drv::XsensStreamNode::Config& cfg = {})
       : node(cfg,
              {[this](const geometry_msgs::msg::PointStamped& h) { hands.push_back(h); },
-              [this](const geometry_msgs::msg::PoseStamped& p) { poses.push_back(p); },
-              {[this](DeviceFault f, double, const std::string& text, uint64_t) {
-                 faults.push_back({f, text, false});
-                 return true;
-               },
-               [this](DeviceFault f, const std::string& text) {
-                 faults.push_back({f, text, true});
-               }}},
+              [this](const geometry_msgs::msg::PoseStamped& p) { poses.push_back(p); }, faults.outputs()},
              bilateral::nodes::stamp_from_seconds, 0.0) {}
 
   void send(const std::vector<std::vector<uint8_t>>& datagrams, double t) {
@@ -76,11 +64,6 @@ struct Harness {
     s.character = character;
     s.max_datagram_bytes = max_bytes;
     send(dev::mvn_pose_datagrams(s, number, static_cast<uint32_t>(1000 * t), segments), t);
-  }
-  std::size_t count(DeviceFault f, bool cleared = false) const {
-    std::size_t k = 0;
-    for (const auto& x : faults) k += (x.fault == f && x.cleared == cleared) ? 1 : 0;
-    return k;
   }
 };
 
@@ -152,9 +135,9 @@ TEST(XsensStreamNode, OtherCharactersAreIgnoredAndTheOperatorsAbsenceIsReportedW
   for (int k = 1; k <= 15; ++k) h.sample(2, static_cast<uint32_t>(k), body(1, 1, 1), 0.1 * k, /*character=*/1);
   EXPECT_TRUE(h.hands.empty());
   EXPECT_EQ(h.node.counters().other_character, 15u);
-  ASSERT_GE(h.count(DeviceFault::ItemAbsent), 1u);
-  EXPECT_EQ(h.count(DeviceFault::NoData), 0u) << "datagrams arrive: the port is not silent";
-  for (const auto& f : h.faults) {
+  ASSERT_GE(h.faults.count(DeviceFault::ItemAbsent), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u) << "datagrams arrive: the port is not silent";
+  for (const auto& f : h.faults.all) {
     if (f.fault == DeviceFault::ItemAbsent) {
       EXPECT_NE(f.text.find("characters seen: 1)"), std::string::npos) << f.text;
     }
@@ -167,25 +150,25 @@ TEST(XsensStreamNode, NonPoseTypesAreSkippedAsNotUsedNotMalformed) {
   const auto code = dev::mvn_time_code_datagram(0, 1, 12345);
   h.send({meta, code}, 0.01);
   EXPECT_EQ(h.node.counters().not_used, 2u);
-  EXPECT_EQ(h.count(DeviceFault::MalformedData), 0u);
+  EXPECT_EQ(h.faults.count(DeviceFault::MalformedData), 0u);
   const std::vector<uint8_t> junk = {'M', 'X', 'T', 'P', '9', '9', 0, 0};
   h.send({junk}, 0.02);
-  EXPECT_EQ(h.count(DeviceFault::MalformedData), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::MalformedData), 1u);
   EXPECT_TRUE(h.hands.empty());
 }
 
 TEST(XsensStreamNode, ASilentPortIsLostOnceAndClearedWhenTheHandIsBack) {
   Harness h;
   for (int k = 1; k <= 10; ++k) h.node.check(0.1 * k);
-  EXPECT_EQ(h.count(DeviceFault::NoData), 0u) << "not before the timeout";
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u) << "not before the timeout";
   for (int k = 11; k <= 30; ++k) h.node.check(0.1 * k);
-  EXPECT_EQ(h.count(DeviceFault::NoData), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 1u);
   h.sample(2, 1, body(1, 1, 1), 3.05);
-  EXPECT_EQ(h.count(DeviceFault::NoData, /*cleared=*/true), 1u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData, /*cleared=*/true), 1u);
   EXPECT_EQ(h.hands.size(), 1u);
   // After the loss the stream may restart its sample counter anywhere: a lower number is accepted.
   for (int k = 1; k <= 20; ++k) h.node.check(3.05 + 0.1 * k);
-  EXPECT_EQ(h.count(DeviceFault::NoData), 2u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 2u);
   h.sample(2, 1, body(2, 1, 1), 6.0);
   EXPECT_EQ(h.hands.size(), 2u);
 }
