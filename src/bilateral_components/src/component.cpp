@@ -13,14 +13,6 @@
 
 namespace bilateral::app {
 
-void param_options(dds::ArgParser& p, const std::string& component, std::vector<std::string>* overrides) {
-  p.option("--param", "COMPONENT.KEY=VALUE",
-           "override a parameter of the file (repeatable, as ROS 2's -p), e.g. " + component + "." +
-               param_table(component).params.front().key + "=" + param_table(component).params.front().default_value,
-           overrides);
-  p.epilog(params_help(param_table(component)));
-}
-
 ComponentArgs::ComponentArgs(const std::string& component, const std::string& description)
     : name(component), parser(component, description), config(default_config(component)) {
   node.name = component;
@@ -28,7 +20,12 @@ ComponentArgs::ComponentArgs(const std::string& component, const std::string& de
 }
 
 void ComponentArgs::parse(int argc, char** argv) {
-  param_options(parser, name, &overrides);
+  const ParamTable& table = param_table(name);
+  parser.option("--param", "COMPONENT.KEY=VALUE",
+                "override a parameter of the file (repeatable, as ROS 2's -p), e.g. " + name + "." +
+                    table.params.front().key + "=" + table.params.front().default_value,
+                &overrides);
+  parser.epilog(params_help(table));
   parser.dds_options(&node);
   parser.parse(argc, argv);
 }

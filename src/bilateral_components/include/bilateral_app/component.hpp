@@ -18,15 +18,12 @@ std::string default_config(const std::string& component);
 /// Default scenario (config/scenarios/door.yaml, installed).
 std::string default_scenario();
 
-/// Adds `--param COMPONENT.KEY=VALUE` (repeatable, collected in *overrides) and the
-/// component's parameter table to --help. Overrides naming another component are ignored (the
-/// launch scripts pass one list to all); a malformed one is refused when the config is loaded.
-void param_options(dds::ArgParser& p, const std::string& component, std::vector<std::string>* overrides);
-
 /// The command line every component shares, in the order --help shows it: --config (default:
 /// the component's installed file), the component's own options (added to `parser` by its
-/// shell), then --param overrides and the DDS options, added by parse(). `name` is also the
-/// participant's name.
+/// shell), then, added by parse(), `--param COMPONENT.KEY=VALUE` (repeatable, collected in
+/// `overrides`) and the DDS options, with the component's parameter table at the end of --help.
+/// Overrides naming another component are ignored (the launch scripts pass one list to all); a
+/// malformed one is refused when the config is loaded. `name` is also the participant's name.
 struct ComponentArgs {
   ComponentArgs(const std::string& component, const std::string& description);
   ComponentArgs(const ComponentArgs&) = delete;  // the parser holds pointers to the members
