@@ -114,18 +114,22 @@ else()
   message(WARNING "haptic_sim or the firmware ELF missing: the simavr tests are not built")
 endif()
 
-# Device drivers and protocol codecs.
+# Device drivers and protocol codecs. udp_relay is the lossy link the driver tests put between a
+# driver and its device emulator (drop a chosen datagram, 1 in N, delay, duplicate, reorder,
+# an outage).
+add_executable(udp_relay support/udp_relay.cpp)
+set(RELAY_DEFINES UDP_RELAY="$<TARGET_FILE:udp_relay>")
 bilateral_add_test(test_ardrone_driver bilateral_drivers SOURCES drivers/test_ardrone_driver.cpp DEFINES ${DDS_TOOL_DEFINES}
-  ARDRONE_DRIVER="$<TARGET_FILE:bilateral_drivers::ardrone_driver>"
+  ${RELAY_DEFINES} ARDRONE_DRIVER="$<TARGET_FILE:bilateral_drivers::ardrone_driver>"
   ARDRONE_EMULATOR="$<TARGET_FILE:bilateral_drivers::ardrone_emulator>")
 bilateral_add_test(test_xsens bilateral_drivers SOURCES drivers/test_xsens.cpp LIBS bilateral_protocols::bilateral_protocols
-  DEFINES ${DDS_TOOL_DEFINES} XSENS_DRIVER="$<TARGET_FILE:bilateral_drivers::xsens_driver>"
+  DEFINES ${DDS_TOOL_DEFINES} ${RELAY_DEFINES} XSENS_DRIVER="$<TARGET_FILE:bilateral_drivers::xsens_driver>"
   XSENS_EMULATOR="$<TARGET_FILE:bilateral_drivers::xsens_emulator>")
 bilateral_add_test(test_optitrack bilateral_drivers SOURCES drivers/test_optitrack.cpp LIBS bilateral_protocols::bilateral_protocols
-  DEFINES ${DDS_TOOL_DEFINES} OPTITRACK_DRIVER="$<TARGET_FILE:bilateral_drivers::optitrack_driver>"
+  DEFINES ${DDS_TOOL_DEFINES} ${RELAY_DEFINES} OPTITRACK_DRIVER="$<TARGET_FILE:bilateral_drivers::optitrack_driver>"
   OPTITRACK_EMULATOR="$<TARGET_FILE:bilateral_drivers::optitrack_emulator>")
 bilateral_add_test(test_myo bilateral_drivers SOURCES drivers/test_myo.cpp LIBS bilateral_protocols::bilateral_protocols
-  DEFINES ${DDS_TOOL_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
+  DEFINES ${DDS_TOOL_DEFINES} ${RELAY_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")
 
 

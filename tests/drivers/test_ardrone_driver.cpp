@@ -152,13 +152,17 @@ TEST(ArdroneDriver, NoResetEdgeOnAFlyingDroneAndNoTakeOffAfterAReconnection) {
   EXPECT_EQ(watch.log().find("\"state\":2,"), std::string::npos) << "it did not drop: " << watch.log();
   EXPECT_NE(driver.log().find("refused flight command 4"), std::string::npos) << driver.log();
 
-  // The drone goes away (battery swap) and comes back landed: it stays landed.
-  ChildProcess lost({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "1", "--timeout", "15"},
+  // The drone goes away (battery swap) and comes back landed: it stays landed. The driver first
+  // hovers blind for 2 s, then lands (the failsafe, DEVICE_FAULT with REASON_FAILSAFE_ACTION);
+  // a battery swap takes longer than that.
+  ChildProcess lost({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "2", "--timeout", "15"},
                     temp_path("ar3_lost.log"));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the echo joins before the loss
   EXPECT_EQ(emu->stop(), 0);
-  ASSERT_EQ(lost.wait(20), 0) << "DEVICE_LOST within the 1 s navdata timeout";
-  EXPECT_EQ(json_number(last_json_line(lost.log()), "code"), 5) << lost.log();
+  ASSERT_EQ(lost.wait(20), 0) << "DEVICE_LOST within the 1 s navdata timeout, then the failsafe landing";
+  const std::string first = lost.log().substr(0, lost.log().find('\n'));
+  EXPECT_EQ(json_number(first, "code"), 5) << lost.log();
+  EXPECT_EQ(json_number(last_json_line(lost.log()), "reason"), 11) << lost.log();
   emu = emulator("ar3_emu2.log");
   ASSERT_TRUE(wait_until([&] { return state_is({2}, "ar3_c.log"); }, 20)) << driver.log();
   ChildProcess after({BILATERAL_TOPIC, "echo", "/uav/drone_status", "--json", "--count", "45", "--timeout", "10"},
@@ -170,4 +174,84 @@ TEST(ArdroneDriver, NoResetEdgeOnAFlyingDroneAndNoTakeOffAfterAReconnection) {
   EXPECT_EQ(emu->stop(), 0);
   EXPECT_EQ(emu->log().find("taking off"), std::string::npos) << emu->log();
   EXPECT_NE(emu->log().find("command ack clear"), std::string::npos) << "AT*CTRL answered the CONFIG: " << emu->log();
+}
+
+// The emergency stop over a lossy link: udp_relay between the driver and the drone drops the
+// first datagram that carries the emergency bit (AT*REF=...,290717952). The driver holds the bit
+// until navdata shows the emergency, so the next REF, 30 ms later, cuts the motors (the node test
+// counts the cycles; here the whole chain over UDP shows it happen). Mutation checked: the bit
+// for one cycle only (the previous driver) leaves the drone flying and this test failing.
+TEST(ArdroneDriver, AnEmergencyWhoseFirstDatagramIsLostStillCutsTheMotors) {
+  using bilateral::test::wait_until;
+  const int base = 30000 + (getpid() % 10000) * 2 + 11000;
+  const std::string at = std::to_string(base), nav = std::to_string(base + 1);
+  const std::string relay_at = std::to_string(base + 2), relay_nav = std::to_string(base + 3);
+  ChildProcess emu({ARDRONE_EMULATOR, "--no-room", "--at-port", at, "--navdata-port", nav}, temp_path("ar5_emu.log"));
+  const std::string at_stats = temp_path("ar5_relay_at.json");
+  ChildProcess at_relay({UDP_RELAY, "--listen", relay_at, "--to", "127.0.0.1:" + at, "--impair", "up",
+                         "--drop-first-matching", "290717952", "--stats", at_stats},
+                        temp_path("ar5_relay_at.log"));
+  ChildProcess nav_relay({UDP_RELAY, "--listen", relay_nav, "--to", "127.0.0.1:" + nav},
+                         temp_path("ar5_relay_nav.log"));
+  ChildProcess driver(
+      {ARDRONE_DRIVER, "--host", "127.0.0.1", "--at-port", relay_at, "--navdata-port", relay_nav, "--takeoff"},
+      temp_path("ar5_driver.log"));
+  auto status = [&](const std::string& tag) { return drone_status(tag); };
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const std::string s = status("ar5_a.log");
+        return !s.empty() && (json_number(s, "state") == 3 || json_number(s, "state") == 4);
+      },
+      20))
+      << driver.log() << emu.log();
+  ASSERT_EQ(flight_command(3), 0);  // EMERGENCY
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const std::string s = status("ar5_b.log");
+        return s.find("\"emergency\":true") != std::string::npos;
+      },
+      5))
+      << "the emergency was lost with its first datagram: " << driver.log() << emu.log();
+  EXPECT_EQ(driver.stop(), 0);
+  EXPECT_EQ(at_relay.stop(), 0);
+  nav_relay.stop();
+  emu.stop();
+  const std::string relay = last_json_line(at_relay.log());
+  EXPECT_NE(relay.find("\"matched\":true"), std::string::npos) << "the first emergency datagram was dropped: " << relay;
+}
+
+// A 1.5 s navdata outage in flight (the relay on the navdata port silent both ways, AT commands
+// still arriving): the driver hovers blind and the flight goes on when navdata is back; it does
+// not land (the policy: ArdroneFlight, about 2 s of blind hover before a failsafe landing).
+// Mutation checked: landing on the loss (the previous policy) shows state 8 or 2 here.
+TEST(ArdroneDriver, ANavdataOutageOfOneAndAHalfSecondsInFlightIsHoveredThroughNotLanded) {
+  using bilateral::test::wait_until;
+  const int base = 30000 + (getpid() % 10000) * 2 + 13000;
+  const std::string at = std::to_string(base), nav = std::to_string(base + 1), relay_nav = std::to_string(base + 3);
+  ChildProcess emu({ARDRONE_EMULATOR, "--no-room", "--at-port", at, "--navdata-port", nav}, temp_path("ar6_emu.log"));
+  ChildProcess nav_relay(
+      {UDP_RELAY, "--listen", relay_nav, "--to", "127.0.0.1:" + nav, "--silence-at", "7", "--silence-ms", "1500"},
+      temp_path("ar6_relay_nav.log"));
+  ChildProcess driver(
+      {ARDRONE_DRIVER, "--host", "127.0.0.1", "--at-port", at, "--navdata-port", relay_nav, "--takeoff"},
+      temp_path("ar6_driver.log"));
+  auto flying = [&](const std::string& tag) {
+    const std::string s = drone_status(tag);
+    return !s.empty() && (json_number(s, "state") == 3 || json_number(s, "state") == 4);
+  };
+  ASSERT_TRUE(wait_until([&] { return flying("ar6_a.log"); }, 6)) << driver.log() << emu.log();
+  // Every status from here over the outage and 1.5 s after it (the relay's clock started with
+  // the first trigger, about when the driver started).
+  ChildProcess watch({BILATERAL_TOPIC, "echo", "/uav/drone_status", "--json", "--count", "1000", "--timeout", "6"},
+                     temp_path("ar6_watch.log"));
+  watch.wait(12);
+  const std::string log = watch.log();
+  EXPECT_EQ(log.find("\"state\":8,"), std::string::npos) << "landing after the outage: " << log;
+  EXPECT_EQ(log.find("\"state\":2,"), std::string::npos) << "landed after the outage: " << log;
+  EXPECT_TRUE(flying("ar6_b.log")) << "still flying after the outage";
+  EXPECT_EQ(driver.stop(), 0);
+  EXPECT_EQ(nav_relay.stop(), 0);
+  const std::string relay = last_json_line(nav_relay.log());
+  EXPECT_GT(json_number(relay, "silenced"), 10) << "the outage happened: " << relay;
+  emu.stop();
 }

@@ -126,7 +126,7 @@ std::vector<uint8_t> natnet_frame(const MocapFrame& f, uint8_t major, uint8_t mi
   p.u32(0);                                // timecode subframe
   if (v.since(2, 7))
     p.f64(f.timestamp_s);
-  else
+  else if (v.since(2, 6))  // before 2.6 no timestamp (nor frame params)
     p.f32(static_cast<float>(f.timestamp_s));
   if (v.major >= 3) {
     const uint64_t ticks = static_cast<uint64_t>(f.timestamp_s * 1e7);
@@ -134,11 +134,12 @@ std::vector<uint8_t> natnet_frame(const MocapFrame& f, uint8_t major, uint8_t mi
     p.u64(ticks + 20000);  // data received
     p.u64(ticks + 30000);  // transmit
   }
-  if (v.major >= 4) {
+  if (v.since(4, 1)) {                            // 4.0's suffix is 3.x's
     p.u32(static_cast<uint32_t>(f.timestamp_s));  // precision timestamp, whole seconds
     p.u32(0);                                     // and fraction
   }
-  p.u16(0);  // frame params
+  if (v.since(2, 6)) p.u16(0);  // frame params
+  p.i32(0);                     // end-of-data tag: Motive sends it, every public client reads it
   ByteSink packet(ByteSink::Order::Little);
   packet.u16(kFrameOfData);
   packet.u16(static_cast<uint16_t>(p.size()));

@@ -5,7 +5,10 @@
 //  - NatNet: the frame layout as the NatNet SDK's sample clients read it (PacketClient.cpp and
 //    NatNetClient.py: rigid body = id, position, quaternion qx qy qz qw, [< 3.0 markers],
 //    mean error, params; 4.1 adds each section's byte size; the suffix's timestamp is a double
-//    from 2.7, followed by three u64 stamps from 3.0 and the precision timestamp from 4.0).
+//    from 2.7, followed by three u64 stamps from 3.0 and the precision timestamp from 4.1; the
+//    frame ends with the int32 end-of-data tag 0 after the frame params, which PacketClient.cpp
+//    (UnpackFrameData: "end of data tag"), NatNetClient.py and mocap_optitrack's
+//    natnet_messages.cpp ("eod") all read, so it is what Motive sends).
 //  - MVN: "MVN real-time network streaming protocol specification" (Xsens MV0305P), 2.4.1
 //    header, 2.5.2-2.5.4 types 01/02/03, 2.4.1.3 datagram counter, 2.5.10 point IDs.
 //  - Navdata: AR.Drone SDK 2.0 developer guide ch. 7 and navdata_common.h (navdata_demo_t,
@@ -54,7 +57,7 @@ const std::string kStamps30 =                               // three u64 stamps 
     "c0 e1 e4 00 00 00 00 00  e0 2f e5 00 00 00 00 00  f0 56 e5 00 00 00 00 00 ";
 
 const std::vector<uint8_t> kNatNet30 =
-    hex("07 00 70 00 "               // NAT_FRAMEOFDATA, payload 112 bytes
+    hex("07 00 74 00 "               // NAT_FRAMEOFDATA, payload 116 bytes
         "2a 00 00 00 "               // frame 42
         "00 00 00 00  00 00 00 00 "  // marker sets 0, unlabeled markers 0
         "01 00 00 00 " +
@@ -64,10 +67,11 @@ const std::vector<uint8_t> kNatNet30 =
         "00 00 00 00  00 00 00 00 "                            // timecode, subframe
         "00 00 00 00 00 00 f8 3f " +                           // timestamp 1.5 (double)
         kStamps30 +
-        "00 00");  // frame params
+        "00 00 "         // frame params
+        "00 00 00 00");  // end-of-data tag
 
 const std::vector<uint8_t> kNatNet41 =
-    hex("07 00 9c 00 "              // payload 156 bytes
+    hex("07 00 a0 00 "              // payload 160 bytes
         "2a 00 00 00 "              // frame 42
         "00 00 00 00 00 00 00 00 "  // marker sets: count 0, 0 bytes
         "00 00 00 00 00 00 00 00 "  // unlabeled markers: count 0, 0 bytes
@@ -83,10 +87,10 @@ const std::vector<uint8_t> kNatNet41 =
         "00 00 00 00 00 00 f8 3f " +
         kStamps30 +
         "01 00 00 00  00 00 00 00 "  // precision timestamp: 1 s + fraction 0
-        "00 00");
+        "00 00  00 00 00 00");       // frame params, end-of-data tag
 
 const std::vector<uint8_t> kNatNet26 =
-    hex("07 00 54 00 "  // payload 84 bytes
+    hex("07 00 58 00 "  // payload 88 bytes
         "2a 00 00 00  00 00 00 00  00 00 00 00 "
         "01 00 00 00 " +
         kBody +
@@ -96,7 +100,7 @@ const std::vector<uint8_t> kNatNet26 =
         "6f 12 83 3b "               // latency 0.004 s (before 3.0)
         "00 00 00 00  00 00 00 00 "  // timecode, subframe
         "00 00 c0 3f "               // timestamp 1.5 as a float (before 2.7)
-        "00 00");
+        "00 00  00 00 00 00");       // frame params, end-of-data tag
 
 dev::MocapFrame golden_mocap_frame() {
   dev::MocapFrame f;
@@ -114,7 +118,7 @@ dev::MocapFrame golden_mocap_frame() {
   return f;
 }
 
-void expect_golden_body(const pr::NatNetFrame& f) {
+void expect_golden_body(const pr::NatNetFrame& f, bool with_timestamp = true) {
   EXPECT_EQ(f.frame, 42);
   ASSERT_EQ(f.bodies.size(), 1u);
   EXPECT_EQ(f.bodies[0].id, 1);
@@ -123,7 +127,12 @@ void expect_golden_body(const pr::NatNetFrame& f) {
   EXPECT_FLOAT_EQ(f.bodies[0].z, 0.5f);
   EXPECT_FLOAT_EQ(f.bodies[0].qz, 1.0f);
   EXPECT_FLOAT_EQ(f.bodies[0].qw, 0.0f);
+  if (!with_timestamp) {  // before 2.6: no timestamp, and no params with the tracking flag
+    EXPECT_FALSE(f.has_timestamp);
+    return;
+  }
   EXPECT_TRUE(f.bodies[0].tracking_valid);
+  EXPECT_TRUE(f.has_timestamp);
   EXPECT_DOUBLE_EQ(f.timestamp_s, 1.5);
 }
 }  // namespace
@@ -139,13 +148,39 @@ TEST(NatNetGolden, TheParserReadsTheDocumentedLayoutsOf26And30And41) {
     ASSERT_TRUE(f.has_value()) << int(c.v.major) << "." << int(c.v.minor) << ": " << why;
     expect_golden_body(*f);
   }
-  // 4.0 is 3.0's layout plus the precision timestamp: the 3.0 bytes are 8 short for it.
+  // 4.0's suffix is 3.x's (PacketClient.cpp of SDK 4.0 reads no precision timestamp; 4.1 adds
+  // it): the 3.0 bytes are a valid 4.0 frame. Mutation checked: the precision timestamp gated
+  // at 4.0 (the previous parser) drops every 4.0 frame.
   std::string why;
-  EXPECT_FALSE(pr::parse_frame(kNatNet30.data(), kNatNet30.size(), {4, 0}, &why).has_value());
+  const auto f40 = pr::parse_frame(kNatNet30.data(), kNatNet30.size(), {4, 0}, &why);
+  ASSERT_TRUE(f40.has_value()) << why;
+  expect_golden_body(*f40);
   // A 4.1 stream parsed as 3.0 (the server's version not yet known) is caught, not misread.
   EXPECT_FALSE(pr::parse_frame(kNatNet41.data(), kNatNet41.size(), {3, 0}, &why).has_value());
   EXPECT_FALSE(pr::parse_frame(kNatNet30.data(), kNatNet30.size(), {5, 0}, &why).has_value());
   EXPECT_NE(why.find("NatNet 5.0 is not supported"), std::string::npos) << why;
+}
+
+// The SDK's packet description ends the frame at the frame params, the reference clients read
+// a 4-byte end-of-data tag after them: the parser accepts both readings, and refuses a tag that
+// is not 0 (no known server sends one: a layout error). Mutation checked: a parser demanding the
+// frame end at the params (the previous one) drops every golden frame above.
+TEST(NatNetGolden, FramesWithAndWithoutTheEndOfDataTagAreBothReadAndANonZeroTagIsRefused) {
+  for (const auto* golden : {&kNatNet26, &kNatNet30, &kNatNet41}) {
+    const pr::NatNetVersion v = golden == &kNatNet26   ? pr::NatNetVersion{2, 6}
+                                : golden == &kNatNet30 ? pr::NatNetVersion{3, 0}
+                                                       : pr::NatNetVersion{4, 1};
+    std::vector<uint8_t> without(golden->begin(), golden->end() - 4);
+    without[2] = static_cast<uint8_t>(without.size() - 4);
+    std::string why;
+    const auto f = pr::parse_frame(without.data(), without.size(), v, &why);
+    ASSERT_TRUE(f.has_value()) << why;
+    expect_golden_body(*f);
+    std::vector<uint8_t> bad_tag(*golden);
+    bad_tag.back() = 0x01;
+    EXPECT_FALSE(pr::parse_frame(bad_tag.data(), bad_tag.size(), v, &why).has_value());
+    EXPECT_NE(why.find("end-of-data tag"), std::string::npos) << why;
+  }
 }
 
 TEST(NatNetGolden, TheEmulatorsServerWritesTheSameBytes) {
@@ -153,6 +188,7 @@ TEST(NatNetGolden, TheEmulatorsServerWritesTheSameBytes) {
   EXPECT_EQ(dev::natnet_frame(f, 3, 0), kNatNet30);
   EXPECT_EQ(dev::natnet_frame(f, 4, 1), kNatNet41);
   EXPECT_EQ(dev::natnet_frame(f, 2, 6), kNatNet26);
+  EXPECT_EQ(dev::natnet_frame(f, 4, 0), kNatNet30) << "4.0 frames are laid out as 3.0's";
   const auto info = dev::natnet_server_info("Motive", 4, 1);
   std::string why;
   const auto v = pr::parse_server_info(info.data(), info.size(), &why);
@@ -172,7 +208,7 @@ TEST(NatNetGolden, AFrameWithMarkerSetsAndLabeledMarkersIsSkippedToItsTimestampI
     std::string why;
     const auto back = pr::parse_frame(bytes.data(), bytes.size(), v, &why);
     ASSERT_TRUE(back.has_value()) << int(v.major) << "." << int(v.minor) << ": " << why;
-    expect_golden_body(*back);
+    expect_golden_body(*back, v.major > 2 || v.minor >= 6);
   }
 }
 

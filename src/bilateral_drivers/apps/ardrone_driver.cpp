@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
       while ((n = nav.receive(buf.data(), buf.size(), 0)) >= 0)
         link.on_navdata(buf.data(), static_cast<std::size_t>(n), t);
       link.check(t);
+      warn.announce_to_new_readers();
     });
     std::lock_guard<std::mutex> l(m);
     link.land_on_exit();

@@ -16,6 +16,7 @@
 #include "bilateral_app/convert.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_drivers/armband_link_node.hpp"
+#include "bilateral_drivers/device_warning.hpp"
 
 namespace bd = bilateral::dds;
 namespace app = bilateral::app;
@@ -71,12 +72,11 @@ int main(int argc, char** argv) {
   p.parse(argc, argv);
   return app::run_component("haptic_driver", [&] {
     bd::Node node(opts);
-    bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, bd::topics::kWarning);
+    bilateral::drivers::DeviceWarnings warn(node, "haptic_driver");
     Port port;
-    bilateral::drivers::ArmbandLinkNode link({port_path},
-                                             {[&](const uint8_t* b, std::size_t n) { return port.write_all(b, n); },
-                                              [&](const bilateral_msgs::msg::Warning& w) { warn_pub.publish(w); }},
-                                             app::mono_now());
+    bilateral::drivers::ArmbandLinkNode link(
+        {port_path}, {[&](const uint8_t* b, std::size_t n) { return port.write_all(b, n); }, warn.outputs()},
+        app::mono_now());
     std::mutex m;  // the subscriber's thread and the loop share the link
     bd::Subscriber<bilateral_msgs::msg::HapticCue> cue_sub(node, bd::topics::kHaptic,
                                                            [&](const bilateral_msgs::msg::HapticCue& c) {
@@ -102,6 +102,7 @@ int main(int argc, char** argv) {
       else
         link.on_bytes(buf, static_cast<std::size_t>(n), t);
       link.tick(t);
+      warn.announce_to_new_readers();
       if (!link.port_open()) port.close();  // lost: retried after a second
     });
     std::lock_guard<std::mutex> l(m);

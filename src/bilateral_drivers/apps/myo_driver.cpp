@@ -55,16 +55,25 @@ int main(int argc, char** argv) {
     uint8_t buf[512];  // a reply is 100 bytes; anything longer is malformed anyway
     sockaddr_in from{};
     app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(1e6 * poller.period())), [&] {
-      uint64_t stray = 0;
-      while (sock.receive(buf, sizeof buf, 0, &from) >= 0) stray += from_streamer(from) ? 1 : 0;
-      poller.on_stray_replies(stray, app::mono_now());
+      long n;
+      while ((n = sock.receive(buf, sizeof buf, 0, &from)) >= 0) {
+        if (from_streamer(from))
+          poller.on_waiting_reply(buf, static_cast<std::size_t>(n), app::mono_now());
+        else
+          poller.on_foreign_datagram(app::mono_now());
+      }
       sock.send_to(server, pr::kMyoRequest, 8);
       // The reply to this request: the first within the window, then any already waiting.
-      long n = sock.receive(buf, sizeof buf, poller.window_ms(), &from);
+      n = sock.receive(buf, sizeof buf, poller.window_ms(), &from);
       if (n < 0) poller.on_window_timeout();
-      for (; n >= 0; n = sock.receive(buf, sizeof buf, 0, &from))
-        if (from_streamer(from)) poller.on_reply(buf, static_cast<std::size_t>(n), app::mono_now());
+      for (; n >= 0; n = sock.receive(buf, sizeof buf, 0, &from)) {
+        if (from_streamer(from))
+          poller.on_reply(buf, static_cast<std::size_t>(n), app::mono_now());
+        else
+          poller.on_foreign_datagram(app::mono_now());
+      }
       poller.end_cycle(app::mono_now());
+      warn.announce_to_new_readers();
     });
     node.set_exit_stat("device", poller.stats_json());
     const auto& c = poller.counters();

@@ -74,10 +74,13 @@ int main(int argc, char** argv) {
     std::vector<uint8_t> buf(65536);
     while (!bd::shutdown_requested()) {
       client.tick(app::mono_now());
+      warn.announce_to_new_readers();
+      // Wake for a datagram on either socket (frames come on the command socket too, in unicast).
+      pr::UdpSocket::wait_either(cmd, data, 5);
       long n;
       while ((n = cmd.receive(buf.data(), buf.size(), 0)) >= 0)
         client.on_packet(buf.data(), static_cast<std::size_t>(n), app::mono_now(), true);
-      if ((n = data.receive(buf.data(), buf.size(), 5)) >= 0)
+      while ((n = data.receive(buf.data(), buf.size(), 0)) >= 0)
         client.on_packet(buf.data(), static_cast<std::size_t>(n), app::mono_now(), false);
     }
     node.set_exit_stat("device", client.stats_json());

@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
       const long n = sock.receive(buf.data(), buf.size(), 100);
       if (n >= 0) stream.on_datagram(buf.data(), static_cast<std::size_t>(n), app::mono_now());
       stream.check(app::mono_now());
+      warn.announce_to_new_readers();
     }
     node.set_exit_stat("device", stream.stats_json());
     LOG_INFO("MVN: " << stream.stats_json() << "; faults " << warn.log().json());

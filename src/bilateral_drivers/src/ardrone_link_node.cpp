@@ -74,8 +74,22 @@ void ArdroneLinkNode::on_flight_command(const bilateral_msgs::msg::FlightCommand
 }
 
 void ArdroneLinkNode::cycle(double t) {
+  const bool held_before = flight_.edge_held();
   const pr::ArdroneFlight::Cycle c = flight_.cycle(seq_);
   out_.at(c.commands);
+  if (!c.unconfirmed.empty()) {
+    const std::string what = c.unconfirmed == "emergency" ? "EMERGENCY (motors off)" : "emergency RESET";
+    LOG_ERROR(what << " not confirmed by navdata within 1 s: given up");
+    out_.faults.fault(DeviceFault::CommandUnconfirmed, t,
+                      what + " sent for 1 s but navdata never showed it: check the drone", 1);
+  } else if (held_before && !flight_.edge_held()) {
+    out_.faults.cleared(DeviceFault::CommandUnconfirmed, "the AR.Drone confirmed the command");
+  }
+  if (c.failsafe_landing) {
+    LOG_ERROR("navdata still lost after hovering blind: landing");
+    out_.faults.fault(DeviceFault::FailsafeAction, t,
+                      "failsafe landing: no navdata from the AR.Drone at " + cfg_.host + " after hovering blind", 1);
+  }
   const bool fresh = c.pcmd_allowed && t - cmd_t_ <= cfg_.cmd_timeout_s;
   out_.at(fresh ? pr::at_pcmd(++seq_, cmd_.linear().x(), cmd_.linear().y(), cmd_.linear().z(), cmd_.angular().z())
                 : pr::at_pcmd(++seq_, 0, 0, 0, 0));  // stale cmd_vel or not meant to fly: hover
@@ -95,6 +109,9 @@ void ArdroneLinkNode::on_navdata(const uint8_t* data, std::size_t size, double t
       LOG_WARN("dropped navdata (" << reason << "); " << nav_errors_ << " so far");
     return;
   }
+  // After a loss: a sequence below the last one seen means the drone rebooted.
+  const bool restarted = seq_before_loss_ > 0 && d->sequence < seq_before_loss_;
+  seq_before_loss_ = 0;
   if (nav_order_.check(d->sequence) == pr::SequenceFilter::Verdict::Stale) {
     if (nav_order_.stale() <= 10 || nav_order_.stale() % 100 == 0)
       LOG_WARN("dropped out-of-order navdata " << d->sequence << " (after " << nav_order_.last() << "); "
@@ -104,7 +121,11 @@ void ArdroneLinkNode::on_navdata(const uint8_t* data, std::size_t size, double t
   if (nav_watch_.feed(t) == core::StreamWatchdog::Edge::Back)
     out_.faults.cleared(DeviceFault::NoData, "navdata from the AR.Drone again");
   const bool was_emergency = flight_.in_emergency();
-  flight_.on_navdata(d->state, d->ctrl_state >> 16);
+  const bool was_held = flight_.edge_held();
+  flight_.on_navdata(d->state, d->ctrl_state >> 16, restarted);
+  if (restarted) LOG_WARN("navdata sequence restarted at " << d->sequence << ": the drone rebooted");
+  if (was_held && !flight_.edge_held())
+    out_.faults.cleared(DeviceFault::CommandUnconfirmed, "the AR.Drone confirmed the command");
   if (flight_.in_emergency() && !was_emergency)
     out_.faults.fault(DeviceFault::DeviceEmergency, t, "the AR.Drone reports emergency (motors off)", 1);
   else if (!flight_.in_emergency() && was_emergency)
@@ -130,10 +151,14 @@ void ArdroneLinkNode::on_navdata(const uint8_t* data, std::size_t size, double t
 void ArdroneLinkNode::check(double t) {
   if (nav_watch_.fresh(t)) return;
   if (nav_watch_.check(t) == core::StreamWatchdog::Edge::Lost) {
-    nav_order_.forget();           // it may come back counting from anywhere
-    flight_.on_connection_lost();  // no take-off after it returns without a new request
+    seq_before_loss_ = static_cast<uint32_t>(nav_order_.last());  // to tell a reboot from a gap
+    nav_order_.forget();                                          // it may come back counting from anywhere
+    flight_.on_connection_lost();  // in flight: hover blind, then land; else no take-off without a new request
     LOG_WARN("no navdata from " << cfg_.host << " for " << cfg_.nav_timeout_s << " s");
-    out_.faults.fault(DeviceFault::NoData, t, "no navdata from the AR.Drone at " + cfg_.host, 1);
+    out_.faults.fault(DeviceFault::NoData, t,
+                      "no navdata from the AR.Drone at " + cfg_.host +
+                          (flight_.blind_hover() ? ": hovering, landing in 2 s unless navdata returns" : ""),
+                      1);
   }
   if (t - last_trigger_ > 1.0) {  // ask again: the drone may have rebooted
     last_trigger_ = t;

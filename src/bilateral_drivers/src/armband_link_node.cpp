@@ -8,7 +8,7 @@
 
 namespace bilateral::drivers {
 
-namespace WC = bilateral_msgs::msg::Warning_Constants;
+using protocols::DeviceFault;
 
 ArmbandLinkNode::ArmbandLinkNode(const Config& cfg, Outputs out, double t0)
     : cfg_(cfg), out_(std::move(out)), t0_(t0), next_try_(t0) {
@@ -22,27 +22,29 @@ bool ArmbandLinkNode::send(uint8_t cmd, std::initializer_list<uint8_t> payload) 
   return out_.write(buf, n);
 }
 
-void ArmbandLinkNode::lost(const std::string& why, double t) {
+void ArmbandLinkNode::lost(protocols::DeviceFault kind, const std::string& why, double t) {
   open_ = false;
   connected_ = false;
   next_try_ = t + kRetryS;
-  if (lost_reported_) return;
+  if (lost_kind_) return;  // one report per loss, not per attempt
   LOG_WARN("armband on " << cfg_.port_name << " lost: " << why);
-  out_.warning(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_ERROR, true, {0, 0}, "haptic_driver",
-                                 "haptic armband unreachable on " + cfg_.port_name + ": " + why));
-  lost_reported_ = true;
+  out_.faults.fault(kind, t, "haptic armband unreachable on " + cfg_.port_name + ": " + why, 1);
+  lost_kind_ = kind;
 }
 
 void ArmbandLinkNode::on_opened(double t) {
   open_ = true;
   proto_parser_init(&parser_);
   hello_sent_ = t;
-  if (!send(PROTO_HELLO, {PROTO_VERSION})) lost("write failed", t);
+  last_reply_ = t;
+  if (!send(PROTO_HELLO, {PROTO_VERSION})) lost(DeviceFault::NoData, "write failed", t);
 }
 
-void ArmbandLinkNode::on_open_failed(const std::string& why, double t) { lost("cannot open (" + why + ")", t); }
+void ArmbandLinkNode::on_open_failed(const std::string& why, double t) {
+  lost(DeviceFault::NoAnswer, "cannot open (" + why + ")", t);
+}
 
-void ArmbandLinkNode::on_port_gone(double t) { lost("port closed", t); }
+void ArmbandLinkNode::on_port_gone(double t) { lost(DeviceFault::NoData, "port closed", t); }
 
 void ArmbandLinkNode::on_bytes(const uint8_t* data, std::size_t n, double t) {
   for (std::size_t i = 0; i < n && open_; ++i) {
@@ -53,18 +55,19 @@ void ArmbandLinkNode::on_bytes(const uint8_t* data, std::size_t n, double t) {
       LOG_WARN("garbled reply from the armband (error " << int(parser_.error) << ")");
     }
     if (r != PROTO_GOT_FRAME) continue;
+    last_reply_ = t;
     if (f.cmd == PROTO_VERSION_REPLY && f.len >= 3) {
       if (f.payload[0] != PROTO_VERSION) {
-        lost("protocol version " + std::to_string(f.payload[0]) + ", expected " + std::to_string(PROTO_VERSION), t);
+        lost(DeviceFault::UnsupportedVersion,
+             "protocol version " + std::to_string(f.payload[0]) + ", expected " + std::to_string(PROTO_VERSION), t);
         return;
       }
       connected_ = true;
       LOG_INFO("armband connected on " << cfg_.port_name << ": firmware " << int(f.payload[1]) << "."
                                        << int(f.payload[2]));
-      if (lost_reported_) {
-        out_.warning(app::make_warning(WC::DEVICE_LOST, WC::SEVERITY_INFO, false, {0, 0}, "haptic_driver",
-                                       "haptic armband back on " + cfg_.port_name));
-        lost_reported_ = false;
+      if (lost_kind_) {
+        out_.faults.cleared(*lost_kind_, "haptic armband back on " + cfg_.port_name);
+        lost_kind_.reset();
       }
     } else if ((f.cmd & PROTO_ACK_MASK) && f.cmd != PROTO_NACK && f.cmd != PROTO_DONE) {
       ++n_.acks;
@@ -87,8 +90,12 @@ void ArmbandLinkNode::on_cue(const bilateral_msgs::msg::HapticCue& c) {
 
 void ArmbandLinkNode::tick(double t) {
   if (!open_) return;
-  if (!connected_) {
-    if (t - hello_sent_ > kHelloTimeoutS) lost("no answer to HELLO", t);  // not our firmware, or not running
+  if (!connected_) {  // not our firmware, or not running
+    if (t - hello_sent_ > kHelloTimeoutS) lost(DeviceFault::NoAnswer, "no answer to HELLO", t);
+    return;
+  }
+  if (t - last_reply_ > kReplyTimeoutS) {  // the port is open but the firmware stopped answering
+    lost(DeviceFault::NoData, "no reply to PING for " + std::to_string(kReplyTimeoutS).substr(0, 3) + " s", t);
     return;
   }
   while (!queue_.empty()) {
@@ -97,7 +104,7 @@ void ArmbandLinkNode::tick(double t) {
     const bool ok =
         c.pattern() == 0 ? send(PROTO_STOP, {++seq_}) : send(PROTO_START_PATTERN, {++seq_, c.pattern(), c.intensity()});
     if (!ok) {
-      lost("write failed", t);
+      lost(DeviceFault::NoData, "write failed", t);
       return;
     }
     ++n_.cues_sent;
@@ -105,7 +112,7 @@ void ArmbandLinkNode::tick(double t) {
   }
   if (t - last_ping_ >= kPingPeriodS) {
     last_ping_ = t;
-    if (!send(PROTO_PING, {++seq_})) lost("write failed", t);
+    if (!send(PROTO_PING, {++seq_})) lost(DeviceFault::NoData, "write failed", t);
   }
 }
 

@@ -132,7 +132,8 @@ void NatNetClientNode::on_frame(const uint8_t* data, std::size_t size, double t)
     out_.faults.cleared(DeviceFault::NoData, "OptiTrack stream back");
   for (const auto& b : f->bodies) {
     bodies_seen_.insert(b.id);
-    if (b.id == cfg_.rigid_body) on_body(b, f->timestamp_s, t);
+    // Streams before 2.6 carry no frame time: arrival time is the only clock there.
+    if (b.id == cfg_.rigid_body) on_body(b, f->has_timestamp ? f->timestamp_s : t, t);
   }
 }
 
@@ -160,6 +161,7 @@ void NatNetClientNode::on_body(const pr::NatNetRigidBody& b, double timestamp_s,
   if (tilt_deg > 60 || pos.z() < -0.25) {
     if (tilted_since_ < 0) tilted_since_ = t;
     if (t - tilted_since_ > 1.0) {
+      wrong_axis_ = true;  // from now on the states are wrong: withheld until the pose is plausible again
       std::ostringstream os;
       os << "rigid body " << cfg_.rigid_body << " is " << std::lround(tilt_deg) << " deg from the configured up axis ("
          << (cfg_.y_up ? "y" : "z") << ") at height " << pos.z() << " m for over 1 s: is Motive streaming "
@@ -168,17 +170,41 @@ void NatNetClientNode::on_body(const pr::NatNetRigidBody& b, double timestamp_s,
     }
   } else {
     tilted_since_ = -1;
+    if (wrong_axis_) {
+      wrong_axis_ = false;
+      out_.faults.cleared(DeviceFault::WrongUpAxis, "rigid body " + std::to_string(cfg_.rigid_body) + " level again");
+    }
   }
+  if (wrong_axis_) {  // a state in the wrong frame would steer the UAV wrongly: none is better
+    ++n_.withheld;
+    have_prev_ = false;
+    return;
+  }
+  const double yaw = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
   const double dt = timestamp_s - prev_ts_;  // Motive's frame clock, not packet arrival
-  if (have_prev_ && dt > 0 && dt < 1.0)
-    vel_ = (1 - cfg_.velocity_alpha) * vel_ + cfg_.velocity_alpha * (pos - prev_pos_) / dt;
+  if (!have_prev_) {
+    // After a tracking loss, a restart or another server the old estimate says nothing: the
+    // filter starts again from the first measured difference (0 until there is one).
+    vel_.setZero();
+    yaw_rate_ = 0;
+    vel_started_ = false;
+  } else if (dt > 0 && dt < 1.0) {
+    const Eigen::Vector3d v = (pos - prev_pos_) / dt;
+    const double w = std::remainder(yaw - prev_yaw_, 2 * M_PI) / dt;  // unwrapped across +-pi
+    const double a = vel_started_ ? cfg_.velocity_alpha : 1.0;
+    vel_ = (1 - a) * vel_ + a * v;
+    yaw_rate_ = (1 - a) * yaw_rate_ + a * w;
+    vel_started_ = true;
+  }
   prev_pos_ = pos;
+  prev_yaw_ = yaw;
   prev_ts_ = timestamp_s;
   have_prev_ = true;
   core::UavState s;
   s.position = pos;
   s.velocity = vel_;
-  s.yaw = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+  s.yaw = yaw;
+  s.yaw_rate = yaw_rate_;
   auto o = app::to_odometry(s, stamp_(t));
   o.pose().pose().orientation().x(q.x());
   o.pose().pose().orientation().y(q.y());
@@ -197,7 +223,7 @@ std::string NatNetClientNode::stats_json() const {
   stats << "{\"frames\":" << n_.frames << ",\"published\":" << n_.published << ",\"gaps\":" << n_.gaps
         << ",\"out_of_order\":" << order_.stale() << ",\"untracked\":" << n_.untracked
         << ",\"before_version\":" << n_.before_version << ",\"on_command_socket\":" << n_.on_command_socket
-        << ",\"natnet\":\"" << version() << "\"}";
+        << ",\"withheld\":" << n_.withheld << ",\"natnet\":\"" << version() << "\"}";
   return stats.str();
 }
 

@@ -68,6 +68,23 @@ void XsensStreamNode::on_sample(const protocols::MvnSampleAssembler::Sample& sam
   pos /= found;
   if (hand_watch_.feed(t) == core::StreamWatchdog::Edge::Back)
     out_.faults.cleared(DeviceFault::NoData, "MVN stream back");
+  // The unit of MVN positions is the user's choice (--scale): the streaming document says cm,
+  // Xsens's user manual metres. A hand farther from the suit's origin than anyone can walk in a
+  // lab is the other unit, not a position: reported, never published.
+  if ((cfg_.scale * pos).cwiseAbs().maxCoeff() > kMaxReachM) {
+    ++n_.implausible;
+    std::ostringstream os;
+    os << "MVN segment " << cfg_.segment << " at (" << pos.x() << ", " << pos.y() << ", " << pos.z() << ") x scale "
+       << cfg_.scale << ": over " << kMaxReachM
+       << " m from the origin, not published (is the stream in cm? then --scale 0.01)";
+    if (out_.faults.fault(DeviceFault::ImplausibleValue, t, os.str(), 1)) LOG_WARN(os.str());
+    implausible_ = true;
+    return;
+  }
+  if (implausible_) {
+    implausible_ = false;
+    out_.faults.cleared(DeviceFault::ImplausibleValue, "MVN positions plausible again");
+  }
   const double c = std::cos(cfg_.yaw), s = std::sin(cfg_.yaw);
   const double x = cfg_.scale * pos.x(), y = cfg_.scale * pos.y();
   geometry_msgs::msg::PointStamped ps;
@@ -115,7 +132,8 @@ std::string XsensStreamNode::stats_json() const {
   stats << "{\"datagrams\":" << n_.datagrams << ",\"samples\":" << n_.samples << ",\"published\":" << n_.published
         << ",\"not_used\":" << n_.not_used << ",\"other_character\":" << n_.other_character
         << ",\"without_segment\":" << n_.without_segment << ",\"incomplete\":" << assembler_.incomplete()
-        << ",\"out_of_order\":" << order_.stale() << "}";
+        << ",\"out_of_order\":" << order_.stale() << ",\"restarts\":" << order_.restarts()
+        << ",\"implausible\":" << n_.implausible << "}";
   return stats.str();
 }
 

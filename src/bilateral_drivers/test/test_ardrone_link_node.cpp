@@ -13,6 +13,7 @@
 #include "bilateral_device_emulation/ardrone_device.hpp"
 #include "bilateral_drivers/ardrone_link_node.hpp"
 #include "fault_recorder.hpp"
+#include "lossy_link.hpp"
 
 namespace drv = bilateral::drivers;
 namespace dev = bilateral::device_side;
@@ -213,4 +214,95 @@ TEST(ArdroneLinkNode, BadTimeoutsAreRefused) {
                std::invalid_argument);
   EXPECT_THROW(drv::ArdroneLinkNode({0.3, 0, false, "x"}, none, bilateral::nodes::stamp_from_seconds),
                std::invalid_argument);
+}
+
+// The navdata link of a flying drone, impaired one way at a time (lossy_link.hpp): 3.5 s of
+// navdata at 15 Hz, the driver cycling every 30 ms. What each impairment must do; the silence
+// (1.5 s, under the 2 s blind hover) is flown through without a landing.
+TEST(ArdroneLinkNode, OverALossyNavdataLinkEachImpairmentHasItsDocumentedEffect) {
+  using namespace drv::test;
+  constexpr int kNav = 53;
+  for (Impairment imp : every_impairment()) {
+    SCOPED_TRACE(name(imp));
+    Harness h(/*takeoff=*/true);
+    h.node.start(0.0);
+    std::vector<Datagram> sent;
+    for (int k = 0; k < kNav; ++k) {
+      dev::DroneTelemetry d;
+      d.state_bits = kFlyingBit;
+      d.sequence = static_cast<uint32_t>(k + 1);
+      d.control_state = kFlying;
+      sent.push_back({k / 15.0, dev::navdata_datagram(d)});
+    }
+    const auto got = through_link(sent, imp);
+    std::size_t next = 0;
+    int landing_refs = 0;
+    for (double t = 0.03; t < 3.6; t += 0.03) {
+      for (; next < got.size() && got[next].t <= t; ++next)
+        h.node.on_navdata(got[next].bytes.data(), got[next].bytes.size(), t);
+      h.node.check(t);
+      h.at.clear();
+      h.node.cycle(t);
+      if (t > 0.2 && h.at.find("290717696") != std::string::npos) ++landing_refs;  // REF base: land
+    }
+    EXPECT_EQ(landing_refs, 0) << "the drone is never told to land";
+    EXPECT_TRUE(h.node.flight().want_flying());
+    switch (imp) {
+      case Impairment::DropOne:
+        EXPECT_EQ(h.statuses.size(), static_cast<std::size_t>(kNav - 1));
+        break;
+      case Impairment::DropEvery:
+        EXPECT_EQ(h.statuses.size(), static_cast<std::size_t>(kNav - kNav / 10));
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u);
+        break;
+      case Impairment::Delay:
+        EXPECT_EQ(h.statuses.size(), static_cast<std::size_t>(kNav));
+        break;
+      case Impairment::Duplicate:
+        EXPECT_EQ(h.statuses.size(), static_cast<std::size_t>(kNav)) << "each navdata once";
+        EXPECT_EQ(h.node.out_of_order(), static_cast<uint64_t>(kNav / 10));
+        break;
+      case Impairment::Reorder:
+        EXPECT_EQ(h.statuses.size(), static_cast<std::size_t>(kNav - kNav / 10)) << "the overtaken one is stale";
+        break;
+      case Impairment::Silence:
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData), 1u);
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData, /*cleared=*/true), 1u);
+        EXPECT_EQ(h.faults.count(DeviceFault::FailsafeAction), 0u) << "1.5 s is hovered through";
+        break;
+    }
+  }
+}
+
+// A longer outage ends in the failsafe landing, announced; and the emergency over a link that
+// loses its first datagram is held until navdata shows it, its confirmation clearing nothing
+// unreported. Mutation checked: the one-cycle emergency edge (the previous driver) leaves the
+// second cycle without the bit.
+TEST(ArdroneLinkNode, ALongOutageLandsAnnouncedAndAnEmergencyIsHeldUntilNavdataShowsIt) {
+  Harness h(/*takeoff=*/true);
+  h.node.start(0.0);
+  h.navdata(0.01, kFlyingBit, kFlying);
+  for (double t = 0.03; t < 4.0; t += 0.03) {
+    h.node.check(t);
+    h.node.cycle(t);
+  }
+  EXPECT_EQ(h.faults.count(DeviceFault::FailsafeAction), 1u);
+  EXPECT_FALSE(h.node.flight().want_flying());
+  h.take();
+
+  Harness e(/*takeoff=*/true);
+  e.node.start(0.0);
+  e.navdata(0.01, kFlyingBit, kFlying);
+  e.command(FC::EMERGENCY);
+  e.node.cycle(0.03);  // this datagram is lost on the link
+  e.take();
+  e.node.cycle(0.06);
+  ASSERT_NE(Harness::last(e.take(), "REF"), nullptr);
+  e.node.cycle(0.09);
+  const auto c = e.take();
+  EXPECT_EQ(Harness::last(c, "REF")->args, std::vector<std::string>{"290717952"}) << "still held 60 ms later";
+  e.navdata(0.10, kEmergencyBit, kLanded);
+  e.node.cycle(0.12);
+  EXPECT_EQ(Harness::last(e.take(), "REF")->args, std::vector<std::string>{"290717696"}) << "dropped once confirmed";
+  EXPECT_EQ(e.faults.count(DeviceFault::CommandUnconfirmed), 0u);
 }

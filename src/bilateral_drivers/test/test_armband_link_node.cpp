@@ -9,13 +9,14 @@
 #include <vector>
 
 #include "bilateral_drivers/armband_link_node.hpp"
+#include "fault_recorder.hpp"
 
 extern "C" {
 #include "armband.h"
 }
 
 namespace drv = bilateral::drivers;
-namespace WC = bilateral_msgs::msg::Warning_Constants;
+using bilateral::protocols::DeviceFault;
 
 namespace {
 
@@ -38,7 +39,7 @@ bilateral_msgs::msg::HapticCue cue(uint8_t pattern, uint32_t number = 1) {
 struct Line {  // what the host wrote; whether writes succeed
   Bytes written;
   bool ok = true;
-  std::vector<bilateral_msgs::msg::Warning> warnings;
+  drv::test::FaultRecorder faults;  // every loss with its reason, and every return
 };
 
 drv::ArmbandLinkNode make(Line& line, double t0 = 0) {
@@ -48,7 +49,7 @@ drv::ArmbandLinkNode make(Line& line, double t0 = 0) {
                                  line.written.insert(line.written.end(), b, b + n);
                                  return true;
                                },
-                               [&line](const bilateral_msgs::msg::Warning& w) { line.warnings.push_back(w); }},
+                               line.faults.outputs()},
                               t0);
 }
 
@@ -67,7 +68,7 @@ TEST(ArmbandLinkNode, SaysHelloAsTheProtocolDefinesItAndConnectsOnTheVersionRepl
   node.on_bytes(kNackUnknown9.data(), kNackUnknown9.size(), 0.03);
   EXPECT_EQ(node.counters().acks, 1u);
   EXPECT_EQ(node.counters().nacks, 1u);
-  EXPECT_TRUE(line.warnings.empty());
+  EXPECT_TRUE(line.faults.all.empty());
 }
 
 TEST(ArmbandLinkNode, AnotherProtocolVersionIsALostArmband) {
@@ -77,9 +78,9 @@ TEST(ArmbandLinkNode, AnotherProtocolVersionIsALostArmband) {
   node.on_bytes(kVersion2.data(), kVersion2.size(), 0.01);
   EXPECT_FALSE(node.connected());
   EXPECT_FALSE(node.port_open()) << "the shell closes the port";
-  ASSERT_EQ(line.warnings.size(), 1u);
-  EXPECT_EQ(line.warnings[0].code(), WC::DEVICE_LOST);
-  EXPECT_NE(line.warnings[0].text().find("protocol version 2, expected 1"), std::string::npos);
+  ASSERT_EQ(line.faults.all.size(), 1u);
+  EXPECT_EQ(line.faults.all[0].fault, DeviceFault::UnsupportedVersion);
+  EXPECT_NE(line.faults.all[0].text.find("protocol version 2, expected 1"), std::string::npos);
 }
 
 TEST(ArmbandLinkNode, SilenceAfterHelloIsLostOnceRetriedEverySecondAndItsReturnReported) {
@@ -96,13 +97,12 @@ TEST(ArmbandLinkNode, SilenceAfterHelloIsLostOnceRetriedEverySecondAndItsReturnR
   ASSERT_TRUE(node.wants_open(2.52));
   node.on_opened(2.52);
   node.tick(3.1);  // silent again
-  ASSERT_EQ(line.warnings.size(), 1u) << "one warning per loss, not per attempt";
-  EXPECT_TRUE(line.warnings[0].active());
+  ASSERT_EQ(line.faults.all.size(), 1u) << "one report per loss, not per attempt";
+  EXPECT_EQ(line.faults.all[0].fault, DeviceFault::NoAnswer);
   node.on_opened(4.2);
   node.on_bytes(kVersion1.data(), kVersion1.size(), 4.21);
-  ASSERT_EQ(line.warnings.size(), 2u);
-  EXPECT_EQ(line.warnings[1].code(), WC::DEVICE_LOST);
-  EXPECT_FALSE(line.warnings[1].active()) << "back";
+  ASSERT_EQ(line.faults.all.size(), 2u);
+  EXPECT_EQ(line.faults.count(DeviceFault::NoAnswer, /*cleared=*/true), 1u) << "back";
 }
 
 TEST(ArmbandLinkNode, CuesWaitForTheHandshakeAtMostSixteenAndAFailedWriteLosesThePort) {
@@ -120,7 +120,29 @@ TEST(ArmbandLinkNode, CuesWaitForTheHandshakeAtMostSixteenAndAFailedWriteLosesTh
   node.on_cue(cue(2, 21));
   node.tick(0.04);
   EXPECT_FALSE(node.port_open());
-  EXPECT_EQ(line.warnings.size(), 1u);
+  EXPECT_EQ(line.faults.count(DeviceFault::NoData), 1u) << "a failed write";
+}
+
+// The firmware stops answering while the port stays open (a hung board, a USB-serial adapter
+// without its Arduino): five PINGs without a reply are a loss with its reason, and the returning
+// firmware clears it. Mutation checked: without the reply timeout the node stays "connected"
+// forever (the previous behaviour) and no fault is reported.
+TEST(ArmbandLinkNode, AnArmbandThatStopsAnsweringWithThePortOpenIsLostAndItsReturnCleared) {
+  Line line;
+  auto node = make(line);
+  node.on_opened(0);
+  node.on_bytes(kVersion1.data(), kVersion1.size(), 0.01);
+  for (int k = 1; k <= 4; ++k) node.tick(0.2 * k);  // pings, no answers, 0.8 s
+  EXPECT_TRUE(node.connected());
+  node.tick(1.05);
+  EXPECT_FALSE(node.connected());
+  EXPECT_FALSE(node.port_open());
+  ASSERT_EQ(line.faults.count(DeviceFault::NoData), 1u);
+  EXPECT_NE(line.faults.all.back().text.find("no reply to PING"), std::string::npos) << line.faults.all.back().text;
+  ASSERT_TRUE(node.wants_open(2.1));
+  node.on_opened(2.1);
+  node.on_bytes(kVersion1.data(), kVersion1.size(), 2.11);
+  EXPECT_EQ(line.faults.count(DeviceFault::NoData, /*cleared=*/true), 1u);
 }
 
 TEST(ArmbandLinkNode, AgainstTheFirmwareACueRunsTheMotorsPingsKeepItAliveAndStopQuietsIt) {

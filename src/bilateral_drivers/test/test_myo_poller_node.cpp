@@ -10,6 +10,7 @@
 
 #include "bilateral_drivers/myo_poller_node.hpp"
 #include "fault_recorder.hpp"
+#include "lossy_link.hpp"
 
 namespace drv = bilateral::drivers;
 namespace GC = bilateral_msgs::msg::Gesture_Constants;
@@ -43,8 +44,12 @@ struct Harness {
               faults.outputs()},
              bilateral::nodes::stamp_from_seconds, "10.0.0.5:5000", 0.0) {}
 
-  void cycle(double t, const std::vector<std::string>& replies, uint64_t stray = 0) {
-    node.on_stray_replies(stray, t);
+  /// One poll cycle: `waiting` found before the request, `replies` within its window.
+  void cycle(double t, const std::vector<std::string>& replies, const std::vector<std::string>& waiting = {}) {
+    for (const auto& w : waiting) {
+      const auto d = reply(w);
+      node.on_waiting_reply(d.data(), d.size(), t);
+    }
     if (replies.empty()) node.on_window_timeout();
     for (const auto& r : replies) {
       const auto d = reply(r);
@@ -84,15 +89,48 @@ TEST(MyoPollerNode, OfSeveralRepliesInOneWindowTheNewestIsPublishedAndTheOthersC
   EXPECT_EQ(h.node.counters().superseded, 2u);
 }
 
-TEST(MyoPollerNode, RepliesWaitingBeforeTheRequestAreCountedAsLateAndReportedNotPublished) {
+// Replies waiting before a request while every earlier request was answered are strays
+// (duplicates, another client's): counted, reported, never published.
+TEST(MyoPollerNode, StrayRepliesWaitingWhileNoRequestIsUnansweredAreCountedReportedNotPublished) {
   Harness h;
-  h.cycle(0.1, {"rest ; Right Arm ; Locked ; 1 ; 1 ; 1"}, /*stray=*/3);
-  EXPECT_EQ(h.node.counters().late, 3u);
-  ASSERT_EQ(h.faults.count(DeviceFault::LateReplies), 1u);
-  EXPECT_EQ(h.faults.all[0].n, 3u);
-  EXPECT_EQ(h.states.size(), 1u) << "this cycle's own reply is still published";
-  h.cycle(0.2, {"rest ; Right Arm ; Locked ; 1 ; 1 ; 1"}, 0);
-  EXPECT_EQ(h.faults.count(DeviceFault::LateReplies), 1u) << "no report for a cycle without strays";
+  const std::string wave = "waveOut ; Right Arm ; Locked ; 1 ; 1 ; 1";
+  h.cycle(0.1, {"rest ; Right Arm ; Locked ; 1 ; 1 ; 1"}, {wave, wave, wave});
+  EXPECT_EQ(h.node.counters().stray, 3u);
+  EXPECT_EQ(h.node.counters().late, 0u);
+  ASSERT_EQ(h.faults.count(DeviceFault::LateReplies), 3u);
+  ASSERT_EQ(h.states.size(), 1u) << "this cycle's own reply is published";
+  EXPECT_EQ(h.states[0].pose(), 0) << "rest, not the stray waveOut";
+  h.cycle(0.2, {"rest ; Right Arm ; Locked ; 1 ; 1 ; 1"});
+  EXPECT_EQ(h.faults.count(DeviceFault::LateReplies), 3u) << "no report for a cycle without strays";
+}
+
+// A streamer slower than the window (70 ms at 10 Hz: every reply after its 50 ms window) is
+// published one period late, every cycle, and never lost. Mutation checked: discarding the
+// waiting reply (the previous behaviour) publishes nothing and reports the streamer lost.
+TEST(MyoPollerNode, AStreamerSlowerThanTheWindowIsPublishedOnePeriodLateAndNeverLost) {
+  Harness h;
+  h.cycle(0.1, {});  // the first request's reply misses its window
+  for (int k = 2; k <= 30; ++k) h.cycle(0.1 * k, {}, {"fist ; Right Arm ; Locked ; 1 ; 1 ; " + std::to_string(k % 18)});
+  EXPECT_EQ(h.states.size(), 29u);
+  EXPECT_EQ(h.node.counters().late, 29u);
+  EXPECT_EQ(h.node.counters().stray, 0u);
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u) << "a slow streamer is not a lost one";
+  // A reply within the window again supersedes a late one of the same cycle.
+  h.cycle(3.1, {"rest ; Right Arm ; Locked ; 1 ; 1 ; 1"});
+  h.cycle(3.2, {}, {});
+  h.cycle(3.3, {"rest ; Right Arm ; Locked ; 1 ; 1 ; 1"}, {"fist ; Right Arm ; Locked ; 1 ; 1 ; 1"});
+  EXPECT_EQ(h.states.back().pose(), 0) << "this window's reply is fresher than the late one";
+}
+
+// Datagrams from another sender are counted and reported, never parsed as replies.
+TEST(MyoPollerNode, DatagramsFromOtherSendersAreCountedAndReported) {
+  Harness h;
+  h.node.on_foreign_datagram(0.05);
+  h.node.on_foreign_datagram(0.06);
+  h.cycle(0.1, {"rest ; Right Arm ; Locked ; 1 ; 1 ; 1"});
+  EXPECT_EQ(h.node.counters().other_senders, 2u);
+  EXPECT_EQ(h.faults.count(DeviceFault::MalformedData), 2u);
+  EXPECT_EQ(h.states.size(), 1u);
 }
 
 TEST(MyoPollerNode, MalformedRepliesAreCountedReportedAndDoNotHideAValidOne) {
@@ -181,7 +219,69 @@ TEST(MyoPollerNode, TheWindowIsHalfThePeriodAndBadRatesAreRefused) {
 
 TEST(MyoPollerNode, ExitStatisticsCarryEveryCounter) {
   Harness h;
-  h.cycle(0.1, {"rest ; Right Arm ; Locked ; 1 ; 1 ; 1", "rest ; Right Arm ; Locked ; 1 ; 1 ; 1", "bad"}, 2);
+  const std::string rest = "rest ; Right Arm ; Locked ; 1 ; 1 ; 1";
+  h.cycle(0.1, {rest, rest, "bad"}, {rest, rest});
   h.cycle(0.2, {});
-  EXPECT_EQ(h.node.stats_json(), "{\"replies\":1,\"malformed\":1,\"timeouts\":1,\"late\":2,\"superseded\":1}");
+  h.cycle(0.3, {}, {rest});
+  h.node.on_foreign_datagram(0.35);
+  EXPECT_EQ(h.node.stats_json(),
+            "{\"replies\":2,\"malformed\":1,\"timeouts\":2,\"late\":1,\"superseded\":1,\"stray\":2,"
+            "\"other_senders\":1}");
+}
+
+// The link between the Myo streamer and the driver, the replies impaired one way at a time
+// (lossy_link.hpp): 40 poll cycles at 10 Hz, the streamer answering each request after 10 ms.
+// What each impairment must do:
+TEST(MyoPollerNode, OverALossyLinkEachImpairmentHasItsDocumentedEffect) {
+  using namespace drv::test;
+  for (Impairment imp : every_impairment()) {
+    SCOPED_TRACE(name(imp));
+    Harness h;
+    std::vector<Datagram> sent;
+    for (int k = 0; k < 40; ++k) sent.push_back({0.1 * (k + 1) + 0.01, reply("rest ; Right Arm ; Locked ; 1 ; 1 ; 1")});
+    const auto got = through_link(sent, imp);
+    std::size_t next = 0;
+    double back_at = -1;
+    for (int k = 0; k < 40; ++k) {
+      const double t = 0.1 * (k + 1), window_end = t + 0.05;
+      for (; next < got.size() && got[next].t < t; ++next) h.node.on_waiting_reply(got[next].bytes.data(), 100, t);
+      bool any = false;
+      for (; next < got.size() && got[next].t <= window_end; ++next, any = true)
+        h.node.on_reply(got[next].bytes.data(), 100, got[next].t);
+      if (!any) h.node.on_window_timeout();
+      const std::size_t before = h.states.size();
+      h.node.end_cycle(window_end);
+      if (back_at < 0 && t > 2.5 && h.states.size() > before) back_at = t;
+    }
+    const auto& c = h.node.counters();
+    switch (imp) {
+      case Impairment::DropOne:
+        EXPECT_EQ(h.states.size(), 39u);
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u);
+        break;
+      case Impairment::DropEvery:
+        EXPECT_EQ(h.states.size(), 36u);
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u);
+        break;
+      case Impairment::Delay:  // every reply 60 ms after its request: after its 50 ms window
+        EXPECT_EQ(h.states.size(), 39u) << "each published one period late";
+        EXPECT_EQ(c.late, 39u);
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u) << "a slow streamer is not a lost one";
+        break;
+      case Impairment::Duplicate:
+        EXPECT_EQ(h.states.size(), 40u) << "one state per cycle";
+        EXPECT_EQ(c.superseded, 4u);
+        break;
+      case Impairment::Reorder:
+        EXPECT_EQ(h.states.size(), 37u) << "the 3 overtaken cycles have no reply of their own";
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u);
+        break;
+      case Impairment::Silence:
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData), 1u);
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData, /*cleared=*/true), 1u);
+        EXPECT_GT(back_at, 0);
+        EXPECT_LE(back_at, 2.6 + 1e-9) << "back at the first cycle after the link's return";
+        break;
+    }
+  }
 }

@@ -11,6 +11,7 @@
 #include "bilateral_device_emulation/natnet_server.hpp"
 #include "bilateral_drivers/natnet_client_node.hpp"
 #include "fault_recorder.hpp"
+#include "lossy_link.hpp"
 
 namespace drv = bilateral::drivers;
 namespace dev = bilateral::device_side;
@@ -142,6 +143,56 @@ TEST(NatNetClientNode, AYUpStreamIsTurnedZUpAndAYUpStreamReadAsZUpIsReported) {
   EXPECT_TRUE(names_fix);
 }
 
+// The first states after a tracking loss (or a restart) carry no old velocity: the filter starts
+// again from the first difference. Mutation checked: keeping the old estimate (the previous
+// behaviour) gives 0.35 m/s on the first state after the loss and a blend after it.
+TEST(NatNetClientNode, AfterATrackingLossTheVelocityStartsAfreshWithoutTheOldEstimate) {
+  Harness h;  // the default filter, alpha 0.3
+  h.server_info(0.0);
+  for (int k = 0; k <= 50; ++k) h.frame(0.01 * k, k + 1, 0.01 * k, {body_at(0.005f * k, 0, 1)});  // 0.5 m/s
+  EXPECT_NEAR(h.states.back().twist().twist().linear().x(), 0.5, 0.01);
+  auto lost = body_at(0.3f, 0, 1);
+  lost.tracked = false;
+  h.frame(0.52, 53, 0.52, {lost});
+  h.frame(0.53, 54, 0.53, {body_at(0.30f, 0, 1)});  // tracked again, hovering
+  EXPECT_NEAR(h.states.back().twist().twist().linear().x(), 0.0, 1e-9) << "no old velocity on the first state";
+  h.frame(0.54, 55, 0.54, {body_at(0.30f, 0, 1)});
+  EXPECT_NEAR(h.states.back().twist().twist().linear().x(), 0.0, 1e-6) << "nor blended into the next";
+}
+
+// The yaw rate comes from Motive's orientation and clock, unwrapped across +-180 deg.
+TEST(NatNetClientNode, TheYawRateIsMeasuredAcrossTheWrap) {
+  drv::NatNetClientNode::Config cfg;
+  cfg.velocity_alpha = 1.0;
+  Harness h(cfg);
+  h.server_info(0.0);
+  auto yawed = [](double yaw) {
+    auto b = body_at(1, 1, 1);
+    b.qz = static_cast<float>(std::sin(yaw / 2));
+    b.qw = static_cast<float>(std::cos(yaw / 2));
+    return b;
+  };
+  h.frame(0.00, 1, 1.00, {yawed(M_PI - 0.01)});
+  h.frame(0.01, 2, 1.01, {yawed(-M_PI + 0.01)});  // +0.02 rad in 10 ms across the wrap
+  ASSERT_EQ(h.states.size(), 2u);
+  EXPECT_NEAR(h.states[1].twist().twist().angular().z(), 2.0, 0.01);
+}
+
+// A wrong up axis is not only reported: once it has lasted 1 s the states stop (they would steer
+// the UAV in the wrong frame), until the body is level again. Mutation checked: publishing on
+// (the previous behaviour) fails the count.
+TEST(NatNetClientNode, StatesInAWrongUpAxisAreWithheldUntilTheBodyIsLevelAgain) {
+  Harness z;
+  z.server_info(0.0);
+  for (int k = 1; k <= 100; ++k) z.frame(0.015 * k, k, 0.015 * k, {body_at(1.0f, 1.5f, -2.0f)});  // 1.5 s
+  const std::size_t published = z.states.size();
+  EXPECT_LT(published, 70u) << "states stop once the axis has been wrong for 1 s";
+  EXPECT_EQ(z.node.counters().withheld, 100u - published);
+  z.frame(1.6, 101, 1.6, {body_at(1.0f, 1.5f, 1.0f)});
+  EXPECT_EQ(z.states.size(), published + 1) << "level again: published";
+  EXPECT_EQ(z.faults.count(DeviceFault::WrongUpAxis, /*cleared=*/true), 1u);
+}
+
 TEST(NatNetClientNode, AnAbsentBodyIsReportedWithTheBodiesPresent) {
   Harness h;
   h.server_info(0.0);
@@ -223,4 +274,88 @@ TEST(NatNetClientNode, BadSettingsAreRefused) {
   c = {};
   c.timeout_s = 0;
   EXPECT_THROW(drv::NatNetClientNode(c, none, bilateral::nodes::stamp_from_seconds, 0), std::invalid_argument);
+}
+
+// The link between Motive and the driver, impaired one way at a time (lossy_link.hpp), on a 3 s
+// stream at 100 Hz of a body moving +x at 0.5 m/s; the harness answers every NAT_CONNECT with the
+// server info, as Motive does. What each impairment must do, as documented (docs/hardware.md):
+TEST(NatNetClientNode, OverALossyLinkEachImpairmentHasItsDocumentedEffect) {
+  using namespace drv::test;
+  for (Impairment imp : every_impairment()) {
+    SCOPED_TRACE(name(imp));
+    Harness h;
+    std::vector<Datagram> sent;
+    for (int k = 0; k < 300; ++k) {
+      dev::MocapFrame f;
+      f.number = k + 1;
+      f.timestamp_s = 0.01 * k;
+      f.bodies = {body_at(0.005f * static_cast<float>(k), 0, 1)};
+      sent.push_back({0.01 * k + 0.002, dev::natnet_frame(f, 3, 0)});
+    }
+    const auto got = through_link(sent, imp);
+    std::size_t next = 0, connects = 0;
+    bool backwards = false;
+    double last_x = -1, back_at = -1;
+    for (double t = 0; t < 3.2; t += 0.001) {
+      h.node.tick(t);
+      if (h.sent(0) > connects) {  // Motive answers the connect
+        connects = h.sent(0);
+        h.server_info(t);
+      }
+      for (; next < got.size() && got[next].t <= t; ++next) {
+        const std::size_t before = h.states.size();
+        h.node.on_packet(got[next].bytes.data(), got[next].bytes.size(), t, false);
+        if (h.states.size() == before) continue;
+        const double x = h.states.back().pose().pose().position().x();
+        backwards |= x < last_x;
+        last_x = x;
+        if (back_at < 0 && t > 2.5) back_at = t;
+      }
+    }
+    const auto& c = h.node.counters();
+    EXPECT_FALSE(backwards) << "never an older state after a newer one";
+    switch (imp) {
+      case Impairment::DropOne:
+        EXPECT_EQ(c.published, 299u);
+        EXPECT_EQ(c.gaps, 1u) << "the lost frame is counted";
+        break;
+      case Impairment::DropEvery:
+        EXPECT_EQ(c.published, 270u);
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u) << "a lossy stream is not a lost one";
+        break;
+      case Impairment::Delay:
+        EXPECT_EQ(c.published, 300u);
+        EXPECT_NEAR(h.states.back().twist().twist().linear().x(), 0.5, 0.01) << "Motive's clock, not arrival";
+        break;
+      case Impairment::Duplicate:
+        EXPECT_EQ(c.published, 300u) << "each frame once";
+        EXPECT_EQ(h.node.stats_json().find("\"out_of_order\":30,") != std::string::npos, true) << h.node.stats_json();
+        break;
+      case Impairment::Reorder:
+        EXPECT_EQ(c.published, 271u) << "29 overtaken frames (the last has no successor) are stale: dropped";
+        break;
+      case Impairment::Silence:
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData), 1u) << "lost once";
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData, /*cleared=*/true), 1u) << "and back once";
+        EXPECT_GT(back_at, 0);
+        EXPECT_LT(back_at, 2.5 + 0.05) << "states again within 50 ms of the link's return";
+        EXPECT_GE(c.published, 295u - 150u);
+        break;
+    }
+  }
+}
+
+// Motive restarted: 0.4 s without frames (under the 1 s timeout), then frame numbers from 1
+// again. States are back within three frames (SequenceFilter's rising run), with no velocity
+// across the restart.
+TEST(NatNetClientNode, ARestartedMotiveIsBackWithinThreeFrames) {
+  drv::NatNetClientNode::Config cfg;
+  cfg.velocity_alpha = 1.0;
+  Harness h(cfg);
+  h.server_info(0.0);
+  for (int k = 0; k < 200; ++k) h.frame(0.01 * k, k + 1, 0.01 * k, {body_at(0.005f * static_cast<float>(k), 0, 1)});
+  const std::size_t before = h.states.size();
+  for (int k = 0; k < 20; ++k) h.frame(2.4 + 0.01 * k, k + 1, 0.01 * k, {body_at(2.0f, 0, 1)});
+  EXPECT_EQ(h.states.size() - before, 18u) << "two frames to see the restart, then every frame";
+  EXPECT_NEAR(h.states[before].twist().twist().linear().x(), 0.0, 1e-9) << "no velocity across the restart";
 }

@@ -11,6 +11,7 @@
 #include "bilateral_device_emulation/mvn_streamer.hpp"
 #include "bilateral_drivers/xsens_stream_node.hpp"
 #include "fault_recorder.hpp"
+#include "lossy_link.hpp"
 
 namespace drv = bilateral::drivers;
 namespace dev = bilateral::device_side;
@@ -173,6 +174,37 @@ TEST(XsensStreamNode, ASilentPortIsLostOnceAndClearedWhenTheHandIsBack) {
   EXPECT_EQ(h.hands.size(), 2u);
 }
 
+// MVN Studio stopped and started again 0.4 s later: its sample counter starts from 0, far below
+// the first stream's 600 but inside the 1000-sample restart window. The hand is back within 3
+// samples (50 ms at 60 Hz), not after as many samples as the first stream ran. Mutation checked:
+// the window-only filter (the previous one) publishes nothing of the second stream here.
+TEST(XsensStreamNode, ARestartedStreamIsBackWithinThreeSamples) {
+  Harness h;
+  for (uint32_t k = 0; k < 600; ++k) h.sample(2, k, body(0.5, 0.2, 1.1), k / 60.0);
+  const std::size_t before = h.hands.size();
+  for (uint32_t k = 0; k < 60; ++k) h.sample(2, k, body(0.5, 0.2, 1.1), 10.4 + k / 60.0);  // 1 s of the new stream
+  EXPECT_GE(h.hands.size() - before, 58u) << "at most 2 samples lost to the restart";
+}
+
+// A stream in cm read with the default scale (metres, as Xsens's user manual says) puts the hand
+// 150 m up: reported as implausible and not published. Mutation checked: without the check the
+// 150 m hand is published.
+TEST(XsensStreamNode, AHandTensOfMetresAwayIsReportedAndNotPublished) {
+  Harness h;
+  for (uint32_t k = 0; k < 10; ++k) h.sample(2, k, body(50, 20, 150), 0.1 * k);  // cm, read as m
+  EXPECT_TRUE(h.hands.empty());
+  EXPECT_EQ(h.node.counters().implausible, 10u);
+  ASSERT_GE(h.faults.count(DeviceFault::ImplausibleValue), 1u);
+  EXPECT_NE(h.faults.all.back().text.find("--scale 0.01"), std::string::npos) << h.faults.all.back().text;
+  drv::XsensStreamNode::Config cm;
+  cm.scale = 0.01;
+  Harness right(cm);
+  right.sample(2, 0, body(50, 20, 150), 0.0);
+  ASSERT_EQ(right.hands.size(), 1u);
+  EXPECT_NEAR(right.hands[0].point().z(), 1.5, 1e-6);
+  EXPECT_EQ(right.faults.count(DeviceFault::ImplausibleValue), 0u);
+}
+
 TEST(XsensStreamNode, BadSettingsAreRefused) {
   const drv::XsensStreamNode::Outputs none{};
   drv::XsensStreamNode::Config c;
@@ -184,4 +216,65 @@ TEST(XsensStreamNode, BadSettingsAreRefused) {
   c = {};
   c.timeout_s = 0;
   EXPECT_THROW(drv::XsensStreamNode(c, none, bilateral::nodes::stamp_from_seconds, 0), std::invalid_argument);
+}
+
+// The link between MVN Studio and the driver, impaired one way at a time (lossy_link.hpp), on a
+// 3 s stream at 60 Hz of the hand moving +x at 0.3 m/s. What each impairment must do:
+TEST(XsensStreamNode, OverALossyLinkEachImpairmentHasItsDocumentedEffect) {
+  using namespace drv::test;
+  for (Impairment imp : every_impairment()) {
+    SCOPED_TRACE(name(imp));
+    Harness h;
+    std::vector<Datagram> sent;
+    dev::MvnStreamSettings st;
+    st.message_type = 2;
+    for (uint32_t k = 0; k < 180; ++k) {
+      const double t = k / 60.0;
+      for (auto& d : dev::mvn_pose_datagrams(st, k, static_cast<uint32_t>(1000 * t), body(0.005 * k, 0.2, 1.1)))
+        sent.push_back({t, d});
+    }
+    const auto got = through_link(sent, imp);
+    std::size_t next = 0;
+    bool backwards = false;
+    double last_x = -1, back_at = -1;
+    for (double t = 0; t < 3.2; t += 0.005) {
+      for (; next < got.size() && got[next].t <= t; ++next) {
+        const std::size_t before = h.hands.size();
+        h.node.on_datagram(got[next].bytes.data(), got[next].bytes.size(), t);
+        if (h.hands.size() == before) continue;
+        backwards |= h.hands.back().point().x() < last_x;
+        last_x = h.hands.back().point().x();
+        if (back_at < 0 && t > 2.5) back_at = t;
+      }
+      h.node.check(t);
+    }
+    const auto& c = h.node.counters();
+    EXPECT_FALSE(backwards) << "never an older hand after a newer one";
+    switch (imp) {
+      case Impairment::DropOne:
+        EXPECT_EQ(c.published, 179u);
+        break;
+      case Impairment::DropEvery:
+        EXPECT_EQ(c.published, 162u);
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData), 0u);
+        break;
+      case Impairment::Delay:
+        EXPECT_EQ(c.published, 180u);
+        break;
+      case Impairment::Duplicate:
+        EXPECT_EQ(c.published, 180u) << "each sample once";
+        EXPECT_NE(h.node.stats_json().find("\"out_of_order\":18,"), std::string::npos) << h.node.stats_json();
+        break;
+      case Impairment::Reorder:
+        EXPECT_EQ(c.published, 163u) << "17 overtaken samples (the last has no successor) are stale: dropped";
+        EXPECT_EQ(h.node.stats_json().find("\"restarts\":0") != std::string::npos, true) << h.node.stats_json();
+        break;
+      case Impairment::Silence:
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData), 1u);
+        EXPECT_EQ(h.faults.count(DeviceFault::NoData, /*cleared=*/true), 1u);
+        EXPECT_GT(back_at, 0);
+        EXPECT_LT(back_at, 2.5 + 0.05) << "the hand again within 50 ms of the link's return";
+        break;
+    }
+  }
 }

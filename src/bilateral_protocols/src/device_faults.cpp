@@ -20,6 +20,12 @@ const char* device_fault_name(DeviceFault f) {
       return "unsupported_version";
     case DeviceFault::LateReplies:
       return "late_replies";
+    case DeviceFault::ImplausibleValue:
+      return "implausible_value";
+    case DeviceFault::CommandUnconfirmed:
+      return "command_unconfirmed";
+    case DeviceFault::FailsafeAction:
+      return "failsafe_action";
   }
   return "unknown";
 }
@@ -27,9 +33,21 @@ const char* device_fault_name(DeviceFault f) {
 bool DeviceFaultLog::occurred(DeviceFault f, double t, uint64_t n) {
   const std::size_t i = index(f);
   counts_[i] += n;
-  if (t - last_report_[i] < interval_) return false;
+  if (!active_[i]) {  // a new episode: always announced
+    active_[i] = true;
+    ++episodes_[i];
+  } else if (t - last_report_[i] < interval_) {
+    return false;  // a repeat within the episode's interval: counted only
+  }
   last_report_[i] = t;
   return true;
+}
+
+bool DeviceFaultLog::cleared(DeviceFault f) {
+  const std::size_t i = index(f);
+  const bool was = active_[i];
+  active_[i] = false;
+  return was;
 }
 
 std::string DeviceFaultLog::json() const {

@@ -210,14 +210,25 @@ std::optional<NatNetFrame> parse_frame(const uint8_t* d, std::size_t n, NatNetVe
     }
     if (at_least(v, 2, 9)) analog_section(r, v, "force plate");
     if (at_least(v, 2, 11)) analog_section(r, v, "device");
-    if (v.major < 3) r.f32();  // latency
+    // The suffix as PacketClient.cpp's UnpackFrameSuffixData reads it, per version.
+    if (v.major < 3) r.f32();  // software latency (removed in 3.0)
     r.u32();                   // timecode
     r.u32();                   // timecode subframe
-    f.timestamp_s = at_least(v, 2, 7) ? r.f64() : r.f32();
-    if (!std::isfinite(f.timestamp_s)) return fail("non-finite frame timestamp");
-    if (v.major >= 3) r.skip(24);  // camera mid-exposure, data received, transmit (u64 each)
-    if (v.major >= 4) r.skip(8);   // precision timestamp: seconds, fraction
-    r.u16();                       // frame params
+    if (at_least(v, 2, 6)) {   // the 2.5 sample reads no timestamp and no params
+      f.timestamp_s = at_least(v, 2, 7) ? r.f64() : r.f32();
+      f.has_timestamp = true;
+      if (!std::isfinite(f.timestamp_s)) return fail("non-finite frame timestamp");
+    }
+    if (v.major >= 3) r.skip(24);      // camera mid-exposure, data received, transmit (u64 each)
+    if (at_least(v, 4, 1)) r.skip(8);  // precision timestamp: seconds, fraction (4.1 on; 4.0 is 3.x's suffix)
+    if (at_least(v, 2, 6)) r.u16();    // frame params
+    // The end-of-data tag: every public client reads an int32 (0) here (the SDK's PacketClient.cpp
+    // "end of data tag", NatNetClient.py, mocap_optitrack's natnet_messages.cpp "eod"), so Motive
+    // sends it; the SDK's packet description leaves it out. Both readings are accepted.
+    if (n - r.i == 4) {
+      const int32_t eod = r.i32();
+      if (eod != 0) return fail("end-of-data tag " + std::to_string(eod) + " where 0 is sent");
+    }
     if (r.i != n) return fail(std::to_string(n - r.i) + " bytes after the end of the frame");
     return f;
   } catch (const Malformed& e) {

@@ -52,6 +52,11 @@ long UdpSocket::receive(void* buf, std::size_t cap, int timeout_ms, sockaddr_in*
   return static_cast<long>(n);  // MSG_TRUNC: the real size, even when larger than cap
 }
 
+bool UdpSocket::wait_either(const UdpSocket& a, const UdpSocket& b, int timeout_ms) {
+  pollfd p[2] = {{a.fd_, POLLIN, 0}, {b.fd_, POLLIN, 0}};
+  return ::poll(p, 2, timeout_ms) > 0;
+}
+
 uint16_t UdpSocket::local_port() const {
   sockaddr_in a{};
   socklen_t len = sizeof a;

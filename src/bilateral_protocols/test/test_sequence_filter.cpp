@@ -36,3 +36,30 @@ TEST(SequenceFilter, AfterForgetTheNextNumberIsAcceptedWhateverItIs) {
   EXPECT_EQ(f.check(5), V::Fresh);
   EXPECT_EQ(f.check(4), V::Stale);
 }
+
+// A source restarted after a short pause (MVN Studio's stream stopped for 0.4 s and started
+// again) counts up from below the last number, well inside the restart window: three rising
+// stale numbers in a row are a new stream, accepted at the third (mutation: without the run
+// rule the first 1000 samples of the new stream, 16.7 s at 60 Hz, are dropped).
+TEST(SequenceFilter, ARisingRunBelowTheLastNumberIsARestartInsideTheWindow) {
+  SequenceFilter f(1000, 3);
+  for (int k = 0; k <= 600; ++k) f.check(k);
+  EXPECT_EQ(f.check(0), V::Stale);
+  EXPECT_EQ(f.check(1), V::Stale);
+  EXPECT_EQ(f.check(2), V::Restarted);
+  EXPECT_EQ(f.check(3), V::Fresh);
+  EXPECT_EQ(f.restarts(), 1u);
+  EXPECT_EQ(f.stale(), 2u);
+}
+
+// Reordering and duplication never make a rising run of three: swapped pairs, repeated
+// datagrams and one late datagram among fresh ones are dropped, nothing is taken for a restart.
+TEST(SequenceFilter, ReorderedAndDuplicatedDatagramsAreNotARestart) {
+  SequenceFilter f(1000, 3);
+  const int order[] = {2, 1, 4, 3, 6, 5, 6, 6, 7, 7, 9, 8, 10, 8, 11};
+  int stale = 0;
+  for (int n : order) stale += f.check(n) == V::Stale ? 1 : 0;
+  EXPECT_EQ(stale, 8);
+  EXPECT_EQ(f.restarts(), 0u);
+  EXPECT_EQ(f.last(), 11);
+}

@@ -3,9 +3,10 @@
 // says HELLO and waits up to 0.5 s for VERSION (another protocol version, or silence, is a lost
 // armband); then each /operator/haptic cue becomes START (pattern, intensity) or STOP with a
 // sequence number, PING keeps the firmware's 0.5 s watchdog fed every 200 ms, and ACK, NACK and
-// DONE replies are counted. A lost armband (cannot open, port gone, no answer, write failed) is
-// one DEVICE_LOST warning, the port is given up and retried every second; its return is one
-// DEVICE_LOST warning with active = false.
+// DONE replies are counted. A lost armband is one fault report with its reason (NoAnswer: cannot
+// open, or no answer to HELLO; UnsupportedVersion: another protocol; NoData: port gone, write
+// failed, or no reply to the PINGs for kReplyTimeoutS with the port still open), the port is
+// given up and retried every second; its return clears that fault.
 // The shell (apps/haptic_driver.cpp) owns the port and serialises every call with one mutex:
 // every 5 ms, wants_open() -> open -> on_opened() / on_open_failed(); on_bytes() with what was
 // read (on_port_gone() when the read fails); tick(); close its port when port_open() is false.
@@ -14,8 +15,10 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <optional>
 #include <string>
 
+#include "bilateral_drivers/fault_outputs.hpp"
 #include "bilateral_nodes/node_io.hpp"
 
 extern "C" {
@@ -32,7 +35,7 @@ class ArmbandLinkNode {
   struct Outputs {
     /// Bytes for the armband; false when the write failed.
     std::function<bool(const uint8_t* data, std::size_t n)> write;
-    nodes::Output<bilateral_msgs::msg::Warning> warning;
+    FaultOutputs faults;
   };
   struct Counters {
     uint64_t acks = 0, nacks = 0, dones = 0, garbled = 0;
@@ -41,6 +44,7 @@ class ArmbandLinkNode {
   static constexpr double kRetryS = 1.0;         // between attempts to open the port
   static constexpr double kHelloTimeoutS = 0.5;  // HELLO -> VERSION
   static constexpr double kPingPeriodS = 0.2;    // below the firmware's 0.5 s watchdog
+  static constexpr double kReplyTimeoutS = 1.0;  // five PINGs without any reply: the firmware is gone
   static constexpr std::size_t kQueueMax = 16;
 
   ArmbandLinkNode(const Config& cfg, Outputs out, double t0);
@@ -62,14 +66,16 @@ class ArmbandLinkNode {
 
  private:
   bool send(uint8_t cmd, std::initializer_list<uint8_t> payload);
-  void lost(const std::string& why, double t);
+  void lost(protocols::DeviceFault kind, const std::string& why, double t);
   uint32_t ms(double t) const { return static_cast<uint32_t>((t - t0_) * 1000); }
 
   const Config cfg_;
   Outputs out_;
   const double t0_;
   proto_parser parser_{};
-  bool open_ = false, connected_ = false, lost_reported_ = false;
+  bool open_ = false, connected_ = false;
+  std::optional<protocols::DeviceFault> lost_kind_;  // the reported loss, until the armband is back
+  double last_reply_ = 0;                            // the last valid frame from the armband
   double next_try_, hello_sent_ = 0, last_ping_ = 0;
   uint8_t seq_ = 0;
   std::deque<bilateral_msgs::msg::HapticCue> queue_;

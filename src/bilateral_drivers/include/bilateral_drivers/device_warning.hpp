@@ -1,6 +1,11 @@
 // Where a driver's device faults reach the operator: /uav/warning with the fault as reason code
-// (rate limited by the DeviceFaultLog), and the counts in the exit statistics ("device").
+// (every episode announced, repeats thinned by the DeviceFaultLog), and the counts in the exit
+// statistics ("device"). /uav/warning is volatile, so a fault found before any reader matched
+// (a missing device at start) would reach nobody: the warning of every open episode is kept and
+// published again whenever the number of matched readers grows (announce_to_new_readers(),
+// called from the driver's loop).
 #pragma once
+#include <map>
 #include <string>
 
 #include "bilateral_app/convert.hpp"
@@ -21,6 +26,9 @@ static_assert(static_cast<uint8_t>(DeviceFault::MalformedData) == WC::REASON_MAL
 static_assert(static_cast<uint8_t>(DeviceFault::DeviceEmergency) == WC::REASON_DEVICE_EMERGENCY);
 static_assert(static_cast<uint8_t>(DeviceFault::UnsupportedVersion) == WC::REASON_UNSUPPORTED_VERSION);
 static_assert(static_cast<uint8_t>(DeviceFault::LateReplies) == WC::REASON_LATE_REPLIES);
+static_assert(static_cast<uint8_t>(DeviceFault::ImplausibleValue) == WC::REASON_IMPLAUSIBLE_VALUE);
+static_assert(static_cast<uint8_t>(DeviceFault::CommandUnconfirmed) == WC::REASON_COMMAND_UNCONFIRMED);
+static_assert(static_cast<uint8_t>(DeviceFault::FailsafeAction) == WC::REASON_FAILSAFE_ACTION);
 
 class DeviceWarnings {
  public:
@@ -33,20 +41,36 @@ class DeviceWarnings {
   bool fault(DeviceFault f, double t, const std::string& text, uint64_t n = 1) {
     if (!log_.occurred(f, t, n)) return false;
     const bool lost = f == DeviceFault::NoAnswer || f == DeviceFault::NoData;
-    auto w = app::make_warning(lost ? WC::DEVICE_LOST : WC::DEVICE_FAULT,
-                               f == DeviceFault::DeviceEmergency || lost ? WC::SEVERITY_ERROR : WC::SEVERITY_WARNING,
-                               true, {0, 0}, source_, text + " (" + std::to_string(log_.count(f)) + " so far)");
+    const bool severe = lost || f == DeviceFault::DeviceEmergency || f == DeviceFault::CommandUnconfirmed ||
+                        f == DeviceFault::FailsafeAction;
+    auto w =
+        app::make_warning(lost ? WC::DEVICE_LOST : WC::DEVICE_FAULT, severe ? WC::SEVERITY_ERROR : WC::SEVERITY_WARNING,
+                          true, {0, 0}, source_, text + " (" + std::to_string(log_.count(f)) + " so far)");
     w.reason(static_cast<uint8_t>(f));
+    open_[f] = w;
     pub_.publish(w);
     return true;
   }
-  /// A condition that ended (the device answers again, the body is back): severity info, inactive.
+  /// A condition that ended (the device answers again, the body is back): severity info,
+  /// inactive; published only when the episode was announced (never "back" without "lost").
   void cleared(DeviceFault f, const std::string& text) {
+    if (!log_.cleared(f)) return;
+    open_.erase(f);
     const bool lost = f == DeviceFault::NoAnswer || f == DeviceFault::NoData;
     auto w =
         app::make_warning(lost ? WC::DEVICE_LOST : WC::DEVICE_FAULT, WC::SEVERITY_INFO, false, {0, 0}, source_, text);
     w.reason(static_cast<uint8_t>(f));
     pub_.publish(w);
+  }
+  /// Publishes the warning of every open episode again when more readers matched since the last
+  /// call (a GUI or monitor that joined after the fault was found). Returns how many it sent.
+  int announce_to_new_readers() {
+    const uint64_t matched = pub_.counters().matched.load();
+    const bool more = matched > matched_seen_;
+    matched_seen_ = matched;
+    if (!more) return 0;
+    for (const auto& [f, w] : open_) pub_.publish(w);
+    return static_cast<int>(open_.size());
   }
   /// fault() and cleared() as a node class's FaultOutputs.
   FaultOutputs outputs() {
@@ -62,6 +86,8 @@ class DeviceWarnings {
   dds::Publisher<bilateral_msgs::msg::Warning> pub_;
   std::string source_;
   protocols::DeviceFaultLog log_;
+  std::map<DeviceFault, bilateral_msgs::msg::Warning> open_;  // the last warning of each open episode
+  uint64_t matched_seen_ = 0;
 };
 
 }  // namespace bilateral::drivers

@@ -1,13 +1,18 @@
 // myo_driver's behaviour without DDS, sockets or a clock: one poll cycle of the thesis's Myo
-// streamer (appendix D) at a time. The protocol has no request IDs, so a reply cannot be matched
-// to its request: what waits before a request is a late or stray reply (counted, reported as
-// LateReplies, discarded); of the replies that follow this cycle's request the newest valid one
-// is published, so the lag is bounded by the request's window. Malformed replies are counted and
+// streamer (appendix D) at a time. The protocol has no request IDs, but the streamer answers each
+// request once: of the replies that follow this cycle's request the newest valid one is
+// published; a reply waiting before the next request answers a request whose window passed
+// without a reply (a streamer slower than the window, 60-80 ms at 10 Hz) and is published one
+// period late (counted "late", reported as LateReplies) unless this cycle's own reply supersedes
+// it; one waiting while no request is unanswered is a stray (duplicate, or another client's):
+// counted, reported, discarded. Datagrams from other senders are counted ("other_senders") and
+// reported as malformed data. Malformed replies are counted and
 // reported; a streamer without a valid reply for the timeout is lost (NoData), cleared when it
 // answers again. /operator/gesture gets an event on every pose change, before the state that
 // carries the new pose, so no handler of the state misses the event.
 // The shell (apps/myo_driver.cpp) owns the socket and calls, per cycle:
-//   on_stray_replies(n) -> send the request -> on_reply(...) for each reply -> end_cycle(t).
+//   on_waiting_reply(...) for each datagram waiting before the request (on_foreign_datagram for
+//   one from another sender) -> send the request -> on_reply(...) for each reply -> end_cycle(t).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -35,11 +40,13 @@ class MyoPollerNode {
     FaultOutputs faults;
   };
   struct Counters {
-    uint64_t replies = 0;     // cycles that published a valid reply
-    uint64_t malformed = 0;   // replies dropped as malformed
-    uint64_t timeouts = 0;    // requests without any reply in their window
-    uint64_t late = 0;        // replies found waiting before a request (discarded)
-    uint64_t superseded = 0;  // valid replies replaced by a newer one of the same cycle
+    uint64_t replies = 0;        // cycles that published a valid reply
+    uint64_t malformed = 0;      // replies dropped as malformed
+    uint64_t timeouts = 0;       // requests without any reply in their window
+    uint64_t late = 0;           // replies after their window, answering an unanswered request (published late)
+    uint64_t superseded = 0;     // valid replies replaced by a newer one of the same cycle
+    uint64_t stray = 0;          // replies waiting while no request was unanswered (discarded)
+    uint64_t other_senders = 0;  // datagrams from another address than the streamer (dropped)
   };
 
   /// Throws std::invalid_argument for a rate outside (0, 100] or a timeout <= 0. `where` names the
@@ -52,8 +59,10 @@ class MyoPollerNode {
   /// The poll period, s.
   double period() const { return 1.0 / cfg_.rate_hz; }
 
-  /// n replies from the streamer were waiting before this cycle's request.
-  void on_stray_replies(uint64_t n, double t);
+  /// A datagram from the streamer found waiting before this cycle's request.
+  void on_waiting_reply(const uint8_t* data, std::size_t size, double t);
+  /// A datagram from another sender than the streamer (dropped, counted, reported).
+  void on_foreign_datagram(double t);
   /// A datagram from the streamer after this cycle's request.
   void on_reply(const uint8_t* data, std::size_t size, double t);
   /// The window passed without any reply.
@@ -62,11 +71,12 @@ class MyoPollerNode {
   void end_cycle(double t);
 
   const Counters& counters() const { return n_; }
-  /// {"replies":..,"malformed":..,"timeouts":..,"late":..,"superseded":..}
+  /// {"replies":..,"malformed":..,"timeouts":..,"late":..,"superseded":..,"stray":..,"other_senders":..}
   std::string stats_json() const;
 
  private:
   void publish(const protocols::MyoSample& s, double t);
+  std::optional<protocols::MyoSample> parse(const uint8_t* data, std::size_t size, double t);
 
   const Config cfg_;
   Outputs out_;
@@ -75,6 +85,8 @@ class MyoPollerNode {
   core::StreamWatchdog watch_;
   Counters n_;
   std::optional<protocols::MyoSample> newest_;  // of this cycle
+  std::optional<protocols::MyoSample> late_;    // waiting before this cycle's request, answering an earlier one
+  int unanswered_ = 0;                          // requests whose window passed without a reply
   uint8_t last_pose_ = 0;
   bool have_pose_ = false;
   uint32_t events_ = 0;

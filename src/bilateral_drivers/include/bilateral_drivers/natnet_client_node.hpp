@@ -4,10 +4,12 @@
 // keeps the unicast subscription alive (NAT_KEEPALIVE every second), reads frames from either
 // socket (servers that answer the CONNECT's address send them to the command socket), and
 // turns the configured rigid body into the UAV's state: full orientation, Y-up streams turned
-// Z-up, velocity from the frames' own timestamps (low-pass filtered, never across a tracking
-// loss, a restart or another server). Faults: no server, server silent, body absent, wrong up
-// axis, malformed packets, unsupported version. The shell (apps/optitrack_driver.cpp) owns the
-// sockets: tick() every few ms, on_packet() for each datagram, command() sent to the server.
+// Z-up, velocity and yaw rate from the frames' own timestamps (low-pass filtered, started afresh
+// after a tracking loss, a restart or another server: no old velocity carries over). Faults: no
+// server, server silent, body absent, wrong up axis (its states withheld while it lasts: a state
+// in the wrong frame would steer the UAV wrongly), malformed packets, unsupported version. The shell
+// (apps/optitrack_driver.cpp) owns the sockets: tick() every few ms, on_packet() for each datagram, command() sent to
+// the server.
 #pragma once
 #include <Eigen/Geometry>
 #include <cstddef>
@@ -48,6 +50,7 @@ class NatNetClientNode {
     uint64_t untracked = 0;          // frames with the body present but not tracked
     uint64_t before_version = 0;     // frames dropped before the server info told the layout
     uint64_t on_command_socket = 0;  // frames that came on the command socket
+    uint64_t withheld = 0;           // states not published: the body's up axis is wrong
   };
 
   /// Throws std::invalid_argument for alpha outside (0, 1] or timeout <= 0.
@@ -81,9 +84,11 @@ class NatNetClientNode {
   double last_body_t_, last_connect_ = -1e9, last_keepalive_, info_t_ = -1;
   bool body_present_ = false;
   double tilted_since_ = -1;
+  bool wrong_axis_ = false;  // the up axis has been wrong for over 1 s: states withheld
   int32_t last_frame_ = 0;
   bool have_prev_ = false;
-  double prev_ts_ = 0;
+  double prev_ts_ = 0, prev_yaw_ = 0, yaw_rate_ = 0;
+  bool vel_started_ = false;  // the filter has had its first difference since the last restart
   Eigen::Vector3d prev_pos_{0, 0, 0}, vel_{0, 0, 0};
   std::set<int32_t> bodies_seen_;
   Counters n_;

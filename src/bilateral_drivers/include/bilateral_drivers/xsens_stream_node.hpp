@@ -47,7 +47,10 @@ class XsensStreamNode {
     uint64_t not_used = 0;         // documented datagram types that are not poses
     uint64_t other_character = 0;  // pose datagrams of other characters
     uint64_t without_segment = 0;  // samples of the character without the segment
+    uint64_t implausible = 0;      // samples with the segment farther than kMaxReachM: not published
   };
+  /// No hand in a lab is farther from the suit's origin (m): beyond it the unit is wrong.
+  static constexpr double kMaxReachM = 20.0;
 
   /// Throws std::invalid_argument for a character outside 0..255, scale <= 0 or timeout <= 0.
   /// A port that never streams counts as silent timeout_s after t0.
@@ -75,6 +78,7 @@ class XsensStreamNode {
   std::set<int> characters_seen_;
   const Eigen::Quaterniond to_map_;
   Counters n_;
+  bool implausible_ = false;  // the last sample with the segment was beyond kMaxReachM
 };
 
 }  // namespace bilateral::drivers

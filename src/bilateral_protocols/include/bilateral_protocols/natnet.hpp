@@ -12,9 +12,13 @@
 //   >= 2.0: mean error f32; >= 2.6: params i16, bit 0 = tracking valid); >= 2.1 skeletons (id,
 //   rigid bodies); >= 4.1 assets (skipped by their byte size); >= 2.3 labeled markers (id, xyz,
 //   size; >= 2.6 params i16; >= 3.0 residual f32); >= 2.9 force plates and >= 2.11 devices (id,
-//   channels: frame count, f32...); < 3.0: latency f32; timecode u32, subframe u32; timestamp
-//   (>= 2.7 double, else f32, seconds); >= 3.0: three u64 high-resolution stamps; >= 4.0:
-//   precision timestamp seconds u32 + fraction u32; frame params i16.
+//   channels: frame count, f32...); < 3.0: latency f32; timecode u32, subframe u32; >= 2.6:
+//   timestamp (>= 2.7 double, else f32, seconds); >= 3.0: three u64 high-resolution stamps;
+//   >= 4.1: precision timestamp seconds u32 + fraction u32 (4.0's suffix is 3.x's: the 4.0 SDK
+//   has no precision fields); >= 2.6: frame params i16; then the end-of-data tag i32 = 0, which
+//   Motive sends and every public client reads (the packet description omits it: optional here).
+// The layout follows the NatNet SDK's PacketClient.cpp (UnpackFrameData, UnpackFrameSuffixData),
+// read in SDK releases 2.5 to 4.1; docs/hardware.md lists the clients read and where they differ.
 // Supported: 2.0 .. 4.x. A newer major version is refused by name (natnet_version_supported).
 // Pure functions: no sockets, no clock.
 #pragma once
@@ -42,7 +46,8 @@ struct NatNetRigidBody {
 struct NatNetFrame {
   int32_t frame = 0;
   std::vector<NatNetRigidBody> bodies;
-  double timestamp_s = 0;  // Motive's frame time (seconds since its start)
+  double timestamp_s = 0;      // Motive's frame time (seconds since its start), from 2.6 on
+  bool has_timestamp = false;  // streams before 2.6 carry none
 };
 
 /// The message ID of a packet (first two bytes), or -1 when it is shorter than a header.

@@ -21,6 +21,9 @@ class UdpSocket {
   /// Waits up to timeout_ms for one datagram; returns its size (0..cap), or -1 on timeout.
   long receive(void* buf, std::size_t cap, int timeout_ms, sockaddr_in* from = nullptr);
   uint16_t local_port() const;
+  /// Waits up to timeout_ms until a datagram waits on a or b; false on timeout. (A driver with
+  /// two sockets wakes for either at once, instead of polling one while the other waits.)
+  static bool wait_either(const UdpSocket& a, const UdpSocket& b, int timeout_ms);
   /// Joins the IPv4 multicast group (224.0.0.0/4) on the interface with the given address
   /// ("0.0.0.0": the kernel's choice); throws std::runtime_error with the reason. Only for LAN
   /// configurations a user picks (e.g. Motive streaming multicast): never by default.
