@@ -132,6 +132,15 @@ bilateral_add_test(test_myo bilateral_drivers SOURCES drivers/test_myo.cpp LIBS 
   DEFINES ${DDS_TOOL_DEFINES} ${RELAY_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")
 
+# node-ar-drone (npm ar-drone, the AR.Drone client most people used) as the oracle: it flies the
+# emulator and judges the driver's AT commands and navdata readings (tests/ardrone_js).
+find_package(bilateral_device_emulation REQUIRED)
+add_executable(ardrone_oracle_vectors ardrone_js/oracle_vectors.cpp)
+target_link_libraries(ardrone_oracle_vectors PRIVATE bilateral_drivers::bilateral_driver_nodes
+  bilateral_device_emulation::bilateral_device_emulation bilateral_protocols::bilateral_protocols)
+add_test(NAME test_ardrone_node_oracle COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ardrone_js/oracle.sh"
+  "$<TARGET_FILE:bilateral_drivers::ardrone_emulator>" "$<TARGET_FILE:ardrone_oracle_vectors>")
+set_tests_properties(test_ardrone_node_oracle PROPERTIES TIMEOUT 150 SKIP_RETURN_CODE 77 LABELS "bilateral_drivers")
 
 # The ROS 2 interface package (launch_scripts/make_ros2_interface_package.sh) validated with
 # catkin_pkg, the parser of colcon-ros and rosdep.

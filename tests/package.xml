@@ -18,6 +18,7 @@
   <depend>haptic_firmware</depend>
   <depend>bilateral_protocols</depend>
   <depend>bilateral_drivers</depend>
+  <depend>bilateral_device_emulation</depend>
   <depend>yaml-cpp</depend>
   <depend>gtest</depend>
   <test_depend>cyclonedds</test_depend>
