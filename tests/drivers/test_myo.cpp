@@ -92,3 +92,23 @@ TEST(MyoDriver, NotOnArmIsPublishedAsSuchAndUnknownStaysOnTheArm) {
   EXPECT_EQ(driver.stop(), 0);
   emu.stop();
 }
+
+// A streamer slower than the poll window (every reply 70 ms after its request, the window 50 ms):
+// each reply is published one period late, at the poll rate, and the streamer is never lost.
+// Mutation checked: discarding waiting replies (the previous driver) publishes nothing and
+// reports DEVICE_LOST for good.
+TEST(MyoDriver, AStreamerSlowerThanThePollWindowIsPublishedAtThePollRateAndNeverLost) {
+  const std::string port = std::to_string(bilateral::test::test_port(20000, 3));
+  const std::string stats = temp_path("myo_slow_stats.json");
+  ChildProcess emu({MYO_EMULATOR, "--port", port, "--script", "0:fist:9", "--late-every", "1", "--late-ms", "70"},
+                   temp_path("myo_slow_emu.log"));
+  ChildProcess driver({MYO_DRIVER, "--port", port, "--stats", stats}, temp_path("myo_slow_driver.log"));
+  ChildProcess echo({BILATERAL_TOPIC, "echo", "/operator/myo", "--json", "--count", "30", "--timeout", "8"},
+                    temp_path("myo_slow_echo.log"));
+  ASSERT_EQ(echo.wait(15), 0) << "30 states at 10 Hz: " << echo.log() << driver.log();
+  EXPECT_EQ(driver.stop(), 0);
+  emu.stop();
+  const std::string s = read_file(stats);
+  EXPECT_GE(json_number(json_section(s, "device"), "late"), 25) << s;
+  EXPECT_EQ(json_number(json_section(s, "device_faults"), "no_data"), 0) << "never lost: " << s;
+}

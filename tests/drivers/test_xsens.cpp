@@ -6,7 +6,9 @@
 // malformed and late datagrams dropped and counted (exit statistics, /uav/warning reason).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "child_process.hpp"
@@ -131,5 +133,57 @@ TEST(XsensDriver, AnAbsentCharacterIsReportedWithItsReason) {
   const std::string w = warning.log().substr(warning.log().rfind("{", warning.log().find("\"reason\":3")));
   EXPECT_NE(w.find("characters seen: 0"), std::string::npos) << w;
   emu.stop();
+  EXPECT_EQ(driver.stop(), 0);
+}
+
+// MVN Studio's stream stopped and started again at once (a new emulator process, its sample
+// counter from 0, the hand elsewhere): the new stream's hand is published within 1 s. Mutation
+// checked: the window-only order filter (the previous driver) drops the new stream's samples
+// until their counter passes the old stream's (3 s here).
+TEST(XsensDriver, ARestartedStreamIsBackWithinOneSecond) {
+  using bilateral::test::wait_until;
+  const std::string port = std::to_string(bilateral::test::test_port(42000, 6));
+  ChildProcess driver({XSENS_DRIVER, "--bind", "127.0.0.1", "--port", port, "--offset-x", "1.0"},
+                      temp_path("xs_restart_driver.log"));
+  ChildProcess echo({BILATERAL_TOPIC, "echo", "/operator/right_hand", "--json", "--count", "100000", "--timeout", "30"},
+                    temp_path("xs_restart_echo.log"));
+  auto emulator = [&](const std::string& x, const std::string& tag) {
+    return std::make_unique<ChildProcess>(std::vector<std::string>{XSENS_EMULATOR, "--port", port, "--from-x", x,
+                                                                   "--to-x", x, "--from-y", "0.25", "--to-y", "0.25"},
+                                          temp_path(tag));
+  };
+  auto first = emulator("0.5", "xs_restart_emu1.log");
+  ASSERT_TRUE(wait_until([&] { return echo.log().find("\"x\":1.5") != std::string::npos; }, 15)) << driver.log();
+  // Three seconds of the first stream: its counter reaches about 300.
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const std::string log = echo.log();
+        return std::count(log.begin(), log.end(), '\n') > 300;
+      },
+      15));
+  EXPECT_EQ(first->stop(), 0);
+  auto second = emulator("0.75", "xs_restart_emu2.log");
+  EXPECT_TRUE(wait_until([&] { return echo.log().find("\"x\":1.75") != std::string::npos; }, 1.0))
+      << "the restarted stream's hand within 1 s: " << driver.log();
+  second->stop();
+  EXPECT_EQ(driver.stop(), 0);
+}
+
+// A fault found before any reader matched (the suit not streaming at start) reaches a reader
+// that joins later, within 2 s (DeviceWarnings publishes open episodes again to new readers).
+// Mutation checked: without announce_to_new_readers the late reader gets nothing (the loss is
+// one edge, announced once).
+TEST(XsensDriver, AFaultFoundBeforeAnyReaderReachesAReaderThatJoinsLater) {
+  const std::string port = std::to_string(bilateral::test::test_port(42000, 7));
+  ChildProcess driver({XSENS_DRIVER, "--bind", "127.0.0.1", "--port", port}, temp_path("xs_late_driver.log"));
+  ChildProcess early({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "1", "--timeout", "15"},
+                     temp_path("xs_late_early.log"));
+  ASSERT_EQ(early.wait(20), 0) << "the silent suit is reported: " << driver.log();
+  ASSERT_EQ(json_number(last_json_line(early.log()), "reason"), 2) << early.log();
+  ChildProcess late({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "1", "--timeout", "2"},
+                    temp_path("xs_late_late.log"));
+  ASSERT_EQ(late.wait(10), 0) << "a reader joining after the fault gets it within 2 s: " << late.log();
+  EXPECT_EQ(json_number(last_json_line(late.log()), "reason"), 2) << late.log();
+  EXPECT_EQ(json_number(last_json_line(late.log()), "code"), 5) << late.log();
   EXPECT_EQ(driver.stop(), 0);
 }
