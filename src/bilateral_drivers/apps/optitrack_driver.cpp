@@ -13,6 +13,7 @@
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_drivers/natnet_client_node.hpp"
+#include "bilateral_drivers/natnet_receive.hpp"
 #include "bilateral_protocols/natnet.hpp"
 #include "bilateral_protocols/udp.hpp"
 
@@ -75,13 +76,7 @@ int main(int argc, char** argv) {
     while (!bd::shutdown_requested()) {
       client.tick(app::mono_now());
       warn.announce_to_new_readers();
-      // Wake for a datagram on either socket (frames come on the command socket too, in unicast).
-      pr::UdpSocket::wait_either(cmd, data, 5);
-      long n;
-      while ((n = cmd.receive(buf.data(), buf.size(), 0)) >= 0)
-        client.on_packet(buf.data(), static_cast<std::size_t>(n), app::mono_now(), true);
-      while ((n = data.receive(buf.data(), buf.size(), 0)) >= 0)
-        client.on_packet(buf.data(), static_cast<std::size_t>(n), app::mono_now(), false);
+      drv::natnet_receive_turn(client, cmd, data, 5, app::mono_now, buf);
     }
     node.set_exit_stat("device", client.stats_json());
     LOG_INFO("NatNet: " << client.stats_json() << "; faults " << warn.log().json());

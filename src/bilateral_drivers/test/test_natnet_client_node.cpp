@@ -4,12 +4,14 @@
 // velocities and verdicts are worked out here by hand.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "bilateral_device_emulation/natnet_server.hpp"
 #include "bilateral_drivers/natnet_client_node.hpp"
+#include "bilateral_drivers/natnet_receive.hpp"
 #include "fault_recorder.hpp"
 #include "lossy_link.hpp"
 
@@ -358,4 +360,31 @@ TEST(NatNetClientNode, ARestartedMotiveIsBackWithinThreeFrames) {
   for (int k = 0; k < 20; ++k) h.frame(2.4 + 0.01 * k, k + 1, 0.01 * k, {body_at(2.0f, 0, 1)});
   EXPECT_EQ(h.states.size() - before, 18u) << "two frames to see the restart, then every frame";
   EXPECT_NEAR(h.states[before].twist().twist().linear().x(), 0.0, 1e-9) << "no velocity across the restart";
+}
+
+// The receive turn with two real loopback sockets: a frame on the command socket is delivered at
+// once, not after the data port's wait (300 ms here, to tell the two apart on a loaded machine).
+// Mutation checked: polling the command socket, then blocking on the data port (the previous
+// loop) takes the full 300 ms.
+TEST(NatNetReceiveTurn, AFrameOnTheCommandSocketIsDeliveredWithoutWaitingForTheDataPort) {
+  namespace pr = bilateral::protocols;
+  Harness h;
+  h.server_info(0.0);
+  pr::UdpSocket cmd("127.0.0.1", 0), data("127.0.0.1", 0), motive("127.0.0.1", 0);
+  dev::MocapFrame f;
+  f.number = 1;
+  f.bodies = {body_at(1, 2, 1)};
+  const auto bytes = dev::natnet_frame(f, 3, 0);
+  motive.send_to(pr::UdpSocket::address("127.0.0.1", cmd.local_port()), bytes.data(), bytes.size());
+  std::vector<uint8_t> buf(65536);
+  const auto start = std::chrono::steady_clock::now();
+  int delivered = 0;
+  while (delivered == 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(2))
+    delivered = drv::natnet_receive_turn(
+        h.node, cmd, data, 300, [] { return 0.01; }, buf);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(delivered, 1);
+  EXPECT_EQ(h.node.counters().on_command_socket, 1u);
+  EXPECT_EQ(h.states.size(), 1u);
+  EXPECT_LT(elapsed, 0.15) << "delivered without the data port's 300 ms wait";
 }
