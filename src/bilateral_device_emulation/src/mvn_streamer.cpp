@@ -49,8 +49,11 @@ void quaternion_to_euler_xyz(double w, double x, double y, double z, double& rx,
   rz = std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)) * r2d;
 }
 
+// Positions in metres, written as MVN Studio writes them: type 02 in m, types 01 and 03 in cm
+// (what Xsens's own sample parser reads: EULERPOSITIONSCALE = 100 for 01 and 03 only).
 void item(ByteSink& p, int type, const MvnSegmentPose& s) {
-  double x = s.x, y = s.y, z = s.z;
+  const double unit = type == 2 ? 1.0 : 100.0;
+  double x = unit * s.x, y = unit * s.y, z = unit * s.z;
   if (type == 2) {
     p.i32(s.segment_id);
     for (double c : {x, y, z, s.qw, s.qx, s.qy, s.qz}) p.f32(static_cast<float>(c));

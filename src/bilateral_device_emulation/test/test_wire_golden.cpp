@@ -10,7 +10,9 @@
 //    (UnpackFrameData: "end of data tag"), NatNetClient.py and mocap_optitrack's
 //    natnet_messages.cpp ("eod") all read, so it is what Motive sends).
 //  - MVN: "MVN real-time network streaming protocol specification" (Xsens MV0305P), 2.4.1
-//    header, 2.5.2-2.5.4 types 01/02/03, 2.4.1.3 datagram counter, 2.5.10 point IDs.
+//    header, 2.5.2-2.5.4 types 01/02/03, 2.4.1.3 datagram counter, 2.5.10 point IDs; positions
+//    as Xsens's own sample parser reads them (xsens_mvn_sdk datagram.cpp: EULERPOSITIONSCALE =
+//    100 for 01 and 03): type 02 in m, types 01 and 03 in cm (the document says cm for all).
 //  - Navdata: AR.Drone SDK 2.0 developer guide ch. 7 and navdata_common.h (navdata_demo_t,
 //    148 bytes; checksum option 0xFFFF = byte sum of everything before it).
 //  - Myo streamer: the thesis's appendix D reply text.
@@ -219,14 +221,15 @@ const std::vector<uint8_t> kMvn02 = hex("4d 58 54 50 30 32 " + kMvnHeaderTail + 
                                         "00 20 "                                 // payload 32
                                         "00 00 00 0b  3f 80 00 00  40 00 00 00  3f 00 00 00 "
                                         "3f 80 00 00  00 00 00 00  00 00 00 00  00 00 00 00");  // q = 1 0 0 0
-// Type 01 is Y-up: the same position is (y, z, x) = (2, 0.5, 1); rotation 90 deg about the
-// Y-up frame's y axis, which is the up axis: a yaw of 90 deg.
+// Type 01 is Y-up and in cm (Xsens's sample parser divides 01 and 03 positions by its
+// EULERPOSITIONSCALE = 100; 02 it reads as metres): the same position is (y, z, x) = (200, 50,
+// 100) cm; rotation 90 deg about the Y-up frame's y axis, which is the up axis: a yaw of 90 deg.
 const std::vector<uint8_t> kMvn01 = hex("4d 58 54 50 30 31 " + kMvnHeaderTail + "00 1c " +
-                                        "00 00 00 0b  40 00 00 00  3f 00 00 00  3f 80 00 00 "
+                                        "00 00 00 0b  43 48 00 00  42 48 00 00  42 c8 00 00 "
                                         "00 00 00 00  42 b4 00 00  00 00 00 00");
-// Type 03, Y-up: point 1 of segment 11 has ID 256 * 11 + 1 = 2817 (0x0b01).
+// Type 03, Y-up, cm: point 1 of segment 11 has ID 256 * 11 + 1 = 2817 (0x0b01).
 const std::vector<uint8_t> kMvn03 =
-    hex("4d 58 54 50 30 33 " + kMvnHeaderTail + "00 10 " + "00 00 0b 01  40 00 00 00  3f 00 00 00  3f 80 00 00");
+    hex("4d 58 54 50 30 33 " + kMvnHeaderTail + "00 10 " + "00 00 0b 01  43 48 00 00  42 48 00 00  42 c8 00 00");
 
 TEST(MvnGolden, TheParserReadsTypes01And02And03IntoTheZUpFrame) {
   for (const auto* bytes : {&kMvn01, &kMvn02, &kMvn03}) {
@@ -239,9 +242,10 @@ TEST(MvnGolden, TheParserReadsTypes01And02And03IntoTheZUpFrame) {
     EXPECT_EQ(d->time_ms, 1000u);
     ASSERT_EQ(d->items.size(), 1u);
     EXPECT_EQ(d->items[0].id, d->type == 3 ? 2817 : 11);
-    EXPECT_FLOAT_EQ(d->items[0].x, 1.0f) << "type " << d->type;
-    EXPECT_FLOAT_EQ(d->items[0].y, 2.0f) << "type " << d->type;
-    EXPECT_FLOAT_EQ(d->items[0].z, 0.5f) << "type " << d->type;
+    const float unit = d->type == 2 ? 1.0f : 100.0f;  // the stream's unit: 02 m, 01 and 03 cm
+    EXPECT_FLOAT_EQ(d->items[0].x, 1.0f * unit) << "type " << d->type;
+    EXPECT_FLOAT_EQ(d->items[0].y, 2.0f * unit) << "type " << d->type;
+    EXPECT_FLOAT_EQ(d->items[0].z, 0.5f * unit) << "type " << d->type;
   }
   std::string why;
   const auto e = pr::parse_mvn(kMvn01.data(), kMvn01.size(), &why);

@@ -2,12 +2,11 @@
 // where the behaviour is): the XSens MVN network stream (UDP; MVN's default port 9763, the thesis used
 // 25114) -> the right hand of the 23-segment model of one character (--character) on
 // /operator/right_hand and, with its orientation, /operator/right_hand_pose, transformed into the
-// map frame (map = offset + scale * R(yaw) * (x, y)). Every documented datagram type is either
-// converted (01 Euler, 02 quaternion, 03 point positions: the mean of the segment's points) or
-// skipped as not used (meta data, scaling, joint angles, kinematics, time code, ...); samples
-// split over several datagrams are reassembled; datagrams up to UDP's maximum are read. Faults
-// (silence, the character or segment absent, malformed datagrams) go to /uav/warning with their
-// reason and to the exit statistics.
+// map frame (map = offset + R(yaw) * (x, y), positions in the unit --unit names). Every documented datagram type is
+// either converted (01 Euler, 02 quaternion, 03 point positions: the mean of the segment's points) or skipped as not
+// used (meta data, scaling, joint angles, kinematics, time code, ...); samples split over several datagrams are
+// reassembled; datagrams up to UDP's maximum are read. Faults (silence, the character or segment absent, malformed
+// datagrams) go to /uav/warning with their reason and to the exit statistics.
 #include <vector>
 
 #include "bilateral_app/component.hpp"
@@ -29,14 +28,18 @@ int main(int argc, char** argv) {
   opts.name = "xsens_driver";
   std::string bind = "0.0.0.0";
   int port = pr::kMvnDefaultPort, segment = pr::kMvnRightHand, character = 0;
-  double scale = 1.0, yaw = 0.0, ox = 0.0, oy = 0.0, timeout = 1.0;
+  std::string unit = "per-type";
+  double yaw = 0.0, ox = 0.0, oy = 0.0, timeout = 1.0;
   bd::ArgParser p("xsens_driver", "XSens MVN network stream -> /operator/right_hand and _pose (map frame).");
   p.option("--bind", "IPV4", "address to listen on (default 0.0.0.0: the MVN PC sends to us)", &bind);
   p.option("--port", "PORT", "UDP port (default 9763, MVN's; the thesis used 25114)", &port);
   p.option("--character", "ID", "MVN character ID of the operator (default 0; others on the port are ignored)",
            &character);
   p.option("--segment", "ID", "segment to publish (default 11: right hand)", &segment);
-  p.option("--scale", "FACTOR", "stream units to metres (default 1; 0.01 for a stream in cm, the spec's unit)", &scale);
+  p.option("--unit", "per-type|m|cm",
+           "unit of the stream's positions (default per-type: type 02 in m, types 01 and 03 in cm, as\n"
+           "Xsens's own parser reads MVN Studio's stream; m or cm for every type)",
+           &unit);
   p.option("--yaw", "RAD", "rotation of the MVN frame into the map frame (default 0)", &yaw);
   p.option("--offset-x", "M", "map x of the MVN origin (default 0)", &ox);
   p.option("--offset-y", "M", "map y of the MVN origin (default 0)", &oy);
@@ -45,7 +48,8 @@ int main(int argc, char** argv) {
   p.parse(argc, argv);
   return app::run_component("xsens_driver", [&] {
     if (character < 0 || character > 255) throw std::runtime_error("--character must be 0..255");
-    if (!(scale > 0)) throw std::runtime_error("--scale must be positive");
+    const auto u = drv::XsensStreamNode::parse_unit(unit);
+    if (!u) throw std::runtime_error("--unit must be per-type, m or cm, not '" + unit + "'");
     if (!(timeout > 0)) throw std::runtime_error("--timeout must be positive");
     pr::UdpSocket sock(bind, static_cast<uint16_t>(port));
     bd::Node node(opts);
@@ -53,7 +57,7 @@ int main(int argc, char** argv) {
     bd::Publisher<geometry_msgs::msg::PoseStamped> pose_pub(node, bd::topics::kRightHandPose);
     drv::DeviceWarnings warn(node, "xsens_driver");
     drv::XsensStreamNode stream(
-        {port, character, segment, scale, yaw, ox, oy, timeout},
+        {port, character, segment, *u, yaw, ox, oy, timeout},
         {[&](const geometry_msgs::msg::PointStamped& h) { hand_pub.publish(h); },
          [&](const geometry_msgs::msg::PoseStamped& q) { pose_pub.publish(q); }, warn.outputs()},
         app::wall_stamp, app::mono_now());

@@ -14,11 +14,29 @@ using protocols::DeviceFault;
 namespace {
 const XsensStreamNode::Config& checked(const XsensStreamNode::Config& c) {
   if (c.character < 0 || c.character > 255) throw std::invalid_argument("the MVN character must be 0..255");
-  if (!(c.scale > 0)) throw std::invalid_argument("the MVN scale must be positive");
   if (!(c.timeout_s > 0)) throw std::invalid_argument("the MVN stream timeout must be positive");
   return c;
 }
 }  // namespace
+
+double XsensStreamNode::metres_per_unit(Unit u, int type) {
+  switch (u) {
+    case Unit::Metres:
+      return 1.0;
+    case Unit::Centimetres:
+      return 0.01;
+    case Unit::PerType:
+      break;
+  }
+  return type == 2 ? 1.0 : 0.01;
+}
+
+std::optional<XsensStreamNode::Unit> XsensStreamNode::parse_unit(const std::string& s) {
+  if (s == "per-type") return Unit::PerType;
+  if (s == "m") return Unit::Metres;
+  if (s == "cm") return Unit::Centimetres;
+  return std::nullopt;
+}
 
 XsensStreamNode::XsensStreamNode(const Config& cfg, Outputs out, nodes::Stamper stamp, double t0)
     : cfg_(checked(cfg)),
@@ -68,15 +86,16 @@ void XsensStreamNode::on_sample(const protocols::MvnSampleAssembler::Sample& sam
   pos /= found;
   if (hand_watch_.feed(t) == core::StreamWatchdog::Edge::Back)
     out_.faults.cleared(DeviceFault::NoData, "MVN stream back");
-  // The unit of MVN positions is the user's choice (--scale): the streaming document says cm,
-  // Xsens's user manual metres. A hand farther from the suit's origin than anyone can walk in a
-  // lab is the other unit, not a position: reported, never published.
-  if ((cfg_.scale * pos).cwiseAbs().maxCoeff() > kMaxReachM) {
+  // A hand farther from the suit's origin than anyone walks in a lab is in the other unit, not
+  // a position: reported, never published.
+  const double scale = metres_per_unit(cfg_.unit, sample.type);
+  if ((scale * pos).cwiseAbs().maxCoeff() > kMaxReachM) {
     ++n_.implausible;
     std::ostringstream os;
-    os << "MVN segment " << cfg_.segment << " at (" << pos.x() << ", " << pos.y() << ", " << pos.z() << ") x scale "
-       << cfg_.scale << ": over " << kMaxReachM
-       << " m from the origin, not published (is the stream in cm? then --scale 0.01)";
+    os << "MVN segment " << cfg_.segment << " of a type 0" << sample.type << " sample at (" << pos.x() << ", "
+       << pos.y() << ", " << pos.z() << ") read in " << (scale == 1.0 ? "m" : "cm") << ": over " << kMaxReachM
+       << " m from the origin, not published (is the stream in " << (scale == 1.0 ? "cm? --unit cm" : "m? --unit m")
+       << ")";
     if (out_.faults.fault(DeviceFault::ImplausibleValue, t, os.str(), 1)) LOG_WARN(os.str());
     implausible_ = true;
     return;
@@ -86,13 +105,13 @@ void XsensStreamNode::on_sample(const protocols::MvnSampleAssembler::Sample& sam
     out_.faults.cleared(DeviceFault::ImplausibleValue, "MVN positions plausible again");
   }
   const double c = std::cos(cfg_.yaw), s = std::sin(cfg_.yaw);
-  const double x = cfg_.scale * pos.x(), y = cfg_.scale * pos.y();
+  const double x = scale * pos.x(), y = scale * pos.y();
   geometry_msgs::msg::PointStamped ps;
   ps.header().stamp(stamp_(t));
   ps.header().frame_id("map");
   ps.point().x(cfg_.offset_x + c * x - s * y);
   ps.point().y(cfg_.offset_y + s * x + c * y);
-  ps.point().z(cfg_.scale * pos.z());
+  ps.point().z(scale * pos.z());
   out_.hand(ps);
   if (with_orientation) {
     const Eigen::Quaterniond q = to_map_ * Eigen::Quaterniond(with_orientation->qw, with_orientation->qx,

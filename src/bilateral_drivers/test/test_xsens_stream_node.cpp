@@ -70,16 +70,16 @@ struct Harness {
 
 }  // namespace
 
-TEST(XsensStreamNode, TheHandGoesIntoTheMapFrameByOffsetScaleAndYaw) {
+TEST(XsensStreamNode, TheHandGoesIntoTheMapFrameByUnitOffsetAndYaw) {
   drv::XsensStreamNode::Config cfg;
-  cfg.scale = 0.5;
+  cfg.unit = drv::XsensStreamNode::Unit::Centimetres;  // a type 02 stream in cm, as the document says
   cfg.yaw = M_PI / 2;
   cfg.offset_x = 3;
   cfg.offset_y = 4;
   Harness h(cfg);
-  h.sample(2, 1, body(2.0, 4.0, 3.0), 0.01);
+  h.sample(2, 1, body(100.0, 200.0, 150.0), 0.01);
   ASSERT_EQ(h.hands.size(), 1u);
-  // scaled (1, 2, 1.5); rotated by 90 degrees: (-2, 1); shifted: (1, 5).
+  // in metres (1, 2, 1.5); rotated by 90 degrees: (-2, 1); shifted: (1, 5).
   EXPECT_NEAR(h.hands[0].point().x(), 1.0, 1e-5);
   EXPECT_NEAR(h.hands[0].point().y(), 5.0, 1e-5);
   EXPECT_NEAR(h.hands[0].point().z(), 1.5, 1e-5);
@@ -172,6 +172,20 @@ TEST(XsensStreamNode, ASilentPortIsLostOnceAndClearedWhenTheHandIsBack) {
   EXPECT_EQ(h.faults.count(DeviceFault::NoData), 2u);
   h.sample(2, 1, body(2, 1, 1), 6.0);
   EXPECT_EQ(h.hands.size(), 2u);
+  EXPECT_FALSE(drv::XsensStreamNode::parse_unit("mm").has_value());
+  EXPECT_EQ(drv::XsensStreamNode::parse_unit("cm"), drv::XsensStreamNode::Unit::Centimetres);
+}
+
+// The unit per pose type, as Xsens's own sample parser reads MVN Studio's stream (its
+// EULERPOSITIONSCALE = 100 divides types 01 and 03, not 02): the same hand from all three
+// types, which the device side writes as MVN Studio does (02 in m, 01 and 03 in cm).
+TEST(XsensStreamNode, PerTypeUnitsReadEveryPoseTypeAsTheSameHand) {
+  using U = drv::XsensStreamNode::Unit;
+  EXPECT_EQ(drv::XsensStreamNode::metres_per_unit(U::PerType, 2), 1.0);
+  EXPECT_EQ(drv::XsensStreamNode::metres_per_unit(U::PerType, 1), 0.01);
+  EXPECT_EQ(drv::XsensStreamNode::metres_per_unit(U::PerType, 3), 0.01);
+  EXPECT_EQ(drv::XsensStreamNode::metres_per_unit(U::Metres, 1), 1.0);
+  EXPECT_EQ(drv::XsensStreamNode::metres_per_unit(U::Centimetres, 2), 0.01);
 }
 
 // MVN Studio stopped and started again 0.4 s later: its sample counter starts from 0, far below
@@ -186,18 +200,18 @@ TEST(XsensStreamNode, ARestartedStreamIsBackWithinThreeSamples) {
   EXPECT_GE(h.hands.size() - before, 58u) << "at most 2 samples lost to the restart";
 }
 
-// A stream in cm read with the default scale (metres, as Xsens's user manual says) puts the hand
-// 150 m up: reported as implausible and not published. Mutation checked: without the check the
-// 150 m hand is published.
+// A type 02 stream in cm (as the protocol document says) read per type (02 in m, as Xsens's own
+// parser reads it) puts the hand 150 m up: reported as implausible, naming the fix, and not
+// published. Mutation checked: without the check the 150 m hand is published.
 TEST(XsensStreamNode, AHandTensOfMetresAwayIsReportedAndNotPublished) {
   Harness h;
   for (uint32_t k = 0; k < 10; ++k) h.sample(2, k, body(50, 20, 150), 0.1 * k);  // cm, read as m
   EXPECT_TRUE(h.hands.empty());
   EXPECT_EQ(h.node.counters().implausible, 10u);
   ASSERT_GE(h.faults.count(DeviceFault::ImplausibleValue), 1u);
-  EXPECT_NE(h.faults.all.back().text.find("--scale 0.01"), std::string::npos) << h.faults.all.back().text;
+  EXPECT_NE(h.faults.all.back().text.find("--unit cm"), std::string::npos) << h.faults.all.back().text;
   drv::XsensStreamNode::Config cm;
-  cm.scale = 0.01;
+  cm.unit = drv::XsensStreamNode::Unit::Centimetres;
   Harness right(cm);
   right.sample(2, 0, body(50, 20, 150), 0.0);
   ASSERT_EQ(right.hands.size(), 1u);
@@ -209,9 +223,6 @@ TEST(XsensStreamNode, BadSettingsAreRefused) {
   const drv::XsensStreamNode::Outputs none{};
   drv::XsensStreamNode::Config c;
   c.character = 256;
-  EXPECT_THROW(drv::XsensStreamNode(c, none, bilateral::nodes::stamp_from_seconds, 0), std::invalid_argument);
-  c = {};
-  c.scale = 0;
   EXPECT_THROW(drv::XsensStreamNode(c, none, bilateral::nodes::stamp_from_seconds, 0), std::invalid_argument);
   c = {};
   c.timeout_s = 0;

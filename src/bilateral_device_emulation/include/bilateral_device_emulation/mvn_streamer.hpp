@@ -14,7 +14,7 @@ namespace bilateral::device_side {
 /// for types 01 and 03 as the specification prescribes).
 struct MvnSegmentPose {
   int32_t segment_id = 0;      // 1..23 body, 24..27 props, then finger segments
-  double x = 0, y = 0, z = 0;  // position (the stream's unit)
+  double x = 0, y = 0, z = 0;  // position, m (written in m in type 02, in cm in 01 and 03, as MVN Studio does)
   double qw = 1, qx = 0, qy = 0, qz = 0;
 };
 

@@ -1,6 +1,11 @@
 // xsens_driver's behaviour without DDS, sockets or a clock: the XSens MVN network stream of one
-// character -> its hand (one segment) in the map frame (map = offset + scale * R(yaw) * (x, y),
-// z scaled) and, when the stream carries it, the segment's orientation. Every documented datagram
+// character -> its hand (one segment) in the map frame (map = offset + R(yaw) * (x, y) in metres)
+// and, when the stream carries it, the segment's orientation. Positions arrive in metres in type
+// 02 and in centimetres in types 01 and 03: so Xsens's own parser reads them (its sample code's
+// EULERPOSITIONSCALE = 100 for 01 and 03, none for 02; Xsens's ROS 2 driver feeds 02 straight
+// into metres), while the streaming document says cm and the user manual metres for all; the
+// unit is the user's choice (Unit::PerType by default, or one unit for every type), and a hand
+// farther than kMaxReachM from the origin (the other unit) is reported, never published. Every documented datagram
 // type is either converted (01 Euler, 02 quaternion, 03 point positions: the mean of the
 // segment's points) or skipped as not used; split samples are reassembled, out-of-order samples
 // dropped. Faults: malformed datagrams, datagrams arriving without the configured character or
@@ -12,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -26,11 +32,22 @@ namespace bilateral::drivers {
 
 class XsensStreamNode {
  public:
+  /// The unit of the stream's positions.
+  enum class Unit {
+    PerType,      // as Xsens's own parser reads them: type 02 in m, types 01 and 03 in cm
+    Metres,       // every type in m (Xsens's user manual)
+    Centimetres,  // every type in cm (the streaming protocol document)
+  };
+  /// Metres per stream unit of a pose datagram type (1, 2 or 3).
+  static double metres_per_unit(Unit u, int type);
+  /// "per-type", "m" or "cm"; nullopt for anything else.
+  static std::optional<Unit> parse_unit(const std::string& s);
+
   struct Config {
     int port = protocols::kMvnDefaultPort;  // only named in warnings
     int character = 0;                      // MVN character ID, 0..255
     int segment = protocols::kMvnRightHand;
-    double scale = 1;                   // stream units to metres, > 0
+    Unit unit = Unit::PerType;          // the positions' unit
     double yaw = 0;                     // rotation of the MVN frame into the map frame, rad
     double offset_x = 0, offset_y = 0;  // map position of the MVN origin, m
     double timeout_s = 1;               // silence before NoData, > 0
@@ -52,7 +69,7 @@ class XsensStreamNode {
   /// No hand in a lab is farther from the suit's origin (m): beyond it the unit is wrong.
   static constexpr double kMaxReachM = 20.0;
 
-  /// Throws std::invalid_argument for a character outside 0..255, scale <= 0 or timeout <= 0.
+  /// Throws std::invalid_argument for a character outside 0..255 or timeout <= 0.
   /// A port that never streams counts as silent timeout_s after t0.
   XsensStreamNode(const Config& cfg, Outputs out, nodes::Stamper stamp, double t0);
 
