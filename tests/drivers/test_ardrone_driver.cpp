@@ -218,6 +218,11 @@ TEST(ArdroneDriver, AnEmergencyWhoseFirstDatagramIsLostStillCutsTheMotors) {
   emu.stop();
   const std::string relay = last_json_line(at_relay.log());
   EXPECT_NE(relay.find("\"matched\":true"), std::string::npos) << "the first emergency datagram was dropped: " << relay;
+  // The drone acts on the next REF with the bit: on the wire it follows the lost one within a
+  // cycle or two (30 ms each), well inside 0.2 s.
+  const double resent = json_number(relay, "resent_after_ms");
+  EXPECT_GE(resent, 0) << relay;
+  EXPECT_LT(resent, 200) << "the emergency bit again within 0.2 s of the lost datagram: " << relay;
 }
 
 // A 1.5 s navdata outage in flight (the relay on the navdata port silent both ways, AT commands

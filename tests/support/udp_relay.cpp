@@ -2,7 +2,8 @@
 // device emulator): datagrams the driver sends to --listen go on to --to from the relay's own
 // socket, and the device's answers to that socket go back to the driver's last address. One
 // direction (--impair up: driver -> device, down: device -> driver) suffers what the options ask:
-//   --drop-first-matching TEXT  drop the first datagram that contains TEXT (one chosen datagram)
+//   --drop-first-matching TEXT  drop the first datagram that contains TEXT (one chosen datagram);
+//                               the time until the next one with TEXT passes is "resent_after_ms"
 //   --drop-every N              drop every Nth datagram
 //   --delay-ms MS               deliver every datagram MS late (order kept)
 //   --duplicate-every N         send every Nth datagram twice
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
   ::inet_pton(AF_INET, o.to_host.c_str(), &device.sin_addr);
   bool have_driver = false, matched = false;
   uint64_t n_up = 0, n_down = 0, seen = 0, dropped = 0, duplicated = 0, reordered = 0, silenced = 0, sent = 0;
-  double first = -1;
+  double first = -1, dropped_at = -1, resent_after_ms = -1;
   std::deque<Pending> queue;
   std::vector<Pending> held;  // reordered: waits for the next datagram of its direction
   auto send = [&](const Pending& p) {
@@ -174,9 +175,13 @@ int main(int argc, char** argv) {
       if (!o.drop_match.empty() && !matched &&
           std::string(d.bytes.begin(), d.bytes.end()).find(o.drop_match) != std::string::npos) {
         matched = true;
+        dropped_at = t;
         ++dropped;
         continue;
       }
+      if (matched && resent_after_ms < 0 &&
+          std::string(d.bytes.begin(), d.bytes.end()).find(o.drop_match) != std::string::npos)
+        resent_after_ms = 1000 * (t - dropped_at);
       if (o.drop_every > 0 && seen % static_cast<uint64_t>(o.drop_every) == 0) {
         ++dropped;
         continue;
@@ -206,12 +211,12 @@ int main(int argc, char** argv) {
   char line[512];
   std::snprintf(line, sizeof line,
                 "{\"up\":%llu,\"down\":%llu,\"impaired_seen\":%llu,\"dropped\":%llu,\"duplicated\":%llu,"
-                "\"reordered\":%llu,\"silenced\":%llu,\"sent\":%llu,\"matched\":%s}",
+                "\"reordered\":%llu,\"silenced\":%llu,\"sent\":%llu,\"matched\":%s,\"resent_after_ms\":%.1f}",
                 static_cast<unsigned long long>(n_up), static_cast<unsigned long long>(n_down),
                 static_cast<unsigned long long>(seen), static_cast<unsigned long long>(dropped),
                 static_cast<unsigned long long>(duplicated), static_cast<unsigned long long>(reordered),
                 static_cast<unsigned long long>(silenced), static_cast<unsigned long long>(sent),
-                matched ? "true" : "false");
+                matched ? "true" : "false", resent_after_ms);
   std::puts(line);
   if (!o.stats.empty()) std::ofstream(o.stats) << line << "\n";
   ::close(front);
