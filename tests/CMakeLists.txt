@@ -64,6 +64,8 @@ bilateral_add_test(test_door_system bilateral_components SOURCES system/test_doo
   LIBS bilateral_components::bilateral_app DEFINES ${SYSTEM_DEFINES})
 bilateral_add_test(test_honest_flight bilateral_components SOURCES system/test_honest_flight.cpp LIBS yaml-cpp DEFINES ${SYSTEM_DEFINES})
 bilateral_add_test(test_differential bilateral_components SOURCES system/test_differential.cpp DEFINES ${SYSTEM_DEFINES})
+bilateral_add_test(test_ros2_graph bilateral_dds SOURCES system/test_ros2_graph.cpp
+  LIBS bilateral_components::bilateral_app DEFINES ${SYSTEM_DEFINES} ${DDS_TOOL_DEFINES})
 bilateral_add_test(test_recording_complete bilateral_record SOURCES system/test_recording_complete.cpp
   LIBS bilateral_record::bilateral_mcap bilateral_dds::bilateral_dds yaml-cpp DEFINES ${SYSTEM_DEFINES})
 

@@ -13,7 +13,7 @@ find_package(yaml-cpp REQUIRED)
 
 add_library(bilateral_dds SHARED
   src/args.cpp src/contract.cpp src/log.cpp src/message_text.cpp src/node.cpp src/pubsub.cpp
-  src/qos.cpp src/shutdown.cpp)
+  src/parameter_server.cpp src/parameter_set.cpp src/qos.cpp src/ros_graph.cpp src/shutdown.cpp)
 target_include_directories(bilateral_dds PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(bilateral_dds PUBLIC bilateral_msgs_fastdds::bilateral_msgs fastrtps yaml-cpp)
@@ -22,7 +22,7 @@ target_link_libraries(bilateral_dds PUBLIC bilateral_msgs_fastdds::bilateral_msg
 target_compile_definitions(bilateral_dds PRIVATE
   BILATERAL_DDS_DEFAULT_PROFILES="${bilateral_config_SHARE_DIR}/dds/profiles.xml")
 
-add_executable(bilateral_topic tools/bilateral_topic.cpp)
+add_executable(bilateral_topic tools/bilateral_topic.cpp tools/graph_commands.cpp)
 target_link_libraries(bilateral_topic PRIVATE bilateral_dds)
 
 install(DIRECTORY include/ DESTINATION include)
@@ -31,4 +31,5 @@ bilateral_install_package(TARGETS bilateral_dds bilateral_topic DEPENDENCIES bil
 if(BUILD_TESTING)
   bilateral_add_gtest(test_message_text SOURCES test/test_message_text.cpp LIBS bilateral_dds)
   bilateral_add_gtest(test_crash_report SOURCES test/test_crash_report.cpp LIBS bilateral_dds)
+  bilateral_add_gtest(test_parameter_set SOURCES test/test_parameter_set.cpp LIBS bilateral_dds)
 endif()

@@ -6,6 +6,10 @@
  *   cyclone_peer pub-safety-distance R_S HOLD_S   publishes SafetyDistance on rt/uav/safety_distance
  *                                                with the latched QoS (as `ros2 topic pub --qos-durability
  *                                                transient_local` would) once matched, keeps it HOLD_S
+ *   cyclone_peer sub-graph SECONDS               reads ros_discovery_info (rmw_dds_common's
+ *                                                ParticipantEntitiesInfo, Jazzy layout) for SECONDS
+ *                                                and prints one JSON line per participant: its GID's
+ *                                                first bytes and each node with its reader/writer counts
  * Discovery: unicast on 127.0.0.1 only (CYCLONEDDS_URI set by the test), no multicast. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -152,7 +156,55 @@ static int pub_safety_distance(double r_s, double hold_s) {
   return 0;
 }
 
+/* As rmw_dds_common's graph cache reads it: reliable, transient-local, keep-all. */
+static int sub_graph(double seconds) {
+  dds_entity_t p = dds_create_participant(ros_domain(), NULL, NULL);
+  if (p < 0) {
+    fprintf(stderr, "cyclone_peer: participant: %s\n", dds_strretcode(-p));
+    return 2;
+  }
+  dds_entity_t t =
+      dds_create_topic(p, &rmw_dds_common_msg_dds__ParticipantEntitiesInfo__desc, "ros_discovery_info", NULL, NULL);
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+  dds_entity_t r = dds_create_reader(p, t, q, NULL);
+  dds_delete_qos(q);
+  if (r < 0) {
+    fprintf(stderr, "cyclone_peer: reader: %s\n", dds_strretcode(-r));
+    return 2;
+  }
+  void* samples[1];
+  samples[0] = rmw_dds_common_msg_dds__ParticipantEntitiesInfo___alloc();
+  dds_sample_info_t info[1];
+  const dds_time_t end = dds_time() + (dds_duration_t)(seconds * 1e9);
+  int seen = 0;
+  while (dds_time() < end) {
+    while (dds_take(r, samples, info, 1, 1) > 0) {
+      if (!info[0].valid_data) continue;
+      const rmw_dds_common_msg_dds__ParticipantEntitiesInfo_* s = samples[0];
+      printf("{\"gid\":\"");
+      for (int k = 0; k < 16; ++k) printf("%02x", s->gid.data[k]);
+      printf("\",\"nodes\":[");
+      for (uint32_t n = 0; n < s->node_entities_info_seq._length; ++n) {
+        const rmw_dds_common_msg_dds__NodeEntitiesInfo_* e = &s->node_entities_info_seq._buffer[n];
+        printf("%s{\"namespace\":\"%s\",\"name\":\"%s\",\"readers\":%u,\"writers\":%u}", n ? "," : "",
+               e->node_namespace, e->node_name, e->reader_gid_seq._length, e->writer_gid_seq._length);
+      }
+      printf("]}\n");
+      fflush(stdout);
+      ++seen;
+    }
+    dds_sleepfor(DDS_MSECS(20));
+  }
+  rmw_dds_common_msg_dds__ParticipantEntitiesInfo__free(samples[0], DDS_FREE_ALL);
+  dds_delete(p);
+  return seen > 0 ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
+  if (argc == 3 && strcmp(argv[1], "sub-graph") == 0) return sub_graph(atof(argv[2]));
   if (argc == 4 && strcmp(argv[1], "pub-safety-distance") == 0)
     return pub_safety_distance(atof(argv[2]), atof(argv[3]));
   if (argc == 3 && strcmp(argv[1], "sub-safety-distance") == 0) return sub_safety_distance(atof(argv[2]));

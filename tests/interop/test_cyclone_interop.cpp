@@ -99,3 +99,22 @@ TEST(CycloneInterop, AForeignRsOfFiveCentimetresMidFlightIsRefusedWithAWarning) 
   EXPECT_EQ(refused, 1);
   EXPECT_GE(min_rs, 0.31 - 1e-9) << "no setpoint ever carried the refused r_s";
 }
+
+// Cyclone DDS reads our ros_discovery_info with its own types written from rmw_dds_common
+// (tests/interop/ros2_dds_types.idl: Gid = 16 bytes, node names, GUID sequences), as a ROS 2
+// Jazzy graph cache on rmw_cyclonedds would: the node's name, namespace and its one reader.
+// Mutation checked: an announcer that leaves out the reader GUIDs fails the reader count.
+TEST(CycloneInterop, CycloneDecodesOurRosDiscoveryInfoInTheJazzyLayout) {
+  ChildProcess ours({BILATERAL_TOPIC, "echo", "/uav/state", "--timeout", "15", "--name", "graph_probe"},
+                    temp_path("fast_graph.log"));
+  ChildProcess peer({CYCLONE_PEER, "sub-graph", "4"}, temp_path("cyclone_graph.log"), {kCycloneUri});
+  ASSERT_EQ(peer.wait(20), 0) << peer.log();
+  const std::string log = peer.log();
+  const auto at = log.find("\"name\":\"graph_probe\"");
+  ASSERT_NE(at, std::string::npos) << log;
+  const std::string node = log.substr(log.rfind('{', at), log.find('}', at) - log.rfind('{', at) + 1);
+  EXPECT_NE(node.find("\"namespace\":\"/\""), std::string::npos) << node;
+  EXPECT_EQ(json_number(node, "readers"), 1) << "its /uav/state reader: " << node;
+  EXPECT_EQ(json_number(node, "writers"), 0) << node;
+  ours.stop();
+}

@@ -14,12 +14,14 @@
 #include "child_process.hpp"
 #include "driver_run.hpp"
 #include "json_line.hpp"
+#include "process_set.hpp"
 #include "text_file.hpp"
 
 using bilateral::test::ChildProcess;
 using bilateral::test::json_number;
 using bilateral::test::json_section;
 using bilateral::test::last_json_line;
+using bilateral::test::ProcessSet;
 using bilateral::test::read_file;
 using bilateral::test::temp_path;
 using namespace std::chrono_literals;
@@ -48,42 +50,6 @@ ScriptRun run_script(const std::vector<std::string>& extra, double timeout_s,
   return {rc, last_json_line(p.log()), out, p.log()};
 }
 
-// The component set started one by one, so single components can be killed and restarted.
-class ProcessSet {
- public:
-  explicit ProcessSet(std::string dir) : dir_(std::move(dir)) {}
-  // Every component of a simulated run, as the launch manifest starts them (with --param
-  // overrides for the components they name).
-  void start_all(const std::vector<std::string>& params = {}, std::vector<std::string> env = {}) {
-    for (const auto& e : bilateral::app::launch_plan(kManifest, vars(params))) start(e.name, params, env);
-  }
-  // One component as the launch manifest starts it, plus args.
-  void start(const std::string& name, std::vector<std::string> params = {}, std::vector<std::string> env = {}) {
-    const auto entry = bilateral::app::launch_entry(kManifest, vars(params), name);
-    std::vector<std::string> argv = {kBin + "/" + name};
-    argv.insert(argv.end(), entry.args.begin(), entry.args.end());
-    procs_[name] =
-        std::make_unique<ChildProcess>(argv, dir_ + "/" + name + "." + std::to_string(++starts_) + ".log", env);
-  }
-  int stop(const std::string& name) { return procs_.at(name)->stop(); }
-  static bilateral::app::LaunchVars vars(const std::vector<std::string>& params) {
-    bilateral::app::LaunchVars v;
-    v.scenario = kScenario;
-    v.config_dir = kConfig + "/components";
-    v.params = params;
-    return v;
-  }
-  bool running(const std::string& name) { return procs_.at(name)->running(); }
-  std::string log(const std::string& name) { return procs_.at(name)->log(); }
-  ~ProcessSet() {
-    for (auto& [name, p] : procs_) p->stop();
-  }
-
- private:
-  std::string dir_;
-  int starts_ = 0;
-  std::map<std::string, std::unique_ptr<ChildProcess>> procs_;
-};
 }  // namespace
 
 TEST(DoorSystem, AttentiveOperatorBringsTheUavThroughTheDoorWithoutCollision) {
@@ -211,7 +177,7 @@ TEST(DoorSystem, AbsentOperatorStopsInFrontOfTheDoorAndKeepsAskingForHelp) {
 TEST(DoorSystem, RestartingPathGeneratorAndSetpointSelectorMidRunRecoversFromLatchedTopics) {
   const std::string dir = temp_path("restart");
   std::filesystem::create_directories(dir);
-  ProcessSet set(dir);
+  ProcessSet set(kBin, kConfig, dir);
   set.start_all();
   ChildProcess monitor({kBin + "/mission_monitor", "--scenario", kScenario, "--out", dir}, dir + "/monitor.log");
   std::this_thread::sleep_for(4s);  // target set at 1.5 s; flying towards the door
@@ -236,7 +202,7 @@ TEST(DoorSystem, ControllerTriggeredByStateFliesTheDoorExperimentToo) {
   // as a --param override of the shipped file.
   const std::string dir = temp_path("trigger_state");
   std::filesystem::create_directories(dir);
-  ProcessSet set(dir);
+  ProcessSet set(kBin, kConfig, dir);
   set.start_all({"position_controller.trigger=state"}, {"BILATERAL_LOG_LEVEL=info"});
   ChildProcess monitor({kBin + "/mission_monitor", "--scenario", kScenario, "--out", dir}, dir + "/monitor.log");
   const int rc = monitor.wait(90);
@@ -256,7 +222,7 @@ TEST(DoorSystem, AllComponentsInOneContainerFlyTheDoorExperimentToo) {
   const std::string dir = temp_path("container");
   std::filesystem::create_directories(dir);
   std::vector<std::string> argv = {kBin + "/bilateral_container"};
-  for (const auto& e : bilateral::app::launch_plan(kManifest, ProcessSet::vars({}))) {
+  for (const auto& e : bilateral::app::launch_plan(kManifest, ProcessSet(kBin, kConfig, "").vars({}))) {
     if (argv.size() > 1) argv.push_back("--");
     argv.push_back(e.name);
     argv.insert(argv.end(), e.args.begin(), e.args.end());
@@ -280,7 +246,7 @@ TEST(DoorSystem, AComponentThatCannotStartStopsTheWholeContainerWithItsExitCode)
   // crash, however the start-ups and teardowns interleave (five times).
   for (int run = 0; run < 5; ++run) {
     std::vector<std::string> argv = {kBin + "/bilateral_container"};
-    for (const auto& e : bilateral::app::launch_plan(kManifest, ProcessSet::vars({}))) {
+    for (const auto& e : bilateral::app::launch_plan(kManifest, ProcessSet(kBin, kConfig, "").vars({}))) {
       if (argv.size() > 1) argv.push_back("--");
       argv.push_back(e.name);
       argv.insert(argv.end(), e.args.begin(), e.args.end());

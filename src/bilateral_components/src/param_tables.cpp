@@ -29,6 +29,11 @@ ParamSpec text(const char* key, const char* def, std::vector<std::string> choice
   return ParamSpec{key, K::Text, def, -kInf, kInf, false, "", what, std::move(choices)};
 }
 
+ParamSpec dynamic(ParamSpec s) {
+  s.dynamic = true;
+  return s;
+}
+
 std::vector<ParamTable> make_tables() {
   std::vector<ParamTable> t;
   t.push_back(
@@ -42,7 +47,7 @@ std::vector<ParamTable> make_tables() {
         positive("flight_height", "1.0", 10, "m", "z of the published path")}});
   t.push_back({"setpoint_selector",
                {positive("rate_hz", "50", 1000, "Hz", "setpoint rate (computed on the state sample that makes it due)"),
-                positive("r_max", "0.6", 10, "m", "R_max: largest distance x_c -> x_sp"),
+                dynamic(positive("r_max", "0.6", 10, "m", "R_max: largest distance x_c -> x_sp")),
                 positive("target_tolerance", "0.10", 5, "m", "the target counts as reached within this"),
                 positive("blocked_time", "2.0", 600, "s", "without progress before asking for help"),
                 positive("progress_epsilon", "0.05", 5, "m", "progress that resets the no-progress timer"),
@@ -50,21 +55,21 @@ std::vector<ParamTable> make_tables() {
                 real("relocation_margin", "0.005", 0, 1, "m", "x_c is relocated this far outside the r_s border"),
                 positive("state_timeout", "0.2", 10, "s", "without /uav/state before hovering with STATE_LOST"),
                 boolean("breach_warnings", "true", "publish SAFETY_DISTANCE_BREACHED when d_obs(x_c) < r_s")}});
-  t.push_back(
-      {"position_controller",
-       {positive("kp", "2.0", 100, "1/s^2", "desired acceleration per metre of error"),
-        real("kd", "2.2", 0, 100, "1/s", "damping per m/s"),
-        positive("euler_angle_max", "0.21", 0.52, "rad", "must match the drone's configured maximum tilt"),
-        positive("altitude", "1.0", 10, "m", "elevation setpoint"), real("kz", "1.0", 0, 100, "1/s", "altitude gain"),
-        positive("vz_max", "0.7", 2, "m/s", "climb rate at linear.z = 1"),
-        real("yaw_ref", "0.0", -M_PI, M_PI, "rad", "heading setpoint"),
-        real("k_yaw", "1.5", 0, 100, "1/s", "heading gain"),
-        positive("yaw_rate_max", "1.75", 6.11, "rad/s", "yaw rate at angular.z = 1"),
-        text("trigger", "setpoint", {"setpoint", "state"},
-             "setpoint: cmd_vel on each setpoint (the thesis's order); state: on a state sample"),
-        positive("rate_hz", "50", 1000, "Hz", "trigger state: at most this often"),
-        positive("timeout", "0.2", 10, "s", "without setpoint or state before commanding hover"),
-        positive("watchdog_hz", "50", 1000, "Hz", "rate of the hover watchdog")}});
+  t.push_back({"position_controller",
+               {dynamic(positive("kp", "2.0", 100, "1/s^2", "desired acceleration per metre of error")),
+                dynamic(real("kd", "2.2", 0, 100, "1/s", "damping per m/s")),
+                positive("euler_angle_max", "0.21", 0.52, "rad", "must match the drone's configured maximum tilt"),
+                positive("altitude", "1.0", 10, "m", "elevation setpoint"),
+                dynamic(real("kz", "1.0", 0, 100, "1/s", "altitude gain")),
+                positive("vz_max", "0.7", 2, "m/s", "climb rate at linear.z = 1"),
+                real("yaw_ref", "0.0", -M_PI, M_PI, "rad", "heading setpoint"),
+                real("k_yaw", "1.5", 0, 100, "1/s", "heading gain"),
+                positive("yaw_rate_max", "1.75", 6.11, "rad/s", "yaw rate at angular.z = 1"),
+                text("trigger", "setpoint", {"setpoint", "state"},
+                     "setpoint: cmd_vel on each setpoint (the thesis's order); state: on a state sample"),
+                positive("rate_hz", "50", 1000, "Hz", "trigger state: at most this often"),
+                positive("timeout", "0.2", 10, "s", "without setpoint or state before commanding hover"),
+                positive("watchdog_hz", "50", 1000, "Hz", "rate of the hover watchdog")}});
   t.push_back({"uav_sim",
                {positive("state_rate_hz", "100", 1000, "Hz", "/uav/state rate"),
                 positive("physics_rate_hz", "200", 10000, "Hz", "model integration rate, at least state_rate_hz"),

@@ -51,8 +51,10 @@ void reject_unknown(const ParamTable& t, const YAML::Node& n, const std::string&
     throw io::ConfigError(file, key, "unknown key of " + t.component + " (known: " + known + ")");
   }
 }
+}  // namespace
+
 // The value checked against its spec; "" when it is fine, else why not.
-std::string check(const ParamSpec& s, const YAML::Node& v) {
+std::string check_param_value(const ParamSpec& s, const YAML::Node& v) {
   auto in_range = [&](double x) {
     const bool lo_ok = s.min_exclusive ? x > s.min : x >= s.min;
     return std::isfinite(x) && lo_ok && x <= s.max;
@@ -100,6 +102,8 @@ std::string check(const ParamSpec& s, const YAML::Node& v) {
   }
   return "";
 }
+namespace {
+std::string check(const ParamSpec& s, const YAML::Node& v) { return check_param_value(s, v); }
 }  // namespace
 
 void check_override(const std::string& o) {

@@ -6,6 +6,7 @@
 #include <fastrtps/attributes/LibrarySettingsAttributes.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -98,7 +99,8 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
     throw CheckOnlyDone{};
   }
   pqos.name(options_.name);
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), pqos);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), pqos,
+                                             options_.discovery_listener, fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsSetupError("cannot create DDS participant '" + options_.name + "' with profile '" + options_.profile +
                         "' on domain " + std::to_string(domain_id_));
@@ -108,8 +110,36 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     throw DdsSetupError("cannot create DDS publisher/subscriber for '" + options_.name + "'");
   }
+  ros_namespace_ = options_.ns.empty() ? "/" : options_.ns;
+  ros_node_name_ = bilateral::dds::ros_node_name(options_.name);
+  graph_ = std::make_unique<GraphAnnouncer>(participant_, publisher_, ros_namespace_, ros_node_name_, options_.timing);
   LOG_DEBUG("participant '" << options_.name << "' on domain " << domain_id_ << ", profile '" << options_.profile
                             << "'");
+}
+
+std::string ros_node_name(const std::string& participant_name) {
+  std::string n;
+  for (char c : participant_name) n += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
+  if (n.empty() || std::isdigit(static_cast<unsigned char>(n[0]))) n = "n" + n;
+  return n;
+}
+
+void Node::add_entity(const eprosima::fastrtps::rtps::GUID_t& guid, bool reader) { graph_->add(guid, reader); }
+void Node::remove_entity(const eprosima::fastrtps::rtps::GUID_t& guid) { graph_->remove(guid); }
+
+fdds::Topic* Node::raw_topic(const std::string& name, fdds::TypeSupport type) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string type_name = type.get_type_name();
+  if (participant_->find_type(type_name).empty() && type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+    throw DdsSetupError("cannot register type '" + type_name + "'");
+  if (auto* desc = participant_->lookup_topicdescription(name)) {
+    if (desc->get_type_name() != type_name)
+      throw DdsSetupError("topic '" + name + "' already used with type '" + desc->get_type_name() + "'");
+    return static_cast<fdds::Topic*>(desc);
+  }
+  fdds::Topic* t = participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw DdsSetupError("cannot create topic '" + name + "'");
+  return t;
 }
 
 Node::~Node() {
@@ -118,6 +148,7 @@ Node::~Node() {
     out << exit_stats_json() << "\n";
     if (!out) LOG_WARN("cannot write the exit statistics to '" << options_.stats_file << "'");
   }
+  graph_.reset();
   if (participant_ != nullptr) {
     std::lock_guard<std::mutex> factory_lock(factory_mutex());  // see the constructor
     participant_->delete_contained_entities();

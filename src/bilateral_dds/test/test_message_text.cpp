@@ -18,7 +18,8 @@ TEST(MessageText, JsonThenYamlRoundTripsEveryTypeExactly) {
     EXPECT_TRUE(parsed == original) << bilateral_msgs_reflection::Reflect<T>::ros_name << ": " << bd::to_json(original)
                                     << " vs " << bd::to_json(parsed);
   });
-  EXPECT_EQ(n, 24);
+  EXPECT_EQ(n, 48)
+      << "24 message types of the contract and ROS 2 standard, 24 of the ROS 2 graph and parameter services";
 }
 
 TEST(MessageText, JsonOfAPointStampedIsExact) {

@@ -1,5 +1,5 @@
-// bilateral_topic: the topic contract from a shell, for users without ROS 2.
-//   list | echo TOPIC | pub TOPIC SAMPLE | hz TOPIC
+// bilateral_topic: the topic contract and the ROS 2 graph from a shell, for users without ROS 2.
+//   list | echo TOPIC | pub TOPIC SAMPLE | hz TOPIC | nodes | node info NODE | param ...
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -14,6 +14,7 @@
 #include "bilateral_dds/message_text.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_dds/shutdown.hpp"
+#include "graph_commands.hpp"
 
 namespace bd = bilateral::dds;
 using Clock = std::chrono::steady_clock;
@@ -21,7 +22,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 struct Settings {
-  std::string command, topic, sample;
+  std::string command, topic, sample, arg3, arg4;
   std::string type;  // override for topics outside the contract
   std::string qos;   // override of the QoS class
   bool json = false;
@@ -166,10 +167,20 @@ int main(int argc, char** argv) {
                   "  echo TOPIC           print samples as YAML (or --json, one line each)\n"
                   "  pub TOPIC SAMPLE     publish SAMPLE given as YAML/JSON, e.g.\n"
                   "                       pub /uav/target '{point: {x: 1.0, y: 2.0}}'\n"
-                  "  hz TOPIC             measure the rate of a topic");
-  p.positional("COMMAND", "list, echo, pub or hz", &s.command);
-  p.positional("TOPIC", "ROS topic name, e.g. /uav/state", &s.topic, false);
-  p.positional("SAMPLE", "pub: the sample as YAML or JSON", &s.sample, false);
+                  "  hz TOPIC             measure the rate of a topic\n"
+                  "The ROS 2 graph, as ros2 node and ros2 param see it:\n"
+                  "  nodes                         the nodes on the domain (their ros_discovery_info)\n"
+                  "  node info NODE                a node's publishers, subscribers and services\n"
+                  "  param list NODE               a node's parameters\n"
+                  "  param get NODE NAME           a parameter's value\n"
+                  "  param describe NODE NAME      its type, description, range, read-only\n"
+                  "  param set NODE NAME VALUE     set it (VALUE as YAML: 0.4 double, 3 integer); exit 1 if refused\n"
+                  "  (--timeout: how long to discover / wait for the answer, default 2 s; --json: one JSON line)");
+  p.positional("COMMAND", "list, echo, pub, hz, nodes, node or param", &s.command);
+  p.positional("TOPIC", "ROS topic name, e.g. /uav/state (node/param: the subcommand)", &s.topic, false);
+  p.positional("SAMPLE", "pub: the sample as YAML or JSON (node/param: the node)", &s.sample, false);
+  p.positional("NAME", "param get/set/describe: the parameter", &s.arg3, false);
+  p.positional("VALUE", "param set: the value", &s.arg4, false);
   p.flag("--json", "echo: one JSON line per sample", &s.json);
   p.option("--count", "N", "echo: exit after N samples; pub: publish N samples (default 1)", &s.count);
   p.option("--timeout", "SECONDS", "echo/hz: stop after this long (default: until Ctrl-C)", &s.timeout);
@@ -186,8 +197,20 @@ int main(int argc, char** argv) {
 
   try {
     if (s.command == "list") return cmd_list(s);
+    if (bd::is_graph_command(s.command)) {
+      std::vector<std::string> args = {s.command};
+      for (const auto* a : {&s.topic, &s.sample, &s.arg3, &s.arg4})
+        if (!a->empty()) args.push_back(*a);
+      try {
+        return bd::run_graph_command(s.node, args, s.timeout, s.json);
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "bilateral_topic: %s\n", e.what());
+        return 2;
+      }
+    }
     if (s.command != "echo" && s.command != "pub" && s.command != "hz") {
-      std::fprintf(stderr, "bilateral_topic: unknown command '%s' (list, echo, pub, hz)\n", s.command.c_str());
+      std::fprintf(stderr, "bilateral_topic: unknown command '%s' (list, echo, pub, hz, nodes, node, param)\n",
+                   s.command.c_str());
       return 2;
     }
     if (s.topic.empty()) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bilateral_core/geometry.hpp"
+#include "bilateral_dds/parameter_set.hpp"
 #include "bilateral_io/yaml_access.hpp"
 
 namespace bilateral::app {
@@ -28,6 +29,9 @@ struct ParamSpec {
   std::string unit;            // "m", "s", "Hz", "1/s", "" ...
   std::string description;
   std::vector<std::string> choices;  // Text: the allowed values ("" = any)
+  // May change while the component runs (through its parameter services: ros2 param set,
+  // bilateral_topic param set), with its effect at once; the others are read-only there.
+  bool dynamic = false;
 };
 
 struct ParamTable {
@@ -65,10 +69,19 @@ class Params {
   std::map<std::string, std::string> origin_;  // key -> file or "--param"
 };
 
+/// The resolved parameters of a component as ROS 2 parameter declarations: name, type
+/// (Real double, Integer integer, Boolean bool, Text string, Vec2 double array, IntList integer
+/// array), the description with its unit and choices, its range, read-only unless dynamic.
+std::vector<dds::ParameterDecl> parameter_decls(const ParamTable& table, const Params& values);
+
 /// --help's parameter list of a component: key, default, range, unit, description.
 std::string params_help(const ParamTable& table);
 /// The markdown table docs/components.md carries for a component.
 std::string params_markdown(const ParamTable& table);
+/// The one range and kind check of a value against its spec: "" when it is fine, else why not
+/// ("must be in (0, 10], got 50"). Files, --param and the parameter services all use it.
+std::string check_param_value(const ParamSpec& spec, const YAML::Node& value);
+
 /// Checks "component.key=value" syntax; the component must have a table with that key.
 void check_override(const std::string& override_text);
 

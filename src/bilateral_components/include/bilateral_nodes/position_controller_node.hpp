@@ -26,6 +26,10 @@ class PositionControllerNode {
   void tick(double t);
   double tick_period() const { return 1.0 / cfg_.watchdog_hz; }
   bool hovering() const { return hovering_; }
+  /// A gain changed at run time (the kp, kd or kz parameter): the next command uses it.
+  /// Returns false for any other key.
+  bool set_gain(const std::string& key, double value);
+  const core::PositionControllerParams& gains() const { return pc_->params(); }
 
  private:
   void command(double t);

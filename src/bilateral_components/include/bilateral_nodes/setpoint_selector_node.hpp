@@ -32,6 +32,8 @@ class SetpointSelectorNode {
   double tick_period() const { return period_; }
 
   const core::SetpointSelector& selector() const { return sel_; }
+  /// R_max changed at run time (the r_max parameter): the next setpoint already uses it.
+  void set_r_max(double r_max) { sel_.set_r_max(r_max); }
   bool state_lost() const { return watchdog_.lost(); }
 
  private:

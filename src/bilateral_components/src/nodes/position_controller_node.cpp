@@ -40,4 +40,18 @@ void PositionControllerNode::tick(double t) {
   out_.cmd_vel(app::to_twist(core::TwistCommand{}));
 }
 
+bool PositionControllerNode::set_gain(const std::string& key, double value) {
+  core::PositionControllerParams p = pc_->params();
+  if (key == "kp")
+    p.kp = value;
+  else if (key == "kd")
+    p.kd = value;
+  else if (key == "kz")
+    p.kz = value;
+  else
+    return false;
+  pc_ = std::make_unique<core::PositionController>(p);
+  return true;
+}
+
 }  // namespace bilateral::nodes

@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_app/parameter_service.hpp"
 #include "bilateral_shells/shells.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/guarded_node.hpp"
@@ -32,6 +33,8 @@ int feedback_generator_main(int argc, char** argv) {
     bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(
         node, bd::topics::kWarning,
         [&](const bilateral_msgs::msg::Warning& w) { guard.run([&] { n.on_warning(w, app::mono_now()); }); });
+    auto parameters =
+        app::serve_parameters(node, args.name, args.config, args.overrides);  // ros2 param: read-only here
     app::run_ticks(guard, n);
     return 0;
   });

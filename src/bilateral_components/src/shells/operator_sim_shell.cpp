@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_app/parameter_service.hpp"
 #include "bilateral_shells/shells.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/guarded_node.hpp"
@@ -115,6 +116,8 @@ int operator_sim_main(int argc, char** argv) {
         [&](const bilateral_msgs::msg::Warning& w) { guard.run([&] { n.on_warning(w, app::mono_now()); }); });
     LOG_INFO("profile '" << profile << "', " << plan.targets.size() << " target(s), input " << cfg.target_input);
     int32_t mvn_sample = 0;
+    auto parameters =
+        app::serve_parameters(node, args.name, args.config, args.overrides);  // ros2 param: read-only here
     app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(n.tick_period() * 1e6)), [&] {
       const double t = app::mono_now();
       guard.run([&] { n.tick(t); });

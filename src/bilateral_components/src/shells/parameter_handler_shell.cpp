@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_app/parameter_service.hpp"
 #include "bilateral_shells/shells.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/guarded_node.hpp"
@@ -34,12 +35,14 @@ int parameter_handler_main(int argc, char** argv) {
     bilateral::nodes::ParameterHandlerNode n(
         cfg, {guard.to<msg::SafetyDistance>([&](const msg::SafetyDistance& s) { rs_pub.publish(s); })},
         app::wall_stamp);
-    n.start(app::mono_now());
+    guard.run([&] { n.start(app::mono_now()); });  // its outputs published now, not at the first input
     bd::Subscriber<msg::MyoState> myo_sub(
         node, bd::topics::kMyo, [&](const msg::MyoState& s) { guard.run([&] { n.on_myo(s, app::mono_now()); }); });
     bd::Subscriber<msg::Gesture> gesture_sub(node, bd::topics::kGesture, [&](const msg::Gesture& g) {
       guard.run([&] { n.on_gesture(g, app::mono_now()); });
     });
+    auto parameters =
+        app::serve_parameters(node, args.name, args.config, args.overrides);  // ros2 param: read-only here
     while (!bd::wait_for_shutdown(std::chrono::milliseconds(200))) {
     }
     return 0;

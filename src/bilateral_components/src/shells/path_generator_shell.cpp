@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_app/parameter_service.hpp"
 #include "bilateral_shells/shells.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/guarded_node.hpp"
@@ -36,7 +37,7 @@ int path_generator_main(int argc, char** argv) {
          guard.to<nav_msgs::msg::Path>([&](const nav_msgs::msg::Path& path) { path_pub.publish(path); }),
          guard.to<bilateral_msgs::msg::Warning>([&](const bilateral_msgs::msg::Warning& w) { warn_pub.publish(w); })},
         app::wall_stamp);
-    n.start(app::mono_now());
+    guard.run([&] { n.start(app::mono_now()); });  // its outputs published now, not at the first input
     bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, bd::topics::kState, [&](const nav_msgs::msg::Odometry& o) {
       guard.run([&] { n.on_state(o, app::mono_now()); });
     });
@@ -47,6 +48,8 @@ int path_generator_main(int argc, char** argv) {
         node, bd::topics::kSafetyDistance, [&](const bilateral_msgs::msg::SafetyDistance& s) {
           guard.run([&] { n.on_safety_distance(s, app::mono_now()); });
         });
+    auto parameters =
+        app::serve_parameters(node, args.name, args.config, args.overrides);  // ros2 param: read-only here
     while (!bd::wait_for_shutdown(std::chrono::milliseconds(200))) {
     }
     return 0;

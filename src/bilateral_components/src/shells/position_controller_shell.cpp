@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_app/parameter_service.hpp"
 #include "bilateral_shells/shells.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/guarded_node.hpp"
@@ -35,6 +36,11 @@ int position_controller_main(int argc, char** argv) {
     bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, bd::topics::kState, [&](const nav_msgs::msg::Odometry& o) {
       guard.run([&] { n.on_state(o, app::mono_now()); });
     });
+    // The gains may change while it flies: the next command uses them.
+    auto parameters = app::serve_parameters(node, args.name, args.config, args.overrides,
+                                            [&](const std::string& key, const rcl_interfaces::msg::ParameterValue& v) {
+                                              guard.run([&] { n.set_gain(key, v.double_value()); });
+                                            });
     app::run_ticks(guard, n);
     return 0;
   });

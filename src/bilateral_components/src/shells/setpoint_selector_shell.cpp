@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_app/parameter_service.hpp"
 #include "bilateral_shells/shells.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/guarded_node.hpp"
@@ -46,6 +47,11 @@ int setpoint_selector_main(int argc, char** argv) {
     bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, bd::topics::kState, [&](const nav_msgs::msg::Odometry& o) {
       guard.run([&] { n.on_state(o, app::mono_now()); });
     });
+    // R_max may change while it flies: the next setpoint uses it.
+    auto parameters = app::serve_parameters(node, args.name, args.config, args.overrides,
+                                            [&](const std::string& key, const rcl_interfaces::msg::ParameterValue& v) {
+                                              if (key == "r_max") guard.run([&] { n.set_r_max(v.double_value()); });
+                                            });
     app::run_ticks(guard, n);
     return 0;
   });

@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_app/parameter_service.hpp"
 #include "bilateral_shells/shells.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/guarded_node.hpp"
@@ -38,6 +39,8 @@ int task_manager_main(int argc, char** argv) {
     bd::Subscriber<PointStamped> click_sub(node, bd::topics::kSelectTarget, [&](const PointStamped& c) {
       guard.run([&] { n.on_click(c, app::mono_now()); });
     });
+    auto parameters =
+        app::serve_parameters(node, args.name, args.config, args.overrides);  // ros2 param: read-only here
     while (!bd::wait_for_shutdown(std::chrono::milliseconds(200))) {
     }
     return 0;

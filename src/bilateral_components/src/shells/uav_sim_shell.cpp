@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_app/parameter_service.hpp"
 #include "bilateral_shells/shells.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/guarded_node.hpp"
@@ -46,6 +47,8 @@ int uav_sim_main(int argc, char** argv) {
         [&](const geometry_msgs::msg::Twist& t) { guard.run([&] { n.on_cmd_vel(t, app::mono_now()); }); });
     LOG_INFO("UAV at (" << plan.start.x() << ", " << plan.start.y() << ", " << plan.start.z() << ") in '" << sc.name
                         << "', disturbance x" << cfg.model.disturbance_intensity);
+    auto parameters =
+        app::serve_parameters(node, args.name, args.config, args.overrides);  // ros2 param: read-only here
     app::run_ticks(guard, n);
     return 0;
   });

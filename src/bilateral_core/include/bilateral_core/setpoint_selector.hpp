@@ -69,6 +69,9 @@ class SetpointSelector {
   /// Why the last refused r_s was refused.
   const std::string& last_refusal() const { return last_refusal_; }
   const RsLimits& limits() const { return limits_; }
+  /// R_max from now on (a run-time parameter change; the caller checked it against its range).
+  void set_r_max(double r_max) { p_.r_max = r_max; }
+  double r_max() const { return p_.r_max; }
   double r_s() const { return r_s_; }
   bool has_path() const { return !path_.empty(); }
 

@@ -133,7 +133,15 @@ void from_yaml(const YAML::Node& n, V& v, const std::string& path) {
     } else {
       v.resize(n.size());
     }
-    for (std::size_t i = 0; i < n.size(); ++i) from_yaml(n[i], v[i], path + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      if constexpr (std::is_same_v<V, std::vector<bool>>) {  // its elements are proxies, not bools
+        bool b = false;
+        from_yaml(n[i], b, path + "[" + std::to_string(i) + "]");
+        v[i] = b;
+      } else {
+        from_yaml(n[i], v[i], path + "[" + std::to_string(i) + "]");
+      }
+    }
   } else {
     if (!n.IsScalar()) fail("expected a scalar value");
     const std::string s = n.Scalar();

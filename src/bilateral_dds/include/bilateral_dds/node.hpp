@@ -10,12 +10,14 @@
 #include <chrono>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "bilateral_dds/qos.hpp"
+#include "bilateral_dds/ros_graph.hpp"
 
 namespace bilateral::dds {
 
@@ -42,6 +44,9 @@ struct NodeOptions {
   // Bound on the wait of a reliable writer for its readers' acknowledgements when it is
   // destroyed, so a clean exit loses nothing a live reader was matched for.
   std::chrono::milliseconds ack_timeout{2000};
+  // Told of every participant, reader and writer discovered (tools that show the graph); none
+  // of its data callbacks are used.
+  eprosima::fastdds::dds::DomainParticipantListener* discovery_listener = nullptr;
 };
 
 /// Fast DDS's delivery between participants of one process (default: on). Call before the
@@ -50,6 +55,9 @@ struct NodeOptions {
 /// announcements (an ABBA between their PDP mutexes, eProsima/Fast-DDS pull request 3115, fixed
 /// after 2.9); they then talk over loopback as separate processes do.
 void set_intraprocess_delivery(bool enabled);
+
+/// A participant name as a valid ROS 2 node name (letters, digits, '_'; not starting with a digit).
+std::string ros_node_name(const std::string& participant_name);
 
 /// The installed default profiles file (config/dds/profiles.xml).
 std::string default_profiles_file();
@@ -96,6 +104,18 @@ class Node {
   eprosima::fastdds::dds::Publisher* dds_publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* dds_subscriber() const { return subscriber_; }
 
+  /// The ROS 2 node this participant is (namespace "/" or "/ns", name: the participant name
+  /// made a valid ROS 2 node name), as ros_discovery_info announces it.
+  const std::string& ros_namespace() const { return ros_namespace_; }
+  const std::string& ros_node_name() const { return ros_node_name_; }
+  /// Every reader and writer of this node is announced on ros_discovery_info (the publishers,
+  /// subscribers and services register themselves).
+  void add_entity(const eprosima::fastrtps::rtps::GUID_t& guid, bool reader);
+  void remove_entity(const eprosima::fastrtps::rtps::GUID_t& guid);
+  const GraphAnnouncer& graph() const { return *graph_; }
+  /// A topic by its full DDS name (services: "rq/..."/"rr/..."; the graph topic), type registered once.
+  eprosima::fastdds::dds::Topic* raw_topic(const std::string& dds_name, eprosima::fastdds::dds::TypeSupport type);
+
   /// Full DDS name ("rt/ns/topic") of a ROS topic name.
   std::string dds_topic(const std::string& ros_topic) const;
   /// Registers the type (once) and returns the topic (created once per name).
@@ -116,6 +136,8 @@ class Node {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::string ros_namespace_, ros_node_name_;
+  std::unique_ptr<GraphAnnouncer> graph_;
   mutable std::mutex mutex_;
   std::vector<EndpointRecord> records_;
   std::vector<std::pair<std::string, std::string>> extra_stats_;

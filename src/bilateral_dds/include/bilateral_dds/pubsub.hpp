@@ -102,6 +102,7 @@ class Publisher {
     auto* topic = node.topic(ros_topic, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
     writer_ = node.dds_publisher()->create_datawriter(topic, writer_qos(qos, node.options().timing), &events_);
     if (writer_ == nullptr) throw DdsSetupError("cannot create writer on '" + name_ + "'");
+    node.add_entity(writer_->guid(), false);
   }
   /// A reliable writer waits (bounded by NodeOptions::ack_timeout) until its matched readers
   /// have acknowledged every sample, so a clean exit does not lose the last events.
@@ -119,6 +120,7 @@ class Publisher {
       }
     }
     writer_->set_listener(nullptr);
+    node_.remove_entity(writer_->guid());
     node_.dds_publisher()->delete_datawriter(writer_);
     EndpointRecord r;
     r.topic = ros_topic_;
@@ -176,10 +178,12 @@ class Subscriber {
     auto* topic = node.topic(ros_topic, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
     reader_ = node.dds_subscriber()->create_datareader(topic, reader_qos(qos, node.options().timing), &events_);
     if (reader_ == nullptr) throw DdsSetupError("cannot create reader on '" + name_ + "'");
+    node.add_entity(reader_->guid(), true);
   }
   ~Subscriber() {
     if (reader_ == nullptr) return;
     reader_->set_listener(nullptr);
+    node_.remove_entity(reader_->guid());
     {
       std::lock_guard<std::mutex> lock(drain_mutex_);  // a drain in progress finishes first
       node_.dds_subscriber()->delete_datareader(reader_);

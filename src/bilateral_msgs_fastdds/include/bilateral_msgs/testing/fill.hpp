@@ -24,6 +24,9 @@ void fill(V& v, int& counter) {
     v = "s" + std::to_string(counter) + " \"quoted\" ü";
   } else if constexpr (IsMessage<V>::value) {
     Reflect<V>::for_each_field(v, [&](const char*, auto& f) { fill(f, counter); });
+  } else if constexpr (std::is_same_v<V, std::vector<bool>>) {  // elements are proxies, not bools
+    v.resize(3);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = (++counter % 2) == 0;
   } else if constexpr (std::is_same_v<V, std::vector<typename V::value_type>>) {
     v.resize(3);
     for (auto& e : v) fill(e, counter);
