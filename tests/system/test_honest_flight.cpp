@@ -235,3 +235,32 @@ TEST(HonestFlight, MonteCarloTableIsTheSameOnTwoMpiRanks) {
   EXPECT_EQ(single.json, ranks.json);
   EXPECT_EQ(single.csv, ranks.csv);
 }
+
+// The three planning modes of the thesis (Fig. 7) fly the door experiment, live and in Monte
+// Carlo: aware of r_i and r_o (the default), influenced by r_s (the door is a wall at r_o: the
+// planner asks for a lower r_s, the operator lowers it, the path goes through), and ignoring r_s
+// (the selector asks at the door). Each reaches the target with help and without contact.
+// Mutation checked: without path_generator's help request in the influenced mode (the previous
+// node) the influenced runs time out in front of the door (live and 0 of 20 in Monte Carlo).
+TEST(HonestFlight, AllThreePlanningModesOfFigureSevenFlyTheDoorWithHelpAndNoContact) {
+  for (const std::string mode : {"influenced", "ignoring"}) {
+    const ScriptRun r = run_script({"--environment", "door", "--param", "path_generator.rs_mode=" + mode}, 120);
+    ASSERT_FALSE(r.json.empty()) << mode << ": " << r.log;
+    EXPECT_EQ(r.rc, 0) << mode << ": " << r.json;
+    EXPECT_EQ(json_number(r.json, "reached"), 1) << mode << ": " << r.json;
+    EXPECT_EQ(json_number(r.json, "collisions"), 0) << mode << ": " << r.json;
+    EXPECT_GE(json_number(r.json, "help_requests"), 1) << mode << ": " << r.json;
+  }
+  for (const std::string mode : {"aware", "influenced", "ignoring"}) {
+    const std::string csv = temp_path("modes.csv");
+    ChildProcess p(
+        {kBin + "/monte_carlo", "--scenario", kConfig + "/scenarios/door.yaml", "--config-dir", kConfig + "/components",
+         "--trials", "20", "--seed", "3", "--param", "path_generator.rs_mode=" + mode},
+        csv + ".log");
+    EXPECT_EQ(p.wait(120), 0) << mode << ": " << p.log();
+    const std::string json = last_json_line(p.log());
+    EXPECT_EQ(json_number(json, "reached"), 20) << mode << ": " << json;
+    EXPECT_EQ(json_number(json, "collisions"), 0) << mode << ": " << json;
+    EXPECT_GE(json_number(json, "help_requests_per_trial"), 1.0) << mode << ": " << json;
+  }
+}

@@ -209,6 +209,47 @@ TEST(PathGeneratorNode, InTheInfluencedModeEveryAcceptedChangeOfRsReplansAndAnUn
   EXPECT_DOUBLE_EQ(n.r_s(), 0.40);
 }
 
+// Influenced by r_s (Fig. 7 left), the door is a wall at r_s = r_o: the target is redefined in
+// front of it, and since a lower r_s opens the door the node asks for help (a cue the operator
+// feels), once, instead of a plain redefinition; lowering r_s step by step re-plans until the
+// path goes through and the request is withdrawn. A target no r_s makes reachable (the closed
+// box of unreachable.yaml) is a redefinition without help. Mutation checked: without the help
+// request (the previous node) no HELP_REQUESTED_BLOCKED is raised and no operator is asked.
+TEST(PathGeneratorNode, InfluencedModeAsksForALowerRsWhenOnlyThatOpensThePassage) {
+  const app::Scenario sc = door();
+  app::PlannerConfig pc = app::planner_config(cfg("path_generator"), sc);
+  pc.mode = core::RsMode::InfluencedByRs;
+  Sink<nav_msgs::msg::OccupancyGrid> map;
+  Sink<nav_msgs::msg::Path> path;
+  Sink<msg::Warning> warn;
+  nodes::PathGeneratorNode n(sc, pc, {map.out(), path.out(), warn.out()}, nodes::stamp_from_seconds);
+  n.on_state(odom(2.5, 1.2), 0.0);
+  n.on_target(point(2.5, 4.8), 0.0);
+  ASSERT_EQ(path.got.size(), 1u);
+  EXPECT_LT(path.got.back().poses().back().pose().position().y(), 4.0) << "redefined in front of the door";
+  EXPECT_EQ(count_code(warn.got, WC::HELP_REQUESTED_BLOCKED, true), 1);
+  EXPECT_EQ(count_code(warn.got, WC::TARGET_UNREACHABLE_REDEFINED, true), 0);
+  double r = sc.r_o;
+  for (int step = 1; step < 12 && path.got.back().poses().back().pose().position().y() < 4.0; ++step) {
+    r = sc.r_o - step * (sc.r_o - sc.r_i) / 11;
+    n.on_safety_distance(r_s(r, "parameter_handler"), step);
+  }
+  EXPECT_NEAR(path.got.back().poses().back().pose().position().y(), 4.8, 0.05) << "through the door at r_s " << r;
+  EXPECT_EQ(count_code(warn.got, WC::HELP_REQUESTED_BLOCKED, true), 1) << "asked once, the cue repeats it";
+  EXPECT_EQ(count_code(warn.got, WC::HELP_REQUESTED_BLOCKED, false), 1) << "withdrawn when the path opens";
+
+  const app::Scenario box = app::load_scenario(std::string(CONFIG_DIR) + "/scenarios/unreachable.yaml");
+  app::PlannerConfig bpc = app::planner_config(cfg("path_generator"), box);
+  bpc.mode = core::RsMode::InfluencedByRs;
+  Sink<msg::Warning> bwarn;
+  Sink<nav_msgs::msg::Path> bpath;
+  nodes::PathGeneratorNode b(box, bpc, {map.out(), bpath.out(), bwarn.out()}, nodes::stamp_from_seconds);
+  b.on_state(odom(box.start.x(), box.start.y()), 0.0);
+  b.on_target(point(box.targets.at(0).x(), box.targets.at(0).y()), 0.0);
+  EXPECT_EQ(count_code(bwarn.got, WC::TARGET_UNREACHABLE_REDEFINED, true), 1);
+  EXPECT_EQ(count_code(bwarn.got, WC::HELP_REQUESTED_BLOCKED, true), 0) << "no r_s opens it: no help to ask for";
+}
+
 TEST(ParameterHandlerNode, AFistWithArmRollMovesTheLevelAndReleasingKeepsIt) {
   const app::Scenario sc = door();
   Sink<msg::SafetyDistance> out;

@@ -40,6 +40,8 @@ class PathGeneratorNode {
   void rebuild();
   void plan(double t);
   void warn(uint8_t code, bool active, const core::Vec2& where, const std::string& text, double t);
+  /// The current target reachable from the current state at r_s = r_i (influenced mode).
+  bool reachable_at_r_i();
   const app::Scenario& sc_;
   const app::PlannerConfig cfg_;
   Outputs out_;
@@ -49,6 +51,9 @@ class PathGeneratorNode {
   bool pending_ = false;
   std::unique_ptr<core::WeightGrid> grid_;
   std::unique_ptr<core::AStarPlanner> planner_;
+  std::unique_ptr<core::WeightGrid> grid_at_r_i_;  // built on the first redefinition (influenced mode)
+  std::unique_ptr<core::AStarPlanner> planner_at_r_i_;
+  bool help_active_ = false;  // asking for a lower r_s
   int plans_ = 0, replans_on_r_s_ = 0, rejected_ = 0;
 };
 

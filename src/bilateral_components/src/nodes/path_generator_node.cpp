@@ -49,10 +49,31 @@ void PathGeneratorNode::plan(double t) {
   out_.path(path);
   LOG_INFO("path to (" << r.points.back().x() << ", " << r.points.back().y() << "): " << r.points.size() << " points, "
                        << r.length_m << " m, cost " << r.cost << ", " << r.expansions << " expansions");
-  if (r.status == core::PlanStatus::TargetRedefined) {
+  if (r.status == core::PlanStatus::TargetRedefined && cfg_.mode == core::RsMode::InfluencedByRs && r_s_ > sc_.r_i &&
+      (help_active_ || reachable_at_r_i())) {
+    // Influenced by r_s (Fig. 7 left), a passage that a lower r_s opens is a wall at this r_s:
+    // the UAV waits at the closest point and asks the operator once (the feedback generator
+    // repeats the cue while it holds), who lowers r_s; each step re-plans, and the path through
+    // the passage withdraws the request.
+    if (!help_active_)
+      warn(WC::HELP_REQUESTED_BLOCKED, true, r.points.back(),
+           "the target is reachable with a lower r_s: waiting at the closest point, lower r_s", t);
+    help_active_ = true;
+  } else if (r.status == core::PlanStatus::TargetRedefined) {
     warn(WC::TARGET_UNREACHABLE_REDEFINED, true, r.points.back(),
          "target unreachable: going to the closest reachable point", t);
+  } else if (help_active_) {
+    help_active_ = false;
+    warn(WC::HELP_REQUESTED_BLOCKED, false, r.points.back(), "the path to the target is open at this r_s", t);
   }
+}
+
+bool PathGeneratorNode::reachable_at_r_i() {
+  if (!planner_at_r_i_) {
+    grid_at_r_i_ = std::make_unique<core::WeightGrid>(app::make_weight_grid(sc_, cfg_, sc_.r_i));
+    planner_at_r_i_ = std::make_unique<core::AStarPlanner>(*grid_at_r_i_);
+  }
+  return planner_at_r_i_->plan(*state_, *target_, cfg_.astar).status == core::PlanStatus::Reached;
 }
 
 void PathGeneratorNode::on_state(const nav_msgs::msg::Odometry& o, double t) {
