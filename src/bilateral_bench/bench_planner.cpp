@@ -2,6 +2,7 @@
 // astar_search on the identical graph and movement rule as the baseline in the same run.
 //   bench_planner [--movingai DIR] [--queries N] [--seed N] [--case SUBSTRING]
 #include <algorithm>
+#include <filesystem>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -121,7 +122,7 @@ void print_compare(const char* name, const Compare& c) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   std::string movingai = BILATERAL_MOVINGAI_DIR;
   int queries = 100, seed = 1;
   std::string only;  // run the cases whose name contains this (profiling one case)
@@ -145,6 +146,11 @@ int main(int argc, char** argv) {
           "door_room, ...).\n");
       return a == "-h" || a == "--help" ? 0 : 2;
     }
+  }
+  if (!std::filesystem::is_directory(movingai)) {
+    std::fprintf(stderr, "bench_planner: the Moving AI maps directory '%s' does not exist (give --movingai DIR)\n",
+                 movingai.c_str());
+    return 2;
   }
   auto want = [&](const std::string& name) { return only.empty() || name.find(only) != std::string::npos; };
   // 1. Fig. 4 right: 51 x 51 grid, unreachable target, the whole reachable grid explored.
@@ -271,4 +277,15 @@ int main(int argc, char** argv) {
         tick_us, acc == 0 ? " " : "");
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  // Every failure is one line and exit 2, never an uncaught exception (a missing or malformed
+  // map or scenario file, a number that is not one).
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_planner: error: %s\n", e.what());
+    return 2;
+  }
 }

@@ -264,3 +264,69 @@ TEST(HonestFlight, AllThreePlanningModesOfFigureSevenFlyTheDoorWithHelpAndNoCont
     EXPECT_GE(json_number(json, "help_requests_per_trial"), 1.0) << mode << ": " << json;
   }
 }
+
+// r_i, the smallest r_s the operator may choose, leaves the UAV's body at least min_clearance
+// (0.05 m, the position error measured under the default disturbance) to the walls: r_i = 0.265
+// with a 0.26 m UAV is refused before anything starts, naming the key; with min_clearance
+// lowered to 0 on purpose it is accepted. Mutation checked: without the check (the previous
+// validation, r_i > uav_radius only) the 5 mm r_i is accepted.
+TEST(HonestFlight, AnRiThatLeavesTheUavLessThanTheMinimumClearanceIsRefused) {
+  const std::string tight =
+      scenario_variant(kConfig + "/scenarios/door.yaml", {{"safety_distance", "{r_i: 0.265, r_o: 0.62, levels: 12}"}},
+                       temp_path("tight_ri.yaml"));
+  ChildProcess p({kBin + "/uav_sim", "--scenario", tight, "--check"}, temp_path("tight_ri.log"));
+  EXPECT_EQ(p.wait(15), 2) << p.log();
+  EXPECT_NE(p.log().find(tight + ": safety_distance.r_i: must be at least uav_radius + min_clearance"),
+            std::string::npos)
+      << p.log();
+  const std::string allowed = scenario_variant(
+      kConfig + "/scenarios/door.yaml", {{"safety_distance", "{r_i: 0.265, r_o: 0.62, levels: 12, min_clearance: 0}"}},
+      temp_path("tight_ri_allowed.yaml"));
+  ChildProcess q({kBin + "/uav_sim", "--scenario", allowed, "--check"}, temp_path("tight_ri_allowed.log"));
+  EXPECT_EQ(q.wait(15), 0) << q.log();
+}
+
+// Inputs the grids cannot hold are refused when the scenario loads, with the numbers, in seconds
+// and before anything starts (exit 2, one line naming the file and key); nothing runs out of
+// memory, overflows an index or segfaults later. Mutation checked: without the node limit (the
+// previous loader) the 10 km map at 1 cm is accepted by --check and dies later building its grid.
+TEST(HonestFlight, MapsTooLargeAndMalformedStartsOrTargetsAreRefusedAtOnceWithTheNumbers) {
+  const std::string door = kConfig + "/scenarios/door.yaml";
+  struct Case {
+    const char* tag;
+    std::vector<std::pair<std::string, std::string>> set;
+    const char* key;   // named in the error
+    const char* text;  // part of the reason
+  };
+  std::string many = "{bounds: {min: [0, 0], max: [50, 50]}, obstacles: [";
+  for (int k = 0; k < 100000; ++k) many += (k ? "," : "") + std::string("[[1, 1], [2, 2]]");
+  many += "]}";
+  const std::vector<Case> cases = {
+      {"km",
+       {{"map", "{bounds: {min: [0, 0], max: [10000, 10000]}, resolution: 0.01}"}},
+       "map.resolution",
+       "grid nodes"},
+      {"overflow",
+       {{"map", "{bounds: {min: [0, 0], max: [655.36, 655.36]}, resolution: 0.01}"}},
+       "map.resolution",
+       "the limit is 4000000 nodes"},
+      {"obstacles", {{"map", many}}, "map.obstacles", "the limit is 10000"},
+      {"z_nan", {{"start", "[2.5, 1.2, .nan]"}}, "start", "finite"},
+      {"z_below", {{"start", "[2.5, 1.2, -5]"}}, "start", "z must be in [0, 10]"},
+      {"target3", {{"targets", "[[2.5, 4.8, 1.0]]"}}, "targets[0]", "two numbers"},
+  };
+  for (const auto& c : cases) {
+    const std::string file = scenario_variant(door, c.set, temp_path(std::string("bad_") + c.tag + ".yaml"));
+    for (const std::string exe : {"uav_sim", "path_generator", "mission_monitor"}) {
+      const auto t0 = std::chrono::steady_clock::now();
+      ChildProcess p({kBin + "/" + exe, "--scenario", file, "--check"},
+                     temp_path(std::string("bad_") + c.tag + ".log"));
+      EXPECT_EQ(p.wait(30), 2) << c.tag << " " << exe << ": " << p.log();
+      EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << c.tag << exe;
+      EXPECT_NE(p.log().find(file + ": " + c.key + ": "), std::string::npos) << c.tag << " " << exe << ": " << p.log();
+      EXPECT_NE(p.log().find(c.text), std::string::npos) << c.tag << " " << exe << ": " << p.log();
+    }
+    ChildProcess mc({kBin + "/monte_carlo", "--scenario", file, "--trials", "1"}, temp_path("bad_mc.log"));
+    EXPECT_EQ(mc.wait(30), 2) << c.tag << " monte_carlo: " << mc.log();
+  }
+}

@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
       const double t = app::mono_now();
       if (stop) {
         interrupted = true;
-        n.abort(t);
+        n.interrupt(t);
       }
       const auto status = n.tick(t);
       if (status == bilateral::nodes::MissionMonitorNode::Status::NoStart) no_start = true;

@@ -28,6 +28,9 @@ RunSummary summarise(const std::vector<TrialVerdict>& verdicts) {
       case Outcome::TimedOut:
         ++s.timed_out;
         break;
+      case Outcome::Interrupted:
+        ++s.interrupted;
+        break;
       case Outcome::NotRun:
         ++s.not_run;
         break;

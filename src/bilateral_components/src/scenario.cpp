@@ -20,6 +20,8 @@ const char* to_string(Outcome o) {
       return "collided";
     case Outcome::TimedOut:
       return "timed_out";
+    case Outcome::Interrupted:
+      return "interrupted";
     case Outcome::NotRun:
       return "not_run";
   }
@@ -44,14 +46,20 @@ Scenario load_scenario(const std::string& path) {
   s.map = io::map_from_yaml(doc, "map");
   const YAML::Node start = doc.at("start");
   if (!start || !start.IsSequence() || start.size() != 3) doc.fail("start", "expected [x, y, z]");
-  const core::Vec2 xy = doc.vec2(start, "start");
-  s.start = Eigen::Vector3d(xy.x(), xy.y(), start[2].as<double>());
+  try {
+    s.start = Eigen::Vector3d(start[0].as<double>(), start[1].as<double>(), start[2].as<double>());
+  } catch (const YAML::Exception&) {
+    doc.fail("start", "expected numbers [x, y, z]");
+  }
+  if (!s.start.allFinite()) doc.fail("start", "coordinates must be finite");
+  if (!(s.start.z() >= 0 && s.start.z() <= 10))
+    doc.fail("start", "z must be in [0, 10] m (the height the UAV starts at)");
   const YAML::Node targets = doc.at("targets");
   if (!targets || !targets.IsSequence() || targets.size() == 0)
     doc.fail("targets", "expected a non-empty list of [x, y]");
   for (std::size_t k = 0; k < targets.size(); ++k)
     s.targets.push_back(doc.vec2(targets[k], "targets[" + std::to_string(k) + "]"));
-  doc.reject_unknown("safety_distance", {"r_i", "r_o", "levels", "hard_clearance", "hold_clearance"});
+  doc.reject_unknown("safety_distance", {"r_i", "r_o", "levels", "hard_clearance", "hold_clearance", "min_clearance"});
   s.r_i = doc.get_double("safety_distance.r_i", 0.31);
   s.r_o = doc.get_double("safety_distance.r_o", 0.62);
   s.levels = doc.get_int("safety_distance.levels", 12);
@@ -60,6 +68,17 @@ Scenario load_scenario(const std::string& path) {
   if (s.levels < 2 || s.levels > 255) doc.fail("safety_distance.levels", "must be in 2..255");
   s.uav_radius = doc.get_double("uav_radius", 0.26);
   if (!(s.uav_radius > 0 && s.uav_radius < s.r_i)) doc.fail("uav_radius", "must be positive and below r_i");
+  // r_i, the smallest r_s the operator may choose, must leave the UAV's body a gap to the walls
+  // at least as large as its position error under the modelled disturbance: the largest
+  // incursion inside r_s measured in Monte Carlo at the default intensity is 0.05 m
+  // (docs/components.md, "Scenarios"). r_i = 0.265 with a 0.26 m UAV (5 mm) is refused.
+  s.min_clearance = doc.get_double("safety_distance.min_clearance", s.min_clearance);
+  if (!(s.min_clearance >= 0 && s.min_clearance <= 1.0))
+    doc.fail("safety_distance.min_clearance", "must be in [0, 1] m");
+  if (s.r_i + 1e-9 < s.uav_radius + s.min_clearance) {
+    doc.fail("safety_distance.r_i", "must be at least uav_radius + min_clearance = " + std::to_string(s.uav_radius) +
+                                        " + " + std::to_string(s.min_clearance) + " m, got " + std::to_string(s.r_i));
+  }
   s.hard_clearance = doc.get_double("safety_distance.hard_clearance", s.r_i);
   if (!(s.hard_clearance >= s.uav_radius && s.hard_clearance <= s.r_i)) {
     doc.fail("safety_distance.hard_clearance",
@@ -93,7 +112,7 @@ Scenario load_scenario(const std::string& path) {
       doc.fail(key, buf);
     }
   };
-  check_point(xy, "start");
+  check_point(s.start.head<2>(), "start");
   for (std::size_t k = 0; k < s.targets.size(); ++k) check_point(s.targets[k], "targets[" + std::to_string(k) + "]");
   const YAML::Node regions = doc.at("trial_regions");
   if (regions) {

@@ -102,6 +102,10 @@ void TrialReferee::abort(double t) {
   if (active_) finish(t, Outcome::TimedOut);
 }
 
+void TrialReferee::interrupt(double t) {
+  if (active_) finish(t, Outcome::Interrupted);
+}
+
 void TrialReferee::finish(double t, Outcome o) {
   v_.outcome = o;
   v_.t_end = t;

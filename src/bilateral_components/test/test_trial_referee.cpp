@@ -188,3 +188,21 @@ TEST(RunSummary, WilsonIntervalOfTheThesisOneCrashIn22) {
   EXPECT_NEAR(none.lo, 0.0, 1e-12);
   EXPECT_NEAR(none.hi, 0.00762, 0.0001) << "0 of 500: at most 0.76 %";
 }
+
+// A run stopped from outside (Ctrl-C) ends the trial in progress as interrupted, not as timed
+// out (a correct, safe run must not read as a failure of the flight); a trial bounded from
+// outside (the lockstep guard) still ends timed out. Mutation checked: interrupt() ending the
+// trial timed out (the previous monitor) fails the first expectation.
+TEST(TrialReferee, AnInterruptedTrialIsInterruptedNotTimedOut) {
+  Room a(0.35), b(0.35);
+  a.begin({2.5, 1.2}, {2.5, 4.8});
+  b.begin({2.5, 1.2}, {2.5, 4.8});
+  a.ref.interrupt(3.0);
+  b.ref.abort(3.0);
+  EXPECT_EQ(a.ref.verdict().outcome, app::Outcome::Interrupted);
+  EXPECT_STREQ(app::to_string(a.ref.verdict().outcome), "interrupted");
+  EXPECT_EQ(b.ref.verdict().outcome, app::Outcome::TimedOut);
+  const auto s = app::summarise({a.ref.verdict(), b.ref.verdict()});
+  EXPECT_EQ(s.interrupted, 1);
+  EXPECT_EQ(s.timed_out, 1);
+}

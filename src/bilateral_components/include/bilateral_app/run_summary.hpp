@@ -12,7 +12,7 @@ namespace bilateral::app {
 
 struct RunSummary {
   int trials = 0;
-  int reached = 0, redefined = 0, blocked = 0, timed_out = 0, not_run = 0;
+  int reached = 0, redefined = 0, blocked = 0, timed_out = 0, interrupted = 0, not_run = 0;
   int collisions = 0;   // trials that ended in a contact (each contact is a crash)
   int as_expected = 0;  // trials that ended as they should
   int help_requests = 0, interventions = 0;

@@ -18,12 +18,13 @@ struct TrialRegion {
 
 /// What a trial should end as (the scenario's `expect`, or derived from the map per trial).
 enum class Outcome {
-  Reached,    // arrived at its original target without contact
-  Redefined,  // the target was unreachable; arrived at the redefined target (thesis III-C)
-  Blocked,    // stopped and asking for help when the trial ended
-  Collided,   // touched an obstacle: a crash
-  TimedOut,   // none of the above when the trial ended
-  NotRun,     // the run ended (crash, Ctrl-C) before this trial started
+  Reached,      // arrived at its original target without contact
+  Redefined,    // the target was unreachable; arrived at the redefined target (thesis III-C)
+  Blocked,      // stopped and asking for help when the trial ended
+  Collided,     // touched an obstacle: a crash
+  TimedOut,     // none of the above when the trial ended
+  Interrupted,  // the run was stopped (Ctrl-C, SIGTERM) while this trial was in progress
+  NotRun,       // the run ended (crash, Ctrl-C) before this trial started
 };
 const char* to_string(Outcome o);
 /// "reached", "redefined" or "blocked" (what a scenario may expect); invalid_argument otherwise.
@@ -42,6 +43,9 @@ struct Scenario {
   // narrower than 2 hard_clearance is a wall to the planner. Default r_i; never below the UAV
   // radius.
   double hard_clearance = 0.31;
+  // The least gap r_i must leave between the UAV's body and a wall (r_i >= uav_radius +
+  // min_clearance): the position error under the modelled disturbance, 0.05 m measured.
+  double min_clearance = 0.05;
   // A redefined target (unreachable x_t) is the closest reachable point at least this far from
   // every obstacle, so the UAV can hold it under the disturbance without help. Default r_o.
   double hold_clearance = 0.62;

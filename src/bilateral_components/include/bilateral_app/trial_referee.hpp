@@ -68,6 +68,8 @@ class TrialReferee {
   void tick(double t);
   /// Ends a trial in progress now (the run was interrupted): timed_out, or collided.
   void abort(double t);
+  /// The run was stopped from outside (Ctrl-C) during the trial: interrupted, not timed out.
+  void interrupt(double t);
 
   bool active() const { return active_; }
   bool finished() const { return finished_; }

@@ -37,8 +37,10 @@ class MissionMonitorNode {
   void on_safety_distance(const bilateral_msgs::msg::SafetyDistance& s, double t);
   /// Judges; Done once every trial has its verdict (or a crash ended the run).
   Status tick(double t);
-  /// Ends a trial in progress now (interrupted run).
+  /// Ends a trial in progress now as timed out (a run bounded from outside).
   void abort(double t);
+  /// Ends a trial in progress now as interrupted (Ctrl-C, SIGTERM): the verdict says so.
+  void interrupt(double t);
 
   const std::vector<app::TrialVerdict>& verdicts() const { return verdicts_; }
   const app::TrialReferee& referee() const { return referee_; }

@@ -77,6 +77,7 @@ void MissionMonitorNode::on_safety_distance(const bilateral_msgs::msg::SafetyDis
 }
 
 void MissionMonitorNode::abort(double t) { referee_.abort(t); }
+void MissionMonitorNode::interrupt(double t) { referee_.interrupt(t); }
 
 MissionMonitorNode::Status MissionMonitorNode::tick(double t) {
   referee_.tick(t);

@@ -13,6 +13,13 @@ namespace bilateral::io {
 /// map_server map (key image). The map may also sit under a top-level "map:" key.
 core::ObstacleMap load_map(const std::string& path);
 /// The segment or map_server map described by node `key` of doc ("" = the root).
+/// A segment map's limits, refused at load with the numbers (keys map.max_nodes and
+/// map.max_obstacles override them): 4 million grid nodes (2000 x 2000: 20 x 20 m at 1 cm, the
+/// finest the planner serves in milliseconds) and 10000 segments (the distance field costs one
+/// pass over the grid per segment).
+inline constexpr double kDefaultMaxMapNodes = 4e6;
+inline constexpr double kDefaultMaxObstacles = 10000;
+inline constexpr int kBytesPerMapNode = 48;  // distance, weight, search state: the estimate in the refusal
 core::ObstacleMap map_from_yaml(const YamlDoc& doc, const std::string& key);
 /// Moving AI .map ("type octile"; '.', 'G', 'S' passable), one cell = resolution metres.
 /// Row 0 of the file is the top: cell (x, y) of the file is raster (x, height - 1 - y).

@@ -1,6 +1,7 @@
 #include "bilateral_io/map_io.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -77,7 +78,7 @@ core::ObstacleMap map_from_yaml(const YamlDoc& doc, const std::string& key) {
     return core::ObstacleMap::from_raster(
         read_pgm(img.string(), doc.file(), res, origin, doc.get_int(join(key, "negate"), 0) != 0, occ));
   }
-  doc.reject_unknown(key, {"bounds", "resolution", "obstacles", "bounds_are_walls"});
+  doc.reject_unknown(key, {"bounds", "resolution", "obstacles", "bounds_are_walls", "max_nodes", "max_obstacles"});
   core::Bounds b;
   b.min = doc.require_vec2(join(key, "bounds.min"));
   b.max = doc.require_vec2(join(key, "bounds.max"));
@@ -85,10 +86,33 @@ core::ObstacleMap map_from_yaml(const YamlDoc& doc, const std::string& key) {
     doc.fail(join(key, "bounds"), "max must exceed min in x and y");
   const double res = doc.get_double(join(key, "resolution"), 0.05);
   if (!(res > 0 && res <= 1.0)) doc.fail(join(key, "resolution"), "must be in (0, 1] metres");
+  // Every component builds grids of this map (distance field, travel weights, search): their
+  // size is known now, so a map too large is refused here, with the numbers, before anything
+  // starts (computed in double: a 10 km map at 1 cm overflows any int).
+  const double max_nodes = doc.get_double(join(key, "max_nodes"), kDefaultMaxMapNodes);
+  if (!(max_nodes >= 1)) doc.fail(join(key, "max_nodes"), "must be at least 1");
+  const double nx = std::floor((b.max.x() - b.min.x()) / res) + 1, ny = std::floor((b.max.y() - b.min.y()) / res) + 1;
+  if (!(nx * ny <= max_nodes)) {
+    char why[320];
+    std::snprintf(why, sizeof why,
+                  "%.6g x %.6g m at %.4g m is %.0f x %.0f = %.3g grid nodes (about %.3g GB per grid at %d bytes "
+                  "a node); the limit is %.0f nodes (%s): coarsen the resolution or shrink the bounds",
+                  b.max.x() - b.min.x(), b.max.y() - b.min.y(), res, nx, ny, nx * ny, nx * ny * kBytesPerMapNode / 1e9,
+                  kBytesPerMapNode, max_nodes, join(key, "max_nodes").c_str());
+    doc.fail(join(key, "resolution"), why);
+  }
   std::vector<core::Segment> segs;
   const YAML::Node obs = doc.at(join(key, "obstacles"));
   if (obs) {
     if (!obs.IsSequence()) doc.fail(join(key, "obstacles"), "expected a list of segments [[x1, y1], [x2, y2]]");
+    // The distance field is computed per obstacle over the grid: their count is bounded too.
+    const double max_obstacles = doc.get_double(join(key, "max_obstacles"), kDefaultMaxObstacles);
+    if (static_cast<double>(obs.size()) > max_obstacles) {
+      doc.fail(join(key, "obstacles"), std::to_string(obs.size()) + " segments; the limit is " +
+                                           std::to_string(static_cast<long long>(max_obstacles)) + " (" +
+                                           join(key, "max_obstacles") +
+                                           "): the distance field costs one pass over the grid per segment");
+    }
     for (std::size_t k = 0; k < obs.size(); ++k) {
       const std::string ok = join(key, "obstacles") + "[" + std::to_string(k) + "]";
       if (!obs[k].IsSequence() || obs[k].size() != 2) doc.fail(ok, "expected a segment [[x1, y1], [x2, y2]]");

@@ -21,14 +21,19 @@ YamlDoc YamlDoc::load(const std::string& path) {
 }
 
 YAML::Node YamlDoc::at(const std::string& key) const {
-  YAML::Node n = YAML::Clone(root_);
+  // Walk by rebinding the handle (reset), never by assignment (which would write the child
+  // into the root) and without cloning the document: a scenario with 100000 obstacles is read
+  // in one pass, not once per key.
+  YAML::Node n;
+  n.reset(root_);
   std::stringstream ss(key);
   std::string part;
   while (std::getline(ss, part, '.')) {
     if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    YAML::Node child = n[part];
+    const YAML::Node& cn = n;  // const lookup: creates nothing
+    const YAML::Node child = cn[part];
     if (!child) return YAML::Node(YAML::NodeType::Undefined);
-    n = child;
+    n.reset(child);
   }
   return n;
 }
@@ -81,7 +86,7 @@ std::string YamlDoc::get_string(const std::string& key, const std::string& fallb
 }
 
 core::Vec2 YamlDoc::vec2(const YAML::Node& n, const std::string& key) const {
-  if (!n || !n.IsSequence() || n.size() < 2) fail(key, "expected a point [x, y]");
+  if (!n || !n.IsSequence() || n.size() != 2) fail(key, "expected a point [x, y] (two numbers)");
   try {
     const core::Vec2 v(n[0].as<double>(), n[1].as<double>());
     if (!v.allFinite()) fail(key, "coordinates must be finite");
