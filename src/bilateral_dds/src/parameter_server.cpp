@@ -1,5 +1,7 @@
 #include "bilateral_dds/parameter_server.hpp"
 
+#include "bilateral_dds/topics.hpp"
+
 #include <chrono>
 
 namespace bilateral::dds {
@@ -10,7 +12,7 @@ std::string node_service_name(const std::string& ns, const std::string& node, co
 }
 
 ParameterServer::ParameterServer(Node& node, std::vector<ParameterDecl> decls, ApplyParameters apply)
-    : node_(node), set_(std::move(decls), std::move(apply)), events_(node, "/parameter_events", QosClass::Event) {
+    : node_(node), set_(std::move(decls), std::move(apply)), events_(node, topics::kParameterEvents) {
   auto name = [&](const char* s) { return node_service_name(node.ros_namespace(), node.ros_node_name(), s); };
   get_ = std::make_unique<ServiceServer<srv::GetParameters_Request, srv::GetParameters_Response>>(
       node, name("get_parameters"), [this](const srv::GetParameters_Request& r) { return set_.get(r); });
@@ -35,10 +37,24 @@ ParameterServer::ParameterServer(Node& node, std::vector<ParameterDecl> decls, A
       node, name("describe_parameters"), [this](const srv::DescribeParameters_Request& r) { return set_.describe(r); });
   types_ = std::make_unique<ServiceServer<srv::GetParameterTypes_Request, srv::GetParameterTypes_Response>>(
       node, name("get_parameter_types"), [this](const srv::GetParameterTypes_Request& r) { return set_.types(r); });
-  announce(set_.all(), true);
+  // The declared parameters as new_parameters, once a reader has matched (a recorder started
+  // with the run, ros2 param echo), or after 2 s without one: /parameter_events is volatile, and
+  // announced at once it would reach nobody that is still discovering this participant.
+  initial_ = std::thread([this] {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (events_.counters().matched == 0 && std::chrono::steady_clock::now() < end && !stop_)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!stop_) announce(set_.all(), true);
+  });
+}
+
+ParameterServer::~ParameterServer() {
+  stop_ = true;
+  if (initial_.joinable()) initial_.join();
 }
 
 void ParameterServer::announce(const std::vector<rcl_interfaces::msg::Parameter>& ps, bool is_new) {
+  std::lock_guard<std::mutex> l(announce_mutex_);
   rcl_interfaces::msg::ParameterEvent e;
   const auto now = std::chrono::system_clock::now().time_since_epoch();
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();

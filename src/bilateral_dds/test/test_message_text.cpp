@@ -64,7 +64,7 @@ TEST(Contract, TopicNamesFollowRos2ConventionUnderANamespace) {
   EXPECT_EQ(bd::dds_topic_name("uav1", "/uav/state"), "rt/uav1/uav/state");
   EXPECT_EQ(bd::dds_topic_name("/team/uav1/", "uav/path"), "rt/team/uav1/uav/path");
   EXPECT_THROW(bd::normalize_namespace("bad ns"), std::invalid_argument);
-  ASSERT_EQ(bd::contract_topics().size(), 16u);
+  ASSERT_EQ(bd::contract_topics().size(), 17u);
   const auto* state = bd::find_contract_topic("uav/state");
   ASSERT_NE(state, nullptr);
   EXPECT_EQ(state->type, "nav_msgs/msg/Odometry");

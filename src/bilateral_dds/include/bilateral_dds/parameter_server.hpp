@@ -5,8 +5,11 @@
 // new_parameters at start, each accepted set as changed_parameters). So `ros2 param list|get|
 // set|describe` and `bilateral_topic param ...` reach every component.
 #pragma once
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "bilateral_dds/node.hpp"
 #include "bilateral_dds/parameter_set.hpp"
@@ -22,6 +25,9 @@ std::string node_service_name(const std::string& ros_namespace, const std::strin
 class ParameterServer {
  public:
   ParameterServer(Node& node, std::vector<ParameterDecl> decls, ApplyParameters apply);
+  ~ParameterServer();
+  ParameterServer(const ParameterServer&) = delete;
+  ParameterServer& operator=(const ParameterServer&) = delete;
   const ParameterSet& parameters() const { return set_; }
 
  private:
@@ -29,6 +35,9 @@ class ParameterServer {
   Node& node_;
   ParameterSet set_;
   Publisher<rcl_interfaces::msg::ParameterEvent> events_;
+  std::mutex announce_mutex_;
+  std::atomic<bool> stop_{false};
+  std::thread initial_;  // the start-up announcement, sent once a reader matched (at most 2 s)
   std::unique_ptr<
       ServiceServer<rcl_interfaces::srv::GetParameters_Request, rcl_interfaces::srv::GetParameters_Response>>
       get_;

@@ -46,6 +46,9 @@ inline constexpr Topic<Gesture> kGesture{"/operator/gesture", QosClass::EventKee
 inline constexpr Topic<HapticCue> kHaptic{"/operator/haptic", QosClass::Event, "event", "feedback_generator"};
 inline constexpr Topic<geometry_msgs::msg::PointStamped> kSelectTarget{"/operator/select_target", QosClass::Event,
                                                                        "event", "gui / operator_sim"};
+// ROS 2's own: every node's parameter changes (rcl_interfaces), as `ros2 bag record -a` keeps it.
+inline constexpr Topic<rcl_interfaces::msg::ParameterEvent> kParameterEvents{"/parameter_events", QosClass::Event,
+                                                                             "on change", "every node with parameters"};
 
 /// Calls f(topic) for every topic of the contract, in the order of docs/dds.md.
 template <class F>
@@ -66,6 +69,7 @@ void for_each(F&& f) {
   f(kGesture);
   f(kHaptic);
   f(kSelectTarget);
+  f(kParameterEvents);
 }
 }  // namespace topics
 
