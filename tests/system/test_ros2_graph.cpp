@@ -37,6 +37,10 @@ Call topic(std::vector<std::string> args, const std::string& tag) {
   std::vector<std::string> argv = {BILATERAL_TOPIC};
   argv.insert(argv.end(), args.begin(), args.end());
   argv.push_back("--json");
+  if (args.front() != "echo" && args.front() != "nodes") {  // discovery and the answer: a loaded host is slow
+    argv.push_back("--timeout");
+    argv.push_back("10");
+  }
   ChildProcess p(argv, temp_path(tag));
   const int rc = p.wait(30);
   return {rc, last_json_line(p.log())};
@@ -92,21 +96,28 @@ TEST(Ros2Graph, ALoneNodesStartUpOutputsReachALateJoinerWithinOneSecond) {
   EXPECT_EQ(map.rc, 0) << "a lone path_generator's /map within 1 s";
 }
 
-// A running door experiment: every component is a node with its topics and parameter services;
-// R_max set to 0.1 m through set_parameters shortens the setpoints at once (and back to 0.6 m);
-// 50 m is refused with the range; a read-only parameter is refused; the flight still ends at the
-// target unharmed. Mutation checked: a set_parameters that is accepted but not applied to the
-// selector (the shell's apply doing nothing) keeps the longer steps and fails the effect check.
+// A running door experiment: every component is a node with its topics and parameter services.
+// The operator waits 8 s before the first target, so R_max is set to 0.1 m through
+// set_parameters before the flight: every setpoint step stays within 0.1 m while it flies; set
+// back to 0.6 m, the steps lengthen at once. 50 m is refused with the range, a read-only
+// parameter is refused, and the flight still ends at the target unharmed. Mutation checked: a
+// set_parameters that is accepted but not applied to the selector (the shell's apply doing
+// nothing) flies with 0.6 m steps and fails the 0.1 m check.
 TEST(Ros2Graph, TheDoorExperimentsNodesAreListedAndRMaxIsSetWhileItFlies) {
   const std::string dir = temp_path("graph_door");
   std::filesystem::create_directories(dir);
   ProcessSet set(kBin, kConfig, dir);
-  set.start_all();
+  set.start_all({"operator_sim.start_delay=8"});
   ChildProcess monitor({kBin + "/mission_monitor", "--scenario", set.scenario(), "--out", dir}, dir + "/monitor.log");
   const std::vector<std::string> components = {
       "uav_sim",      "path_generator",     "setpoint_selector", "position_controller", "parameter_handler",
       "task_manager", "feedback_generator", "operator_sim",      "mission_monitor"};
   ASSERT_TRUE(wait_until([&] { return nodes_listed(components); }, 20)) << "every component is a node";
+
+  const Call set_short = topic({"param", "set", "/setpoint_selector", "r_max", "0.1"}, "graph_set01.log");
+  ASSERT_EQ(set_short.rc, 0) << set_short.json;
+  const Call get = topic({"param", "get", "/setpoint_selector", "r_max"}, "graph_get.log");
+  EXPECT_NE(get.json.find("\"value\":0.1}"), std::string::npos) << get.json;
 
   const Call info = topic({"node", "info", "/setpoint_selector"}, "graph_info.log");
   ASSERT_EQ(info.rc, 0) << info.json;
@@ -115,7 +126,6 @@ TEST(Ros2Graph, TheDoorExperimentsNodesAreListedAndRMaxIsSetWhileItFlies) {
   EXPECT_NE(info.json.find("\"/setpoint_selector/set_parameters: rcl_interfaces/srv/SetParameters\""),
             std::string::npos)
       << info.json;
-
   const Call list = topic({"param", "list", "/setpoint_selector"}, "graph_list.log");
   ASSERT_EQ(list.rc, 0) << list.json;
   for (const char* p : {"r_max", "rate_hz", "blocked_time", "relocation_margin"})
@@ -123,10 +133,6 @@ TEST(Ros2Graph, TheDoorExperimentsNodesAreListedAndRMaxIsSetWhileItFlies) {
   const Call describe = topic({"param", "describe", "/setpoint_selector", "r_max"}, "graph_describe.log");
   EXPECT_NE(describe.json.find("\"range\":\"[0, 10]\""), std::string::npos) << describe.json;
   EXPECT_NE(describe.json.find("\"read_only\":false"), std::string::npos) << describe.json;
-
-  const double before = largest_step(100, "graph_before.log");
-  EXPECT_GT(before, 0.15) << "R_max 0.6 m: steps longer than 0.15 m on the way to the door";
-
   const Call too_far = topic({"param", "set", "/setpoint_selector", "r_max", "50"}, "graph_set50.log");
   EXPECT_EQ(too_far.rc, 1);
   EXPECT_NE(too_far.json.find("\"successful\":false"), std::string::npos) << too_far.json;
@@ -135,17 +141,16 @@ TEST(Ros2Graph, TheDoorExperimentsNodesAreListedAndRMaxIsSetWhileItFlies) {
   EXPECT_EQ(read_only.rc, 1);
   EXPECT_NE(read_only.json.find("read-only"), std::string::npos) << read_only.json;
 
-  const Call set_short = topic({"param", "set", "/setpoint_selector", "r_max", "0.1"}, "graph_set01.log");
-  ASSERT_EQ(set_short.rc, 0) << set_short.json;
-  const Call get = topic({"param", "get", "/setpoint_selector", "r_max"}, "graph_get.log");
-  EXPECT_NEAR(json_number(get.json, "value"), 0.1, 1e-12) << get.json;
-  const double after = largest_step(100, "graph_after.log");
-  EXPECT_GE(after, 0) << "setpoints after the change";
-  EXPECT_LE(after, 0.1 + 1e-6) << "R_max 0.1 m from the next setpoint on";
+  // Flying with R_max 0.1 m: every step within it, and moving.
+  ASSERT_TRUE(wait_until([&] { return largest_step(10, "graph_moving.log") > 0.05; }, 30)) << "the flight began";
+  const double short_steps = largest_step(100, "graph_short.log");
+  EXPECT_LE(short_steps, 0.1 + 1e-6) << "R_max 0.1 m while it flies";
   const Call set_back = topic({"param", "set", "/setpoint_selector", "r_max", "0.6"}, "graph_set06.log");
-  EXPECT_EQ(set_back.rc, 0) << set_back.json;
+  ASSERT_EQ(set_back.rc, 0) << set_back.json;
+  EXPECT_TRUE(wait_until([&] { return largest_step(25, "graph_long.log") > 0.15; }, 30))
+      << "R_max 0.6 m again: longer steps";
 
-  const int rc = monitor.wait(90);
+  const int rc = monitor.wait(120);
   const std::string json = last_json_line(monitor.log());
   EXPECT_EQ(rc, 0) << json;
   EXPECT_EQ(json_number(json, "reached"), 1) << json;

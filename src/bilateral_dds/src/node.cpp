@@ -99,6 +99,10 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
     throw CheckOnlyDone{};
   }
   pqos.name(options_.name);
+  // As every ROS 2 participant does (rmw_fastrtps): its security enclave in the USER_DATA, "/"
+  // without DDS Security; the ROS 2 graph cache registers the participant from it.
+  const std::string enclave = "enclave=/;";
+  pqos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), pqos,
                                              options_.discovery_listener, fdds::StatusMask::none());
   if (participant_ == nullptr) {

@@ -85,10 +85,10 @@ rcl_interfaces::srv::GetParameters_Response ParameterSet::get(
     const rcl_interfaces::srv::GetParameters_Request& r) const {
   std::lock_guard<std::mutex> l(mutex_);
   rcl_interfaces::srv::GetParameters_Response out;
-  for (const auto& name : r.names()) {
-    const auto* d = find(name);
-    out.values().push_back(d ? d->value : ParameterValue{});  // an undeclared name: type NOT_SET, as rclcpp
-  }
+  // As rclcpp's parameter service: a request naming an undeclared parameter gets no values.
+  for (const auto& name : r.names())
+    if (!find(name)) return out;
+  for (const auto& name : r.names()) out.values().push_back(find(name)->value);
   return out;
 }
 
@@ -96,10 +96,9 @@ rcl_interfaces::srv::GetParameterTypes_Response ParameterSet::types(
     const rcl_interfaces::srv::GetParameterTypes_Request& r) const {
   std::lock_guard<std::mutex> l(mutex_);
   rcl_interfaces::srv::GetParameterTypes_Response out;
-  for (const auto& name : r.names()) {
-    const auto* d = find(name);
-    out.types().push_back(d ? d->value.type() : PT::PARAMETER_NOT_SET);
-  }
+  for (const auto& name : r.names())
+    if (!find(name)) return out;  // as rclcpp: no types for a request naming an undeclared one
+  for (const auto& name : r.names()) out.types().push_back(find(name)->value.type());
   return out;
 }
 
@@ -135,16 +134,9 @@ rcl_interfaces::srv::DescribeParameters_Response ParameterSet::describe(
     const rcl_interfaces::srv::DescribeParameters_Request& r) const {
   std::lock_guard<std::mutex> l(mutex_);
   rcl_interfaces::srv::DescribeParameters_Response out;
-  for (const auto& name : r.names()) {
-    const auto* d = find(name);
-    if (d) {
-      out.descriptors().push_back(d->descriptor);
-    } else {
-      rcl_interfaces::msg::ParameterDescriptor none;
-      none.name(name);
-      out.descriptors().push_back(none);
-    }
-  }
+  for (const auto& name : r.names())
+    if (!find(name)) return out;  // as rclcpp: no descriptors for a request naming an undeclared one
+  for (const auto& name : r.names()) out.descriptors().push_back(find(name)->descriptor);
   return out;
 }
 

@@ -69,17 +69,24 @@ TEST(ParameterSet, ListsWithPrefixesAndDepthAsRclcppDoes) {
   EXPECT_EQ(f.set.list(model).result().names().size(), 2u) << "depth 0: recursive";
 }
 
-TEST(ParameterSet, GetDescribeAndTypesAnswerEveryNameUndeclaredOnesAsNotSet) {
+// rclcpp's parameter service answers a request that names an undeclared parameter with empty
+// lists (its get_parameters throws ParameterNotDeclaredException and the service returns
+// nothing), so `ros2 param get` reports the parameter as not set.
+TEST(ParameterSet, GetDescribeAndTypesAnswerDeclaredNamesAndNothingForAnUndeclaredOne) {
   Fixture f;
   rcl_interfaces::srv::GetParameters_Request get;
-  get.names({"r_max", "nosuch"});
+  get.names({"r_max", "levels"});
   const auto values = f.set.get(get).values();
   ASSERT_EQ(values.size(), 2u);
   EXPECT_EQ(values[0].double_value(), 0.6);
-  EXPECT_EQ(values[1].type(), PT::PARAMETER_NOT_SET);
+  EXPECT_EQ(values[1].integer_value(), 12);
+  get.names({"r_max", "nosuch"});
+  EXPECT_TRUE(f.set.get(get).values().empty());
   rcl_interfaces::srv::GetParameterTypes_Request types;
+  types.names({"levels", "r_max"});
+  EXPECT_EQ(f.set.types(types).types(), (std::vector<uint8_t>{PT::PARAMETER_INTEGER, PT::PARAMETER_DOUBLE}));
   types.names({"levels", "nosuch"});
-  EXPECT_EQ(f.set.types(types).types(), (std::vector<uint8_t>{PT::PARAMETER_INTEGER, PT::PARAMETER_NOT_SET}));
+  EXPECT_TRUE(f.set.types(types).types().empty());
   rcl_interfaces::srv::DescribeParameters_Request describe;
   describe.names({"rate_hz"});
   EXPECT_TRUE(f.set.describe(describe).descriptors()[0].read_only());

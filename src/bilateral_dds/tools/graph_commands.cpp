@@ -338,8 +338,7 @@ int run_graph_command(NodeOptions options, const std::vector<std::string>& args,
     const auto r = call<srv::DescribeParameters_Request, srv::DescribeParameters_Response>(
         node, service("describe_parameters"), req, wait);
     if (!r) return fail("no parameter services of node '" + target + "' answer");
-    if (r->descriptors().empty() || r->descriptors()[0].type() == PT::PARAMETER_NOT_SET)
-      return fail("parameter '" + name + "' is not declared on " + target);
+    if (r->descriptors().empty()) return fail("parameter '" + name + "' is not declared on " + target);
     const auto& d = r->descriptors()[0];
     std::ostringstream range;
     if (!d.floating_point_range().empty())

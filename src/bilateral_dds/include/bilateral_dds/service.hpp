@@ -66,7 +66,9 @@ class MatchedReaders : public eprosima::fastdds::dds::DataWriterListener {
   std::set<eprosima::fastrtps::rtps::GUID_t> readers_;
 };
 
-inline constexpr std::chrono::milliseconds kReplyMatchWait{500};
+// As rmw_fastrtps waits (100 ms): the wait runs on the DDS listener thread, which the other
+// readers of the participant share.
+inline constexpr std::chrono::milliseconds kReplyMatchWait{100};
 
 template <class Req, class Resp>
 class ServiceServer : public eprosima::fastdds::dds::DataReaderListener {
