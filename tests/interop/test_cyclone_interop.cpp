@@ -110,7 +110,9 @@ TEST(CycloneInterop, CycloneDecodesOurRosDiscoveryInfoInTheJazzyLayout) {
   ChildProcess peer({CYCLONE_PEER, "sub-graph", "4"}, temp_path("cyclone_graph.log"), {kCycloneUri});
   ASSERT_EQ(peer.wait(20), 0) << peer.log();
   const std::string log = peer.log();
-  const auto at = log.find("\"name\":\"graph_probe\"");
+  // The latest announcement counts (a graph cache keeps the last): the first one may predate the
+  // probe's reader, if Cyclone joined before it was created.
+  const auto at = log.rfind("\"name\":\"graph_probe\"");
   ASSERT_NE(at, std::string::npos) << log;
   const std::string node = log.substr(log.rfind('{', at), log.find('}', at) - log.rfind('{', at) + 1);
   EXPECT_NE(node.find("\"namespace\":\"/\""), std::string::npos) << node;

@@ -40,6 +40,29 @@ namespace bilateral::dds {
 inline std::string service_request_topic(const std::string& service) { return "rq" + service + "Request"; }
 inline std::string service_reply_topic(const std::string& service) { return "rr" + service + "Reply"; }
 
+namespace detail {
+/// The request and reply topics of a service, their types registered once.
+template <class Req, class Resp>
+std::pair<eprosima::fastdds::dds::Topic*, eprosima::fastdds::dds::Topic*> service_topics(Node& node,
+                                                                                         const std::string& service) {
+  using ReqType = typename bilateral_msgs_reflection::Reflect<Req>::PubSubType;
+  using RespType = typename bilateral_msgs_reflection::Reflect<Resp>::PubSubType;
+  return {node.raw_topic(service_request_topic(service), eprosima::fastdds::dds::TypeSupport(new ReqType())),
+          node.raw_topic(service_reply_topic(service), eprosima::fastdds::dds::TypeSupport(new RespType()))};
+}
+/// Announces (on ros_discovery_info) or withdraws the two endpoints of a server or client.
+inline void announce_pair(Node& node, eprosima::fastdds::dds::DataWriter* w, eprosima::fastdds::dds::DataReader* r) {
+  node.add_entity(w->guid(), false);
+  node.add_entity(r->guid(), true);
+}
+inline void delete_pair(Node& node, eprosima::fastdds::dds::DataWriter* w, eprosima::fastdds::dds::DataReader* r) {
+  node.remove_entity(w->guid());
+  node.remove_entity(r->guid());
+  node.dds_subscriber()->delete_datareader(r);
+  node.dds_publisher()->delete_datawriter(w);
+}
+}  // namespace detail
+
 /// The readers a writer is matched with, by GUID (its listener keeps the set).
 class MatchedReaders : public eprosima::fastdds::dds::DataWriterListener {
  public:
@@ -77,28 +100,19 @@ class ServiceServer : public eprosima::fastdds::dds::DataReaderListener {
   /// service: the fully qualified service name, "/setpoint_selector/get_parameters".
   ServiceServer(Node& node, std::string service, Handler handler)
       : node_(node), service_(std::move(service)), handler_(std::move(handler)) {
-    using ReqType = typename bilateral_msgs_reflection::Reflect<Req>::PubSubType;
-    using RespType = typename bilateral_msgs_reflection::Reflect<Resp>::PubSubType;
-    auto* req_topic =
-        node.raw_topic(service_request_topic(service_), eprosima::fastdds::dds::TypeSupport(new ReqType()));
-    auto* rep_topic =
-        node.raw_topic(service_reply_topic(service_), eprosima::fastdds::dds::TypeSupport(new RespType()));
+    const auto [req_topic, rep_topic] = detail::service_topics<Req, Resp>(node, service_);
     writer_ = node.dds_publisher()->create_datawriter(rep_topic, writer_qos(QosClass::Event, node.options().timing),
                                                       &matched_);
     reader_ =
         node.dds_subscriber()->create_datareader(req_topic, reader_qos(QosClass::Event, node.options().timing), this);
     if (writer_ == nullptr || reader_ == nullptr) throw DdsSetupError("cannot create the service '" + service_ + "'");
-    node.add_entity(reader_->guid(), true);
-    node.add_entity(writer_->guid(), false);
+    detail::announce_pair(node, writer_, reader_);
   }
   ~ServiceServer() override {
     reader_->set_listener(nullptr);
     {
-      std::lock_guard<std::mutex> l(mutex_);
-      node_.remove_entity(reader_->guid());
-      node_.remove_entity(writer_->guid());
-      node_.dds_subscriber()->delete_datareader(reader_);
-      node_.dds_publisher()->delete_datawriter(writer_);
+      std::lock_guard<std::mutex> l(mutex_);  // a request in progress finishes first
+      detail::delete_pair(node_, writer_, reader_);
     }
   }
   ServiceServer(const ServiceServer&) = delete;
@@ -143,24 +157,13 @@ template <class Req, class Resp>
 class ServiceClient {
  public:
   ServiceClient(Node& node, std::string service) : node_(node), service_(std::move(service)) {
-    using ReqType = typename bilateral_msgs_reflection::Reflect<Req>::PubSubType;
-    using RespType = typename bilateral_msgs_reflection::Reflect<Resp>::PubSubType;
-    auto* req_topic =
-        node.raw_topic(service_request_topic(service_), eprosima::fastdds::dds::TypeSupport(new ReqType()));
-    auto* rep_topic =
-        node.raw_topic(service_reply_topic(service_), eprosima::fastdds::dds::TypeSupport(new RespType()));
+    const auto [req_topic, rep_topic] = detail::service_topics<Req, Resp>(node, service_);
     writer_ = node.dds_publisher()->create_datawriter(req_topic, writer_qos(QosClass::Event, node.options().timing));
     reader_ = node.dds_subscriber()->create_datareader(rep_topic, reader_qos(QosClass::Event, node.options().timing));
     if (writer_ == nullptr || reader_ == nullptr) throw DdsSetupError("cannot create a client of '" + service_ + "'");
-    node.add_entity(writer_->guid(), false);
-    node.add_entity(reader_->guid(), true);
+    detail::announce_pair(node, writer_, reader_);
   }
-  ~ServiceClient() {
-    node_.remove_entity(writer_->guid());
-    node_.remove_entity(reader_->guid());
-    node_.dds_subscriber()->delete_datareader(reader_);
-    node_.dds_publisher()->delete_datawriter(writer_);
-  }
+  ~ServiceClient() { detail::delete_pair(node_, writer_, reader_); }
   ServiceClient(const ServiceClient&) = delete;
   ServiceClient& operator=(const ServiceClient&) = delete;
 
