@@ -8,7 +8,8 @@ find_package(bilateral_cmake REQUIRED)
 bilateral_conventions()
 
 add_library(bilateral_device_emulation SHARED
-  src/byte_sink.cpp src/natnet_server.cpp src/mvn_streamer.cpp src/ardrone_device.cpp src/myo_streamer_device.cpp)
+  src/byte_sink.cpp src/natnet_server.cpp src/mvn_streamer.cpp src/ardrone_device.cpp src/myo_streamer_device.cpp
+  src/operator_wearables.cpp)
 target_include_directories(bilateral_device_emulation PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 

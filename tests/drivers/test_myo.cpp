@@ -65,10 +65,12 @@ TEST(MyoDriver, StrayAndLateRepliesAreDrainedAndThePublishedPoseIsTheCurrentOne)
   EXPECT_EQ(driver.stop(), 0);
   emu.stop();
   const std::string s = read_file(stats);
-  // Strays within the first window are superseded by the newest reply; later ones and the late
-  // replies are drained before the next request. Either way none was published (above).
+  // Strays within the first window are superseded by the newest reply; later ones answer an
+  // unanswered request (late) or none (stray) and are drained before the next request. Which
+  // of the three depends on the scheduling; none was published (above).
   const std::string dev = json_section(s, "device");
-  EXPECT_GE(json_number(dev, "late") + json_number(dev, "superseded"), 3) << "the strays: " << s;
+  EXPECT_GE(json_number(dev, "late") + json_number(dev, "superseded") + json_number(dev, "stray"), 3)
+      << "the strays: " << s;
   EXPECT_GT(json_number(json_section(s, "device_faults"), "late_replies"), 0) << "every 5th reply is late: " << s;
 }
 

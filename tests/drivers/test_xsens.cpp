@@ -171,7 +171,7 @@ TEST(XsensDriver, ARestartedStreamIsBackWithinOneSecond) {
 
 // A fault found before any reader matched (the suit not streaming at start) reaches a reader
 // that joins later, within 2 s (DeviceWarnings publishes open episodes again to new readers).
-// Mutation checked: without announce_to_new_readers the late reader gets nothing (the loss is
+// Mutation checked: without DdsBinder::announce_faults the late reader gets nothing (the loss is
 // one edge, announced once).
 TEST(XsensDriver, AFaultFoundBeforeAnyReaderReachesAReaderThatJoinsLater) {
   const std::string port = std::to_string(bilateral::test::test_port(42000, 7));

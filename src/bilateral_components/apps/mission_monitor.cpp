@@ -1,18 +1,20 @@
 // mission_monitor: the DDS shell of MissionMonitorNode (bilateral_nodes/mission_monitor_node.hpp),
 // the experiment's referee, the same node the Monte Carlo runner judges with. Prints progress,
 // writes trials.csv and summary.json to --out, prints one JSON line, and exits 0 exactly when
-// every trial ended as expected and no trial had a contact. A crash ends the run.
+// every trial ended as expected and no trial had a contact. A crash ends the run. Its ports are
+// its node class's declaration, bound by DdsBinder.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
+#include "bilateral_app/dds_binder.hpp"
 #include "bilateral_app/run_summary.hpp"
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_nodes/mission_monitor_node.hpp"
-#include "bilateral_dds/pubsub.hpp"
 #include "bilateral_io/config_error.hpp"
 
 namespace bd = bilateral::dds;
@@ -53,47 +55,21 @@ int main(int argc, char** argv) {
     mo.trial_timeout = timeout;
     mo.start_timeout = start_timeout;
     bd::Node node(opts);
-    std::mutex m;
-    bilateral::nodes::MissionMonitorNode n(sc, plan, mo, app::mono_now());
-    bd::Subscriber<geometry_msgs::msg::PointStamped> target_sub(node, bd::topics::kTarget,
-                                                                [&](const geometry_msgs::msg::PointStamped& tp) {
-                                                                  std::lock_guard<std::mutex> lock(m);
-                                                                  n.on_target(tp, app::mono_now());
-                                                                });
-    bd::Subscriber<nav_msgs::msg::Odometry> state_sub(node, bd::topics::kState, [&](const nav_msgs::msg::Odometry& o) {
-      std::lock_guard<std::mutex> lock(m);
-      n.on_state(o, app::mono_now());
+    app::DdsBinder binder(node);
+    using Status = bilateral::nodes::MissionMonitorNode::Status;
+    auto& n = binder.bind<bilateral::nodes::MissionMonitorNode>([&](bilateral::nodes::MissionMonitorNode::Outputs) {
+      return std::make_unique<bilateral::nodes::MissionMonitorNode>(sc, plan, mo, app::mono_now());
     });
-    bd::Subscriber<bilateral_msgs::msg::Warning> warn_sub(node, bd::topics::kWarning,
-                                                          [&](const bilateral_msgs::msg::Warning& w) {
-                                                            std::lock_guard<std::mutex> lock(m);
-                                                            n.on_warning(w, app::mono_now());
-                                                          });
-    bd::Subscriber<bilateral_msgs::msg::Gesture> gesture_sub(node, bd::topics::kGesture,
-                                                             [&](const bilateral_msgs::msg::Gesture& g) {
-                                                               std::lock_guard<std::mutex> lock(m);
-                                                               n.on_gesture(g, app::mono_now());
-                                                             });
-    bd::Subscriber<bilateral_msgs::msg::SafetyDistance> rs_sub(node, bd::topics::kSafetyDistance,
-                                                               [&](const bilateral_msgs::msg::SafetyDistance& s) {
-                                                                 std::lock_guard<std::mutex> lock(m);
-                                                                 n.on_safety_distance(s, app::mono_now());
-                                                               });
-    bool no_start = false, interrupted = false;
-    while (true) {
-      const bool stop = bd::wait_for_shutdown(std::chrono::milliseconds(20));
-      std::lock_guard<std::mutex> lock(m);
+    binder.run([&] { return n.status() != Status::Running; });  // the ticks run on this thread
+    std::lock_guard<std::mutex> lock(binder.guard().mutex());
+    bool interrupted = false;
+    if (n.status() == Status::Running) {  // stopped by Ctrl-C or SIGTERM
+      interrupted = true;
       const double t = app::mono_now();
-      if (stop) {
-        interrupted = true;
-        n.interrupt(t);
-      }
-      const auto status = n.tick(t);
-      if (status == bilateral::nodes::MissionMonitorNode::Status::NoStart) no_start = true;
-      if (stop || status != bilateral::nodes::MissionMonitorNode::Status::Running) break;
+      n.interrupt(t);
+      n.tick(t);  // the interrupted trial's verdict
     }
-
-    std::lock_guard<std::mutex> lock(m);
+    const bool no_start = n.status() == Status::NoStart;
     const app::RunSummary s = app::summarise(n.verdicts());
     const std::string json = app::summary_json(s, sc.uav_radius);
     if (!out_dir.empty()) {

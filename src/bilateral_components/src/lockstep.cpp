@@ -5,6 +5,7 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_dds/topics.hpp"
 #include "bilateral_nodes/feedback_generator_node.hpp"
+#include "bilateral_nodes/lockstep_binder.hpp"
 #include "bilateral_nodes/lockstep_bus.hpp"
 #include "bilateral_nodes/mission_monitor_node.hpp"
 #include "bilateral_nodes/operator_sim_node.hpp"
@@ -61,8 +62,7 @@ TrialVerdict LockstepRunner::run_plan_trial(int k, int trials, uint64_t seed) {
 TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2& target, uint64_t seed,
                                  bool scenario_targets) {
   namespace N = bilateral::nodes;
-  namespace M = bilateral_msgs::msg;
-  namespace T = bilateral::dds::topics;  // the same declarations the shells publish and subscribe with
+  namespace T = bilateral::dds::topics;  // for the trace only: the nodes declare their own ports
   const LockstepConfig& cfg = cfg_;
   N::LockstepBus bus(cfg.hop_latency);
   const N::Stamper stamp = N::stamp_from_seconds;
@@ -70,51 +70,50 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
   plan.start = start;
   plan.targets = {target};
 
-  N::UavSimNode uav(sc_, cfg.sim, seed, start, {bus.publisher(T::kState), bus.publisher(T::kWarning)}, stamp);
-  N::PathGeneratorNode planner(sc_, cfg.planner,
-                               {bus.publisher(T::kMap), bus.publisher(T::kPath), bus.publisher(T::kWarning)}, stamp);
-  N::SetpointSelectorNode selector(sc_, cfg.selector, {bus.publisher(T::kSetpoint), bus.publisher(T::kWarning)}, stamp);
-  N::PositionControllerNode controller(cfg.controller, {bus.publisher(T::kCmdVel)});
-  N::ParameterHandlerNode handler(cfg.parameter_handler, {bus.publisher(T::kSafetyDistance)}, stamp);
-  N::FeedbackGeneratorNode feedback(cfg.feedback, {bus.publisher(T::kHaptic)}, stamp);
-  N::TaskManagerNode tasks(cfg.task_manager, {bus.publisher(T::kTarget)}, stamp);
-  N::OperatorSimNode op(sc_, cfg.op, plan, false,
-                        {bus.publisher(T::kSelectTarget), bus.publisher(T::kRightHand), bus.publisher(T::kMyo),
-                         bus.publisher(T::kGesture)},
-                        stamp, 0.0);
+  // Every node bound from its port declaration, in the order the subscriptions were always
+  // made (events of one instant are delivered in subscription order), with small distinct tick
+  // phases: processes never tick at the same instant.
+  N::LockstepBinder binder(bus);
+  auto& uav = binder.bind<N::UavSimNode>(
+      [&](N::UavSimNode::Outputs o) { return std::make_unique<N::UavSimNode>(sc_, cfg.sim, seed, start, o, stamp); },
+      0.0);
+  binder.bind<N::PathGeneratorNode>([&](N::PathGeneratorNode::Outputs o) {
+    return std::make_unique<N::PathGeneratorNode>(sc_, cfg.planner, o, stamp);
+  });
+  binder.bind<N::SetpointSelectorNode>(
+      [&](N::SetpointSelectorNode::Outputs o) {
+        return std::make_unique<N::SetpointSelectorNode>(sc_, cfg.selector, o, stamp);
+      },
+      0.0011);
+  binder.bind<N::PositionControllerNode>(
+      [&](N::PositionControllerNode::Outputs o) {
+        return std::make_unique<N::PositionControllerNode>(cfg.controller, o);
+      },
+      0.0023);
+  binder.bind<N::ParameterHandlerNode>([&](N::ParameterHandlerNode::Outputs o) {
+    return std::make_unique<N::ParameterHandlerNode>(cfg.parameter_handler, o, stamp);
+  });
+  binder.bind<N::FeedbackGeneratorNode>(
+      [&](N::FeedbackGeneratorNode::Outputs o) {
+        return std::make_unique<N::FeedbackGeneratorNode>(cfg.feedback, o, stamp);
+      },
+      0.0031);
+  binder.bind<N::TaskManagerNode>(
+      [&](N::TaskManagerNode::Outputs o) { return std::make_unique<N::TaskManagerNode>(cfg.task_manager, o, stamp); });
+  binder.bind<N::OperatorSimNode>(
+      [&](N::OperatorSimNode::Outputs o) {
+        return std::make_unique<N::OperatorSimNode>(sc_, cfg.op, plan, false, o, stamp, 0.0);
+      },
+      0.0043);
   N::MissionMonitorNode::Options mo;
   mo.scenario_targets = scenario_targets;
   mo.absent = cfg.operator_absent;
   mo.trial_timeout = cfg.timeout;
   mo.run_to_timeout = cfg.run_to_timeout;
   mo.progress = false;
-  N::MissionMonitorNode monitor(sc_, plan, mo, 0.0);
-
-  // The subscriptions of each executable, topic for topic.
-  bus.subscribe(T::kCmdVel, [&](const auto& m, double t) { uav.on_cmd_vel(m, t); });
-  bus.subscribe(T::kState, [&](const auto& m, double t) { planner.on_state(m, t); });
-  bus.subscribe(T::kTarget, [&](const auto& m, double t) { planner.on_target(m, t); });
-  bus.subscribe(T::kSafetyDistance, [&](const auto& m, double t) { planner.on_safety_distance(m, t); });
-  bus.subscribe(T::kPath, [&](const auto& m, double t) { selector.on_path(m, t); });
-  bus.subscribe(T::kSafetyDistance, [&](const auto& m, double t) { selector.on_safety_distance(m, "", t); });
-  bus.subscribe(T::kState, [&](const auto& m, double t) { selector.on_state(m, t); });
-  bus.subscribe(T::kSetpoint, [&](const auto& m, double t) { controller.on_setpoint(m, t); });
-  bus.subscribe(T::kState, [&](const auto& m, double t) { controller.on_state(m, t); });
-  bus.subscribe(T::kMyo, [&](const auto& m, double t) { handler.on_myo(m, t); });
-  bus.subscribe(T::kGesture, [&](const auto& m, double t) { handler.on_gesture(m, t); });
-  bus.subscribe(T::kWarning, [&](const auto& m, double t) { feedback.on_warning(m, t); });
-  bus.subscribe(T::kRightHand, [&](const auto& m, double t) { tasks.on_hand(m, t); });
-  bus.subscribe(T::kGesture, [&](const auto& m, double t) { tasks.on_gesture(m, t); });
-  bus.subscribe(T::kSelectTarget, [&](const auto& m, double t) { tasks.on_click(m, t); });
-  bus.subscribe(T::kSetpoint, [&](const auto& m, double t) { op.on_setpoint(m, t); });
-  bus.subscribe(T::kSafetyDistance, [&](const auto& m, double t) { op.on_safety_distance(m, t); });
-  bus.subscribe(T::kHaptic, [&](const auto& m, double t) { op.on_haptic(m, t); });
-  bus.subscribe(T::kWarning, [&](const auto& m, double t) { op.on_warning(m, t); });
-  bus.subscribe(T::kTarget, [&](const auto& m, double t) { monitor.on_target(m, t); });
-  bus.subscribe(T::kState, [&](const auto& m, double t) { monitor.on_state(m, t); });
-  bus.subscribe(T::kWarning, [&](const auto& m, double t) { monitor.on_warning(m, t); });
-  bus.subscribe(T::kGesture, [&](const auto& m, double t) { monitor.on_gesture(m, t); });
-  bus.subscribe(T::kSafetyDistance, [&](const auto& m, double t) { monitor.on_safety_distance(m, t); });
+  auto& monitor = binder.bind<N::MissionMonitorNode>(
+      [&](N::MissionMonitorNode::Outputs) { return std::make_unique<N::MissionMonitorNode>(sc_, plan, mo, 0.0); },
+      0.0057);
   if (cfg.trace) {
     std::ostream& tr = *cfg.trace;
     bus.subscribe(T::kWarning, [&tr](const auto& w, double t) {
@@ -127,25 +126,14 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
       tr << "t=" << t << " target (" << p.point().x() << ", " << p.point().y() << ")\n";
     });
   }
-
-  // Start-up as the launch script runs it, then every node's own schedule (small distinct
-  // phases: processes never tick at the same instant).
-  planner.start(0.0);
-  handler.start(0.0);
-  bus.every(uav.tick_period(), 0.0, [&](double t) { uav.tick(t); });
-  bus.every(selector.tick_period(), 0.0011, [&](double t) { selector.tick(t); });
-  bus.every(controller.tick_period(), 0.0023, [&](double t) { controller.tick(t); });
-  bus.every(feedback.tick_period(), 0.0031, [&](double t) { feedback.tick(t); });
-  bus.every(op.tick_period(), 0.0043, [&](double t) { op.tick(t); });
-  bool done = false;
-  bus.every(0.02, 0.0057, [&](double t) {  // mission_monitor's 20 ms loop
-    if (monitor.tick(t) != N::MissionMonitorNode::Status::Running) done = true;
-  });
+  // Start-up as the launch script runs it (the latched map and r_s), then every node's ticks.
+  binder.start();
   // The target appears after the operator's start delay; the trial's own timeout runs from
   // there. The bound is a guard against a monitor that never ends.
   const double limit = cfg.op.start_delay + 1.0 + cfg.timeout + 10.0;
-  bus.run_until(limit, [&] { return done; });
-  if (!done) monitor.abort(bus.now());
+  using Status = N::MissionMonitorNode::Status;
+  bus.run_until(limit, [&] { return monitor.status() != Status::Running; });
+  if (monitor.status() == Status::Running) monitor.abort(bus.now());
   TrialVerdict v = monitor.verdicts().front();
   v.impact_speed = uav.model().impact_speed();
   return v;

@@ -5,13 +5,13 @@
 // landing, emergency or its reset. Safe behaviour: hover (PCMD flag 0) when cmd_vel stops
 // arriving and whenever the drone is not meant to fly; land on request and on SIGINT/SIGTERM;
 // DEVICE_LOST while navdata is silent, with the navdata trigger re-sent every second.
-#include <mutex>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
-#include "bilateral_dds/pubsub.hpp"
+#include "bilateral_app/dds_binder.hpp"
 #include "bilateral_drivers/ardrone_link_node.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_protocols/ardrone.hpp"
@@ -49,45 +49,29 @@ int main(int argc, char** argv) {
     const sockaddr_in nav_addr = pr::UdpSocket::address(host, static_cast<uint16_t>(nav_port));
     pr::UdpSocket at("0.0.0.0", 0), nav("0.0.0.0", 0);
     bd::Node node(opts);
-    bd::Publisher<bilateral_msgs::msg::DroneStatus> status_pub(node, bd::topics::kDroneStatus);
-    drv::DeviceWarnings warn(node, "ardrone_driver");
+    app::DdsBinder binder(node);
     const uint8_t trigger[4] = {1, 0, 0, 0};
-    drv::ArdroneLinkNode link({cmd_timeout, nav_timeout, takeoff, host},
-                              {[&](const bilateral_msgs::msg::DroneStatus& st) { status_pub.publish(st); },
-                               [&](const std::string& cmds) {
-                                 if (!cmds.empty()) at.send_to(at_addr, cmds.data(), cmds.size());
-                               },
-                               [&] { nav.send_to(nav_addr, trigger, sizeof trigger); },
-                               [&](const bilateral_msgs::msg::Warning& w) { warn.publish(w); }, warn.outputs()},
-                              app::wall_stamp);
-    std::mutex m;  // the subscribers' threads and the cycle share the link
-    bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(node, bd::topics::kCmdVel,
-                                                      [&](const geometry_msgs::msg::Twist& c) {
-                                                        std::lock_guard<std::mutex> l(m);
-                                                        link.on_cmd_vel(c, app::mono_now());
-                                                      });
-    bd::Subscriber<bilateral_msgs::msg::FlightCommand> fc_sub(node, bd::topics::kFlightCommand,
-                                                              [&](const bilateral_msgs::msg::FlightCommand& c) {
-                                                                std::lock_guard<std::mutex> l(m);
-                                                                link.on_flight_command(c, app::mono_now());
-                                                              });
-    {
-      std::lock_guard<std::mutex> l(m);
-      link.start(app::mono_now());
-    }
+    auto& link = binder.bind<drv::ArdroneLinkNode>([&](drv::ArdroneLinkNode::Outputs o) {
+      o.at = [&](const std::string& cmds) {
+        if (!cmds.empty()) at.send_to(at_addr, cmds.data(), cmds.size());
+      };
+      o.navdata_trigger = [&] { nav.send_to(nav_addr, trigger, sizeof trigger); };
+      return std::make_unique<drv::ArdroneLinkNode>(
+          drv::ArdroneLinkNode::Config{cmd_timeout, nav_timeout, takeoff, host}, o, app::wall_stamp);
+    });
     std::vector<uint8_t> buf(4096);
     app::run_periodic(std::chrono::milliseconds(30), [&] {
-      std::lock_guard<std::mutex> l(m);
-      const double t = app::mono_now();
-      link.cycle(t);
-      long n;
-      while ((n = nav.receive(buf.data(), buf.size(), 0)) >= 0)
-        link.on_navdata(buf.data(), static_cast<std::size_t>(n), t);
-      link.check(t);
-      warn.announce_to_new_readers();
+      binder.guard().run([&] {
+        const double t = app::mono_now();
+        link.cycle(t);
+        long n;
+        while ((n = nav.receive(buf.data(), buf.size(), 0)) >= 0)
+          link.on_navdata(buf.data(), static_cast<std::size_t>(n), t);
+        link.check(t);
+      });
+      binder.announce_faults();
     });
-    std::lock_guard<std::mutex> l(m);
-    link.land_on_exit();
+    binder.guard().run([&] { link.land_on_exit(); });
     node.set_exit_stat("device", link.stats_json());
     LOG_INFO("landing sent; " << link.malformed() << " malformed and " << link.out_of_order()
                               << " out-of-order navdata datagram(s) dropped; " << link.refused()

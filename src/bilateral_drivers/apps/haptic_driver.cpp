@@ -10,11 +10,11 @@
 
 #include <cerrno>
 #include <cstring>
-#include <mutex>
+#include <memory>
 
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
-#include "bilateral_dds/pubsub.hpp"
+#include "bilateral_app/dds_binder.hpp"
 #include "bilateral_drivers/armband_link_node.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 
@@ -72,43 +72,41 @@ int main(int argc, char** argv) {
   p.parse(argc, argv);
   return app::run_component("haptic_driver", [&] {
     bd::Node node(opts);
-    bilateral::drivers::DeviceWarnings warn(node, "haptic_driver");
+    app::DdsBinder binder(node);
     Port port;
-    bilateral::drivers::ArmbandLinkNode link(
-        {port_path}, {[&](const uint8_t* b, std::size_t n) { return port.write_all(b, n); }, warn.outputs()},
-        app::mono_now());
-    std::mutex m;  // the subscriber's thread and the loop share the link
-    bd::Subscriber<bilateral_msgs::msg::HapticCue> cue_sub(node, bd::topics::kHaptic,
-                                                           [&](const bilateral_msgs::msg::HapticCue& c) {
-                                                             std::lock_guard<std::mutex> l(m);
-                                                             link.on_cue(c);
-                                                           });
-    app::run_periodic(std::chrono::milliseconds(5), [&] {
-      std::lock_guard<std::mutex> l(m);
-      const double t = app::mono_now();
-      if (!port.is_open()) {
-        if (!link.wants_open(t)) return;
-        std::string why;
-        if (!port.open(port_path, why)) {
-          link.on_open_failed(why, t);
-          return;
-        }
-        link.on_opened(t);
-      }
-      uint8_t buf[128];
-      const ssize_t n = link.port_open() ? port.read_some(buf, sizeof buf) : 0;
-      if (n < 0)
-        link.on_port_gone(t);
-      else
-        link.on_bytes(buf, static_cast<std::size_t>(n), t);
-      link.tick(t);
-      warn.announce_to_new_readers();
-      if (!link.port_open()) port.close();  // lost: retried after a second
+    auto& link = binder.bind<bilateral::drivers::ArmbandLinkNode>([&](bilateral::drivers::ArmbandLinkNode::Outputs o) {
+      o.write = [&](const uint8_t* b, std::size_t n) { return port.write_all(b, n); };
+      return std::make_unique<bilateral::drivers::ArmbandLinkNode>(
+          bilateral::drivers::ArmbandLinkNode::Config{port_path}, o, app::mono_now());
     });
-    std::lock_guard<std::mutex> l(m);
-    const auto& c = link.counters();
-    LOG_INFO("acks " << c.acks << ", nacks " << c.nacks << ", patterns done " << c.dones);
-    link.stop();  // leave the armband quiet
+    app::run_periodic(std::chrono::milliseconds(5), [&] {
+      binder.guard().run([&] {
+        const double t = app::mono_now();
+        if (!port.is_open()) {
+          if (!link.wants_open(t)) return;
+          std::string why;
+          if (!port.open(port_path, why)) {
+            link.on_open_failed(why, t);
+            return;
+          }
+          link.on_opened(t);
+        }
+        uint8_t buf[128];
+        const ssize_t n = link.port_open() ? port.read_some(buf, sizeof buf) : 0;
+        if (n < 0)
+          link.on_port_gone(t);
+        else
+          link.on_bytes(buf, static_cast<std::size_t>(n), t);
+        link.tick(t);
+        if (!link.port_open()) port.close();  // lost: retried after a second
+      });
+      binder.announce_faults();
+    });
+    binder.guard().run([&] {
+      const auto& c = link.counters();
+      LOG_INFO("acks " << c.acks << ", nacks " << c.nacks << ", patterns done " << c.dones);
+      link.stop();  // leave the armband quiet
+    });
     return 0;
   });
 }

@@ -5,10 +5,11 @@
 // hands every reply of the window to the node; faults go to /uav/warning with their reason and to
 // the exit statistics.
 #include <cstdio>
+#include <memory>
 
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
-#include "bilateral_dds/pubsub.hpp"
+#include "bilateral_app/dds_binder.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_drivers/myo_poller_node.hpp"
 #include "bilateral_protocols/myo_streamer.hpp"
@@ -42,19 +43,18 @@ int main(int argc, char** argv) {
     const sockaddr_in server = pr::UdpSocket::address(host, static_cast<uint16_t>(port));
     pr::UdpSocket sock("0.0.0.0", 0);
     bd::Node node(opts);
-    bd::Publisher<bilateral_msgs::msg::MyoState> myo_pub(node, bd::topics::kMyo);
-    bd::Publisher<bilateral_msgs::msg::Gesture> gesture_pub(node, bd::topics::kGesture);
-    drv::DeviceWarnings warn(node, "myo_driver");
-    drv::MyoPollerNode poller({rate, timeout},
-                              {[&](const bilateral_msgs::msg::MyoState& m) { myo_pub.publish(m); },
-                               [&](const bilateral_msgs::msg::Gesture& g) { gesture_pub.publish(g); }, warn.outputs()},
-                              app::wall_stamp, host + ":" + std::to_string(port), app::mono_now());
+    app::DdsBinder binder(node);
+    auto& poller = binder.bind<drv::MyoPollerNode>([&](drv::MyoPollerNode::Outputs o) {
+      return std::make_unique<drv::MyoPollerNode>(drv::MyoPollerNode::Config{rate, timeout}, o, app::wall_stamp,
+                                                  host + ":" + std::to_string(port), app::mono_now());
+    });
     auto from_streamer = [&](const sockaddr_in& from) {
       return from.sin_addr.s_addr == server.sin_addr.s_addr && from.sin_port == server.sin_port;
     };
     uint8_t buf[512];  // a reply is 100 bytes; anything longer is malformed anyway
     sockaddr_in from{};
-    app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(1e6 * poller.period())), [&] {
+    // One poll: drain what waits (late or stray replies), request, read the window's replies.
+    auto poll_cycle = [&] {
       long n;
       while ((n = sock.receive(buf, sizeof buf, 0, &from)) >= 0) {
         if (from_streamer(from))
@@ -73,7 +73,11 @@ int main(int argc, char** argv) {
           poller.on_foreign_datagram(app::mono_now());
       }
       poller.end_cycle(app::mono_now());
-      warn.announce_to_new_readers();
+    };
+    // Nothing subscribes here, so the node's lock may be held while the socket is waited on.
+    app::run_periodic(std::chrono::microseconds(static_cast<int64_t>(1e6 * poller.period())), [&] {
+      binder.guard().run(poll_cycle);
+      binder.announce_faults();
     });
     node.set_exit_stat("device", poller.stats_json());
     const auto& c = poller.counters();

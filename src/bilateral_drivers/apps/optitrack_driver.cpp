@@ -5,12 +5,13 @@
 // hands every datagram to the node and sends what the node asks for; the rigid body goes out as
 // /uav/state, device faults to /uav/warning with their reason and to the exit statistics.
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
-#include "bilateral_dds/pubsub.hpp"
+#include "bilateral_app/dds_binder.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_drivers/natnet_client_node.hpp"
 #include "bilateral_drivers/natnet_receive.hpp"
@@ -64,22 +65,24 @@ int main(int argc, char** argv) {
       LOG_INFO("joined multicast group " << multicast << " on " << bind << " port " << data_port);
     }
     bd::Node node(opts);
-    bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, bd::topics::kState);
-    drv::DeviceWarnings warn(node, "optitrack_driver");
-    drv::NatNetClientNode client(
-        {body, y_up, alpha, timeout, server + ":" + std::to_string(command_port)},
-        {[&](const nav_msgs::msg::Odometry& o) { state_pub.publish(o); },
-         [&](const std::vector<uint8_t>& packet) { cmd.send_to(cmd_addr, packet.data(), packet.size()); },
-         warn.outputs()},
-        app::wall_stamp, app::mono_now());
+    app::DdsBinder binder(node);
+    auto& client = binder.bind<drv::NatNetClientNode>([&](drv::NatNetClientNode::Outputs o) {
+      o.command = [&](const std::vector<uint8_t>& packet) { cmd.send_to(cmd_addr, packet.data(), packet.size()); };
+      return std::make_unique<drv::NatNetClientNode>(
+          drv::NatNetClientNode::Config{body, y_up, alpha, timeout, server + ":" + std::to_string(command_port)}, o,
+          app::wall_stamp, app::mono_now());
+    });
     std::vector<uint8_t> buf(65536);
     while (!bd::shutdown_requested()) {
-      client.tick(app::mono_now());
-      warn.announce_to_new_readers();
-      drv::natnet_receive_turn(client, cmd, data, 5, app::mono_now, buf);
+      // Nothing subscribes here, so the node's lock may be held while the sockets are waited on.
+      binder.guard().run([&] {
+        client.tick(app::mono_now());
+        drv::natnet_receive_turn(client, cmd, data, 5, app::mono_now, buf);
+      });
+      binder.announce_faults();
     }
     node.set_exit_stat("device", client.stats_json());
-    LOG_INFO("NatNet: " << client.stats_json() << "; faults " << warn.log().json());
+    LOG_INFO("NatNet: " << client.stats_json());
     return 0;
   });
 }

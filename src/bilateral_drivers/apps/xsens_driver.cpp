@@ -7,11 +7,12 @@
 // used (meta data, scaling, joint angles, kinematics, time code, ...); samples split over several datagrams are
 // reassembled; datagrams up to UDP's maximum are read. Faults (silence, the character or segment absent, malformed
 // datagrams) go to /uav/warning with their reason and to the exit statistics.
+#include <memory>
 #include <vector>
 
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
-#include "bilateral_dds/pubsub.hpp"
+#include "bilateral_app/dds_binder.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_drivers/xsens_stream_node.hpp"
 #include "bilateral_protocols/mvn.hpp"
@@ -53,23 +54,23 @@ int main(int argc, char** argv) {
     if (!(timeout > 0)) throw std::runtime_error("--timeout must be positive");
     pr::UdpSocket sock(bind, static_cast<uint16_t>(port));
     bd::Node node(opts);
-    bd::Publisher<geometry_msgs::msg::PointStamped> hand_pub(node, bd::topics::kRightHand);
-    bd::Publisher<geometry_msgs::msg::PoseStamped> pose_pub(node, bd::topics::kRightHandPose);
-    drv::DeviceWarnings warn(node, "xsens_driver");
-    drv::XsensStreamNode stream(
-        {port, character, segment, *u, yaw, ox, oy, timeout},
-        {[&](const geometry_msgs::msg::PointStamped& h) { hand_pub.publish(h); },
-         [&](const geometry_msgs::msg::PoseStamped& q) { pose_pub.publish(q); }, warn.outputs()},
-        app::wall_stamp, app::mono_now());
+    app::DdsBinder binder(node);
+    auto& stream = binder.bind<drv::XsensStreamNode>([&](drv::XsensStreamNode::Outputs o) {
+      return std::make_unique<drv::XsensStreamNode>(
+          drv::XsensStreamNode::Config{port, character, segment, *u, yaw, ox, oy, timeout}, o, app::wall_stamp,
+          app::mono_now());
+    });
     std::vector<uint8_t> buf(pr::kMvnMaxDatagram + 1);
     while (!bd::shutdown_requested()) {
       const long n = sock.receive(buf.data(), buf.size(), 100);
-      if (n >= 0) stream.on_datagram(buf.data(), static_cast<std::size_t>(n), app::mono_now());
-      stream.check(app::mono_now());
-      warn.announce_to_new_readers();
+      binder.guard().run([&] {
+        if (n >= 0) stream.on_datagram(buf.data(), static_cast<std::size_t>(n), app::mono_now());
+        stream.check(app::mono_now());
+      });
+      binder.announce_faults();
     }
     node.set_exit_stat("device", stream.stats_json());
-    LOG_INFO("MVN: " << stream.stats_json() << "; faults " << warn.log().json());
+    LOG_INFO("MVN: " << stream.stats_json());
     return 0;
   });
 }

@@ -6,11 +6,20 @@
 #include "bilateral_app/params.hpp"
 #include "bilateral_core/operator_logic.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 
 namespace bilateral::nodes {
 
 class FeedbackGeneratorNode {
  public:
+  static constexpr const char* kName = "feedback_generator";
+  /// Its ports, the only place they are written (bilateral_nodes/ports.hpp).
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(topics::kHaptic, &Outputs::cue);
+    b.input(topics::kWarning, &FeedbackGeneratorNode::on_warning);
+    b.tick(&FeedbackGeneratorNode::tick);
+  }
   struct Outputs {
     Output<bilateral_msgs::msg::HapticCue> cue;
   };

@@ -14,12 +14,25 @@
 #include "bilateral_app/target_analysis.hpp"
 #include "bilateral_app/trial_referee.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 
 namespace bilateral::nodes {
 
 class MissionMonitorNode {
  public:
+  static constexpr const char* kName = "mission_monitor";
+  /// Its ports, the only place they are written (bilateral_nodes/ports.hpp).
+  template <class B>
+  static void declare_ports(B& b) {
+    b.input(topics::kTarget, &MissionMonitorNode::on_target);
+    b.input(topics::kState, &MissionMonitorNode::on_state);
+    b.input(topics::kWarning, &MissionMonitorNode::on_warning);
+    b.input(topics::kGesture, &MissionMonitorNode::on_gesture);
+    b.input(topics::kSafetyDistance, &MissionMonitorNode::on_safety_distance);
+    b.tick(&MissionMonitorNode::tick);
+  }
   enum class Status { Running, Done, NoStart };
+  struct Outputs {};  // it publishes nothing: its verdicts go to stdout and files
   struct Options {
     bool scenario_targets = true;  // the scenario's own targets (its `expect`), not random trials
     bool absent = false;           // the operator profile is "absent"
@@ -35,8 +48,15 @@ class MissionMonitorNode {
   void on_warning(const bilateral_msgs::msg::Warning& w, double t);
   void on_gesture(const bilateral_msgs::msg::Gesture& g, double t);
   void on_safety_distance(const bilateral_msgs::msg::SafetyDistance& s, double t);
-  /// Judges; Done once every trial has its verdict (or a crash ended the run).
-  Status tick(double t);
+  /// Judges; Done once every trial has its verdict (or a crash ended the run). Once it is not
+  /// Running, the status stays.
+  Status tick(double t) {
+    if (status_ == Status::Running) status_ = judge(t);
+    return status_;
+  }
+  /// mission_monitor's 20 ms loop.
+  double tick_period() const { return 0.02; }
+  Status status() const { return status_; }
   /// Ends a trial in progress now as timed out (a run bounded from outside).
   void abort(double t);
   /// Ends a trial in progress now as interrupted (Ctrl-C, SIGTERM): the verdict says so.
@@ -46,12 +66,14 @@ class MissionMonitorNode {
   const app::TrialReferee& referee() const { return referee_; }
 
  private:
+  Status judge(double t);
   const app::Scenario& sc_;
   const app::TrialPlan plan_;
   const Options o_;
   app::TargetAnalyser analyser_;
   app::TrialReferee referee_;
   std::vector<app::TrialVerdict> verdicts_;
+  Status status_ = Status::Running;
   int current_ = -1, judged_ = -1;
   int selector_reached_ = 0, settle_from_ = 0;  // the executor's TARGET_REACHED warnings
   std::optional<core::Vec2> x_c_;

@@ -14,11 +14,26 @@
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_core/simulated_operator.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 
 namespace bilateral::nodes {
 
 class OperatorSimNode {
  public:
+  static constexpr const char* kName = "operator_sim";
+  /// Its ports, the only place they are written (bilateral_nodes/ports.hpp).
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(topics::kSelectTarget, &Outputs::click);
+    b.output(topics::kRightHand, &Outputs::hand);
+    b.output(topics::kMyo, &Outputs::myo);
+    b.output(topics::kGesture, &Outputs::gesture);
+    b.input(topics::kSetpoint, &OperatorSimNode::on_setpoint);
+    b.input(topics::kSafetyDistance, &OperatorSimNode::on_safety_distance);
+    b.input(topics::kHaptic, &OperatorSimNode::on_haptic);
+    b.input(topics::kWarning, &OperatorSimNode::on_warning);
+    b.tick(&OperatorSimNode::tick);
+  }
   struct Outputs {
     Output<geometry_msgs::msg::PointStamped> click;  // /operator/select_target
     Output<geometry_msgs::msg::PointStamped> hand;   // /operator/right_hand (not in device mode)

@@ -8,11 +8,21 @@
 #include "bilateral_app/params.hpp"
 #include "bilateral_core/operator_logic.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 
 namespace bilateral::nodes {
 
 class ParameterHandlerNode {
  public:
+  static constexpr const char* kName = "parameter_handler";
+  /// Its ports, the only place they are written (bilateral_nodes/ports.hpp).
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(topics::kSafetyDistance, &Outputs::safety_distance);
+    b.startup(&ParameterHandlerNode::start);
+    b.input(topics::kMyo, &ParameterHandlerNode::on_myo);
+    b.input(topics::kGesture, &ParameterHandlerNode::on_gesture);
+  }
   struct Outputs {
     Output<bilateral_msgs::msg::SafetyDistance> safety_distance;
   };

@@ -13,11 +13,24 @@
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_core/astar.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 
 namespace bilateral::nodes {
 
 class PathGeneratorNode {
  public:
+  static constexpr const char* kName = "path_generator";
+  /// Its ports, the only place they are written (bilateral_nodes/ports.hpp).
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(topics::kMap, &Outputs::map);
+    b.output(topics::kPath, &Outputs::path);
+    b.output(topics::kWarning, &Outputs::warning);
+    b.startup(&PathGeneratorNode::start);
+    b.input(topics::kState, &PathGeneratorNode::on_state);
+    b.input(topics::kTarget, &PathGeneratorNode::on_target);
+    b.input(topics::kSafetyDistance, &PathGeneratorNode::on_safety_distance);
+  }
   struct Outputs {
     Output<nav_msgs::msg::OccupancyGrid> map;
     Output<nav_msgs::msg::Path> path;

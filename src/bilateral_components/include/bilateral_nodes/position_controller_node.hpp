@@ -11,11 +11,23 @@
 #include "bilateral_core/position_controller.hpp"
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 
 namespace bilateral::nodes {
 
 class PositionControllerNode {
  public:
+  static constexpr const char* kName = "position_controller";
+  /// Its ports, the only place they are written (bilateral_nodes/ports.hpp).
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(topics::kCmdVel, &Outputs::cmd_vel);
+    b.input(topics::kSetpoint, &PositionControllerNode::on_setpoint);
+    b.input(topics::kState, &PositionControllerNode::on_state);
+    b.tick(&PositionControllerNode::tick);
+    for (const char* gain : {"kp", "kd", "kz"})
+      b.parameter(gain, [gain](PositionControllerNode& n, double v) { n.set_gain(gain, v); });
+  }
   struct Outputs {
     Output<geometry_msgs::msg::Twist> cmd_vel;
   };

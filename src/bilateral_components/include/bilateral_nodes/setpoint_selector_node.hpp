@@ -12,11 +12,24 @@
 #include "bilateral_core/setpoint_selector.hpp"
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 
 namespace bilateral::nodes {
 
 class SetpointSelectorNode {
  public:
+  static constexpr const char* kName = "setpoint_selector";
+  /// Its ports, the only place they are written (bilateral_nodes/ports.hpp).
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(topics::kSetpoint, &Outputs::setpoint);
+    b.output(topics::kWarning, &Outputs::warning);
+    b.input(topics::kPath, &SetpointSelectorNode::on_path);
+    b.input(topics::kSafetyDistance, &SetpointSelectorNode::on_safety_distance);
+    b.input(topics::kState, &SetpointSelectorNode::on_state);
+    b.tick(&SetpointSelectorNode::tick);
+    b.parameter("r_max", &SetpointSelectorNode::set_r_max);
+  }
   struct Outputs {
     Output<bilateral_msgs::msg::Setpoint> setpoint;
     Output<bilateral_msgs::msg::Warning> warning;

@@ -4,11 +4,21 @@
 #include "bilateral_app/params.hpp"
 #include "bilateral_core/operator_logic.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 
 namespace bilateral::nodes {
 
 class TaskManagerNode {
  public:
+  static constexpr const char* kName = "task_manager";
+  /// Its ports, the only place they are written (bilateral_nodes/ports.hpp).
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(topics::kTarget, &Outputs::target);
+    b.input(topics::kRightHand, &TaskManagerNode::on_hand);
+    b.input(topics::kGesture, &TaskManagerNode::on_gesture);
+    b.input(topics::kSelectTarget, &TaskManagerNode::on_click);
+  }
   struct Outputs {
     Output<geometry_msgs::msg::PointStamped> target;
   };

@@ -9,11 +9,21 @@
 #include "bilateral_core/quadrotor_model.hpp"
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 
 namespace bilateral::nodes {
 
 class UavSimNode {
  public:
+  static constexpr const char* kName = "uav_sim";
+  /// Its ports, the only place they are written (bilateral_nodes/ports.hpp).
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(topics::kState, &Outputs::state);
+    b.output(topics::kWarning, &Outputs::warning);
+    b.input(topics::kCmdVel, &UavSimNode::on_cmd_vel);
+    b.tick(&UavSimNode::tick);
+  }
   struct Outputs {
     Output<nav_msgs::msg::Odometry> state;
     Output<bilateral_msgs::msg::Warning> warning;

@@ -79,7 +79,7 @@ void MissionMonitorNode::on_safety_distance(const bilateral_msgs::msg::SafetyDis
 void MissionMonitorNode::abort(double t) { referee_.abort(t); }
 void MissionMonitorNode::interrupt(double t) { referee_.interrupt(t); }
 
-MissionMonitorNode::Status MissionMonitorNode::tick(double t) {
+MissionMonitorNode::Status MissionMonitorNode::judge(double t) {
   referee_.tick(t);
   if (current_ >= 0 && current_ > judged_ && referee_.finished()) {
     verdicts_[static_cast<std::size_t>(current_)] = referee_.verdict();

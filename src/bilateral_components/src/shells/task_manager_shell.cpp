@@ -2,19 +2,16 @@
 // II): /operator/right_hand + a fingers-spread /operator/gesture, or a clicked
 // /operator/select_target -> /uav/target (latched). The hand position is transformed into the
 // map frame by a configurable offset/scale/rotation (the XSens frame is not ours).
-#include <mutex>
+// Its ports are its node class's declaration, bound by DdsBinder.
+#include <memory>
 
 #include "bilateral_app/component.hpp"
-#include "bilateral_app/parameter_service.hpp"
+#include "bilateral_app/dds_binder.hpp"
 #include "bilateral_shells/shells.hpp"
-#include "bilateral_app/convert.hpp"
-#include "bilateral_app/guarded_node.hpp"
-#include "bilateral_dds/pubsub.hpp"
 #include "bilateral_nodes/task_manager_node.hpp"
 
-namespace bd = bilateral::dds;
 namespace app = bilateral::app;
-using geometry_msgs::msg::PointStamped;
+namespace N = bilateral::nodes;
 
 namespace bilateral::shells {
 
@@ -25,24 +22,12 @@ int task_manager_main(int argc, char** argv) {
   return app::run_component(args.name, [&] {
     const app::TaskManagerConfig cfg =
         app::task_manager_config(bilateral::io::YamlDoc::load(args.config), args.overrides);
-    bd::Node node(args.node);
-    bd::Publisher<PointStamped> target_pub(node, bd::topics::kTarget);
-    app::GuardedNode guard;
-    bilateral::nodes::TaskManagerNode n(
-        cfg, {guard.to<PointStamped>([&](const PointStamped& t) { target_pub.publish(t); })}, app::wall_stamp);
-    bd::Subscriber<PointStamped> hand_sub(node, bd::topics::kRightHand, [&](const PointStamped& h) {
-      guard.run([&] { n.on_hand(h, app::mono_now()); });
-    });
-    bd::Subscriber<bilateral_msgs::msg::Gesture> gesture_sub(
-        node, bd::topics::kGesture,
-        [&](const bilateral_msgs::msg::Gesture& g) { guard.run([&] { n.on_gesture(g, app::mono_now()); }); });
-    bd::Subscriber<PointStamped> click_sub(node, bd::topics::kSelectTarget, [&](const PointStamped& c) {
-      guard.run([&] { n.on_click(c, app::mono_now()); });
-    });
-    auto parameters =
-        app::serve_parameters(node, args.name, args.config, args.overrides);  // ros2 param: read-only here
-    while (!bd::wait_for_shutdown(std::chrono::milliseconds(200))) {
-    }
+    bilateral::dds::Node node(args.node);
+    app::DdsBinder binder(node);
+    binder.bind<N::TaskManagerNode>(
+        [&](N::TaskManagerNode::Outputs o) { return std::make_unique<N::TaskManagerNode>(cfg, o, app::wall_stamp); });
+    binder.serve_parameters(args.name, args.config, args.overrides);
+    binder.run();
     return 0;
   });
 }

@@ -2,18 +2,16 @@
 // simulation, /uav/cmd_vel -> core quadrotor model -> /uav/state at 100 Hz (the model steps at
 // 200 Hz in real time); hovers when cmd_vel stops arriving, as the AR.Drone does. A contact is a
 // crash: one reliable COLLISION warning, the crashed state published until restart.
-#include <mutex>
+// Its ports are its node class's declaration, bound by DdsBinder.
+#include <memory>
 
 #include "bilateral_app/component.hpp"
-#include "bilateral_app/parameter_service.hpp"
+#include "bilateral_app/dds_binder.hpp"
 #include "bilateral_shells/shells.hpp"
-#include "bilateral_app/convert.hpp"
-#include "bilateral_app/guarded_node.hpp"
-#include "bilateral_dds/pubsub.hpp"
 #include "bilateral_nodes/uav_sim_node.hpp"
 
-namespace bd = bilateral::dds;
 namespace app = bilateral::app;
+namespace N = bilateral::nodes;
 
 namespace bilateral::shells {
 
@@ -33,23 +31,16 @@ int uav_sim_main(int argc, char** argv) {
     app::SimConfig cfg = app::sim_config(bilateral::io::YamlDoc::load(args.config), sc, args.overrides);
     if (!disturbance.empty()) cfg.model.disturbance_intensity = app::parse_disturbance(disturbance);
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
-    bd::Node node(args.node);
-    bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, bd::topics::kState);
-    bd::Publisher<bilateral_msgs::msg::Warning> warn_pub(node, bd::topics::kWarning);
-    app::GuardedNode guard;
-    bilateral::nodes::UavSimNode n(
-        sc, cfg, static_cast<uint64_t>(seed) * 7919 + 17, plan.start,
-        {guard.to<nav_msgs::msg::Odometry>([&](const nav_msgs::msg::Odometry& o) { state_pub.publish(o); }),
-         guard.to<bilateral_msgs::msg::Warning>([&](const bilateral_msgs::msg::Warning& w) { warn_pub.publish(w); })},
-        app::wall_stamp);
-    bd::Subscriber<geometry_msgs::msg::Twist> cmd_sub(
-        node, bd::topics::kCmdVel,
-        [&](const geometry_msgs::msg::Twist& t) { guard.run([&] { n.on_cmd_vel(t, app::mono_now()); }); });
+    bilateral::dds::Node node(args.node);
+    app::DdsBinder binder(node);
+    binder.bind<N::UavSimNode>([&](N::UavSimNode::Outputs o) {
+      return std::make_unique<N::UavSimNode>(sc, cfg, static_cast<uint64_t>(seed) * 7919 + 17, plan.start, o,
+                                             app::wall_stamp);
+    });
     LOG_INFO("UAV at (" << plan.start.x() << ", " << plan.start.y() << ", " << plan.start.z() << ") in '" << sc.name
                         << "', disturbance x" << cfg.model.disturbance_intensity);
-    auto parameters =
-        app::serve_parameters(node, args.name, args.config, args.overrides);  // ros2 param: read-only here
-    app::run_ticks(guard, n);
+    binder.serve_parameters(args.name, args.config, args.overrides);
+    binder.run();
     return 0;
   });
 }

@@ -4,7 +4,7 @@
 // contract_topics() (bilateral_topic, the recorder, replay, the docs) is built from the same
 // list. Tools that handle topics outside the contract use the name-based constructors.
 #pragma once
-#include "bilateral_dds/qos.hpp"
+#include "bilateral_dds/qos_class.hpp"
 #include "bilateral_msgs/reflection.hpp"
 
 namespace bilateral::dds {

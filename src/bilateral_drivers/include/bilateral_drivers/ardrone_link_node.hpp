@@ -18,6 +18,7 @@
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/fault_outputs.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 #include "bilateral_protocols/ardrone_flight.hpp"
 #include "bilateral_protocols/device_faults.hpp"
 #include "bilateral_protocols/sequence_filter.hpp"
@@ -26,6 +27,18 @@ namespace bilateral::drivers {
 
 class ArdroneLinkNode {
  public:
+  static constexpr const char* kName = "ardrone_driver";
+  /// Its DDS ports, the only place they are written (bilateral_nodes/ports.hpp); the shell
+  /// keeps the device's sockets or serial port.
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(nodes::topics::kDroneStatus, &Outputs::status);
+    b.output(nodes::topics::kWarning, &Outputs::warning);
+    b.faults(nodes::topics::kWarning, &Outputs::faults);
+    b.startup(&ArdroneLinkNode::start);
+    b.input(nodes::topics::kCmdVel, &ArdroneLinkNode::on_cmd_vel);
+    b.input(nodes::topics::kFlightCommand, &ArdroneLinkNode::on_flight_command);
+  }
   struct Config {
     double cmd_timeout_s = 0.3;  // hover when cmd_vel is older, > 0
     double nav_timeout_s = 1;    // DEVICE_LOST after this long without navdata, > 0

@@ -20,6 +20,7 @@
 
 #include "bilateral_drivers/fault_outputs.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 
 extern "C" {
 #include "protocol.h"
@@ -29,6 +30,14 @@ namespace bilateral::drivers {
 
 class ArmbandLinkNode {
  public:
+  static constexpr const char* kName = "haptic_driver";
+  /// Its DDS ports, the only place they are written (bilateral_nodes/ports.hpp); the shell
+  /// keeps the device's sockets or serial port.
+  template <class B>
+  static void declare_ports(B& b) {
+    b.faults(nodes::topics::kWarning, &Outputs::faults);
+    b.input(nodes::topics::kHaptic, &ArmbandLinkNode::on_cue);
+  }
   struct Config {
     std::string port_name;  // named in warnings
   };

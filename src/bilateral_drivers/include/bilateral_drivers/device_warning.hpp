@@ -1,17 +1,19 @@
-// Where a driver's device faults reach the operator: /uav/warning with the fault as reason code
-// (every episode announced, repeats thinned by the DeviceFaultLog), and the counts in the exit
-// statistics ("device"). /uav/warning is volatile, so a fault found before any reader matched
-// (a missing device at start) would reach nobody: the warning of every open episode is kept and
-// published again whenever the number of matched readers grows (announce_to_new_readers(),
-// called from the driver's loop).
+// Where a driver's device faults reach the operator: warnings with the fault as reason code
+// (every episode announced, repeats thinned by the DeviceFaultLog) through the Output its node
+// declares as its `faults` port on /uav/warning, and the counts in the exit statistics
+// ("device_faults", DdsBinder). /uav/warning is volatile, so a fault found before any reader
+// matched (a missing device at start) would reach nobody: the warning of every open episode is
+// kept and published again by announce_open() (DdsBinder::announce_faults(), when the number of
+// matched readers grew). Without DDS: the binders give it its Output.
 #pragma once
 #include <map>
 #include <string>
 
+#include <memory>
+
 #include "bilateral_app/convert.hpp"
-#include "bilateral_dds/node.hpp"
-#include "bilateral_dds/pubsub.hpp"
 #include "bilateral_drivers/fault_outputs.hpp"
+#include "bilateral_nodes/node_io.hpp"
 #include "bilateral_protocols/device_faults.hpp"
 
 namespace bilateral::drivers {
@@ -32,9 +34,9 @@ static_assert(static_cast<uint8_t>(DeviceFault::FailsafeAction) == WC::REASON_FA
 
 class DeviceWarnings {
  public:
-  DeviceWarnings(dds::Node& node, std::string source, double report_interval_s = 5.0)
-      : node_(node), pub_(node, dds::topics::kWarning), source_(std::move(source)), log_(report_interval_s) {}
-  ~DeviceWarnings() { node_.set_exit_stat("device_faults", log_.json()); }
+  DeviceWarnings(nodes::Output<bilateral_msgs::msg::Warning> publish, std::string source,
+                 double report_interval_s = 5.0)
+      : publish_(std::move(publish)), source_(std::move(source)), log_(report_interval_s) {}
 
   /// Counts the fault; publishes DEVICE_FAULT (or DEVICE_LOST for NoAnswer / NoData) with the
   /// reason when the log says it is time. Returns true when it published.
@@ -48,7 +50,7 @@ class DeviceWarnings {
                           true, {0, 0}, source_, text + " (" + std::to_string(log_.count(f)) + " so far)");
     w.reason(static_cast<uint8_t>(f));
     open_[f] = w;
-    pub_.publish(w);
+    publish_(w);
     return true;
   }
   /// A condition that ended (the device answers again, the body is back): severity info,
@@ -60,16 +62,12 @@ class DeviceWarnings {
     auto w =
         app::make_warning(lost ? WC::DEVICE_LOST : WC::DEVICE_FAULT, WC::SEVERITY_INFO, false, {0, 0}, source_, text);
     w.reason(static_cast<uint8_t>(f));
-    pub_.publish(w);
+    publish_(w);
   }
-  /// Publishes the warning of every open episode again when more readers matched since the last
-  /// call (a GUI or monitor that joined after the fault was found). Returns how many it sent.
-  int announce_to_new_readers() {
-    const uint64_t matched = pub_.counters().matched.load();
-    const bool more = matched > matched_seen_;
-    matched_seen_ = matched;
-    if (!more) return 0;
-    for (const auto& [f, w] : open_) pub_.publish(w);
+  /// Publishes the warning of every open episode again (for readers that joined after the
+  /// fault was found). Returns how many it sent.
+  int announce_open() {
+    for (const auto& [f, w] : open_) publish_(w);
     return static_cast<int>(open_.size());
   }
   /// fault() and cleared() as a node class's FaultOutputs.
@@ -77,17 +75,24 @@ class DeviceWarnings {
     return {[this](DeviceFault f, double t, const std::string& text, uint64_t n) { return fault(f, t, text, n); },
             [this](DeviceFault f, const std::string& text) { cleared(f, text); }};
   }
-  /// Any other warning of this driver (refused commands, ...), through the same writer.
-  void publish(bilateral_msgs::msg::Warning w) { pub_.publish(w); }
   const protocols::DeviceFaultLog& log() const { return log_; }
+  /// The counts, for the exit statistics.
+  std::string json() const { return log_.json(); }
 
  private:
-  dds::Node& node_;
-  dds::Publisher<bilateral_msgs::msg::Warning> pub_;
+  nodes::Output<bilateral_msgs::msg::Warning> publish_;
   std::string source_;
   protocols::DeviceFaultLog log_;
   std::map<DeviceFault, bilateral_msgs::msg::Warning> open_;  // the last warning of each open episode
-  uint64_t matched_seen_ = 0;
 };
+
+/// A node's `faults` port bound (found by the binders through the FaultOutputs type): the
+/// reports go out through publish, named after the node; the returned object owns them.
+inline std::shared_ptr<DeviceWarnings> attach_fault_reports(nodes::Output<bilateral_msgs::msg::Warning> publish,
+                                                            const std::string& source, FaultOutputs& faults) {
+  auto w = std::make_shared<DeviceWarnings>(std::move(publish), source);
+  faults = w->outputs();
+  return w;
+}
 
 }  // namespace bilateral::drivers

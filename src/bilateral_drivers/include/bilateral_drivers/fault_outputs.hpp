@@ -1,5 +1,6 @@
 // How a driver's node class reports device faults without knowing where they go: the shells bind
-// these to DeviceWarnings (/uav/warning, rate limited, and the exit statistics), the unit tests
+// these to DeviceWarnings (/uav/warning, rate limited, and the exit statistics) through the
+// node's declared `faults` port (attach_fault_reports in device_warning.hpp), the unit tests
 // to a recorder.
 #pragma once
 #include <cstdint>

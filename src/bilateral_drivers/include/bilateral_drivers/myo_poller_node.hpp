@@ -23,6 +23,7 @@
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/fault_outputs.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 #include "bilateral_protocols/device_faults.hpp"
 #include "bilateral_protocols/myo_streamer.hpp"
 
@@ -30,6 +31,15 @@ namespace bilateral::drivers {
 
 class MyoPollerNode {
  public:
+  static constexpr const char* kName = "myo_driver";
+  /// Its DDS ports, the only place they are written (bilateral_nodes/ports.hpp); the shell
+  /// keeps the device's sockets or serial port.
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(nodes::topics::kMyo, &Outputs::myo);
+    b.output(nodes::topics::kGesture, &Outputs::gesture);
+    b.faults(nodes::topics::kWarning, &Outputs::faults);
+  }
   struct Config {
     double rate_hz = 10;   // poll rate, (0, 100]
     double timeout_s = 1;  // silence before NoData, > 0

@@ -22,6 +22,7 @@
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/fault_outputs.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 #include "bilateral_protocols/device_faults.hpp"
 #include "bilateral_protocols/natnet.hpp"
 #include "bilateral_protocols/sequence_filter.hpp"
@@ -30,6 +31,14 @@ namespace bilateral::drivers {
 
 class NatNetClientNode {
  public:
+  static constexpr const char* kName = "optitrack_driver";
+  /// Its DDS ports, the only place they are written (bilateral_nodes/ports.hpp); the shell
+  /// keeps the device's sockets or serial port.
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(nodes::topics::kState, &Outputs::state);
+    b.faults(nodes::topics::kWarning, &Outputs::faults);
+  }
   struct Config {
     int32_t rigid_body = 1;       // streaming ID of the UAV's rigid body
     bool y_up = false;            // Motive streams Y-up (its default): (x, y, z) -> (x, -z, y)

@@ -24,6 +24,7 @@
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/fault_outputs.hpp"
 #include "bilateral_nodes/node_io.hpp"
+#include "bilateral_nodes/ports.hpp"
 #include "bilateral_protocols/device_faults.hpp"
 #include "bilateral_protocols/mvn.hpp"
 #include "bilateral_protocols/sequence_filter.hpp"
@@ -32,6 +33,15 @@ namespace bilateral::drivers {
 
 class XsensStreamNode {
  public:
+  static constexpr const char* kName = "xsens_driver";
+  /// Its DDS ports, the only place they are written (bilateral_nodes/ports.hpp); the shell
+  /// keeps the device's sockets or serial port.
+  template <class B>
+  static void declare_ports(B& b) {
+    b.output(nodes::topics::kRightHand, &Outputs::hand);
+    b.output(nodes::topics::kRightHandPose, &Outputs::pose);
+    b.faults(nodes::topics::kWarning, &Outputs::faults);
+  }
   /// The unit of the stream's positions.
   enum class Unit {
     PerType,      // as Xsens's own parser reads them: type 02 in m, types 01 and 03 in cm
