@@ -48,6 +48,12 @@ bilateral_add_test(test_dds_qos_and_discovery bilateral_dds SOURCES dds/test_dds
   LIBS bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES})
 bilateral_add_test(test_dds_bad_setup bilateral_dds SOURCES dds/test_dds_bad_setup.cpp
   LIBS bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES})
+# Both binders of every node class bind its declared ports (and the participant holds exactly
+# those endpoints); the docs table is the generated one.
+get_filename_component(DOCS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../docs" ABSOLUTE)
+bilateral_add_test(test_node_ports bilateral_components SOURCES dds/test_node_ports.cpp
+  LIBS bilateral_drivers::bilateral_driver_nodes
+  DEFINES CONFIG_DIR="${bilateral_config_SHARE_DIR}" DOCS_DIR="${DOCS_DIR}")
 
 
 # Components and the whole system.

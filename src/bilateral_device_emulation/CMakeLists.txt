@@ -22,4 +22,6 @@ if(BUILD_TESTING)
   find_package(bilateral_protocols REQUIRED)
   bilateral_add_gtest(test_wire_golden SOURCES test/test_wire_golden.cpp
     LIBS bilateral_device_emulation bilateral_protocols::bilateral_protocols)
+  bilateral_add_gtest(test_operator_wearables SOURCES test/test_operator_wearables.cpp
+    LIBS bilateral_device_emulation bilateral_protocols::bilateral_protocols)
 endif()

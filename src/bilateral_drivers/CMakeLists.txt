@@ -35,9 +35,12 @@ set(APPS ${DRIVERS} ${EMULATORS})
 
 add_executable(haptic_driver apps/haptic_driver.cpp)
 target_link_libraries(haptic_driver PRIVATE bilateral_driver_nodes)
+# The ports of every node class, from their declarations (the docs table).
+add_executable(bilateral_ports apps/bilateral_ports.cpp)
+target_link_libraries(bilateral_ports PRIVATE bilateral_driver_nodes)
 
 install(DIRECTORY include/ DESTINATION include)
-bilateral_install_package(TARGETS bilateral_driver_nodes haptic_driver ${APPS}
+bilateral_install_package(TARGETS bilateral_driver_nodes haptic_driver bilateral_ports ${APPS}
   DEPENDENCIES bilateral_components bilateral_protocols haptic_firmware)
 
 if(BUILD_TESTING)

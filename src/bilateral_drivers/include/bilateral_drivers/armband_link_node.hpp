@@ -18,7 +18,7 @@
 #include <optional>
 #include <string>
 
-#include "bilateral_drivers/fault_outputs.hpp"
+#include "bilateral_drivers/device_warning.hpp"  // FaultOutputs and how the binders attach them
 #include "bilateral_nodes/node_io.hpp"
 #include "bilateral_nodes/ports.hpp"
 

@@ -21,7 +21,7 @@
 #include <string>
 
 #include "bilateral_core/stream_watchdog.hpp"
-#include "bilateral_drivers/fault_outputs.hpp"
+#include "bilateral_drivers/device_warning.hpp"  // FaultOutputs and how the binders attach them
 #include "bilateral_nodes/node_io.hpp"
 #include "bilateral_nodes/ports.hpp"
 #include "bilateral_protocols/device_faults.hpp"

@@ -1,0 +1,30 @@
+// bilateral_ports: what every node reads and writes, from the node classes' own port
+// declarations (nothing else writes it down): the table docs/components.md carries, or JSON.
+#include <cstdio>
+
+#include "bilateral_app/component.hpp"
+#include "bilateral_drivers/node_catalog.hpp"
+
+int main(int argc, char** argv) {
+  bool markdown = false;
+  bilateral::dds::ArgParser p("bilateral_ports",
+                              "The ports of every node (components and drivers) from their declarations: the topics\n"
+                              "each subscribes and publishes, its start-up and tick, its run-time parameters.");
+  p.flag("--markdown", "the markdown table of docs/components.md (default: one JSON line per node)", &markdown);
+  p.parse(argc, argv);
+  if (markdown) {
+    std::printf("%s", bilateral::drivers::ports_markdown().c_str());
+    return 0;
+  }
+  auto list = [](const std::vector<std::string>& v) {
+    std::string s = "[";
+    for (const auto& x : v) s += (s.size() > 1 ? ",\"" : "\"") + x + "\"";
+    return s + "]";
+  };
+  for (const auto& l : bilateral::drivers::all_port_lists()) {
+    std::printf("{\"node\":\"%s\",\"subscribes\":%s,\"publishes\":%s,\"startup\":%s,\"tick\":%s,\"parameters\":%s}\n",
+                l.node.c_str(), list(l.inputs).c_str(), list(l.outputs).c_str(), l.has_startup ? "true" : "false",
+                l.has_tick ? "true" : "false", list(l.parameters).c_str());
+  }
+  return 0;
+}

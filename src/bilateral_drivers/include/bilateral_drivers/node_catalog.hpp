@@ -1,0 +1,71 @@
+// Every node class of the system, components and drivers, in the order of docs/components.md:
+// the one list the generated ports table (bilateral_ports --markdown) and the binder test walk.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "bilateral_drivers/ardrone_link_node.hpp"
+#include "bilateral_drivers/armband_link_node.hpp"
+#include "bilateral_drivers/myo_poller_node.hpp"
+#include "bilateral_drivers/natnet_client_node.hpp"
+#include "bilateral_drivers/xsens_stream_node.hpp"
+#include "bilateral_nodes/feedback_generator_node.hpp"
+#include "bilateral_nodes/mission_monitor_node.hpp"
+#include "bilateral_nodes/operator_sim_node.hpp"
+#include "bilateral_nodes/parameter_handler_node.hpp"
+#include "bilateral_nodes/path_generator_node.hpp"
+#include "bilateral_nodes/ports.hpp"
+#include "bilateral_nodes/position_controller_node.hpp"
+#include "bilateral_nodes/setpoint_selector_node.hpp"
+#include "bilateral_nodes/task_manager_node.hpp"
+#include "bilateral_nodes/uav_sim_node.hpp"
+
+namespace bilateral::drivers {
+
+template <class Node>
+struct NodeType {
+  using Type = Node;
+};
+
+/// f(NodeType<Node>{}) for every node class.
+template <class F>
+void for_each_node_type(F&& f) {
+  f(NodeType<nodes::PathGeneratorNode>{});
+  f(NodeType<nodes::SetpointSelectorNode>{});
+  f(NodeType<nodes::PositionControllerNode>{});
+  f(NodeType<nodes::ParameterHandlerNode>{});
+  f(NodeType<nodes::TaskManagerNode>{});
+  f(NodeType<nodes::FeedbackGeneratorNode>{});
+  f(NodeType<nodes::UavSimNode>{});
+  f(NodeType<nodes::OperatorSimNode>{});
+  f(NodeType<nodes::MissionMonitorNode>{});
+  f(NodeType<NatNetClientNode>{});
+  f(NodeType<XsensStreamNode>{});
+  f(NodeType<MyoPollerNode>{});
+  f(NodeType<ArdroneLinkNode>{});
+  f(NodeType<ArmbandLinkNode>{});
+}
+
+/// Every node's declaration, written down.
+inline std::vector<nodes::PortList> all_port_lists() {
+  std::vector<nodes::PortList> all;
+  for_each_node_type([&](auto tag) { all.push_back(nodes::port_list<typename decltype(tag)::Type>()); });
+  return all;
+}
+
+/// The ports table of docs/components.md, generated from the declarations.
+inline std::string ports_markdown() {
+  auto join = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s.empty() ? std::string("none") : s;
+  };
+  std::string md = "| node | subscribes | publishes | start-up | tick | set at run time |\n|---|---|---|---|---|---|\n";
+  for (const auto& l : all_port_lists()) {
+    md += "| `" + l.node + "` | " + join(l.inputs) + " | " + join(l.outputs) + " | " + (l.has_startup ? "yes" : "") +
+          " | " + (l.has_tick ? "yes" : "") + " | " + join(l.parameters) + " |\n";
+  }
+  return md;
+}
+
+}  // namespace bilateral::drivers
