@@ -10,6 +10,10 @@ vz_max: 0.7
 yaw_ref: 0.0
 k_yaw: 1.5
 yaw_rate_max: 1.75
+# Clearance-aware gains (docs/components.md): stiff enough near walls that a 1 m/s^2 gust, about
+# twice the modelled wall turbulence at intensity 4, moves the UAV at most half its contact margin.
+gust_accel: 1.0
+kp_max: 8.0
 trigger: setpoint
 rate_hz: 50
 timeout: 0.2

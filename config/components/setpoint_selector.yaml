@@ -7,6 +7,7 @@ target_tolerance: 0.10
 blocked_time: 2.0
 progress_epsilon: 0.05
 help_repeat_period: 3.0
+help_clear_distance: 0.3
 relocation_margin: 0.005
 state_timeout: 0.2
 breach_warnings: true

@@ -61,6 +61,7 @@ components:
   - name: setpoint_selector
     args: [--scenario, "{scenario}"]
   - name: position_controller
+    args: [--scenario, "{scenario}"]
   - name: parameter_handler
     args: [--scenario, "{scenario}"]
   - name: task_manager

@@ -323,6 +323,23 @@ TEST(DoorSystem, EveryExecutableHasHelp) {
     EXPECT_EQ(p.wait(10), 0) << c;
     EXPECT_NE(p.log().find("usage: "), std::string::npos) << c << ": " << p.log();
   }
+  // A bad value of an option is a bad argument: exit 2, naming the option, before anything starts.
+  const std::vector<std::vector<std::string>> bad = {{"myo_driver", "--port", "0"},
+                                                     {"myo_driver", "--rate", "0"},
+                                                     {"ardrone_driver", "--cmd-timeout", "0"},
+                                                     {"ardrone_driver", "--navdata-timeout", "-1"},
+                                                     {"xsens_driver", "--character", "300"},
+                                                     {"xsens_driver", "--unit", "inch"},
+                                                     {"optitrack_driver", "--up-axis", "x"},
+                                                     {"optitrack_driver", "--velocity-filter", "2"},
+                                                     {"operator_sim", "--mvn-port", "0"}};
+  for (const auto& b : bad) {
+    std::vector<std::string> argv = b;
+    argv[0] = kBin + "/" + b[0];
+    ChildProcess p(argv, temp_path("bad_option.log"));
+    EXPECT_EQ(p.wait(10), 2) << b[0] << " " << b[1] << " " << b[2] << ": " << p.log();
+    EXPECT_NE(p.log().find(b[1]), std::string::npos) << "names the option: " << p.log();
+  }
   // The components' --help lists their parameter table.
   ChildProcess sel({kBin + "/setpoint_selector", "--help"}, temp_path("help_params.log"));
   EXPECT_EQ(sel.wait(10), 0);

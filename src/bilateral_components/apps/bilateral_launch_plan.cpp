@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_io/config_error.hpp"
 #include "bilateral_app/launch_manifest.hpp"
 #include "bilateral_app/param_table.hpp"
 
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
     for (const auto& o : v.params) app::check_override(o);
     for (const auto& kv : sets) {
       const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) throw std::runtime_error("--set needs KEY=VALUE, got '" + kv + "'");
+      if (eq == std::string::npos || eq == 0)
+        throw bilateral::io::ConfigError("--set", "", "needs KEY=VALUE, got '" + kv + "'");
       v.values[kv.substr(0, eq)] = kv.substr(eq + 1);
     }
     for (const auto& e : app::launch_plan(manifest, v)) {

@@ -83,12 +83,18 @@ std::vector<double> run_shard(const app::Scenario& sc, const app::LockstepConfig
   std::exception_ptr failure;
   std::mutex failure_m;
   for (int w = 0; w < threads; ++w) {
-    pool.emplace_back([&] {
+    pool.emplace_back([&, w] {
       try {
         app::LockstepRunner runner(sc, cfg);
+        if (plan) {  // one series, trial after trial, as the live run flies it: rank 0, one thread
+          if (rank != 0 || w != 0) return;
+          const auto verdicts = runner.run_plan(trials, seed);
+          for (int k = 0; k < trials; ++k)
+            pack(verdicts[static_cast<std::size_t>(k)], &packed[static_cast<std::size_t>(k) * kFields]);
+          return;
+        }
         for (int k = next.fetch_add(ranks); k < trials; k = next.fetch_add(ranks)) {
-          pack(plan ? runner.run_plan_trial(k, trials, seed) : runner.run_trial(k, seed),
-               &packed[static_cast<std::size_t>(k) * kFields]);
+          pack(runner.run_trial(k, seed), &packed[static_cast<std::size_t>(k) * kFields]);
         }
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_m);
@@ -135,7 +141,8 @@ int main(int argc, char** argv) {
   bool trace = false, hold = false, plan = false;
   p.flag("--plan",
          "fly the plan of a live run instead of independent random pairs: run_scenario.sh --trials N --seed S's\n"
-         "start and targets, each trial from the previous target (to compare the two, trial for trial)",
+         "start and targets, flown in order: each trial from where the UAV ended the one before, with the r_s\n"
+         "the operator left; a crash ends the series, as it ends the live run (to compare the two, trial for trial)",
          &plan);
   p.flag("--hold",
          "every trial lasts its whole timeout: after arriving the UAV must hold its goal (a later contact "

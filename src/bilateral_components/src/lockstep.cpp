@@ -26,7 +26,7 @@ LockstepConfig load_lockstep_config(const Scenario& sc, const std::string& confi
   LockstepConfig cfg;
   cfg.planner = planner_config(file("path_generator"), sc, overrides);
   cfg.selector = selector_config(file("setpoint_selector"), overrides);
-  cfg.controller = controller_config(file("position_controller"), overrides);
+  cfg.controller = controller_config(file("position_controller"), sc, overrides);
   cfg.sim = sim_config(file("uav_sim"), sc, overrides);
   cfg.op = operator_config(file("operator_sim"), sc, profile, overrides);
   cfg.parameter_handler = parameter_handler_config(file("parameter_handler"), sc, overrides);
@@ -50,17 +50,28 @@ TrialVerdict LockstepRunner::run_trial(int k, uint64_t seed) {
   return run(start, target, seed * 7919ull + static_cast<uint64_t>(k));
 }
 
-TrialVerdict LockstepRunner::run_plan_trial(int k, int trials, uint64_t seed) {
+std::vector<TrialVerdict> LockstepRunner::run_plan(int trials, uint64_t seed) {
   const TrialPlan plan = make_trial_plan(sc_, trials, seed);
+  std::vector<TrialVerdict> out;
   Eigen::Vector3d start = plan.start;
-  if (k > 0) start.head<2>() = plan.targets[static_cast<std::size_t>(k - 1)];
-  // uav_sim's disturbance seed for the run (seed * 7919 + 17), one per trial here.
-  return run(start, plan.targets[static_cast<std::size_t>(k)], seed * 7919ull + 17ull + static_cast<uint64_t>(k),
-             trials <= 1);
+  int level = -1;  // the configured initial level, as parameter_handler starts
+  for (int k = 0; k < trials; ++k) {
+    if (!out.empty() && out.back().collided()) {
+      out.emplace_back();  // NotRun: a crash ended the run
+      out.back().target = plan.targets[static_cast<std::size_t>(k)];
+      continue;
+    }
+    int end_level = level;
+    out.push_back(run(start, plan.targets[static_cast<std::size_t>(k)],
+                      seed * 7919ull + 17ull + static_cast<uint64_t>(k), trials <= 1, level, &end_level));
+    start.head<2>() = out.back().end;  // where the UAV is when the next target is set
+    level = end_level;
+  }
+  return out;
 }
 
 TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2& target, uint64_t seed,
-                                 bool scenario_targets) {
+                                 bool scenario_targets, int initial_level, int* final_level) {
   namespace N = bilateral::nodes;
   namespace T = bilateral::dds::topics;  // for the trace only: the nodes declare their own ports
   const LockstepConfig& cfg = cfg_;
@@ -90,8 +101,10 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
         return std::make_unique<N::PositionControllerNode>(cfg.controller, o);
       },
       0.0023);
-  binder.bind<N::ParameterHandlerNode>([&](N::ParameterHandlerNode::Outputs o) {
-    return std::make_unique<N::ParameterHandlerNode>(cfg.parameter_handler, o, stamp);
+  ParameterHandlerConfig handler_cfg = cfg.parameter_handler;
+  if (initial_level >= 0) handler_cfg.params.initial_level = initial_level;
+  auto& handler = binder.bind<N::ParameterHandlerNode>([&](N::ParameterHandlerNode::Outputs o) {
+    return std::make_unique<N::ParameterHandlerNode>(handler_cfg, o, stamp);
   });
   binder.bind<N::FeedbackGeneratorNode>(
       [&](N::FeedbackGeneratorNode::Outputs o) {
@@ -136,6 +149,7 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
   if (monitor.status() == Status::Running) monitor.abort(bus.now());
   TrialVerdict v = monitor.verdicts().front();
   v.impact_speed = uav.model().impact_speed();
+  if (final_level) *final_level = handler.handler().level();
   return v;
 }
 

@@ -52,6 +52,8 @@ std::vector<ParamTable> make_tables() {
                 positive("blocked_time", "2.0", 600, "s", "without progress before asking for help"),
                 positive("progress_epsilon", "0.05", 5, "m", "progress that resets the no-progress timer"),
                 positive("help_repeat_period", "3.0", 600, "s", "between repeated help requests while blocked"),
+                positive("help_clear_distance", "0.3", 5, "m",
+                         "a help request is withdrawn once the UAV is this far through the constriction it waited at"),
                 real("relocation_margin", "0.005", 0, 1, "m", "x_c is relocated this far outside the r_s border"),
                 positive("state_timeout", "0.2", 10, "s", "without /uav/state before hovering with STATE_LOST"),
                 boolean("breach_warnings", "true", "publish SAFETY_DISTANCE_BREACHED when d_obs(x_c) < r_s")}});
@@ -65,6 +67,10 @@ std::vector<ParamTable> make_tables() {
                 real("yaw_ref", "0.0", -M_PI, M_PI, "rad", "heading setpoint"),
                 real("k_yaw", "1.5", 0, 100, "1/s", "heading gain"),
                 positive("yaw_rate_max", "1.75", 6.11, "rad/s", "yaw rate at angular.z = 1"),
+                real("gust_accel", "1.0", 0, 20, "m/s^2",
+                     "clearance-aware gains: a sustained gust this strong pushes the UAV at most half its contact "
+                     "margin off the setpoint (0: fixed gains)"),
+                positive("kp_max", "8.0", 1000, "1/s^2", "the stiffest kp the clearance-aware gains use (never below kp)"),
                 text("trigger", "setpoint", {"setpoint", "state"},
                      "setpoint: cmd_vel on each setpoint (the thesis's order); state: on a state sample"),
                 positive("rate_hz", "50", 1000, "Hz", "trigger state: at most this often"),
@@ -72,7 +78,9 @@ std::vector<ParamTable> make_tables() {
                 positive("watchdog_hz", "50", 1000, "Hz", "rate of the hover watchdog")}});
   t.push_back({"uav_sim",
                {positive("state_rate_hz", "100", 1000, "Hz", "/uav/state rate"),
-                positive("physics_rate_hz", "200", 10000, "Hz", "model integration rate, at least state_rate_hz"),
+                positive("physics_rate_hz", "200", 10000, "Hz",
+                         "model integration rate, at least state_rate_hz and 2 / (shortest model time constant): 13.3 "
+                         "Hz by default"),
                 positive("cmd_timeout", "0.3", 10, "s", "without /uav/cmd_vel before the drone hovers by itself"),
                 positive("model.euler_angle_max", "0.21", 0.52, "rad", "tilt at |linear.x| = 1"),
                 positive("model.tau_tilt", "0.15", 10, "s", "attitude lag"),

@@ -1,6 +1,7 @@
 #include "bilateral_app/params.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 
 #include "bilateral_core/errors.hpp"
@@ -54,6 +55,7 @@ SelectorConfig selector_config(const io::YamlDoc& doc, const Overrides& override
   p.blocked_time = v.real("blocked_time");
   p.progress_epsilon = v.real("progress_epsilon");
   p.help_repeat_period = v.real("help_repeat_period");
+  p.help_clear_distance = v.real("help_clear_distance");
   p.relocation_margin = v.real("relocation_margin");
   c.rate_hz = v.real("rate_hz");
   c.state_timeout = v.real("state_timeout");
@@ -62,7 +64,7 @@ SelectorConfig selector_config(const io::YamlDoc& doc, const Overrides& override
   return c;
 }
 
-ControllerConfig controller_config(const io::YamlDoc& doc, const Overrides& overrides) {
+ControllerConfig controller_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides& overrides) {
   const Params v = Params::load(param_table("position_controller"), doc, overrides);
   ControllerConfig c;
   auto& p = c.params;
@@ -75,6 +77,9 @@ ControllerConfig controller_config(const io::YamlDoc& doc, const Overrides& over
   p.yaw_ref = v.real("yaw_ref");
   p.k_yaw = v.real("k_yaw");
   p.yaw_rate_max = v.real("yaw_rate_max");
+  p.gust_accel = v.real("gust_accel");
+  p.kp_max = v.real("kp_max");
+  c.uav_radius = sc.uav_radius;
   c.timeout = v.real("timeout");
   c.watchdog_hz = v.real("watchdog_hz");
   c.rate_hz = v.real("rate_hz");
@@ -106,6 +111,13 @@ SimConfig sim_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides
   c.cmd_timeout = v.real("cmd_timeout");
   if (c.physics_rate_hz < c.state_rate_hz) v.fail("physics_rate_hz", "must be at least state_rate_hz");
   validated(v, "model.", [&] { q.validate(); });
+  if (1.0 / c.physics_rate_hz > q.max_step()) {
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "%.6g Hz integrates in steps over half the model's shortest time constant (%.3g s): at least %.4g Hz",
+                  c.physics_rate_hz, 2 * q.max_step(), 1.0 / q.max_step());
+    v.fail("physics_rate_hz", why);
+  }
   return c;
 }
 

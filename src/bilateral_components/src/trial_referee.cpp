@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "bilateral_core/contact.hpp"
+
 namespace bilateral::app {
 
 RefereeParams RefereeParams::from(const Scenario& sc, double timeout) {
@@ -29,16 +31,17 @@ void TrialReferee::begin(double t, const core::Vec2& start, const core::Vec2& ta
   target_unreachable_ = !analysis.reachable;
   active_ = true;
   finished_ = false;
-  help_active_ = false;
   arrived_ = Outcome::NotRun;
-  have_anchor_ = false;
+  needs_passage_ = analysis.reachable && analysis.needs_help;
+  closest_before_window_ = (start - analysis.goal).norm();
+  window_.clear();
   contact_pending_ = false;
   if (contact) finish(t, Outcome::Collided);
 }
 
 void TrialReferee::on_state(double t, const core::Vec2& x_c, double speed) {
   const double d = sc_.map.d_obs(x_c);
-  const bool contact = d < p_.uav_radius + p_.contact_tolerance;
+  const bool contact = core::touches(d, p_.uav_radius);  // the model's own definition
   last_ = x_c;
   if (!active_) {
     if (!finished_) v_.min_clearance = std::min(v_.min_clearance, d);  // before the first trial
@@ -51,10 +54,10 @@ void TrialReferee::on_state(double t, const core::Vec2& x_c, double speed) {
     finish(t, Outcome::Collided);
     return;
   }
-  if (!have_anchor_ || (x_c - anchor_).norm() > p_.rest_radius) {
-    anchor_ = x_c;
-    anchor_t_ = t;
-    have_anchor_ = true;
+  window_.emplace_back(t, (x_c - v_.goal).norm());
+  while (!window_.empty() && window_.front().first < t - p_.blocked_time) {
+    closest_before_window_ = std::min(closest_before_window_, window_.front().second);
+    window_.pop_front();
   }
   Outcome arrival = Outcome::NotRun;
   if ((x_c - v_.target).norm() < p_.reach_tolerance) {
@@ -74,6 +77,7 @@ void TrialReferee::on_state(double t, const core::Vec2& x_c, double speed) {
 void TrialReferee::on_collision_report(double t, const core::Vec2&, double impact_speed) {
   v_.crash_reported = true;
   v_.impact_speed = impact_speed;
+  if (finished_ && v_.collided()) return;  // the state showed the contact first: the report adds its speed
   if (active_) {
     finish(t, Outcome::Collided);
   } else {
@@ -83,8 +87,7 @@ void TrialReferee::on_collision_report(double t, const core::Vec2&, double impac
 
 void TrialReferee::on_help(double, bool active) {
   if (!active_) return;
-  if (active) ++v_.help_requests;
-  help_active_ = active;
+  if (active) ++v_.help_requests;  // a count beside the verdict, not part of it
 }
 
 void TrialReferee::tick(double t) {
@@ -94,8 +97,13 @@ void TrialReferee::tick(double t) {
     v_.t_end = arrived_t_;
     return;
   }
-  const bool at_rest = have_anchor_ && t - anchor_t_ >= p_.rest_time;
-  finish(t, at_rest && help_active_ ? Outcome::Blocked : Outcome::TimedOut);
+  // No progress: within the last blocked_time it came no closer, by progress_distance, than it
+  // had come before (hover drift and a slow creep that adds up over a minute are no progress).
+  double closest_in_window = std::numeric_limits<double>::infinity();
+  for (const auto& [ts, d] : window_) closest_in_window = std::min(closest_in_window, d);
+  const bool no_progress =
+      t - v_.t_start >= p_.blocked_time && closest_in_window > closest_before_window_ - p_.progress_distance;
+  finish(t, no_progress && needs_passage_ ? Outcome::Blocked : Outcome::TimedOut);
 }
 
 void TrialReferee::abort(double t) {

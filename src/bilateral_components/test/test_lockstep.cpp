@@ -34,7 +34,8 @@ TEST(Lockstep, AttentiveOperatorFixedSeedStatistics) {
     passages += app::passed(f.sc, r);
     worst = std::min(worst, r.min_clearance);
     EXPECT_GE(r.help_requests, 1) << "trial " << k << ": the door always needs the operator";
-    EXPECT_GE(r.interventions, 2) << "trial " << k;
+    EXPECT_GE(r.interventions, 1) << "trial " << k
+                                  << ": the operator answered (raising r_s again may come after the arrival)";
   }
   EXPECT_EQ(reached, 60);
   EXPECT_EQ(passages, 60);

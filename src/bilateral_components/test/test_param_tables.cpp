@@ -20,6 +20,10 @@ YamlDoc file(const std::string& component) {
   return YamlDoc::load(std::string(CONFIG_DIR) + "/components/" + component + ".yaml");
 }
 YamlDoc text(const std::string& yaml) { return YamlDoc("inline.yaml", YAML::Load(yaml)); }
+const app::Scenario& door() {
+  static const app::Scenario sc = app::load_scenario(std::string(CONFIG_DIR) + "/scenarios/door.yaml");
+  return sc;
+}
 std::string error_of(const std::function<void()>& f) {
   try {
     f();
@@ -41,8 +45,8 @@ TEST(ParamTables, OverridesApplyToTheirComponentAndAreCheckedLikeFileValues) {
   const auto sel = app::selector_config(
       file("setpoint_selector"), {"setpoint_selector.r_max=0.5", "position_controller.kp=9", "uav_sim.cmd_timeout=1"});
   EXPECT_DOUBLE_EQ(sel.params.r_max, 0.5);
-  const auto pc =
-      app::controller_config(file("position_controller"), {"setpoint_selector.r_max=0.5", "position_controller.kp=9"});
+  const auto pc = app::controller_config(file("position_controller"), door(),
+                                         {"setpoint_selector.r_max=0.5", "position_controller.kp=9"});
   EXPECT_DOUBLE_EQ(pc.params.kp, 9.0);
   EXPECT_EQ(error_of([] { app::selector_config(file("setpoint_selector"), {"setpoint_selector.r_max=-1"}); }),
             "--param: r_max: must be in (0, 10], got -1");
@@ -55,7 +59,7 @@ TEST(ParamTables, OverridesApplyToTheirComponentAndAreCheckedLikeFileValues) {
             }).find("expected component.key=value"),
             std::string::npos);
   EXPECT_NE(error_of([] {
-              app::controller_config(file("position_controller"), {"position_controller.trigger=sometimes"});
+              app::controller_config(file("position_controller"), door(), {"position_controller.trigger=sometimes"});
             }).find("'sometimes' is not one of setpoint, state"),
             std::string::npos);
 }
@@ -76,6 +80,18 @@ TEST(ParamTables, FileErrorsNameTheFileTheKeyAndTheReason) {
               app::task_manager_config(text("hand_to_map: {shift: 1}"));
             }).find("inline.yaml: hand_to_map.shift: unknown key"),
             std::string::npos);
+}
+
+// The model integrates validly only in steps under half its shortest time constant (the
+// attitude lag, 0.15 s): 10 Hz is refused with the reason and the rate it needs (13.3 Hz).
+TEST(ParamTables, APhysicsRateTheIntegrationCannotFollowIsRefused) {
+  const app::Scenario& sc = door();
+  const std::string why = error_of([&] {
+    app::sim_config(file("uav_sim"), sc, {"uav_sim.physics_rate_hz=10", "uav_sim.state_rate_hz=10"});
+  });
+  EXPECT_NE(why.find("physics_rate_hz"), std::string::npos) << why;
+  EXPECT_NE(why.find("at least 13.33 Hz"), std::string::npos) << why;
+  EXPECT_NO_THROW(app::sim_config(file("uav_sim"), sc, {"uav_sim.physics_rate_hz=20", "uav_sim.state_rate_hz=10"}));
 }
 
 TEST(ParamTables, TheDocsCarryExactlyTheTablesOfTheCode) {

@@ -113,7 +113,10 @@ TEST(TrialReferee, RedefinedNeedsAnUnreachableTargetAndRestAtTheRedefinedOne) {
   EXPECT_TRUE(d.ref.active());
 }
 
-TEST(TrialReferee, BlockedAtTheTimeoutWhenAtRestAndStillAskingForHelp) {
+// Blocked is measured: no progress towards the goal for the last 2 s of the trial in front of
+// a passage that exists at r_i but not at r_o; hover drift of +-0.15 m is no progress, and the
+// help requests are counted beside the verdict, not part of it.
+TEST(TrialReferee, BlockedIsNoProgressInFrontOfAPassageThatNeedsHelp) {
   app::RefereeParams p;
   p.timeout = 10;
   Room r(0.35, p);
@@ -121,8 +124,10 @@ TEST(TrialReferee, BlockedAtTheTimeoutWhenAtRestAndStillAskingForHelp) {
   EXPECT_EQ(r.ref.verdict().expected, app::Outcome::Blocked) << "absent operator, the door needs help";
   for (int k = 0; k <= 500; ++k) {
     const double t = k * 0.02;
-    r.ref.on_state(t, Vec2(2.5, t < 4 ? 1.2 + 0.2 * t : 2.0) + Vec2(0.01 * std::sin(t * 7), 0), 0.02);
+    const Vec2 drift(0.15 * std::sin(t * 1.7), 0.15 * std::sin(t * 1.1 + 2));
+    r.ref.on_state(t, Vec2(2.5, t < 4 ? 1.2 + 0.2 * t : 2.0) + (t < 4 ? Vec2(0, 0) : drift), 0.2);
     if (k == 300) r.ref.on_help(t, true);
+    if (k == 350) r.ref.on_help(t, false);  // withdrawn or not, it is the flight that counts
     r.ref.tick(t);
   }
   ASSERT_TRUE(r.ref.finished());
@@ -130,19 +135,16 @@ TEST(TrialReferee, BlockedAtTheTimeoutWhenAtRestAndStillAskingForHelp) {
   EXPECT_EQ(r.ref.verdict().help_requests, 1);
   EXPECT_TRUE(r.ref.verdict().as_expected());
 
-  Room moving(0.35, p);  // still asking, but not at rest: timed out
-  moving.begin({2.5, 1.2}, {2.5, 4.8}, true);
-  moving.ref.on_help(0.0, true);
+  Room creeping(0.35, p);  // still getting closer at the end: timed out, not blocked
+  creeping.begin({2.5, 1.2}, {2.5, 4.8}, true);
   for (int k = 0; k <= 500; ++k)
-    moving.ref.on_state(k * 0.02, Vec2(1.0 + 0.005 * k, 1.2), 0.25), moving.ref.tick(k * 0.02);
-  EXPECT_EQ(moving.ref.verdict().outcome, app::Outcome::TimedOut);
+    creeping.ref.on_state(k * 0.02, Vec2(2.5, 1.2 + 0.0025 * k), 0.12), creeping.ref.tick(k * 0.02);
+  EXPECT_EQ(creeping.ref.verdict().outcome, app::Outcome::TimedOut);
 
-  Room solved(0.35, p);  // at rest, but the help request was cleared: timed out
-  solved.begin({2.5, 1.2}, {2.5, 4.8}, true);
-  solved.ref.on_help(0.0, true);
-  solved.ref.on_help(1.0, false);
-  for (int k = 0; k <= 500; ++k) solved.ref.on_state(k * 0.02, Vec2(2.5, 2.0), 0.0), solved.ref.tick(k * 0.02);
-  EXPECT_EQ(solved.ref.verdict().outcome, app::Outcome::TimedOut);
+  Room wide(0.7, p);  // stalled where no passage needs help (a 1.4 m door): timed out, a fault of the system
+  wide.begin({2.5, 1.2}, {2.5, 4.8}, true);
+  for (int k = 0; k <= 500; ++k) wide.ref.on_state(k * 0.02, Vec2(2.5, 2.0), 0.0), wide.ref.tick(k * 0.02);
+  EXPECT_EQ(wide.ref.verdict().outcome, app::Outcome::TimedOut);
 }
 
 TEST(TrialReferee, HoldingToTheTimeoutALaterContactStillCounts) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bilateral_core/contact.hpp"
 #include "bilateral_core/errors.hpp"
 
 namespace bilateral::core {
@@ -40,9 +41,17 @@ void QuadrotorModel::reset(const Eigen::Vector3d& position, double yaw) {
 
 void QuadrotorModel::step(const TwistCommand& cmd, double dt, const ObstacleMap* map) {
   require_positive("dt", dt);
-  if (crashed_) return;  // motors off until reset()
+  if (crashed_) {  // motors off until reset(): it falls against the wall to the ground
+    s_.velocity.z() -= p_.g * dt;
+    s_.position.z() += s_.velocity.z() * dt;
+    if (s_.position.z() <= 0.0) {
+      s_.position.z() = 0.0;
+      s_.velocity.z() = 0.0;
+    }
+    return;
+  }
   const Vec2 before = s_.position.head<2>();
-  if (map && map->d_obs(before) < p_.uav_radius) {  // reset into contact (e.g. a start in a wall)
+  if (map && touches(map->d_obs(before), p_.uav_radius)) {  // reset into contact (e.g. a start in a wall)
     min_clearance_ = std::min(min_clearance_, map->d_obs(before));
     crash(before, 0.0);
     return;
@@ -85,18 +94,14 @@ void QuadrotorModel::step(const TwistCommand& cmd, double dt, const ObstacleMap*
   s_.yaw = std::remainder(s_.yaw + s_.yaw_rate * dt, 2.0 * M_PI);
 
   if (map) {
+    // The whole of this step's move is checked, not only where it ends: at a low physics rate
+    // a step can be longer than a wall is thick.
     const Vec2 after = s_.position.head<2>();
-    const double d = map->d_obs(after);
-    min_clearance_ = std::min(min_clearance_, d);
-    if (d < p_.uav_radius) {
-      // The point of contact on this step's segment: bisection on d_obs(p) = uav_radius
-      // (d_obs is continuous; `before` is outside the radius, `after` inside).
-      Vec2 out = before, in = after;
-      for (int k = 0; k < 30; ++k) {
-        const Vec2 mid = 0.5 * (out + in);
-        (map->d_obs(mid) < p_.uav_radius ? in : out) = mid;
-      }
-      crash(out, s_.velocity.head<2>().norm());
+    if (const auto contact = first_contact(*map, before, after, p_.uav_radius)) {
+      min_clearance_ = std::min(min_clearance_, map->d_obs(*contact));
+      crash(*contact, s_.velocity.head<2>().norm());
+    } else {
+      min_clearance_ = std::min(min_clearance_, map->d_obs(after));
     }
   }
 }
@@ -106,7 +111,8 @@ void QuadrotorModel::crash(const Vec2& contact, double speed) {
   impact_speed_ = speed;
   impact_position_ = contact;
   s_.position.head<2>() = contact;
-  s_.velocity.setZero();
+  s_.velocity.head<2>().setZero();  // stopped by the wall; it falls from here (step())
+  s_.velocity.z() = 0.0;
   s_.yaw_rate = 0.0;
   pitch_ = roll_ = 0.0;
   disturbance_.setZero();

@@ -12,6 +12,7 @@ void SetpointSelectorParams::validate() const {
   require_positive("blocked_time", blocked_time);
   require_positive("progress_epsilon", progress_epsilon);
   require_positive("help_repeat_period", help_repeat_period);
+  require_positive("help_clear_distance", help_clear_distance);
   require_range("relocation_margin", relocation_margin, 0.0, 0.1);
   require_range("max_relocations", max_relocations, 1, 16);
 }
@@ -31,8 +32,13 @@ void SetpointSelector::set_path(std::vector<Vec2> path, double t) {
   remaining_.assign(path_.size(), 0.0);
   for (std::size_t k = path_.size(); k-- > 1;) remaining_[k - 1] = remaining_[k] + (path_[k] - path_[k - 1]).norm();
   reached_ = false;
-  if (blocked_) events_.push_back({SelectorEventType::HelpCleared, t, path_.empty() ? Vec2(0, 0) : path_.front(), 0});
-  blocked_ = false;
+  // A new path (a new target, or a re-plan as r_s is lowered) keeps a help request in force:
+  // only progress along it withdraws it (or no path at all).
+  if (blocked_ && path_.empty()) {
+    events_.push_back({SelectorEventType::HelpCleared, t, Vec2(0, 0), 0});
+    blocked_ = false;
+  }
+  if (blocked_) constriction_remaining_ = std::numeric_limits<double>::infinity();  // found anew on this path
   reset_progress(t);
 }
 
@@ -148,15 +154,22 @@ SetpointOutput SetpointSelector::update(const Vec2& x_c, double t) {
 
   // No-progress detection on the remaining distance |x_c - x_p| + path length after x_p.
   const double remaining = (x_c - out.x_p).norm() + remaining_[out.path_index];
+  if (blocked_ && constriction_remaining_ == std::numeric_limits<double>::infinity())
+    constriction_remaining_ = constriction_ahead(out.path_index);  // a new path while blocked
   if (remaining < best_remaining_ - p_.progress_epsilon || best_remaining_ == std::numeric_limits<double>::infinity()) {
     best_remaining_ = remaining;
     last_progress_t_ = t;
-    if (blocked_) {
+    // Hysteresis: withdrawn only once the UAV is through the constriction that stopped it (not
+    // by drift, nor by creeping closer to it while r_s is lowered step by step).
+    if (blocked_ && remaining < constriction_remaining_ - p_.help_clear_distance) {
       blocked_ = false;
       events_.push_back({SelectorEventType::HelpCleared, t, x_c, 0});
     }
-  } else if (!blocked_ && t - last_progress_t_ >= p_.blocked_time) {
+  } else if (!blocked_ && !reached_ && t - last_progress_t_ >= p_.blocked_time) {
+    // (Holding a reached target is no lack of progress: drifting out of the tolerance and back
+    // asks for nothing.)
     blocked_ = true;
+    constriction_remaining_ = constriction_ahead(out.path_index);
     help_count_ = 0;
     last_help_t_ = t;
     events_.push_back({SelectorEventType::HelpRequested, t, x_c, help_count_});
@@ -166,6 +179,15 @@ SetpointOutput SetpointSelector::update(const Vec2& x_c, double t) {
   }
   out.blocked = blocked_;
   return out;
+}
+
+double SetpointSelector::constriction_ahead(std::size_t from) const {
+  // The first path point ahead closer to an obstacle than r_s, then on to the narrowest point
+  // of that stretch (where d_obs stops falling): the passage the UAV waits in front of.
+  std::size_t k = from;
+  while (k + 1 < path_.size() && map_.d_obs(path_[k]) >= r_s_) ++k;
+  while (k + 1 < path_.size() && map_.d_obs(path_[k + 1]) <= map_.d_obs(path_[k])) ++k;
+  return remaining_.empty() ? 0.0 : remaining_[std::min(k, remaining_.size() - 1)];
 }
 
 std::vector<SelectorEvent> SetpointSelector::take_events() {

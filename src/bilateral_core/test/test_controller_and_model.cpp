@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "bilateral_core/errors.hpp"
 #include "bilateral_core/position_controller.hpp"
+#include "bilateral_core/contact.hpp"
 #include "bilateral_core/quadrotor_model.hpp"
 
 namespace core = bilateral::core;
@@ -103,8 +105,8 @@ TEST(QuadrotorModel, CollisionWhenCloserThanTheRadius) {
   for (int k = 0; k < 2000 && !m.collided(); ++k) m.step(back, 0.005, &map);
   EXPECT_TRUE(m.collided());
   EXPECT_EQ(m.collision_count(), 1);
-  EXPECT_LT(m.min_clearance(), 0.26);
-  EXPECT_GT(m.min_clearance(), 0.2);
+  EXPECT_LT(m.min_clearance(), 0.26 + core::kContactTolerance) << "stopped where the disc touches";
+  EXPECT_GT(m.min_clearance(), 0.26 - 1e-6);
 }
 
 TEST(QuadrotorModel, AContactIsACrashTheUavStopsAtTheWallAndStaysThere) {
@@ -128,13 +130,15 @@ TEST(QuadrotorModel, AContactIsACrashTheUavStopsAtTheWallAndStaysThere) {
   EXPECT_NEAR(m.state().position.y(), 3.0 - qp.uav_radius, 1e-3) << "stopped where the disc touches the wall";
   EXPECT_NEAR(m.impact_position().y(), 3.0 - qp.uav_radius, 1e-3);
   EXPECT_GT(m.impact_speed(), 0.5) << "full tilt: it hits the wall fast";
-  EXPECT_EQ(m.state().velocity.norm(), 0.0);
+  EXPECT_EQ(m.state().velocity.head<2>().norm(), 0.0);
   EXPECT_EQ(m.collision_count(), 1);
-  const Eigen::Vector3d held = m.state().position;
+  const Eigen::Vector2d held = m.state().position.head<2>();
   core::TwistCommand away;
   away.linear_y = -1;
+  away.linear_z = 1;
   for (int k = 0; k < 400; ++k) m.step(away, 0.005, &map);
-  EXPECT_EQ(m.state().position, held) << "motors off: no command moves a crashed UAV";
+  EXPECT_EQ(m.state().position.head<2>(), held) << "motors off: no command moves a crashed UAV";
+  EXPECT_EQ(m.state().position.z(), 0.0) << "it fell from 1 m to the ground (0.45 s) under gravity";
   m.reset({1.0, 1.2, 1});
   EXPECT_FALSE(m.crashed()) << "until the trial is reset";
   m.step(away, 0.005, &map);
@@ -161,4 +165,62 @@ TEST(QuadrotorModel, ParametersAreValidatedByName) {
   } catch (const core::ParameterError& e) {
     EXPECT_EQ(e.parameter(), "tau_tilt");
   }
+}
+
+// The whole move of a physics step is checked, not only where it ends: flown straight at a wall
+// of no thickness from 241 starts, the model ends crashed on the near side at every step length
+// from 5 ms to 0.5 s. Mutation checked: checking only the step's end point, 0.5 s steps fly
+// through the wall uncrashed from 82 of the 241 starts (and every crash is placed inside it).
+TEST(QuadrotorModel, NoPhysicsStepFliesThroughAWall) {
+  const auto map =
+      core::ObstacleMap::from_segments({{{-10.0, 3.0}, {20.0, 3.0}}}, core::Bounds{{-10, -10}, {20, 20}}, 0.05, false);
+  core::QuadrotorParams qp;
+  qp.disturbance_intensity = 0;
+  core::TwistCommand at_wall;
+  at_wall.linear_y = 1;
+  for (double dt : {0.005, 0.02, 0.05, 0.1, 0.2, 0.5}) {
+    int through = 0, uncrashed = 0;
+    for (int k = 0; k <= 240; ++k) {
+      core::QuadrotorModel m(qp, static_cast<uint64_t>(k));
+      m.reset({0.01 * k, 3.0 - 0.27 - 0.0037 * k, 1});  // just outside the radius to 0.9 m away
+      for (double t = 0; t < 8.0; t += dt) m.step(at_wall, dt, &map);
+      if (!m.crashed()) ++uncrashed;
+      if (m.state().position.y() > 3.0 - qp.uav_radius + 1e-6) ++through;
+    }
+    EXPECT_EQ(uncrashed, 0) << "dt " << dt;
+    EXPECT_EQ(through, 0) << "dt " << dt << ": beyond the contact point";
+  }
+}
+
+// A contact is the model's and the referee's one definition: within a micrometre of the radius.
+TEST(Contact, ADiscTouchesWithinAMicrometreOfItsRadius) {
+  EXPECT_TRUE(core::touches(0.26, 0.26));
+  EXPECT_TRUE(core::touches(0.2600005, 0.26));
+  EXPECT_FALSE(core::touches(0.260002, 0.26)) << "a near miss of 2 micrometres is no contact";
+  const auto map =
+      core::ObstacleMap::from_segments({{{0.0, 3.0}, {5.0, 3.0}}}, core::Bounds{{0, 0}, {5, 6}}, 0.05, false);
+  const auto c = core::first_contact(map, {1, 1}, {1, 5}, 0.26);  // a move across the wall
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->y(), 3.0 - 0.26, 1e-6);
+  EXPECT_FALSE(core::first_contact(map, {1, 1}, {4, 2.7}, 0.26).has_value()) << "0.3 m from the wall at most";
+}
+
+// Clearance-aware gains: far from obstacles the thesis's PD gains; within reach of a wall stiff
+// enough that a sustained gust of gust_accel moves the UAV at most half its contact margin (the
+// static offset gust / kp), capped at kp_max, with the damping ratio kept.
+TEST(PositionController, GainsStiffenNearObstaclesSoAGustCannotPushTheUavIntoTheWall) {
+  core::PositionControllerParams p;
+  EXPECT_EQ(p.gains_at(0.05), std::make_pair(p.kp, p.kd)) << "gust_accel 0: fixed gains";
+  p.gust_accel = 0.5;
+  p.kp_max = 8;
+  EXPECT_EQ(p.gains_at(std::numeric_limits<double>::infinity()), std::make_pair(p.kp, p.kd));
+  EXPECT_EQ(p.gains_at(1.0), std::make_pair(p.kp, p.kd)) << "0.5 / 0.5 = 1 < kp: the base gains hold";
+  const auto [kp, kd] = p.gains_at(0.2);  // 0.5 / 0.1 = 5
+  EXPECT_DOUBLE_EQ(kp, 5.0);
+  EXPECT_DOUBLE_EQ(kd / (2 * std::sqrt(kp)), p.kd / (2 * std::sqrt(p.kp))) << "the same damping ratio";
+  EXPECT_LE(p.gust_accel / kp, 0.2 / 2 + 1e-12) << "the static offset is half the margin";
+  EXPECT_DOUBLE_EQ(p.gains_at(0.05).first, 8.0) << "capped at kp_max";
+  EXPECT_DOUBLE_EQ(p.gains_at(-0.01).first, 8.0) << "in contact: the stiffest";
+  p.kp_max = 1.0;
+  EXPECT_DOUBLE_EQ(p.gains_at(0.05).first, p.kp) << "a kp_max below kp never softens the base gains";
 }

@@ -154,6 +154,71 @@ TEST(SetpointSelector, BlockedInFrontOfANarrowDoorRequestsHelpRepeatedlyUntilRsI
   EXPECT_TRUE(reached);
 }
 
+// One help episode per blocked passage: hover drift of +-0.08 m around the waiting point, a
+// re-plan of the same path (as the `influenced` planner does on every r_s step) and lowering r_s
+// one level above what the door needs leave the request in force; it is withdrawn only once the
+// UAV moved on through the door. Mutation checked: withdrawing on any 5 cm gain in the remaining
+// way (the previous rule) withdraws and re-raises it under this drift.
+TEST(SetpointSelector, AHelpRequestStaysThroughHoverDriftReplansAndRsStepsUntilTheUavMovesOn) {
+  const auto map = core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}},
+                                                    core::Bounds{{0, 0}, {5, 6}}, 0.1, true);
+  core::SetpointSelectorParams p;
+  core::SetpointSelector sel(map, p, 0.62, kLimits);
+  const auto path = line(Vec2(2.5, 1.0), Vec2(2.5, 5.0), 40);
+  sel.set_path(path, 0.0);
+  Vec2 x_c(2.5, 1.0);
+  int requested = 0, cleared = 0;
+  auto count = [&] {
+    for (const auto& e : sel.take_events()) {
+      if (e.type == core::SelectorEventType::HelpRequested && e.repeat == 0) ++requested;
+      if (e.type == core::SelectorEventType::HelpCleared) ++cleared;
+    }
+  };
+  for (int k = 0; k <= 1000; ++k) {  // 20 s waiting, drifting about the point the setpoint holds
+    const double t = k * 0.02;
+    const auto out = sel.update(x_c + Vec2(0.08 * std::sin(1.3 * t), 0.08 * std::sin(0.7 * t + 1)), t);
+    x_c += (out.x_sp - x_c) * 0.1;
+    if (k == 300) sel.set_path(path, t);  // a re-plan of the same way
+    if (k == 500) sel.set_r_s(0.45, t);   // r_s lowered, not yet enough for the 0.7 m door
+    if (k == 700) sel.set_r_s(0.40, t);
+    count();
+  }
+  EXPECT_EQ(requested, 1) << "one episode";
+  EXPECT_EQ(cleared, 0) << "not withdrawn while still waiting";
+  sel.set_r_s(0.338, 20.0);  // enough: it flies through
+  bool reached = false;
+  for (int k = 0; k <= 1500 && !reached; ++k) {
+    const double t = 20.0 + k * 0.02;
+    const auto out = sel.update(x_c, t);
+    x_c += (out.x_sp - x_c) * 0.1;
+    for (const auto& e : sel.take_events()) {
+      if (e.type == core::SelectorEventType::HelpCleared) ++cleared;
+      if (e.type == core::SelectorEventType::HelpRequested && e.repeat == 0) ++requested;
+      reached = reached || e.type == core::SelectorEventType::TargetReached;
+    }
+  }
+  EXPECT_TRUE(reached);
+  EXPECT_EQ(cleared, 1) << "withdrawn once it moved on";
+  EXPECT_EQ(requested, 1);
+}
+
+// Holding a reached target asks for nothing, however the UAV drifts about it.
+TEST(SetpointSelector, HoldingAReachedTargetNeverAsksForHelp) {
+  const auto map = open_room();
+  core::SetpointSelectorParams p;
+  core::SetpointSelector sel(map, p, 0.62, kLimits);
+  sel.set_path(line(Vec2(2, 2), Vec2(4, 2), 20), 0.0);
+  sel.update(Vec2(4, 2), 0.0);  // reached
+  int help = 0;
+  for (int k = 1; k <= 3000; ++k) {  // 60 s drifting 0.05-0.25 m about the target
+    const double t = k * 0.02;
+    const double a = 0.15 + 0.1 * std::sin(0.3 * t);
+    sel.update(Vec2(4 + a * std::cos(0.9 * t), 2 + a * std::sin(1.1 * t)), t);
+    for (const auto& e : sel.take_events()) help += e.type == core::SelectorEventType::HelpRequested;
+  }
+  EXPECT_EQ(help, 0);
+}
+
 TEST(SetpointSelector, NoPathMeansHoldingThePositionWhereItBegan) {
   const auto map = open_room();
   core::SetpointSelector sel(map, {}, 0.5, kLimits);

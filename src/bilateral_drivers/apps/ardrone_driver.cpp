@@ -16,6 +16,7 @@
 #include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_protocols/ardrone.hpp"
 #include "bilateral_protocols/udp.hpp"
+#include "bilateral_io/config_error.hpp"
 
 namespace bd = bilateral::dds;
 namespace app = bilateral::app;
@@ -43,8 +44,8 @@ int main(int argc, char** argv) {
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("ardrone_driver", [&] {
-    if (!(cmd_timeout > 0)) throw std::runtime_error("--cmd-timeout must be positive");
-    if (!(nav_timeout > 0)) throw std::runtime_error("--navdata-timeout must be positive");
+    if (!(cmd_timeout > 0)) throw bilateral::io::ConfigError("--cmd-timeout", "", "must be positive");
+    if (!(nav_timeout > 0)) throw bilateral::io::ConfigError("--navdata-timeout", "", "must be positive");
     const sockaddr_in at_addr = pr::UdpSocket::address(host, static_cast<uint16_t>(at_port));
     const sockaddr_in nav_addr = pr::UdpSocket::address(host, static_cast<uint16_t>(nav_port));
     pr::UdpSocket at("0.0.0.0", 0), nav("0.0.0.0", 0);

@@ -14,6 +14,7 @@
 #include "bilateral_drivers/myo_poller_node.hpp"
 #include "bilateral_protocols/myo_streamer.hpp"
 #include "bilateral_protocols/udp.hpp"
+#include "bilateral_io/config_error.hpp"
 
 namespace bd = bilateral::dds;
 namespace app = bilateral::app;
@@ -37,9 +38,9 @@ int main(int argc, char** argv) {
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("myo_driver", [&] {
-    if (port < 1 || port > 65535) throw std::runtime_error("--port must be 1..65535");
-    if (!(rate > 0 && rate <= 100)) throw std::runtime_error("--rate must be in (0, 100]");
-    if (!(timeout > 0)) throw std::runtime_error("--timeout must be positive");
+    if (port < 1 || port > 65535) throw bilateral::io::ConfigError("--port", "", "must be 1..65535");
+    if (!(rate > 0 && rate <= 100)) throw bilateral::io::ConfigError("--rate", "", "must be in (0, 100]");
+    if (!(timeout > 0)) throw bilateral::io::ConfigError("--timeout", "", "must be positive");
     const sockaddr_in server = pr::UdpSocket::address(host, static_cast<uint16_t>(port));
     pr::UdpSocket sock("0.0.0.0", 0);
     bd::Node node(opts);

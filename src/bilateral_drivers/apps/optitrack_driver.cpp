@@ -17,6 +17,7 @@
 #include "bilateral_drivers/natnet_receive.hpp"
 #include "bilateral_protocols/natnet.hpp"
 #include "bilateral_protocols/udp.hpp"
+#include "bilateral_io/config_error.hpp"
 
 namespace bd = bilateral::dds;
 namespace app = bilateral::app;
@@ -51,9 +52,10 @@ int main(int argc, char** argv) {
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("optitrack_driver", [&] {
-    if (!(alpha > 0 && alpha <= 1)) throw std::runtime_error("--velocity-filter must be in (0, 1]");
-    if (up_axis != "z" && up_axis != "y") throw std::runtime_error("--up-axis must be z or y, not '" + up_axis + "'");
-    if (!(timeout > 0)) throw std::runtime_error("--timeout must be positive");
+    if (!(alpha > 0 && alpha <= 1)) throw bilateral::io::ConfigError("--velocity-filter", "", "must be in (0, 1]");
+    if (up_axis != "z" && up_axis != "y")
+      throw bilateral::io::ConfigError("--up-axis", "", "must be z or y, not '" + up_axis + "'");
+    if (!(timeout > 0)) throw bilateral::io::ConfigError("--timeout", "", "must be positive");
     const bool y_up = up_axis == "y";
     const sockaddr_in cmd_addr = pr::UdpSocket::address(server, static_cast<uint16_t>(command_port));
     pr::UdpSocket cmd("0.0.0.0", 0);

@@ -18,6 +18,7 @@
 #include "bilateral_dds/shutdown.hpp"
 #include "bilateral_device_emulation/natnet_server.hpp"
 #include "bilateral_protocols/udp.hpp"
+#include "bilateral_io/config_error.hpp"
 
 namespace dev = bilateral::device_side;
 using bilateral::protocols::UdpSocket;
@@ -57,11 +58,13 @@ int main(int argc, char** argv) {
   p.parse(argc, argv);
   bilateral::dds::install_shutdown_handlers();
   try {
-    if (up_axis != "z" && up_axis != "y") throw std::runtime_error("--up-axis must be z or y");
-    if (stream_to != "data" && stream_to != "command") throw std::runtime_error("--stream-to must be data or command");
-    if (burst < 1) throw std::runtime_error("--burst must be at least 1");
+    if (up_axis != "z" && up_axis != "y") throw bilateral::io::ConfigError("--up-axis", "", "must be z or y");
+    if (stream_to != "data" && stream_to != "command")
+      throw bilateral::io::ConfigError("--stream-to", "", "must be data or command");
+    if (burst < 1) throw bilateral::io::ConfigError("--burst", "", "must be at least 1");
     if (unasked && stream_to == "command")
-      throw std::runtime_error("--stream-unasked streams to the data port: not with --stream-to command");
+      throw bilateral::io::ConfigError("--stream-unasked", "",
+                                       "streams to the data port: not with --stream-to command");
     UdpSocket cmd(bind, static_cast<uint16_t>(command_port)), out("0.0.0.0", 0);
     bool have_client = unasked, connected = false;
     sockaddr_in client = UdpSocket::address(bind, static_cast<uint16_t>(data_port)), client_cmd{};

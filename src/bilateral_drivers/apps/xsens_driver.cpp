@@ -17,6 +17,7 @@
 #include "bilateral_drivers/xsens_stream_node.hpp"
 #include "bilateral_protocols/mvn.hpp"
 #include "bilateral_protocols/udp.hpp"
+#include "bilateral_io/config_error.hpp"
 
 namespace bd = bilateral::dds;
 namespace app = bilateral::app;
@@ -48,10 +49,10 @@ int main(int argc, char** argv) {
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("xsens_driver", [&] {
-    if (character < 0 || character > 255) throw std::runtime_error("--character must be 0..255");
+    if (character < 0 || character > 255) throw bilateral::io::ConfigError("--character", "", "must be 0..255");
     const auto u = drv::XsensStreamNode::parse_unit(unit);
-    if (!u) throw std::runtime_error("--unit must be per-type, m or cm, not '" + unit + "'");
-    if (!(timeout > 0)) throw std::runtime_error("--timeout must be positive");
+    if (!u) throw bilateral::io::ConfigError("--unit", "", "must be per-type, m or cm, not '" + unit + "'");
+    if (!(timeout > 0)) throw bilateral::io::ConfigError("--timeout", "", "must be positive");
     pr::UdpSocket sock(bind, static_cast<uint16_t>(port));
     bd::Node node(opts);
     app::DdsBinder binder(node);

@@ -15,6 +15,7 @@
 #include "bilateral_dds/shutdown.hpp"
 #include "bilateral_device_emulation/mvn_streamer.hpp"
 #include "bilateral_protocols/udp.hpp"
+#include "bilateral_io/config_error.hpp"
 
 namespace dev = bilateral::device_side;
 using bilateral::protocols::UdpSocket;
@@ -48,8 +49,8 @@ int main(int argc, char** argv) {
   p.parse(argc, argv);
   bilateral::dds::install_shutdown_handlers();
   try {
-    if (props < 0 || props > 4) throw std::runtime_error("--props must be 0..4");
-    if (characters < 1 || characters > 8) throw std::runtime_error("--characters must be 1..8");
+    if (props < 0 || props > 4) throw bilateral::io::ConfigError("--props", "", "must be 0..4");
+    if (characters < 1 || characters > 8) throw bilateral::io::ConfigError("--characters", "", "must be 1..8");
     UdpSocket sock("0.0.0.0", 0);
     const sockaddr_in to = UdpSocket::address(host, static_cast<uint16_t>(port));
     const auto start = std::chrono::steady_clock::now();

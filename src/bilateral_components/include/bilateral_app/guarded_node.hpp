@@ -48,11 +48,4 @@ class GuardedNode {
   std::vector<std::function<void()>> queue_;
 };
 
-/// The node's tick() every tick_period() under the guard, until shutdown.
-template <class Node>
-void run_ticks(GuardedNode& guard, Node& n) {
-  run_periodic(std::chrono::microseconds(static_cast<int64_t>(n.tick_period() * 1e6)),
-               [&] { guard.run([&] { n.tick(mono_now()); }); });
-}
-
 }  // namespace bilateral::app

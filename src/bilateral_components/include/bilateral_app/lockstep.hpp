@@ -51,15 +51,20 @@ class LockstepRunner {
   /// the expectation derived from the map. seed: the model's disturbances.
   /// scenario_targets: judged against the scenario's own `expect` (a one-trial run of the
   /// scenario's target, as mission_monitor does) instead of the map-derived expectation.
-  TrialVerdict run(const Eigen::Vector3d& start, const core::Vec2& target, uint64_t seed,
-                   bool scenario_targets = false);
+  /// initial_level: the parameter handler's r_s level at the start (-1: its configured one);
+  /// final_level, when given, receives the level the trial ended with.
+  TrialVerdict run(const Eigen::Vector3d& start, const core::Vec2& target, uint64_t seed, bool scenario_targets = false,
+                   int initial_level = -1, int* final_level = nullptr);
   /// Trial k of a Monte Carlo series: a random start/target pair on opposite sides
   /// (alternating direction), seeded by (seed, k) only, so any order or sharding of the trials
   /// gives the same verdicts.
   TrialVerdict run_trial(int k, uint64_t seed);
-  /// Trial k of the plan a live run flies (run_scenario.sh --trials N --seed S: the same
-  /// make_trial_plan; trial k starts at trial k-1's target), for comparing the two.
-  TrialVerdict run_plan_trial(int k, int trials, uint64_t seed);
+  /// The plan a live run flies (run_scenario.sh --trials N --seed S: the same make_trial_plan),
+  /// trial after trial as the live run flies it: each trial starts where the UAV ended the one
+  /// before and with the r_s level the operator left; a crash ends the series (the remaining
+  /// trials are not run), as it ends a live run. uav_sim's disturbance seed per trial is
+  /// seed * 7919 + 17 + k.
+  std::vector<TrialVerdict> run_plan(int trials, uint64_t seed);
   LockstepConfig& config() { return cfg_; }
 
  private:

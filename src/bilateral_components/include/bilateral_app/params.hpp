@@ -47,10 +47,11 @@ struct ControllerConfig {
   core::PositionControllerParams params;
   double timeout = 0.2;
   double watchdog_hz = 50;
-  double rate_hz = 50;      // cmd_vel rate: computed on state samples, at most this often
-  bool on_setpoint = true;  // trigger "setpoint" (default) or "state" (compute on state samples)
+  double rate_hz = 50;       // cmd_vel rate: computed on state samples, at most this often
+  bool on_setpoint = true;   // trigger "setpoint" (default) or "state" (compute on state samples)
+  double uav_radius = 0.26;  // the scenario's: the contact margin of the clearance-aware gains
 };
-ControllerConfig controller_config(const io::YamlDoc& doc, const Overrides& overrides = {});
+ControllerConfig controller_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides& overrides = {});
 
 struct SimConfig {
   core::QuadrotorParams model;  // uav_radius from the scenario

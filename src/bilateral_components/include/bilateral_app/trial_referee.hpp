@@ -1,16 +1,21 @@
 // The referee of one trial, DDS-free with injected time, shared by mission_monitor (live) and
 // the lockstep Monte Carlo runner: the verdict is measured from the state against the map,
 // never taken from a component's claim.
-//   collided  : the UAV's disc touched an obstacle (d_obs(x_c) < uav_radius in any state
-//               sample, also before the trial began), or the simulator reported a crash;
+//   collided  : the UAV's disc touched an obstacle (core::touches: the model's definition,
+//               in any state sample, also before the trial began), or the simulator
+//               reported a crash (its impact speed recorded, also when the state came first);
 //   reached   : within reach_tolerance of the original target, without contact;
 //   redefined : the map says the target is unreachable, and the UAV came to rest within
 //               reach_tolerance of the redefined target;
-//   blocked   : at the timeout, at rest (no move beyond rest_radius for rest_time) while its
-//               last help request is still active;
+//   blocked   : at the timeout, no progress towards the goal in the last blocked_time (never
+//               closer by progress_distance than it came before), in front of a passage that exists at r_i but not
+//               at r_o (the map's analysis): measured from the flight, whether or not a help
+//               request is active (help requests and interventions are counted beside it);
 //   timed_out : none of these at the timeout.
 #pragma once
+#include <deque>
 #include <limits>
+#include <utility>
 
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_app/target_analysis.hpp"
@@ -18,15 +23,12 @@
 namespace bilateral::app {
 
 struct RefereeParams {
-  double reach_tolerance = 0.15;  // m (the scenario's)
-  double uav_radius = 0.26;       // m (the scenario's)
-  double timeout = 60;            // s per trial
-  double rest_speed = 0.15;       // m/s: below this at the redefined target it has arrived
-  double rest_radius = 0.2;       // m: a UAV that stays within this ...
-  double rest_time = 2.0;         // s: ... for this long is at rest (blocked)
-  // Touching: the crash model stops the disc where it meets the wall (d_obs = uav_radius), so
-  // a centre within this of the radius is a contact.
-  double contact_tolerance = 1e-3;  // m
+  double reach_tolerance = 0.15;   // m (the scenario's)
+  double uav_radius = 0.26;        // m (the scenario's)
+  double timeout = 60;             // s per trial
+  double rest_speed = 0.15;        // m/s: below this at the redefined target it has arrived
+  double progress_distance = 0.2;  // m: closer to the goal by this is progress (hover drift is not) ...
+  double blocked_time = 2.0;       // s: ... and none for this long at the timeout is blocked
   // Judge until the timeout: an arrival (reached, redefined) is noted, but the trial goes on
   // and a later contact still makes it collided; the UAV must hold its goal (Monte Carlo --hold).
   bool run_to_timeout = false;
@@ -85,11 +87,12 @@ class TrialReferee {
   double arrived_t_ = 0;
   bool active_ = false, finished_ = false;
   bool contact_pending_ = false;  // a contact before begin()
-  bool help_active_ = false;
   double r_s_;
-  core::Vec2 anchor_{0, 0}, last_{0, 0};
-  double anchor_t_ = 0;
-  bool have_anchor_ = false;
+  core::Vec2 last_{0, 0};
+  bool needs_passage_ = false;  // reachable at r_i, not at r_o: the help a blocked UAV waits for
+  // Distance to the goal: the closest before the last blocked_time, and the samples within it.
+  double closest_before_window_ = 0;
+  std::deque<std::pair<double, double>> window_;  // (t, distance to the goal)
 };
 
 }  // namespace bilateral::app

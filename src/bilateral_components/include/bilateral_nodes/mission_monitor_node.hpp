@@ -78,7 +78,7 @@ class MissionMonitorNode {
   int selector_reached_ = 0, settle_from_ = 0;  // the executor's TARGET_REACHED warnings
   std::optional<core::Vec2> x_c_;
   double r_s_;
-  double t0_, last_progress_ = 0, settle_until_ = -1;
+  double t0_, last_progress_ = 0, settle_until_ = -1, report_wait_until_ = -1;
 };
 
 }  // namespace bilateral::nodes

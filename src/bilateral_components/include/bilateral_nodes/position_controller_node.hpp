@@ -4,6 +4,7 @@
 // watchdog: while the setpoint or the state is older than the timeout, the all-zero hover
 // command at watchdog_hz.
 #pragma once
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -51,6 +52,7 @@ class PositionControllerNode {
   core::StreamWatchdog setpoint_watch_, state_watch_;
   std::optional<core::UavState> state_;
   std::optional<core::Vec2> x_sp_;
+  double d_obs_ = std::numeric_limits<double>::infinity();  // of the latest setpoint
   double last_cmd_t_ = -1e9;
   bool hovering_ = true;
 };

@@ -82,6 +82,14 @@ void MissionMonitorNode::interrupt(double t) { referee_.interrupt(t); }
 MissionMonitorNode::Status MissionMonitorNode::judge(double t) {
   referee_.tick(t);
   if (current_ >= 0 && current_ > judged_ && referee_.finished()) {
+    // A contact the state showed first: the simulator's crash report (reliable, with the impact
+    // speed) may be a few milliseconds behind the best-effort state. Wait for it, at most 0.5 s
+    // (a real drone sends none).
+    const auto& pending = referee_.verdict();
+    if (pending.collided() && !pending.crash_reported) {
+      if (report_wait_until_ < 0) report_wait_until_ = t + 0.5;
+      if (t < report_wait_until_) return Status::Running;
+    }
     verdicts_[static_cast<std::size_t>(current_)] = referee_.verdict();
     judged_ = current_;
     const auto& v = verdicts_[static_cast<std::size_t>(current_)];

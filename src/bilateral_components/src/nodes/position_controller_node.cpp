@@ -14,7 +14,7 @@ PositionControllerNode::PositionControllerNode(const app::ControllerConfig& cfg,
 
 void PositionControllerNode::command(double t) {
   last_cmd_t_ = t;
-  const core::TwistCommand cmd = pc_->compute(*x_sp_, *state_);
+  const core::TwistCommand cmd = pc_->compute(*x_sp_, *state_, d_obs_ - cfg_.uav_radius);
   hovering_ = cmd.is_hover();
   out_.cmd_vel(app::to_twist(cmd));
 }
@@ -22,6 +22,7 @@ void PositionControllerNode::command(double t) {
 void PositionControllerNode::on_setpoint(const bilateral_msgs::msg::Setpoint& s, double t) {
   setpoint_watch_.feed(t);
   x_sp_ = app::vec2(s.x_sp());  // hover = hold x_sp: the selector gives the hold point
+  d_obs_ = s.d_obs();           // the clearance the selector measured (for the gains)
   if (cfg_.on_setpoint && state_ && state_watch_.fresh(t)) command(t);
 }
 

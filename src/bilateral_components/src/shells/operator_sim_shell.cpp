@@ -10,6 +10,7 @@
 #include <mutex>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_io/config_error.hpp"
 #include "bilateral_app/dds_binder.hpp"
 #include "bilateral_device_emulation/operator_wearables.hpp"
 #include "bilateral_shells/shells.hpp"
@@ -61,7 +62,7 @@ int operator_sim_main(int argc, char** argv) {
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
 
     for (int port : {mvn_port, myo_port})
-      if (port < 1 || port > 65535) throw std::runtime_error("--mvn-port/--myo-port must be 1..65535");
+      if (port < 1 || port > 65535) throw bilateral::io::ConfigError("--mvn-port/--myo-port", "", "must be 1..65535");
     bd::Node node(args.node);
     app::DdsBinder binder(node);
     // With --devices the operator topics come from the drivers reading the emulated devices.

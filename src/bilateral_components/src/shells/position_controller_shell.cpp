@@ -15,10 +15,15 @@ namespace N = bilateral::nodes;
 namespace bilateral::shells {
 
 int position_controller_main(int argc, char** argv) {
+  std::string scenario_file = app::default_scenario();
   app::ComponentArgs args("position_controller", "PD position controller: /uav/setpoint, /uav/state -> /uav/cmd_vel.");
+  args.parser.option("--scenario", "FILE", "scenario: the UAV's radius (default " + scenario_file + ")",
+                     &scenario_file);
   args.parse(argc, argv);
   return app::run_component(args.name, [&] {
-    const app::ControllerConfig cfg = app::controller_config(bilateral::io::YamlDoc::load(args.config), args.overrides);
+    const app::Scenario sc = app::load_scenario(scenario_file);
+    const app::ControllerConfig cfg =
+        app::controller_config(bilateral::io::YamlDoc::load(args.config), sc, args.overrides);
     if (cfg.on_setpoint)
       LOG_INFO("cmd_vel on each setpoint (trigger: setpoint)");
     else

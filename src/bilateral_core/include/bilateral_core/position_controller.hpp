@@ -8,6 +8,8 @@
 // (cos psi, sin psi) and left is (-sin psi, cos psi). All zeros is hover.
 #pragma once
 #include <Eigen/Core>
+#include <limits>
+#include <utility>
 
 #include "bilateral_core/geometry.hpp"
 
@@ -35,15 +37,25 @@ struct PositionControllerParams {
   double yaw_ref = 0.0;           // rad
   double k_yaw = 1.5;             // 1/s
   double yaw_rate_max = 1.75;     // rad/s at angular.z = 1
+  // Clearance-aware stiffness: near an obstacle the gains stiffen so that a sustained gust of
+  // gust_accel pushes the UAV at most half its contact margin (d_obs - uav_radius) off the
+  // setpoint (the static offset of a PD loop is gust / kp), up to kp_max; kd keeps the damping
+  // ratio of (kp, kd). gust_accel = 0: the fixed gains of the thesis's PD controller.
+  double gust_accel = 0.0;  // m/s^2
+  double kp_max = 8.0;      // 1/s^2
   double g = 9.81;
   void validate() const;
+  /// The (kp, kd) used at this contact margin (metres; infinity: far from everything).
+  std::pair<double, double> gains_at(double margin) const;
 };
 
 class PositionController {
  public:
   explicit PositionController(PositionControllerParams p);
-  /// One control step: setpoint x_sp (map frame) and the UAV state -> command.
-  TwistCommand compute(const Vec2& x_sp, const UavState& s) const;
+  /// One control step: setpoint x_sp (map frame) and the UAV state -> command. margin: the
+  /// UAV's contact margin, d_obs - uav_radius (metres), for the clearance-aware gains.
+  TwistCommand compute(const Vec2& x_sp, const UavState& s,
+                       double margin = std::numeric_limits<double>::infinity()) const;
   const PositionControllerParams& params() const { return p_; }
 
  private:

@@ -2,11 +2,14 @@
 // followed with a first-order lag, horizontal acceleration from tilt, linear drag, a vertical
 // speed loop, seeded coloured disturbances that grow near walls (the turbulence the thesis
 // blames for overshoot, section 3.3.5), and a collision check of the UAV's radius.
-// A contact is a crash: the moment the UAV's disc touches an obstacle the model puts it at the
-// point of contact, zeroes its velocity, turns the motors off and ignores every command until
-// reset() (a real quadrotor's propellers hit the wall; it does not bounce or fly on).
+// A contact is a crash: the moment the UAV's disc touches an obstacle (core::touches, the one
+// definition the referee uses too) anywhere on a physics step's move, the model puts it at the
+// first point of contact, stops it horizontally, turns the motors off and ignores every command
+// until reset(); it then falls under gravity to the ground (a real quadrotor's propellers hit
+// the wall; it does not bounce, fly on or hover).
 // Deterministic for a given seed and time step.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <random>
 
@@ -36,6 +39,10 @@ struct QuadrotorParams {
   double wall_gain = 2.0;
   double wall_length = 0.4;  // m
   void validate() const;
+  /// The longest physics step the integration is valid for: half the shortest time constant
+  /// (the lags are first-order, the disturbance an Ornstein-Uhlenbeck process; semi-implicit
+  /// Euler follows them only well below their time constants).
+  double max_step() const { return 0.5 * std::min({tau_tilt, tau_vz, tau_yaw, disturbance_tau}); }
 };
 
 class QuadrotorModel {
@@ -48,8 +55,8 @@ class QuadrotorModel {
   const UavState& state() const { return s_; }
   double pitch() const { return pitch_; }
   double roll() const { return roll_; }
-  /// Crash: d_obs(position) < uav_radius was reached at some step since reset(). The model is
-  /// then frozen at the contact point: position held, velocity zero, motors off.
+  /// Crash: the disc touched an obstacle on some step since reset(). The model then stays at
+  /// the contact point in x, y, motors off, falling to z = 0.
   bool crashed() const { return crashed_; }
   bool collided() const { return crashed_; }
   int collision_count() const { return crashed_ ? 1 : 0; }  // a crash ends the flight: 0 or 1

@@ -13,11 +13,15 @@
 namespace bilateral::core {
 
 struct SetpointSelectorParams {
-  double r_max = 0.6;                // R_max: largest |x_sp - x_c|, metres
-  double target_tolerance = 0.10;    // |x_c - x_t| below which the target is reached, metres
-  double blocked_time = 2.0;         // seconds without progress before help is requested
-  double progress_epsilon = 0.05;    // metres of progress that count as progress
-  double help_repeat_period = 3.0;   // seconds between repeated help requests while blocked
+  double r_max = 0.6;               // R_max: largest |x_sp - x_c|, metres
+  double target_tolerance = 0.10;   // |x_c - x_t| below which the target is reached, metres
+  double blocked_time = 2.0;        // seconds without progress before help is requested
+  double progress_epsilon = 0.05;   // metres of progress that count as progress
+  double help_repeat_period = 3.0;  // seconds between repeated help requests while blocked
+  // A help request is withdrawn only once the UAV is this far through the constriction it waited
+  // in front of (hover drift, creeping closer as r_s is lowered step by step, or a re-plan do
+  // not withdraw it).
+  double help_clear_distance = 0.3;  // metres
   double relocation_margin = 0.005;  // x_c is relocated this far beyond the r_s border, metres
   int max_relocations = 4;           // projection steps (1 = single, 2+ = double relocation, Fig. 6)
   void validate() const;
@@ -90,6 +94,9 @@ class SetpointSelector {
 
  private:
   void reset_progress(double t);
+  /// The remaining way from the narrowest point of the stretch ahead of path index `from` that is
+  /// closer to an obstacle than r_s.
+  double constriction_ahead(std::size_t from) const;
 
   const ObstacleMap& map_;
   SetpointSelectorParams p_;
@@ -101,6 +108,7 @@ class SetpointSelector {
   double best_remaining_ = 0.0;
   double last_progress_t_ = 0.0;
   bool blocked_ = false;
+  double constriction_remaining_ = 0;  // the way left from the narrowest point ahead when blocked
   int help_count_ = 0;
   double last_help_t_ = 0.0;
   bool breach_ = false;
