@@ -10,7 +10,7 @@ find_package(yaml-cpp REQUIRED)
 
 add_library(bilateral_core SHARED
   src/geometry.cpp src/obstacle_map.cpp src/travel_weight.cpp src/astar.cpp
-  src/setpoint_selector.cpp src/position_controller.cpp src/quadrotor_model.cpp src/contact.cpp src/operator_logic.cpp
+  src/setpoint_selector.cpp src/position_controller.cpp src/quadrotor_model.cpp src/contact.cpp src/disc_connectivity.cpp src/operator_logic.cpp
   src/simulated_operator.cpp src/safety_limits.cpp src/stream_watchdog.cpp)
 target_include_directories(bilateral_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
@@ -35,6 +35,7 @@ if(BUILD_TESTING)
   bilateral_add_gtest(test_movingai SOURCES test/test_movingai.cpp LIBS bilateral_io DEFINES MOVINGAI_DIR="${MOVINGAI_DIR}")
   bilateral_add_gtest(test_door_room_planning SOURCES test/test_door_room_planning.cpp LIBS bilateral_core)
   bilateral_add_gtest(test_open_list SOURCES test/test_open_list.cpp LIBS bilateral_core)
+  bilateral_add_gtest(test_disc_connectivity SOURCES test/test_disc_connectivity.cpp LIBS bilateral_core)
   bilateral_add_gtest(test_stream_watchdog SOURCES test/test_stream_watchdog.cpp LIBS bilateral_core)
   bilateral_add_gtest(test_astar_optimality SOURCES test/test_astar_optimality.cpp LIBS bilateral_core)
   bilateral_add_gtest(test_setpoint_selector SOURCES test/test_setpoint_selector.cpp LIBS bilateral_core)

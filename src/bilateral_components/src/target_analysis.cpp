@@ -11,24 +11,28 @@ core::WeightGrid uniform_grid(const Scenario& sc, double clearance) {
 }  // namespace
 
 TargetAnalyser::TargetAnalyser(const Scenario& sc)
-    : sc_(sc), hard_(uniform_grid(sc, sc.hard_clearance)), wide_(uniform_grid(sc, sc.r_o)) {
+    : sc_(sc),
+      hard_reach_(core::DiscConnectivity::shared(sc.map, sc.hard_clearance)),
+      wide_reach_(core::DiscConnectivity::shared(sc.map, sc.r_o)),
+      hard_(uniform_grid(sc, sc.hard_clearance)) {
   hard_planner_ = std::make_unique<core::AStarPlanner>(hard_);
-  wide_planner_ = std::make_unique<core::AStarPlanner>(wide_);
   options_.redefined_clearance = sc.hold_clearance;
 }
 
 TargetAnalysis TargetAnalyser::analyse(const core::Vec2& start, const core::Vec2& target) {
   TargetAnalysis a;
-  const core::PlanResult r = hard_planner_->plan(start, target, options_);
-  if (r.status == core::PlanStatus::StartBlocked || r.points.empty()) {
-    a.goal = target;
-    a.needs_help = true;
-    return a;
+  a.reachable = hard_reach_->connected(start, target);
+  a.goal = target;
+  if (!a.reachable) {
+    // Where the path generator will redefine it to: its own rule on its own grid.
+    const core::PlanResult r = hard_planner_->plan(start, target, options_);
+    if (r.status == core::PlanStatus::StartBlocked || r.points.empty()) {
+      a.needs_help = true;
+      return a;
+    }
+    a.goal = r.points.back();
   }
-  a.reachable = r.status == core::PlanStatus::Reached;
-  a.goal = a.reachable ? target : r.points.back();
-  const core::PlanResult w = wide_planner_->plan(start, a.goal, options_);
-  a.needs_help = w.status != core::PlanStatus::Reached || sc_.map.d_obs(a.goal) < sc_.r_o;
+  a.needs_help = !wide_reach_->connected(start, a.goal) || sc_.map.d_obs(a.goal) < sc_.r_o;
   return a;
 }
 

@@ -25,7 +25,7 @@ std::pair<double, double> PositionControllerParams::gains_at(double margin) cons
   if (!(gust_accel > 0)) return {kp, kd};
   const double needed = margin > 0 ? gust_accel / (0.5 * margin) : kp_max;
   const double k = std::clamp(needed, kp, std::max(kp, kp_max));  // never below the base kp
-  return {k, kd * std::sqrt(k / kp)};  // the same damping ratio kd / (2 sqrt(kp))
+  return {k, kd * std::sqrt(k / kp)};                             // the same damping ratio kd / (2 sqrt(kp))
 }
 
 PositionController::PositionController(PositionControllerParams p) : p_(p) { p_.validate(); }

@@ -1,13 +1,16 @@
 // What a target asks of the UAV, from the map alone (no component's claim): whether it can be
-// reached at all through nodes at the hard clearance, whether it can be reached without help
-// (every node on the way at least r_o from the walls, where the executor never blocks), and,
-// if it is unreachable, the redefined target the path generator will use (thesis III-C, the
-// same planner with the same clearances). The referee's expectations come from here.
+// reached at all (a corridor of width 2 hard_clearance, decided by the geometry with
+// core::DiscConnectivity, not by the planner, so a door the planner misjudges is caught),
+// whether it can be reached without help (a corridor of width 2 r_o, where the executor never
+// blocks), and, if it is unreachable, the redefined target the path generator will use (thesis
+// III-C: the planner's own rule, with the same clearances). The referee's expectations come
+// from here.
 #pragma once
 #include <memory>
 
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_core/astar.hpp"
+#include "bilateral_core/disc_connectivity.hpp"
 
 namespace bilateral::app {
 
@@ -29,8 +32,9 @@ class TargetAnalyser {
 
  private:
   const Scenario& sc_;
-  core::WeightGrid hard_, wide_;  // traversable at the hard clearance / at r_o
-  std::unique_ptr<core::AStarPlanner> hard_planner_, wide_planner_;
+  std::shared_ptr<const core::DiscConnectivity> hard_reach_, wide_reach_;  // corridors of 2 hard_clearance / 2 r_o
+  core::WeightGrid hard_;                                                  // for the redefinition only
+  std::unique_ptr<core::AStarPlanner> hard_planner_;
   core::AStarOptions options_;
 };
 
