@@ -122,6 +122,29 @@ TEST(HonestFlight, ANarrowGapIsAWallTheTargetIsRedefinedAndNeverPassed) {
   EXPECT_LT(std::stod(f[8]), 3.0 - 0.6) << "end_y: on the start's side of the wall";
 }
 
+// The stand-alone planner applies the system's impassable-gap rule: through the 0.50 m gap it
+// finds no path (hard clearance r_i = 0.31 m), through the 0.70 m door it does; only with the
+// clearance turned off (--hard-clearance 0, the rule before) does it plan through the gap.
+TEST(HonestFlight, TheStandAlonePlannerTreatsANarrowGapAsAWallAsTheSystemDoes) {
+  auto plan = [](const std::string& scenario, std::vector<std::string> extra) {
+    std::vector<std::string> argv = {kBin + "/bilateral_planner",
+                                     "--map",
+                                     kConfig + "/scenarios/" + scenario,
+                                     "--from",
+                                     "2.5,1.2",
+                                     "--to",
+                                     "2.5,4.8",
+                                     "--quiet"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    ChildProcess p(argv, temp_path("planner.log"));
+    EXPECT_EQ(p.wait(30), 0) << p.log();
+    return json_number(last_json_line(p.log()), "matched");
+  };
+  EXPECT_EQ(plan("narrow_gap.yaml", {}), 0) << "no path through a 0.50 m gap";
+  EXPECT_EQ(plan("door.yaml", {}), 1) << "the 0.70 m door is passable";
+  EXPECT_EQ(plan("narrow_gap.yaml", {"--hard-clearance", "0"}), 1) << "without the rule it plans through";
+}
+
 TEST(HonestFlight, EnvironmentThreePassesWithRedefined) {
   const std::string out = temp_path("env3");
   ChildProcess p({"/bin/bash", LAUNCH_SCRIPTS "/environment3.sh", "--out", out, "--no-record"}, out + ".log");

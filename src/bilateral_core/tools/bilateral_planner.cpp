@@ -31,6 +31,9 @@ const char* kUsage =
     "  --mode MODE       r_s handling, Fig. 7: aware (default), influenced, ignoring\n"
     "  --r-s R           safety distance for --mode influenced (default 0.62)\n"
     "  --r-i R --r-o R   limits of r_s (default 0.31, 0.62)\n"
+    "  --hard-clearance C  nodes closer than C to an obstacle are not traversable, so a gap narrower\n"
+    "                    than 2 C gets no path, as in the system (default: r_i on segment and map_server\n"
+    "                    maps; 0 on Moving AI maps, the benchmark's point robot)\n"
     "  --alpha A         eq. (2) scale factor (default 49)\n"
     "  --beta B          eq. (2) offset (default 50)\n"
     "  --chi C           admissibility factor (default 0.99; 1 for --scen)\n"
@@ -63,6 +66,7 @@ int main(int argc, char** argv) {
   core::AStarOptions opt;
   bool chi_given = false;
   double r_s = 0.62;
+  double hard_clearance = -1;  // -1: the default for the map's kind
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* {
@@ -98,7 +102,10 @@ int main(int argc, char** argv) {
       twp.r_i = number();
     else if (a == "--r-o")
       twp.r_o = number();
-    else if (a == "--alpha")
+    else if (a == "--hard-clearance") {
+      hard_clearance = number();
+      if (hard_clearance < 0) usage_error("--hard-clearance must be at least 0");
+    } else if (a == "--alpha")
       twp.alpha = number();
     else if (a == "--beta")
       twp.beta = number();
@@ -161,7 +168,9 @@ int main(int argc, char** argv) {
       uniform = true;
     }
     const core::RsMode m = core::rs_mode_from_string(mode);
-    const core::WeightGrid wg(map, twp, m, r_s, uniform);
+    // The system's impassable-gap rule (a gap narrower than 2 hard_clearance is a wall).
+    const double clearance = hard_clearance >= 0 ? hard_clearance : movingai ? 0.0 : twp.r_i;
+    const core::WeightGrid wg(map, twp, m, r_s, uniform, clearance);
     core::AStarPlanner planner(wg);
     const auto t0 = Clock::now();
     const auto r = planner.plan(from, to, opt);
