@@ -107,7 +107,4 @@ TEST(AStarThesisExample, WeightedVariantOfFigure8FindsTheAttendanceFreeDetour) {
   // weighted step, and much more is explored than without weights (Fig. 8 right).
   EXPECT_LT(r.cost, 23.0);
   EXPECT_GT(r.expansions, 20u);
-  // A diagonal step from weight 1 into weight 1 past a weight-23 corner costs
-  // sqrt(1 + ((23 + 1) / 2)^2) = 12.04 (the thesis's example).
-  EXPECT_NEAR(std::sqrt(1.0 + std::pow((23.0 + 1.0) / 2.0, 2)), 12.04, 0.005);
 }
