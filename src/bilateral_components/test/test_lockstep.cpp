@@ -44,6 +44,23 @@ TEST(Lockstep, AttentiveOperatorFixedSeedStatistics) {
   EXPECT_LT(help, 60 * 3) << "mostly one request per trial";
 }
 
+// The slow operator (4 s to react instead of 1 s) still gets every UAV through the door, safely
+// and later: the same 20 trials take on average at least 2 s longer than with the attentive one.
+TEST(Lockstep, TheSlowOperatorGetsThroughLater) {
+  Fixture slow("slow"), attentive("attentive");
+  double t_slow = 0, t_attentive = 0;
+  for (int k = 0; k < 20; ++k) {
+    const auto s = slow.trial(k, 17), a = attentive.trial(k, 17);
+    EXPECT_EQ(s.outcome, app::Outcome::Reached) << "trial " << k;
+    EXPECT_FALSE(s.collided()) << "trial " << k;
+    EXPECT_GE(s.interventions, 1) << "trial " << k;
+    t_slow += s.time_to_goal();
+    t_attentive += a.time_to_goal();
+  }
+  EXPECT_GT(t_slow / 20, t_attentive / 20 + 2.0)
+      << "slow " << t_slow / 20 << " s, attentive " << t_attentive / 20 << " s";
+}
+
 TEST(Lockstep, AbsentOperatorStopsAndAsksForHelpRepeatedlyWithoutCollision) {
   Fixture f("absent");
   f.cfg.timeout = 30;

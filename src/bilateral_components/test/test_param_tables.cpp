@@ -94,6 +94,17 @@ TEST(ParamTables, APhysicsRateTheIntegrationCannotFollowIsRefused) {
   EXPECT_NO_THROW(app::sim_config(file("uav_sim"), sc, {"uav_sim.physics_rate_hz=20", "uav_sim.state_rate_hz=10"}));
 }
 
+// The operator profiles read their reaction time from the file: slow 4 s, attentive 1 s,
+// absent never (the SimulatedOperator tests show what each does with it).
+TEST(ParamTables, TheOperatorProfilesTakeTheirReactionTimesFromTheFile) {
+  EXPECT_DOUBLE_EQ(app::operator_config(file("operator_sim"), door(), "slow").params.reaction_time, 4.0);
+  EXPECT_DOUBLE_EQ(app::operator_config(file("operator_sim"), door(), "attentive").params.reaction_time, 1.0);
+  EXPECT_LT(app::operator_config(file("operator_sim"), door(), "absent").params.reaction_time, 0.0);
+  EXPECT_DOUBLE_EQ(app::operator_config(file("operator_sim"), door(), "slow", {"operator_sim.reaction_time.slow=6"})
+                       .params.reaction_time,
+                   6.0);
+}
+
 TEST(ParamTables, TheDocsCarryExactlyTheTablesOfTheCode) {
   std::ifstream in(std::string(DOCS_DIR) + "/components.md");
   std::stringstream ss;
