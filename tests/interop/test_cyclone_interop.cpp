@@ -27,7 +27,10 @@ TEST(CycloneInterop, CycloneLateJoinerDecodesOurLatchedSafetyDistance) {
                      "level: 1, level_count: 12, source: 1, set_by: myo}",
                      "--wait-match", "0", "--keep-alive", "20"},
                     temp_path("fast_pub.log"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // written before Cyclone exists
+  // Written before Cyclone exists: a Fast DDS reader has received it.
+  ChildProcess probe({BILATERAL_TOPIC, "echo", "/uav/safety_distance", "--count", "1", "--timeout", "10"},
+                     temp_path("fast_probe.log"));
+  ASSERT_EQ(probe.wait(15), 0) << probe.log();
   ChildProcess peer({CYCLONE_PEER, "sub-safety-distance", "10"}, temp_path("cyclone_sub.log"), {kCycloneUri});
   ASSERT_EQ(peer.wait(20), 0) << peer.log();
   const std::string json = last_json_line(peer.log());
@@ -47,7 +50,7 @@ TEST(CycloneInterop, WeDecodeWhatCyclonePublishes) {
   ChildProcess echo({BILATERAL_TOPIC, "echo", "/interop/point", "--type", "geometry_msgs/msg/PointStamped", "--qos",
                      "event", "--json", "--count", "1", "--timeout", "15"},
                     temp_path("fast_echo.log"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // The peer publishes once its writer matched a reader (bounded, 5 s): no wait needed here.
   ChildProcess peer({CYCLONE_PEER, "pub-point", "2.5", "-1.75", "20"}, temp_path("cyclone_pub.log"), {kCycloneUri});
   ASSERT_EQ(echo.wait(20), 0) << echo.log() << peer.log();
   const std::string json = last_json_line(echo.log());

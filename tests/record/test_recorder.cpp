@@ -36,10 +36,13 @@ TEST(Recorder, RecordsEveryReliableSampleAndClosesCleanly) {
       {BILATERAL_TOPIC, "pub", "/uav/safety_distance", "{r_s: 0.45, r_i: 0.31, r_o: 0.62, level: 5, level_count: 12}",
        "--wait-match", "0", "--keep-alive", "30"},
       temp_path("latched.log"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // The latched value exists before the recorder joins: a reader has received it.
+  ChildProcess probe({BILATERAL_TOPIC, "echo", "/uav/safety_distance", "--count", "1", "--timeout", "10"},
+                     temp_path("latched_probe.log"));
+  ASSERT_EQ(probe.wait(15), 0) << probe.log();
   ChildProcess rec({RECORDER, "--out", file, "--topics", "/operator/gesture,/uav/safety_distance"},
                    temp_path("rec.log"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // The publisher waits (--wait-match) until the recorder's reader matched it.
   ChildProcess pub(
       {BILATERAL_TOPIC, "pub", "/operator/gesture", "{gesture: 1, previous: 0, event_number: 77, source: test}",
        "--count", "500", "--rate", "200", "--wait-match", "5", "--keep-alive", "1"},
@@ -84,7 +87,6 @@ TEST(Recorder, KilledRecorderLeavesAFileReadableUpToItsLastChunk) {
   const std::string file = temp_path("killed.mcap");
   ChildProcess rec({RECORDER, "--out", file, "--topics", "/operator/gesture", "--chunk-size", "4"},
                    temp_path("rec2.log"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   ChildProcess pub({BILATERAL_TOPIC, "pub", "/operator/gesture", "{gesture: 4, event_number: 5, source: kill_test}",
                     "--count", "300", "--rate", "300", "--wait-match", "5", "--keep-alive", "1"},
                    temp_path("gestures2.log"));
@@ -103,7 +105,6 @@ TEST(Recorder, SplitsByDurationIntoCompleteFiles) {
   const std::string base = temp_path("split.mcap");
   ChildProcess rec({RECORDER, "--out", base, "--topics", "/operator/gesture", "--split-duration", "1"},
                    temp_path("rec3.log"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1200));
   ChildProcess pub({BILATERAL_TOPIC, "pub", "/operator/gesture", "{gesture: 2, source: split}", "--count", "150",
                     "--rate", "50", "--wait-match", "5", "--keep-alive", "1"},
                    temp_path("gestures3.log"));
