@@ -58,10 +58,12 @@ int run_component(const std::string& name, const std::function<int()>& body) {
   }
 }
 
-void run_periodic(std::chrono::microseconds period, const std::function<void()>& tick) {
+void run_periodic(std::chrono::microseconds period, const std::function<void()>& tick,
+                  const std::function<bool()>& until) {
   auto next = std::chrono::steady_clock::now();
   while (!dds::shutdown_requested()) {
     tick();
+    if (until && until()) return;
     next += period;
     const auto now = std::chrono::steady_clock::now();
     if (next < now - 10 * period) next = now;  // fell far behind (suspended): do not burst

@@ -1,7 +1,6 @@
 #include "bilateral_app/dds_binder.hpp"
 
 #include <chrono>
-#include <thread>
 
 #include "bilateral_app/param_table.hpp"
 #include "bilateral_dds/shutdown.hpp"
@@ -37,16 +36,9 @@ void DdsBinder::run(const std::function<bool()>& until) {
     }
     return;
   }
-  const auto period = std::chrono::microseconds(static_cast<int64_t>(period_ * 1e6));
-  auto next = std::chrono::steady_clock::now();
-  while (!dds::shutdown_requested()) {
-    guard_.run([&] { tick_(mono_now()); });
-    if (until && until()) return;
-    next += period;
-    const auto now = std::chrono::steady_clock::now();
-    if (next < now - 10 * period) next = now;  // fell far behind (suspended): do not burst
-    std::this_thread::sleep_until(next);
-  }
+  run_periodic(
+      std::chrono::microseconds(static_cast<int64_t>(period_ * 1e6)), [&] { guard_.run([&] { tick_(mono_now()); }); },
+      until);
 }
 
 }  // namespace bilateral::app

@@ -42,7 +42,9 @@ struct ComponentArgs {
 /// errors print one clear line and return 2; anything else returns 1.
 int run_component(const std::string& name, const std::function<int()>& body);
 
-/// Calls tick() every period until shutdown is requested (drift-free schedule).
-void run_periodic(std::chrono::microseconds period, const std::function<void()>& tick);
+/// Calls tick() every period until shutdown is requested, or until() holds after a tick
+/// (drift-free schedule).
+void run_periodic(std::chrono::microseconds period, const std::function<void()>& tick,
+                  const std::function<bool()>& until = {});
 
 }  // namespace bilateral::app

@@ -46,23 +46,15 @@ class DdsBinder {
     if (node_) throw std::logic_error("DdsBinder: one node per participant");
     bound_.node = Node::kName;
     typename Node::Outputs out{};
-    OutputFill<Node> fill{*this, out};
+    OutputFill<Node> fill{{}, *this, out};
     Node::declare_ports(fill);
     std::shared_ptr<Node> n(make(std::move(out)));
     node_ = n;
     for (int pass : {0, 1}) {  // the start-up before the first subscriber, then the rest
-      PortBind<Node> ports{*this, *n, pass};
+      PortBind<Node> ports{{}, *this, *n, pass};
       Node::declare_ports(ports);
     }
     return *n;
-  }
-
-  /// The writer of a declared output (a driver's fault reports go through its warning writer).
-  template <class T>
-  dds::Publisher<T>& writer(const dds::Topic<T>& topic) {
-    auto it = writers_.find(topic.name);
-    if (it == writers_.end()) throw std::logic_error(std::string("DdsBinder: no output ") + topic.name);
-    return *std::static_pointer_cast<dds::Publisher<T>>(it->second);
   }
 
   /// The node's parameter services over its table (resolved from config_file and overrides);
@@ -101,7 +93,7 @@ class DdsBinder {
     return pub;
   }
   template <class Node>
-  struct OutputFill {
+  struct OutputFill : nodes::IgnoredPorts {  // the outputs; the rest once the node exists
     DdsBinder& b;
     typename Node::Outputs& out;
     template <class TopicT, class Member>
@@ -126,24 +118,12 @@ class DdsBinder {
       b.fault_stats_ = [reports] { return reports->json(); };
       b.fault_reports_ = reports;
     }
-    template <class TopicT, class H>
-    void input(const TopicT&, H) {}
-    template <class F>
-    void tick(F) {}
-    template <class F>
-    void startup(F) {}
-    template <class F>
-    void parameter(const char*, F) {}
   };
   template <class Node>
-  struct PortBind {
+  struct PortBind : nodes::IgnoredPorts {  // inputs, tick, start-up, setters
     DdsBinder& b;
     Node& n;
     int pass;
-    template <class TopicT, class Member>
-    void output(const TopicT&, Member) {}
-    template <class TopicT, class Member>
-    void faults(const TopicT&, Member) {}
     template <class TopicT, class H>
     void input(const TopicT& topic, H handler) {
       using T = typename TopicT::Type;

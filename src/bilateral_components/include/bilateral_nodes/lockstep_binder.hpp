@@ -27,10 +27,10 @@ class LockstepBinder {
     PortList record;
     record.node = Node::kName;
     typename Node::Outputs out{};
-    OutputFill<Node> fill{*this, out, record};
+    OutputFill<Node> fill{{}, *this, out, record};
     Node::declare_ports(fill);
     std::shared_ptr<Node> n(make(std::move(out)));
-    PortBind<Node> ports{*this, *n, phase, record};
+    PortBind<Node> ports{{}, *this, *n, phase, record};
     Node::declare_ports(ports);
     nodes_.push_back(n);
     bound_.push_back(std::move(record));
@@ -50,7 +50,7 @@ class LockstepBinder {
     std::function<void(double)> run;
   };
   template <class Node>
-  struct OutputFill {
+  struct OutputFill : IgnoredPorts {  // the outputs; the rest once the node exists
     LockstepBinder& b;
     typename Node::Outputs& out;
     PortList& record;
@@ -64,25 +64,13 @@ class LockstepBinder {
       b.nodes_.push_back(attach_fault_reports(b.bus_.publisher(topic), Node::kName, out.*member));
       record.add_output(topic.name);
     }
-    template <class TopicT, class H>
-    void input(const TopicT&, H) {}
-    template <class F>
-    void tick(F) {}
-    template <class F>
-    void startup(F) {}
-    template <class F>
-    void parameter(const char*, F) {}
   };
   template <class Node>
-  struct PortBind {
+  struct PortBind : IgnoredPorts {  // inputs, tick, start-up, setters
     LockstepBinder& b;
     Node& n;
     double phase;
     PortList& record;
-    template <class TopicT, class Member>
-    void output(const TopicT&, Member) {}
-    template <class TopicT, class Member>
-    void faults(const TopicT&, Member) {}
     template <class TopicT, class H>
     void input(const TopicT& topic, H handler) {
       using T = typename TopicT::Type;

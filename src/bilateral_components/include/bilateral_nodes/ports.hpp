@@ -37,6 +37,23 @@ namespace bilateral::nodes {
 
 namespace topics = bilateral::dds::topics;
 
+/// A binder's pass that handles some kinds of port ignores the others: it derives from this and
+/// defines only the members it binds (they hide these).
+struct IgnoredPorts {
+  template <class TopicT, class Member>
+  void output(const TopicT&, Member) {}
+  template <class TopicT, class Member>
+  void faults(const TopicT&, Member) {}
+  template <class TopicT, class H>
+  void input(const TopicT&, H) {}
+  template <class F>
+  void tick(F) {}
+  template <class F>
+  void startup(F) {}
+  template <class F>
+  void parameter(const char*, F) {}
+};
+
 /// What a node declares, as names: the docs table and the binder test read it.
 struct PortList {
   std::string node;
