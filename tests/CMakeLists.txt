@@ -54,6 +54,9 @@ get_filename_component(DOCS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../docs" ABSOLUTE)
 bilateral_add_test(test_node_ports bilateral_components SOURCES dds/test_node_ports.cpp
   LIBS bilateral_drivers::bilateral_driver_nodes
   DEFINES CONFIG_DIR="${bilateral_config_SHARE_DIR}" DOCS_DIR="${DOCS_DIR}")
+# The drivers' options are their parameter tables; the docs carry the generated tables.
+bilateral_add_test(test_driver_params bilateral_components SOURCES dds/test_driver_params.cpp
+  LIBS bilateral_drivers::bilateral_driver_nodes DEFINES DOCS_DIR="${DOCS_DIR}")
 
 
 # Components and the whole system.

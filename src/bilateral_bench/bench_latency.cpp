@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "bilateral_app/convert.hpp"
+#include "bilateral_core/safety_limits.hpp"
 #include "bilateral_app/launch_manifest.hpp"
 #include "bilateral_shells/shells.hpp"
 #include "bilateral_dds/pubsub.hpp"
@@ -251,11 +252,12 @@ int main(int argc, char** argv) {
     s.position = {1.0, 1.0, 1.0};
     auto send_state = [&] { state_pub.publish(app::to_odometry(s, app::stamp_now())); };
     bilateral_msgs::msg::SafetyDistance rs;
-    rs.r_s(0.62);
-    rs.r_i(0.31);
-    rs.r_o(0.62);
-    rs.level(11);
-    rs.level_count(12);
+    namespace ed = bilateral::core::experiment_decl;  // the experiment's r_s at its top level
+    rs.r_s(ed::r_o.default_value);
+    rs.r_i(ed::r_i.default_value);
+    rs.r_o(ed::r_o.default_value);
+    rs.level(static_cast<int>(ed::levels.default_value) - 1);
+    rs.level_count(static_cast<int>(ed::levels.default_value));
     rs_pub.publish(rs);
     // Wait for every endpoint to match (bounded), feeding state so path_generator knows x_c.
     const auto deadline = Clock::now() + std::chrono::seconds(10);

@@ -260,7 +260,7 @@ int run(int argc, char** argv) {
       times.push_back(us_since(t0));
     }
     std::sort(times.begin(), times.end());
-    core::SetpointSelector sel(m, {}, 0.338, core::RsLimits{0.31, 0.62});
+    core::SetpointSelector sel(m, {}, 0.338, core::RsLimits{});  // the experiment's r_i, r_o
     sel.set_path(r.points, 0.0);
     const int ticks = 2000;
     const auto ts = Clock::now();

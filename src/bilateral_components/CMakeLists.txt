@@ -22,7 +22,7 @@ foreach(n ${NODES})
 endforeach()
 add_library(bilateral_app SHARED src/scenario.cpp src/convert.cpp src/component.cpp src/params.cpp src/lockstep.cpp
   src/target_analysis.cpp src/trial_referee.cpp src/run_summary.cpp src/param_tables.cpp src/param_values.cpp
-  src/launch_manifest.cpp src/parameter_decls.cpp src/parameter_service.cpp src/dds_binder.cpp
+  src/launch_manifest.cpp src/parameter_decls.cpp src/parameter_service.cpp src/dds_binder.cpp src/table_options.cpp
   ${NODE_SOURCES})
 target_include_directories(bilateral_app PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")

@@ -11,7 +11,7 @@ find_package(bilateral_device_emulation REQUIRED)
 
 # The drivers' behaviour, DDS- and socket-free (node classes, unit tested without a device).
 add_library(bilateral_driver_nodes SHARED src/myo_poller_node.cpp src/xsens_stream_node.cpp
-  src/natnet_client_node.cpp src/ardrone_link_node.cpp src/armband_link_node.cpp)
+  src/natnet_client_node.cpp src/ardrone_link_node.cpp src/armband_link_node.cpp src/driver_params.cpp)
 target_include_directories(bilateral_driver_nodes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(bilateral_driver_nodes PUBLIC bilateral_protocols::bilateral_protocols

@@ -156,3 +156,24 @@ TEST(Ros2Graph, TheDoorExperimentsNodesAreListedAndRMaxIsSetWhileItFlies) {
   EXPECT_EQ(json_number(json, "reached"), 1) << json;
   EXPECT_EQ(json_number(json, "collisions"), 0) << json;
 }
+
+// A driver is configured on the command line, not by a file: its options are its parameter table
+// (bilateral_drivers/driver_params.hpp), and it serves the values it runs with read-only, so a
+// ROS 2 user reads them with `ros2 param get`. myo_driver against a port nobody serves: it polls
+// (and reports DEVICE_LOST), which does not matter here.
+TEST(Ros2Graph, ADriverServesItsOptionsAsReadOnlyParameters) {
+  const std::string dir = temp_path("graph_driver");
+  std::filesystem::create_directories(dir);
+  ChildProcess driver({kBin + "/myo_driver", "--rate", "20", "--port", "5999"}, dir + "/myo_driver.log");
+  ASSERT_TRUE(wait_until([&] { return nodes_listed({"myo_driver"}); }, 20)) << driver.log();
+  const Call rate = topic({"param", "get", "/myo_driver", "rate"}, "graph_driver_rate.log");
+  ASSERT_EQ(rate.rc, 0) << rate.json;
+  EXPECT_NE(rate.json.find("\"value\":20"), std::string::npos) << "the option given: " << rate.json;
+  const Call timeout = topic({"param", "get", "/myo_driver", "timeout"}, "graph_driver_timeout.log");
+  EXPECT_NE(timeout.json.find("\"value\":1"), std::string::npos) << "the table's default: " << timeout.json;
+  const Call host = topic({"param", "get", "/myo_driver", "host"}, "graph_driver_host.log");
+  EXPECT_NE(host.json.find("127.0.0.1"), std::string::npos) << host.json;
+  const Call set = topic({"param", "set", "/myo_driver", "rate", "5.0"}, "graph_driver_set.log");
+  EXPECT_EQ(set.rc, 1) << set.json;
+  EXPECT_NE(set.json.find("read-only"), std::string::npos) << set.json;
+}

@@ -1,10 +1,22 @@
-// Every component's parameters, once: key, kind, default, range, unit, description. The
-// parameter files in config/components set values; the defaults, ranges and documentation live
-// here only (docs/components.md's tables are generated from these by bilateral_params).
+// Every component's parameters: key, kind, default, range, unit, description. A parameter of the
+// core comes from its declaration there (bilateral_core/param_decl.hpp), the components' own
+// (rates, timeouts, triggers) are declared here; either way once. The parameter files in
+// config/components set values; docs/components.md's tables are generated from these by
+// bilateral_params.
 #include <cmath>
+#include <cstdio>
+#include <deque>
+#include <mutex>
 #include <stdexcept>
 
 #include "bilateral_app/param_table.hpp"
+#include "bilateral_core/astar.hpp"
+#include "bilateral_core/operator_logic.hpp"
+#include "bilateral_core/position_controller.hpp"
+#include "bilateral_core/quadrotor_model.hpp"
+#include "bilateral_core/setpoint_selector.hpp"
+#include "bilateral_core/simulated_operator.hpp"
+#include "bilateral_core/travel_weight.hpp"
 
 namespace bilateral::app {
 namespace {
@@ -38,84 +50,60 @@ std::vector<ParamTable> make_tables() {
   std::vector<ParamTable> t;
   t.push_back(
       {"path_generator",
-       {real("alpha", "49", 0, 99, "", "eq. (2) scale factor: centres paths between obstacles"),
-        real("beta", "50", 1, 99, "", "eq. (2) offset, at most 99 - alpha: prefers detours away from obstacles"),
-        real("chi", "0.99", 0, 1, "", "admissibility factor of the heuristic h", true),
-        text("rs_mode", "aware", {"aware", "influenced", "ignoring"},
+       {spec_from(core::weight_decl::alpha), spec_from(core::weight_decl::beta), spec_from(core::astar_decl::chi),
+        text("rs_mode", core::to_string(core::RsMode::AwareOfLimits), {"aware", "influenced", "ignoring"},
              "Fig. 7: planning aware of r_i, r_o; influenced by r_s (re-plans on r_s); ignoring r_s"),
-        boolean("allow_corner_cutting", "false", "diagonal steps past a blocked node"),
+        spec_from(core::astar_decl::allow_corner_cutting),
         positive("flight_height", "1.0", 10, "m", "z of the published path")}});
+  namespace sd = core::selector_decl;
   t.push_back({"setpoint_selector",
                {positive("rate_hz", "50", 1000, "Hz", "setpoint rate (computed on the state sample that makes it due)"),
-                dynamic(positive("r_max", "0.6", 10, "m", "R_max: largest distance x_c -> x_sp")),
-                positive("target_tolerance", "0.10", 5, "m", "the target counts as reached within this"),
-                positive("blocked_time", "2.0", 600, "s", "without progress before asking for help"),
-                positive("progress_epsilon", "0.05", 5, "m", "progress that resets the no-progress timer"),
-                positive("help_repeat_period", "3.0", 600, "s", "between repeated help requests while blocked"),
-                positive("help_clear_distance", "0.3", 5, "m",
-                         "a help request is withdrawn once the UAV is this far through the constriction it waited at"),
-                real("relocation_margin", "0.005", 0, 1, "m", "x_c is relocated this far outside the r_s border"),
+                dynamic(spec_from(sd::r_max)), spec_from(sd::target_tolerance), spec_from(sd::blocked_time),
+                spec_from(sd::progress_epsilon), spec_from(sd::help_repeat_period), spec_from(sd::help_clear_distance),
+                spec_from(sd::relocation_margin),
                 positive("state_timeout", "0.2", 10, "s", "without /uav/state before hovering with STATE_LOST"),
                 boolean("breach_warnings", "true", "publish SAFETY_DISTANCE_BREACHED when d_obs(x_c) < r_s")}});
-  t.push_back(
-      {"position_controller",
-       {dynamic(positive("kp", "2.0", 100, "1/s^2", "desired acceleration per metre of error")),
-        dynamic(real("kd", "2.2", 0, 100, "1/s", "damping per m/s")),
-        positive("euler_angle_max", "0.21", 0.52, "rad", "must match the drone's configured maximum tilt"),
-        positive("altitude", "1.0", 10, "m", "elevation setpoint"),
-        dynamic(real("kz", "1.0", 0, 100, "1/s", "altitude gain")),
-        positive("vz_max", "0.7", 2, "m/s", "climb rate at linear.z = 1"),
-        real("yaw_ref", "0.0", -M_PI, M_PI, "rad", "heading setpoint"),
-        real("k_yaw", "1.5", 0, 100, "1/s", "heading gain"),
-        positive("yaw_rate_max", "1.75", 6.11, "rad/s", "yaw rate at angular.z = 1"),
-        real("gust_accel", "1.0", 0, 20, "m/s^2",
-             "clearance-aware gains: a sustained gust this strong pushes the UAV at most half its contact "
-             "margin off the setpoint (0: fixed gains)"),
-        positive("kp_max", "8.0", 1000, "1/s^2", "the stiffest kp the clearance-aware gains use (never below kp)"),
-        text("trigger", "setpoint", {"setpoint", "state"},
-             "setpoint: cmd_vel on each setpoint (the thesis's order); state: on a state sample"),
-        positive("rate_hz", "50", 1000, "Hz", "trigger state: at most this often"),
-        positive("timeout", "0.2", 10, "s", "without setpoint or state before commanding hover"),
-        positive("watchdog_hz", "50", 1000, "Hz", "rate of the hover watchdog")}});
+  namespace cd = core::controller_decl;
+  t.push_back({"position_controller",
+               {dynamic(spec_from(cd::kp)), dynamic(spec_from(cd::kd)), spec_from(cd::euler_angle_max),
+                spec_from(cd::altitude), dynamic(spec_from(cd::kz)), spec_from(cd::vz_max), spec_from(cd::yaw_ref),
+                spec_from(cd::k_yaw), spec_from(cd::yaw_rate_max), spec_from(cd::gust_accel), spec_from(cd::kp_max),
+                text("trigger", "setpoint", {"setpoint", "state"},
+                     "setpoint: cmd_vel on each setpoint (the thesis's order); state: on a state sample"),
+                positive("rate_hz", "50", 1000, "Hz", "trigger state: at most this often"),
+                positive("timeout", "0.2", 10, "s", "without setpoint or state before commanding hover"),
+                positive("watchdog_hz", "50", 1000, "Hz", "rate of the hover watchdog")}});
+  namespace qd = core::quadrotor_decl;
   t.push_back({"uav_sim",
                {positive("state_rate_hz", "100", 1000, "Hz", "/uav/state rate"),
                 positive("physics_rate_hz", "200", 10000, "Hz",
                          "model integration rate, at least state_rate_hz and 2 / (shortest model time constant): 13.3 "
                          "Hz by default"),
                 positive("cmd_timeout", "0.3", 10, "s", "without /uav/cmd_vel before the drone hovers by itself"),
-                positive("model.euler_angle_max", "0.21", 0.52, "rad", "tilt at |linear.x| = 1"),
-                positive("model.tau_tilt", "0.15", 10, "s", "attitude lag"),
-                real("model.drag", "0.35", 0, 10, "1/s", "linear drag"),
-                positive("model.vz_max", "0.7", 2, "m/s", "climb rate at linear.z = 1"),
-                positive("model.tau_vz", "0.3", 10, "s", "climb lag"),
-                positive("model.yaw_rate_max", "1.75", 6.11, "rad/s", "yaw rate at angular.z = 1"),
-                positive("model.tau_yaw", "0.2", 10, "s", "yaw lag"),
-                real("model.hover_gain", "1.5", 0, 100, "1/s", "the drone's own velocity hold in hover mode"),
-                real("model.disturbance_sigma", "0.04", 0, 10, "m/s^2", "disturbance standard deviation in open space"),
-                positive("model.disturbance_tau", "0.4", 100, "s", "its correlation time"),
-                real("model.disturbance_intensity", "1.0", 0, 100, "", "its scale (the Monte Carlo sweep varies this)"),
-                real("model.wall_gain", "2.0", 0, 100, "", "near a wall sigma grows to (1 + wall_gain) x ..."),
-                positive("model.wall_length", "0.4", 10, "m", "... decaying with exp(-d_obs / wall_length)")}});
+                integer("start_readers", "0", 0, 64,
+                        "the model's clock starts once /uav/state has this many readers, so a recording misses "
+                        "no sample (node_replay); 0: at once"),
+                spec_from(qd::euler_angle_max, "model."), spec_from(qd::tau_tilt, "model."),
+                spec_from(qd::drag, "model."), spec_from(qd::vz_max, "model."), spec_from(qd::tau_vz, "model."),
+                spec_from(qd::yaw_rate_max, "model."), spec_from(qd::tau_yaw, "model."),
+                spec_from(qd::hover_gain, "model."), spec_from(qd::disturbance_sigma, "model."),
+                spec_from(qd::disturbance_tau, "model."), spec_from(qd::disturbance_intensity, "model."),
+                spec_from(qd::wall_gain, "model."), spec_from(qd::wall_length, "model.")}});
+  namespace od = core::operator_decl;
   t.push_back({"operator_sim",
-               {real("reaction_time.attentive", "1.0", 0, 600, "s", "from a help cue to the first gesture (attentive)"),
-                real("reaction_time.slow", "4.0", 0, 600, "s", "the same for the slow profile (absent never reacts)"),
-                positive("step_interval", "0.2", 60, "s", "between one-level roll steps while lowering r_s"),
+               {spec_from(od::reaction_time_attentive), spec_from(od::reaction_time_slow), spec_from(od::step_interval),
                 real("start_delay", "1.5", 0, 600, "s", "before the first target (discovery)"),
                 real("next_target_delay", "1.0", 0, 600, "s", "after TARGET_REACHED before the next target"),
                 text("target_input", "gesture", {"gesture", "click"},
                      "hand + fingers-spread, or a click on /operator/select_target"),
-                integer("min_level", "0", 0, 255, "never lower r_s below this level"),
-                real("moved_on", "0.5", 0, 100, "m", "stop lowering once x_p has moved on this far"),
-                real("raise_distance", "1.0", 0, 100, "m", "raise r_s once this far from where help was asked"),
+                spec_from(od::min_level), spec_from(od::moved_on), spec_from(od::raise_distance),
                 positive("myo_rate_hz", "10", 100, "Hz", "the Myo's sample rate (the streamer's poll)"),
                 positive("hand_rate_hz", "100", 1000, "Hz", "the suit's hand rate, also the decision cycle")}});
   t.push_back({"parameter_handler",
-               {integer("initial_level", "-1", -1, 255, "-1: the top level (r_o), conservative; 0: r_i"),
-                integer("roll_steps_per_level", "1", 1, 18, "quantised Myo roll steps (0..18) per level"),
-                boolean("invert_roll", "false", "false: rolling to a higher roll value lowers r_s")}});
+               {spec_from(core::handler_decl::initial_level), spec_from(core::handler_decl::roll_steps_per_level),
+                spec_from(core::handler_decl::invert_roll)}});
   t.push_back({"feedback_generator",
-               {positive("period", "3.0", 600, "s", "between cues while a condition holds (thesis 3.3.3)"),
-                integer("intensity", "255", 1, 255, "peak PWM duty of a cue"),
+               {spec_from(core::haptic_decl::period), spec_from(core::haptic_decl::intensity),
                 positive("tick_hz", "20", 1000, "Hz", "scheduler rate"),
                 ParamSpec{"cue_codes",
                           K::IntList,
@@ -127,7 +115,7 @@ std::vector<ParamTable> make_tables() {
                           "warning codes felt (help request, state lost, device lost, collision)",
                           {}}}});
   t.push_back({"task_manager",
-               {positive("hand_timeout", "0.5", 60, "s", "an older hand position cannot select a target"),
+               {spec_from(core::task_decl::hand_timeout),
                 ParamSpec{"hand_to_map.offset",
                           K::Vec2,
                           "[0.0, 0.0]",
@@ -145,7 +133,55 @@ const std::vector<ParamTable>& tables() {
   static const std::vector<ParamTable> t = make_tables();
   return t;
 }
+// Tables registered by other packages (the drivers'); deque: references stay valid.
+std::mutex registered_mutex;
+std::deque<ParamTable>& registered() {
+  static std::deque<ParamTable> r;
+  return r;
+}
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
 }  // namespace
+
+ParamSpec spec_from(const core::ParamDecl& d, const std::string& prefix) {
+  return ParamSpec{prefix + d.key,
+                   d.integer ? K::Integer : K::Real,
+                   number_text(d.default_value),
+                   d.min,
+                   d.max,
+                   d.min_open,
+                   d.unit,
+                   d.description,
+                   {}};
+}
+ParamSpec spec_from(const core::FlagDecl& d) {
+  return ParamSpec{d.key, K::Boolean, d.default_value ? "true" : "false", -kInf, kInf, false, "", d.description, {}};
+}
+ParamSpec spec_from(const core::TextDecl& d) {
+  std::vector<std::string> choices;
+  std::string c = d.choices;
+  for (std::size_t at = 0; !c.empty() && at <= c.size();) {
+    const std::size_t bar = c.find('|', at);
+    choices.push_back(c.substr(at, bar == std::string::npos ? std::string::npos : bar - at));
+    if (bar == std::string::npos) break;
+    at = bar + 1;
+  }
+  // A default of "" (e.g. no multicast group) must stay a string, not YAML's null.
+  const std::string def = *d.default_value ? d.default_value : "''";
+  return ParamSpec{d.key, K::Text, def, -kInf, kInf, false, "", d.description, choices};
+}
+
+void register_param_table(ParamTable table) {
+  std::lock_guard<std::mutex> l(registered_mutex);
+  for (const auto& t : tables())
+    if (t.component == table.component) return;
+  for (const auto& t : registered())
+    if (t.component == table.component) return;
+  registered().push_back(std::move(table));
+}
 
 const ParamSpec* ParamTable::find(const std::string& key) const {
   for (const auto& p : params)
@@ -155,6 +191,9 @@ const ParamSpec* ParamTable::find(const std::string& key) const {
 
 const ParamTable& param_table(const std::string& component) {
   for (const auto& t : tables())
+    if (t.component == component) return t;
+  std::lock_guard<std::mutex> l(registered_mutex);
+  for (const auto& t : registered())
     if (t.component == component) return t;
   throw std::out_of_range("no parameter table for '" + component + "'");
 }

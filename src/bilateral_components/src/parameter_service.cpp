@@ -44,7 +44,10 @@ std::unique_ptr<dds::ParameterServer> serve_parameters(dds::Node& node, const st
                                                        const std::vector<std::string>& overrides,
                                                        ApplyParameter apply) {
   const ParamTable& table = param_table(component);
-  const Params values = Params::load(table, io::YamlDoc::load(config_file), overrides);
+  // A node configured on the command line (a driver) has no file: its values are the overrides.
+  const Params values = Params::load(
+      table, config_file.empty() ? io::YamlDoc("", YAML::Node(YAML::NodeType::Map)) : io::YamlDoc::load(config_file),
+      overrides);
   auto check_and_apply = [&table, apply](const std::vector<rcl_interfaces::msg::Parameter>& ps) -> std::string {
     for (const auto& p : ps) {
       const ParamSpec* spec = table.find(p.name());

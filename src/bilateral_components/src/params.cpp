@@ -16,7 +16,7 @@ void validated(const Params& v, const std::string& prefix, F&& f) {
   try {
     f();
   } catch (const core::ParameterError& e) {
-    v.fail(prefix + e.parameter(), e.what());
+    v.fail(prefix + e.parameter(), e.reason());
   }
 }
 }  // namespace
@@ -109,6 +109,7 @@ SimConfig sim_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides
   c.state_rate_hz = v.real("state_rate_hz");
   c.physics_rate_hz = v.real("physics_rate_hz");
   c.cmd_timeout = v.real("cmd_timeout");
+  c.start_readers = v.integer("start_readers");
   if (c.physics_rate_hz < c.state_rate_hz) v.fail("physics_rate_hz", "must be at least state_rate_hz");
   validated(v, "model.", [&] { q.validate(); });
   if (1.0 / c.physics_rate_hz > q.max_step()) {

@@ -4,6 +4,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "bilateral_core/astar.hpp"
 #include "bilateral_io/map_io.hpp"
 
 namespace bilateral::app {
@@ -60,21 +61,26 @@ Scenario load_scenario(const std::string& path) {
   for (std::size_t k = 0; k < targets.size(); ++k)
     s.targets.push_back(doc.vec2(targets[k], "targets[" + std::to_string(k) + "]"));
   doc.reject_unknown("safety_distance", {"r_i", "r_o", "levels", "hard_clearance", "hold_clearance", "min_clearance"});
-  s.r_i = doc.get_double("safety_distance.r_i", 0.31);
-  s.r_o = doc.get_double("safety_distance.r_o", 0.62);
-  s.levels = doc.get_int("safety_distance.levels", 12);
-  if (!(s.r_i > 0)) doc.fail("safety_distance.r_i", "must be positive");
+  // Each key read with its declared default and checked against its declared range.
+  auto declared = [&doc](const std::string& section, const core::ParamDecl& d) {
+    const std::string key = section + d.key;
+    const double v =
+        d.integer ? doc.get_int(key, static_cast<int>(d.default_value)) : doc.get_double(key, d.default_value);
+    const std::string why = d.violation(v);
+    if (!why.empty()) doc.fail(key, why);
+    return v;
+  };
+  namespace ed = core::experiment_decl;
+  s.r_i = declared("safety_distance.", ed::r_i);
+  s.r_o = declared("safety_distance.", ed::r_o);
+  s.levels = static_cast<int>(declared("safety_distance.", ed::levels));
   if (!(s.r_o > s.r_i)) doc.fail("safety_distance.r_o", "must be greater than r_i");
-  if (s.levels < 2 || s.levels > 255) doc.fail("safety_distance.levels", "must be in 2..255");
-  s.uav_radius = doc.get_double("uav_radius", 0.26);
-  if (!(s.uav_radius > 0 && s.uav_radius < s.r_i)) doc.fail("uav_radius", "must be positive and below r_i");
+  s.uav_radius = declared("", ed::uav_radius);
+  if (!(s.uav_radius < s.r_i)) doc.fail("uav_radius", "must be below r_i");
   // r_i, the smallest r_s the operator may choose, must leave the UAV's body a gap to the walls
-  // at least as large as its position error under the modelled disturbance: the largest
-  // incursion inside r_s measured in Monte Carlo at the default intensity is 0.05 m
-  // (docs/components.md, "Scenarios"). r_i = 0.265 with a 0.26 m UAV (5 mm) is refused.
-  s.min_clearance = doc.get_double("safety_distance.min_clearance", s.min_clearance);
-  if (!(s.min_clearance >= 0 && s.min_clearance <= 1.0))
-    doc.fail("safety_distance.min_clearance", "must be in [0, 1] m");
+  // at least as large as its position error under the modelled disturbance (min_clearance):
+  // r_i = 0.265 with a 0.26 m UAV (5 mm) is refused.
+  s.min_clearance = declared("safety_distance.", ed::min_clearance);
   if (s.r_i + 1e-9 < s.uav_radius + s.min_clearance) {
     doc.fail("safety_distance.r_i", "must be at least uav_radius + min_clearance = " + std::to_string(s.uav_radius) +
                                         " + " + std::to_string(s.min_clearance) + " m, got " + std::to_string(s.r_i));
@@ -85,13 +91,14 @@ Scenario load_scenario(const std::string& path) {
              "must be in [uav_radius, r_i] = [" + std::to_string(s.uav_radius) + ", " + std::to_string(s.r_i) + "] m");
   }
   s.hold_clearance = doc.get_double("safety_distance.hold_clearance", s.r_o);
-  if (!(s.hold_clearance >= s.hard_clearance && s.hold_clearance <= 10.0)) {
-    doc.fail("safety_distance.hold_clearance", "must be at least hard_clearance (and at most 10 m)");
+  {
+    const std::string why = core::astar_decl::redefined_clearance.violation(s.hold_clearance);
+    if (!why.empty()) doc.fail("safety_distance.hold_clearance", why);
   }
-  s.reach_tolerance = doc.get_double("reach_tolerance", s.reach_tolerance);
-  if (!(s.reach_tolerance > 0 && s.reach_tolerance <= 1.0)) doc.fail("reach_tolerance", "must be in (0, 1] m");
-  s.trial_timeout_s = doc.get_double("trial_timeout_s", 60);
-  if (!(s.trial_timeout_s > 0)) doc.fail("trial_timeout_s", "must be positive");
+  if (!(s.hold_clearance >= s.hard_clearance))
+    doc.fail("safety_distance.hold_clearance", "must be at least hard_clearance");
+  s.reach_tolerance = declared("", scenario_decl::reach_tolerance);
+  s.trial_timeout_s = declared("", scenario_decl::trial_timeout_s);
   if (doc.has("expect")) {
     try {
       s.expect = expectable_outcome_from_string(doc.get_string("expect", "reached"));

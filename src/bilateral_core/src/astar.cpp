@@ -12,10 +12,8 @@ constexpr double kSqrt2m1 = 0.41421356237309504880;
 }
 
 void AStarOptions::validate() const {
-  if (!(chi > 0.0 && chi <= 1.0)) throw ParameterError("chi", "must be in (0, 1] (an admissible factor)");
-  if (!(redefined_clearance >= 0.0 && redefined_clearance <= 100.0)) {
-    throw ParameterError("redefined_clearance", "must be in [0, 100] m");
-  }
+  require(astar_decl::chi, chi);
+  require(astar_decl::redefined_clearance, redefined_clearance);
 }
 
 const char* to_string(PlanStatus s) {

@@ -10,11 +10,13 @@
 namespace bilateral::core {
 
 void ParameterHandlerParams::validate() const {
-  require_positive("r_i", r_i);
+  require(experiment_decl::r_i, r_i);
+  require(experiment_decl::r_o, r_o);
   if (!(r_o > r_i)) throw ParameterError("r_o", "must be greater than r_i");
-  require_range("levels", levels, 2, 255);
-  require_range("initial_level", initial_level, -1, levels - 1);
-  require_range("roll_steps_per_level", roll_steps_per_level, 1, 18);
+  require(experiment_decl::levels, levels);
+  require(handler_decl::initial_level, initial_level);
+  if (initial_level > levels - 1) throw ParameterError("initial_level", "must be -1 or below the number of levels");
+  require(handler_decl::roll_steps_per_level, roll_steps_per_level);
 }
 
 ParameterHandler::ParameterHandler(ParameterHandlerParams p) : p_(p) {
@@ -59,7 +61,7 @@ bool ParameterHandler::on_myo(Pose pose, int roll) {
   return changed;
 }
 
-void TaskManagerParams::validate() const { require_positive("hand_timeout", hand_timeout); }
+void TaskManagerParams::validate() const { require(task_decl::hand_timeout, hand_timeout); }
 
 TaskManager::TaskManager(TaskManagerParams p) : p_(p) { p_.validate(); }
 
@@ -80,7 +82,10 @@ std::optional<Vec2> TaskManager::on_click(const Vec2& position_map, double) {
   return target_;
 }
 
-void HapticSchedulerParams::validate() const { require_positive("period", period); }
+void HapticSchedulerParams::validate() const {
+  require(haptic_decl::period, period);
+  require(haptic_decl::intensity, intensity);
+}
 
 HapticScheduler::HapticScheduler(HapticSchedulerParams p) : p_(p) { p_.validate(); }
 

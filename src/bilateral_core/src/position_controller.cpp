@@ -8,16 +8,19 @@
 namespace bilateral::core {
 
 void PositionControllerParams::validate() const {
-  require_positive("kp", kp);
-  require_range("kd", kd, 0.0, 100.0);
-  require_range("euler_angle_max", euler_angle_max, 0.01, 0.52);  // AR.Drone firmware allows up to 30 deg
-  require_range("altitude", altitude, 0.1, 10.0);
-  require_range("kz", kz, 0.0, 100.0);
-  require_positive("vz_max", vz_max);
-  require_range("k_yaw", k_yaw, 0.0, 100.0);
-  require_positive("yaw_rate_max", yaw_rate_max);
-  require_range("gust_accel", gust_accel, 0.0, 20.0);
-  require_range("kp_max", kp_max, 0.0, 1000.0);
+  namespace d = controller_decl;
+  for (const auto& [decl, value] : {std::pair{d::kp, kp},
+                                    {d::kd, kd},
+                                    {d::euler_angle_max, euler_angle_max},
+                                    {d::altitude, altitude},
+                                    {d::kz, kz},
+                                    {d::vz_max, vz_max},
+                                    {d::yaw_ref, yaw_ref},
+                                    {d::k_yaw, k_yaw},
+                                    {d::yaw_rate_max, yaw_rate_max},
+                                    {d::gust_accel, gust_accel},
+                                    {d::kp_max, kp_max}})
+    require(decl, value);
   require_positive("g", g);
 }
 

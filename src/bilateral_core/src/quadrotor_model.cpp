@@ -9,20 +9,22 @@
 namespace bilateral::core {
 
 void QuadrotorParams::validate() const {
-  require_range("euler_angle_max", euler_angle_max, 0.01, 0.52);
-  require_positive("tau_tilt", tau_tilt);
-  require_range("drag", drag, 0.0, 10.0);
-  require_positive("vz_max", vz_max);
-  require_positive("tau_vz", tau_vz);
-  require_positive("yaw_rate_max", yaw_rate_max);
-  require_positive("tau_yaw", tau_yaw);
-  require_positive("uav_radius", uav_radius);
-  require_range("disturbance_sigma", disturbance_sigma, 0.0, 10.0);
-  require_positive("disturbance_tau", disturbance_tau);
-  require_range("disturbance_intensity", disturbance_intensity, 0.0, 100.0);
-  require_range("wall_gain", wall_gain, 0.0, 100.0);
-  require_positive("wall_length", wall_length);
-  require_range("hover_gain", hover_gain, 0.0, 20.0);
+  namespace d = quadrotor_decl;
+  for (const auto& [decl, value] : {std::pair{d::euler_angle_max, euler_angle_max},
+                                    {d::tau_tilt, tau_tilt},
+                                    {d::drag, drag},
+                                    {d::vz_max, vz_max},
+                                    {d::tau_vz, tau_vz},
+                                    {d::yaw_rate_max, yaw_rate_max},
+                                    {d::tau_yaw, tau_yaw},
+                                    {experiment_decl::uav_radius, uav_radius},
+                                    {d::disturbance_sigma, disturbance_sigma},
+                                    {d::disturbance_tau, disturbance_tau},
+                                    {d::disturbance_intensity, disturbance_intensity},
+                                    {d::wall_gain, wall_gain},
+                                    {d::wall_length, wall_length},
+                                    {d::hover_gain, hover_gain}})
+    require(decl, value);
 }
 
 QuadrotorModel::QuadrotorModel(QuadrotorParams p, uint64_t seed) : p_(p), rng_(seed) { p_.validate(); }

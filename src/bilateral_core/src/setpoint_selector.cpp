@@ -7,20 +7,21 @@
 namespace bilateral::core {
 
 void SetpointSelectorParams::validate() const {
-  require_positive("r_max", r_max);
-  require_positive("target_tolerance", target_tolerance);
-  require_positive("blocked_time", blocked_time);
-  require_positive("progress_epsilon", progress_epsilon);
-  require_positive("help_repeat_period", help_repeat_period);
-  require_positive("help_clear_distance", help_clear_distance);
-  require_range("relocation_margin", relocation_margin, 0.0, 0.1);
-  require_range("max_relocations", max_relocations, 1, 16);
+  namespace d = selector_decl;
+  require(d::r_max, r_max);
+  require(d::target_tolerance, target_tolerance);
+  require(d::blocked_time, blocked_time);
+  require(d::progress_epsilon, progress_epsilon);
+  require(d::help_repeat_period, help_repeat_period);
+  require(d::help_clear_distance, help_clear_distance);
+  require(d::relocation_margin, relocation_margin);
+  require(d::max_relocations, max_relocations);
 }
 
 SetpointSelector::SetpointSelector(const ObstacleMap& map, SetpointSelectorParams params, double r_s, RsLimits limits)
     : map_(map), p_(params), limits_(limits), r_s_(r_s) {
   p_.validate();
-  require_positive("r_i", limits_.r_i);
+  require(experiment_decl::r_i, limits_.r_i);
   if (!(limits_.r_o > limits_.r_i)) throw ParameterError("r_o", "must be greater than r_i");
   const std::string why = limits_.violation(r_s);
   if (!why.empty()) throw ParameterError("r_s", why);

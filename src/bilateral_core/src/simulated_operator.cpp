@@ -5,14 +5,17 @@
 namespace bilateral::core {
 
 void SimulatedOperatorParams::validate() const {
-  if (!(reaction_time < 0 || reaction_time <= 600)) throw ParameterError("reaction_time", "must be below 600 s");
-  require_positive("step_interval", step_interval);
-  require_positive("arm_time", arm_time);
-  require_range("min_level", min_level, 0, top_level);
-  require_range("top_level", top_level, 1, 254);
-  require_positive("raise_distance", raise_distance);
-  require_positive("clear_distance", clear_distance);
-  require_positive("moved_on", moved_on);
+  namespace d = operator_decl;
+  // An absent operator (< 0) never reacts; a present one within the profiles' range.
+  if (!(reaction_time < 0)) require(d::reaction_time_attentive, reaction_time);
+  require(d::step_interval, step_interval);
+  require(d::arm_time, arm_time);
+  require(d::top_level, top_level);
+  require(d::min_level, min_level);
+  if (min_level > top_level) throw ParameterError("min_level", "must be at most the top level");
+  require(d::raise_distance, raise_distance);
+  require(d::clear_distance, clear_distance);
+  require(d::moved_on, moved_on);
 }
 
 SimulatedOperator::SimulatedOperator(SimulatedOperatorParams p) : p_(p) { p_.validate(); }

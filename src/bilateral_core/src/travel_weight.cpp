@@ -8,11 +8,12 @@
 namespace bilateral::core {
 
 void TravelWeightParams::validate() const {
-  require_positive("r_i", r_i);
-  require_positive("r_o", r_o);
+  require(experiment_decl::r_i, r_i);
+  require(experiment_decl::r_o, r_o);
   if (!(r_o > r_i)) throw ParameterError("r_o", "must be greater than r_i");
-  require_range("alpha", alpha, 0.0, 99.0);
-  require_range("beta", beta, 1.0, 99.0 - alpha);
+  require(weight_decl::alpha, alpha);
+  require(weight_decl::beta, beta);
+  if (!(beta <= 99.0 - alpha)) throw ParameterError("beta", "must be at most 99 - alpha (weights stay below 100)");
 }
 
 double travel_weight(double d_obs, const TravelWeightParams& p) {

@@ -210,6 +210,8 @@ TEST(Contact, ADiscTouchesWithinAMicrometreOfItsRadius) {
 // static offset gust / kp), capped at kp_max, with the damping ratio kept.
 TEST(PositionController, GainsStiffenNearObstaclesSoAGustCannotPushTheUavIntoTheWall) {
   core::PositionControllerParams p;
+  EXPECT_GT(p.gust_accel, 0.0) << "clearance-aware by default";
+  p.gust_accel = 0;
   EXPECT_EQ(p.gains_at(0.05), std::make_pair(p.kp, p.kd)) << "gust_accel 0: fixed gains";
   p.gust_accel = 0.5;
   p.kp_max = 8;

@@ -29,14 +29,14 @@ const char* kUsage =
     "  --to X,Y          target\n"
     "  --scen FILE       Moving AI scenario file (uses --map, or the map next to the .scen)\n"
     "  --mode MODE       r_s handling, Fig. 7: aware (default), influenced, ignoring\n"
-    "  --r-s R           safety distance for --mode influenced (default 0.62)\n"
-    "  --r-i R --r-o R   limits of r_s (default 0.31, 0.62)\n"
+    "  --r-s R           safety distance for --mode influenced (default r_o)\n"
+    "  --r-i R --r-o R   limits of r_s (default %g, %g)\n"
     "  --hard-clearance C  nodes closer than C to an obstacle are not traversable, so a gap narrower\n"
     "                    than 2 C gets no path, as in the system (default: r_i on segment and map_server\n"
     "                    maps; 0 on Moving AI maps, the benchmark's point robot)\n"
-    "  --alpha A         eq. (2) scale factor (default 49)\n"
-    "  --beta B          eq. (2) offset (default 50)\n"
-    "  --chi C           admissibility factor (default 0.99; 1 for --scen)\n"
+    "  --alpha A         eq. (2) scale factor (default %g)\n"
+    "  --beta B          eq. (2) offset (default %g)\n"
+    "  --chi C           admissibility factor (default %g; 1 for --scen)\n"
     "  --uniform         uniform weights (w = 1)\n"
     "  --corner-cutting  allow diagonal steps past blocked cells (the thesis's worked example)\n"
     "  --quiet           no per-query lines\n"
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   core::TravelWeightParams twp;
   core::AStarOptions opt;
   bool chi_given = false;
-  double r_s = 0.62;
+  double r_s = -1;             // -1: r_o
   double hard_clearance = -1;  // -1: the default for the map's kind
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -82,7 +82,10 @@ int main(int argc, char** argv) {
       return d;
     };
     if (a == "-h" || a == "--help") {
-      std::fputs(kUsage, stdout);
+      // The defaults are the core's declarations (param_decl.hpp), not copies.
+      std::printf(kUsage, core::experiment_decl::r_i.default_value, core::experiment_decl::r_o.default_value,
+                  core::weight_decl::alpha.default_value, core::weight_decl::beta.default_value,
+                  core::astar_decl::chi.default_value);
       return 0;
     } else if (a == "--map")
       map_file = value();
@@ -170,7 +173,7 @@ int main(int argc, char** argv) {
     const core::RsMode m = core::rs_mode_from_string(mode);
     // The system's impassable-gap rule (a gap narrower than 2 hard_clearance is a wall).
     const double clearance = hard_clearance >= 0 ? hard_clearance : movingai ? 0.0 : twp.r_i;
-    const core::WeightGrid wg(map, twp, m, r_s, uniform, clearance);
+    const core::WeightGrid wg(map, twp, m, r_s < 0 ? twp.r_o : r_s, uniform, clearance);
     core::AStarPlanner planner(wg);
     const auto t0 = Clock::now();
     const auto r = planner.plan(from, to, opt);

@@ -13,7 +13,7 @@ void ArgParser::option(const std::string& name, const std::string& metavar, cons
                        std::string* target) {
   opts_.push_back({name, metavar, help, [target](const std::string& v) {
                      *target = v;
-                     return true;
+                     return std::string();
                    }});
 }
 
@@ -21,9 +21,9 @@ void ArgParser::option(const std::string& name, const std::string& metavar, cons
   opts_.push_back({name, metavar, help, [target](const std::string& v) {
                      char* end = nullptr;
                      const double d = std::strtod(v.c_str(), &end);
-                     if (end == v.c_str() || *end != '\0') return false;
+                     if (end == v.c_str() || *end != '\0') return std::string("not a number");
                      *target = d;
-                     return true;
+                     return std::string();
                    }});
 }
 
@@ -31,9 +31,9 @@ void ArgParser::option(const std::string& name, const std::string& metavar, cons
   opts_.push_back({name, metavar, help, [target](const std::string& v) {
                      char* end = nullptr;
                      const long d = std::strtol(v.c_str(), &end, 10);
-                     if (end == v.c_str() || *end != '\0') return false;
+                     if (end == v.c_str() || *end != '\0') return std::string("not an integer");
                      *target = static_cast<int>(d);
-                     return true;
+                     return std::string();
                    }});
 }
 
@@ -41,8 +41,13 @@ void ArgParser::option(const std::string& name, const std::string& metavar, cons
                        std::vector<std::string>* target) {
   opts_.push_back({name, metavar, help, [target](const std::string& v) {
                      target->push_back(v);
-                     return true;
+                     return std::string();
                    }});
+}
+
+void ArgParser::option(const std::string& name, const std::string& metavar, const std::string& help,
+                       std::function<std::string(const std::string&)> check) {
+  opts_.push_back({name, metavar, help, std::move(check)});
 }
 
 void ArgParser::epilog(const std::string& text) { epilog_ = text; }
@@ -50,7 +55,7 @@ void ArgParser::epilog(const std::string& text) { epilog_ = text; }
 void ArgParser::flag(const std::string& name, const std::string& help, bool* target) {
   Opt o{name, "", help, [target](const std::string&) {
           *target = true;
-          return true;
+          return std::string();
         }};
   o.is_flag = true;
   opts_.push_back(o);
@@ -133,7 +138,8 @@ void ArgParser::parse(int argc, char** argv) {
         if (i + 1 >= argc) fail("option '" + a + "' needs a value (" + found->metavar + ")");
         value = argv[++i];
       }
-      if (!found->set(value)) fail("invalid value '" + value + "' for " + a + " (" + found->metavar + ")");
+      const std::string why = found->set(value);
+      if (!why.empty()) fail("invalid value '" + value + "' for " + a + " (" + found->metavar + "): " + why);
       continue;
     }
     if (next_pos >= pos_.size()) fail("unexpected argument '" + a + "'");

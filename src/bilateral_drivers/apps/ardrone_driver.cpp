@@ -12,7 +12,9 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/dds_binder.hpp"
+#include "bilateral_app/table_options.hpp"
 #include "bilateral_drivers/ardrone_link_node.hpp"
+#include "bilateral_drivers/driver_params.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 #include "bilateral_protocols/ardrone.hpp"
 #include "bilateral_protocols/udp.hpp"
@@ -27,30 +29,23 @@ using pr::DeviceFault;
 int main(int argc, char** argv) {
   bd::NodeOptions opts;
   opts.name = "ardrone_driver";
-  std::string host = "192.168.1.1";
-  int at_port = pr::kArdroneAtPort, nav_port = pr::kArdroneNavdataPort;
-  double cmd_timeout = 0.3, nav_timeout = 1.0;
-  bool takeoff = false;
   bd::ArgParser p("ardrone_driver",
                   "AR.Drone 2.0 driver: /uav/cmd_vel -> AT*PCMD (30 ms), navdata -> /uav/drone_status.\n"
                   "/uav/flight_command: take-off, land, emergency, reset. Hovers when cmd_vel stops; lands\n"
                   "on request and on SIGINT/SIGTERM.");
-  p.option("--host", "IPV4", "the drone's address (default 192.168.1.1, the drone's own Wi-Fi)", &host);
-  p.option("--at-port", "PORT", "AT command port (default 5556)", &at_port);
-  p.option("--navdata-port", "PORT", "navdata port (default 5554)", &nav_port);
-  p.option("--cmd-timeout", "SECONDS", "hover when cmd_vel is older (default 0.3)", &cmd_timeout);
-  p.option("--navdata-timeout", "SECONDS", "DEVICE_LOST after this long without navdata (default 1)", &nav_timeout);
-  p.flag("--takeoff", "take off on start (default: stay landed until a TAKEOFF flight command)", &takeoff);
+  const app::TableOptions options(p, drv::driver_param_table("ardrone_driver"));
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("ardrone_driver", [&] {
-    if (!(cmd_timeout > 0)) throw bilateral::io::ConfigError("--cmd-timeout", "", "must be positive");
-    if (!(nav_timeout > 0)) throw bilateral::io::ConfigError("--navdata-timeout", "", "must be positive");
+    const app::Params v = options.values();
+    const std::string host = v.text("host");
+    const int at_port = v.integer("at_port"), nav_port = v.integer("navdata_port");
     const sockaddr_in at_addr = pr::UdpSocket::address(host, static_cast<uint16_t>(at_port));
     const sockaddr_in nav_addr = pr::UdpSocket::address(host, static_cast<uint16_t>(nav_port));
     pr::UdpSocket at("0.0.0.0", 0), nav("0.0.0.0", 0);
     bd::Node node(opts);
     app::DdsBinder binder(node);
+    binder.serve_parameters("ardrone_driver", "", options.overrides());
     const uint8_t trigger[4] = {1, 0, 0, 0};
     auto& link = binder.bind<drv::ArdroneLinkNode>([&](drv::ArdroneLinkNode::Outputs o) {
       o.at = [&](const std::string& cmds) {
@@ -58,7 +53,8 @@ int main(int argc, char** argv) {
       };
       o.navdata_trigger = [&] { nav.send_to(nav_addr, trigger, sizeof trigger); };
       return std::make_unique<drv::ArdroneLinkNode>(
-          drv::ArdroneLinkNode::Config{cmd_timeout, nav_timeout, takeoff, host}, o, app::wall_stamp);
+          drv::ArdroneLinkNode::Config{v.real("cmd_timeout"), v.real("navdata_timeout"), v.boolean("takeoff"), host}, o,
+          app::wall_stamp);
     });
     std::vector<uint8_t> buf(4096);
     app::run_periodic(std::chrono::milliseconds(30), [&] {

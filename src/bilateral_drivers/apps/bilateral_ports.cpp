@@ -3,15 +3,23 @@
 #include <cstdio>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_drivers/driver_params.hpp"
 #include "bilateral_drivers/node_catalog.hpp"
 
 int main(int argc, char** argv) {
-  bool markdown = false;
+  bool markdown = false, driver_parameters = false;
   bilateral::dds::ArgParser p("bilateral_ports",
                               "The ports of every node (components and drivers) from their declarations: the topics\n"
                               "each subscribes and publishes, its start-up and tick, its run-time parameters.");
   p.flag("--markdown", "the markdown table of docs/components.md (default: one JSON line per node)", &markdown);
+  p.flag("--driver-parameters",
+         "the drivers' parameter tables (their options and read-only parameters), as in docs/hardware.md",
+         &driver_parameters);
   p.parse(argc, argv);
+  if (driver_parameters) {
+    std::printf("%s", bilateral::drivers::driver_params_markdown().c_str());
+    return 0;
+  }
   if (markdown) {
     std::printf("%s", bilateral::drivers::ports_markdown().c_str());
     return 0;

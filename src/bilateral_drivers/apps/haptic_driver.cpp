@@ -15,7 +15,9 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/dds_binder.hpp"
+#include "bilateral_app/table_options.hpp"
 #include "bilateral_drivers/armband_link_node.hpp"
+#include "bilateral_drivers/driver_params.hpp"
 #include "bilateral_drivers/device_warning.hpp"
 
 namespace bd = bilateral::dds;
@@ -62,17 +64,17 @@ class Port {
 int main(int argc, char** argv) {
   bd::NodeOptions opts;
   opts.name = "haptic_driver";
-  std::string port_path = "/dev/ttyACM0";
   bd::ArgParser p("haptic_driver",
                   "Haptic armband driver: /operator/haptic -> serial frames (firmware/haptic_armband protocol);\n"
                   "DEVICE_LOST on /uav/warning while the armband is unreachable; reconnects by itself.");
-  p.option("--port", "PATH", "serial port of the Arduino (default /dev/ttyACM0; a pty of haptic_sim works too)",
-           &port_path);
+  const app::TableOptions options(p, bilateral::drivers::driver_param_table("haptic_driver"));
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("haptic_driver", [&] {
+    const std::string port_path = options.values().text("port");
     bd::Node node(opts);
     app::DdsBinder binder(node);
+    binder.serve_parameters("haptic_driver", "", options.overrides());
     Port port;
     auto& link = binder.bind<bilateral::drivers::ArmbandLinkNode>([&](bilateral::drivers::ArmbandLinkNode::Outputs o) {
       o.write = [&](const uint8_t* b, std::size_t n) { return port.write_all(b, n); };

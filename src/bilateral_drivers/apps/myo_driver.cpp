@@ -10,7 +10,9 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/dds_binder.hpp"
+#include "bilateral_app/table_options.hpp"
 #include "bilateral_drivers/device_warning.hpp"
+#include "bilateral_drivers/driver_params.hpp"
 #include "bilateral_drivers/myo_poller_node.hpp"
 #include "bilateral_protocols/myo_streamer.hpp"
 #include "bilateral_protocols/udp.hpp"
@@ -25,26 +27,22 @@ using pr::DeviceFault;
 int main(int argc, char** argv) {
   bd::NodeOptions opts;
   opts.name = "myo_driver";
-  std::string host = "127.0.0.1";
-  int port = pr::kMyoDefaultPort;
-  double rate = 10, timeout = 1.0;
   bd::ArgParser p("myo_driver",
                   "Myo streamer client (thesis appendix D): UDP GET DATA at 10 Hz -> /operator/myo and\n"
                   "/operator/gesture; DEVICE_LOST on /uav/warning while the streamer is silent.");
-  p.option("--host", "IPV4", "streamer address (the Windows PC; default 127.0.0.1)", &host);
-  p.option("--port", "PORT", "streamer UDP port (default 5000)", &port);
-  p.option("--rate", "HZ", "poll rate (default 10)", &rate);
-  p.option("--timeout", "SECONDS", "silence before DEVICE_LOST (default 1)", &timeout);
+  const app::TableOptions options(p, drv::driver_param_table("myo_driver"));
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("myo_driver", [&] {
-    if (port < 1 || port > 65535) throw bilateral::io::ConfigError("--port", "", "must be 1..65535");
-    if (!(rate > 0 && rate <= 100)) throw bilateral::io::ConfigError("--rate", "", "must be in (0, 100]");
-    if (!(timeout > 0)) throw bilateral::io::ConfigError("--timeout", "", "must be positive");
+    const app::Params v = options.values();
+    const std::string host = v.text("host");
+    const int port = v.integer("port");
+    const double rate = v.real("rate"), timeout = v.real("timeout");
     const sockaddr_in server = pr::UdpSocket::address(host, static_cast<uint16_t>(port));
     pr::UdpSocket sock("0.0.0.0", 0);
     bd::Node node(opts);
     app::DdsBinder binder(node);
+    binder.serve_parameters("myo_driver", "", options.overrides());
     auto& poller = binder.bind<drv::MyoPollerNode>([&](drv::MyoPollerNode::Outputs o) {
       return std::make_unique<drv::MyoPollerNode>(drv::MyoPollerNode::Config{rate, timeout}, o, app::wall_stamp,
                                                   host + ":" + std::to_string(port), app::mono_now());

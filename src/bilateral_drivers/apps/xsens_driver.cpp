@@ -13,7 +13,9 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/dds_binder.hpp"
+#include "bilateral_app/table_options.hpp"
 #include "bilateral_drivers/device_warning.hpp"
+#include "bilateral_drivers/driver_params.hpp"
 #include "bilateral_drivers/xsens_stream_node.hpp"
 #include "bilateral_protocols/mvn.hpp"
 #include "bilateral_protocols/udp.hpp"
@@ -28,38 +30,25 @@ using pr::DeviceFault;
 int main(int argc, char** argv) {
   bd::NodeOptions opts;
   opts.name = "xsens_driver";
-  std::string bind = "0.0.0.0";
-  int port = pr::kMvnDefaultPort, segment = pr::kMvnRightHand, character = 0;
-  std::string unit = "per-type";
-  double yaw = 0.0, ox = 0.0, oy = 0.0, timeout = 1.0;
   bd::ArgParser p("xsens_driver", "XSens MVN network stream -> /operator/right_hand and _pose (map frame).");
-  p.option("--bind", "IPV4", "address to listen on (default 0.0.0.0: the MVN PC sends to us)", &bind);
-  p.option("--port", "PORT", "UDP port (default 9763, MVN's; the thesis used 25114)", &port);
-  p.option("--character", "ID", "MVN character ID of the operator (default 0; others on the port are ignored)",
-           &character);
-  p.option("--segment", "ID", "segment to publish (default 11: right hand)", &segment);
-  p.option("--unit", "per-type|m|cm",
-           "unit of the stream's positions (default per-type: type 02 in m, types 01 and 03 in cm, as\n"
-           "Xsens's own parser reads MVN Studio's stream; m or cm for every type)",
-           &unit);
-  p.option("--yaw", "RAD", "rotation of the MVN frame into the map frame (default 0)", &yaw);
-  p.option("--offset-x", "M", "map x of the MVN origin (default 0)", &ox);
-  p.option("--offset-y", "M", "map y of the MVN origin (default 0)", &oy);
-  p.option("--timeout", "SECONDS", "silence before DEVICE_LOST (default 1)", &timeout);
+  const app::TableOptions options(p, drv::driver_param_table("xsens_driver"));
   p.dds_options(&opts);
   p.parse(argc, argv);
   return app::run_component("xsens_driver", [&] {
-    if (character < 0 || character > 255) throw bilateral::io::ConfigError("--character", "", "must be 0..255");
-    const auto u = drv::XsensStreamNode::parse_unit(unit);
-    if (!u) throw bilateral::io::ConfigError("--unit", "", "must be per-type, m or cm, not '" + unit + "'");
-    if (!(timeout > 0)) throw bilateral::io::ConfigError("--timeout", "", "must be positive");
+    const app::Params v = options.values();
+    const std::string bind = v.text("bind");
+    const int port = v.integer("port");
+    const auto u = drv::XsensStreamNode::parse_unit(v.text("unit"));  // one of the table's choices
+    if (!u) throw std::logic_error("xsens_driver.unit choices and XsensStreamNode::parse_unit disagree");
     pr::UdpSocket sock(bind, static_cast<uint16_t>(port));
     bd::Node node(opts);
     app::DdsBinder binder(node);
+    binder.serve_parameters("xsens_driver", "", options.overrides());
     auto& stream = binder.bind<drv::XsensStreamNode>([&](drv::XsensStreamNode::Outputs o) {
       return std::make_unique<drv::XsensStreamNode>(
-          drv::XsensStreamNode::Config{port, character, segment, *u, yaw, ox, oy, timeout}, o, app::wall_stamp,
-          app::mono_now());
+          drv::XsensStreamNode::Config{port, v.integer("character"), v.integer("segment"), *u, v.real("yaw"),
+                                       v.real("offset_x"), v.real("offset_y"), v.real("timeout")},
+          o, app::wall_stamp, app::mono_now());
     });
     std::vector<uint8_t> buf(pr::kMvnMaxDatagram + 1);
     while (!bd::shutdown_requested()) {

@@ -77,6 +77,13 @@ class DdsBinder {
     return n;
   }
 
+  /// How many readers the writer of a declared output has matched (0 for a topic the node does
+  /// not publish): a shell that must not publish before its readers exist waits on it.
+  uint64_t matched_readers(const std::string& topic) const {
+    const auto it = matched_.find(topic);
+    return it == matched_.end() ? 0 : it->second();
+  }
+
   GuardedNode& guard() { return guard_; }
   /// What was bound (the binder test compares it with the declaration).
   const nodes::PortList& bound() const { return bound_; }
@@ -89,6 +96,8 @@ class DdsBinder {
     if (it != writers_.end()) return std::static_pointer_cast<dds::Publisher<T>>(it->second);
     auto pub = std::make_shared<dds::Publisher<T>>(participant_, topic);
     writers_[topic.name] = pub;
+    dds::Publisher<T>* raw = pub.get();
+    matched_[topic.name] = [raw] { return raw->counters().matched.load(); };
     bound_.add_output(topic.name);
     return pub;
   }
@@ -170,6 +179,7 @@ class DdsBinder {
   GuardedNode guard_;
   std::set<std::string> unbound_;
   std::map<std::string, std::shared_ptr<void>> writers_;
+  std::map<std::string, std::function<uint64_t()>> matched_;
   std::shared_ptr<void> fault_reports_;  // a driver's DeviceWarnings, called by its node
   std::shared_ptr<void> node_;
   std::vector<std::shared_ptr<void>> readers_;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bilateral_core/geometry.hpp"
+#include "bilateral_core/param_decl.hpp"
 #include "bilateral_dds/parameter_set.hpp"
 #include "bilateral_io/yaml_access.hpp"
 
@@ -40,8 +41,18 @@ struct ParamTable {
   const ParamSpec* find(const std::string& key) const;
 };
 
-/// The table of a component ("setpoint_selector", ...); std::out_of_range if there is none.
+/// The entry of a parameter the core (or a driver node) declares: its key (after prefix), default,
+/// range, unit and meaning are the declaration's.
+ParamSpec spec_from(const core::ParamDecl& d, const std::string& prefix = "");
+ParamSpec spec_from(const core::FlagDecl& d);
+ParamSpec spec_from(const core::TextDecl& d);
+
+/// The table of a component ("setpoint_selector", ...) or of a registered node (a driver's);
+/// std::out_of_range if there is none.
 const ParamTable& param_table(const std::string& component);
+/// Makes a table declared outside this package (a driver node's, from its declarations) known to
+/// param_table() and --param; the same component registered twice keeps the first.
+void register_param_table(ParamTable table);
 /// Every component with a table, in the order of docs/components.md.
 const std::vector<std::string>& param_components();
 

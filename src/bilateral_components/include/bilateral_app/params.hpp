@@ -1,6 +1,7 @@
 // Reading each component's parameter file (config/components/*.yaml) and its --param
 // overrides into the core's parameter structs, through the component's parameter table
-// (param_table.hpp: defaults, ranges, units, descriptions), in one place: the DDS components and
+// (param_table.hpp: defaults, ranges, units, descriptions), in one place. The structs below
+// carry no defaults of their own: only these loaders fill them, from the tables. the DDS components and
 // the Monte Carlo runner use the same files and therefore the same numbers. Unknown keys and
 // out-of-range values are ConfigErrors naming the file (or --param) and the key.
 #pragma once
@@ -26,9 +27,9 @@ using Overrides = std::vector<std::string>;
 struct PlannerConfig {
   core::TravelWeightParams weights;  // r_i, r_o from the scenario
   core::AStarOptions astar;          // redefined_clearance = the scenario's hold_clearance
-  core::RsMode mode = core::RsMode::AwareOfLimits;
-  double flight_height = 1.0;
-  double hard_clearance = 0.31;  // the scenario's
+  core::RsMode mode{};
+  double flight_height{};
+  double hard_clearance{};  // the scenario's
 };
 PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides& overrides = {});
 /// The planning grid of the path generator (and of everything that must plan as it does):
@@ -37,27 +38,28 @@ core::WeightGrid make_weight_grid(const Scenario& sc, const PlannerConfig& c, do
 
 struct SelectorConfig {
   core::SetpointSelectorParams params;
-  double rate_hz = 50;
-  double state_timeout = 0.2;
-  bool breach_warnings = true;
+  double rate_hz{};
+  double state_timeout{};
+  bool breach_warnings{};
 };
 SelectorConfig selector_config(const io::YamlDoc& doc, const Overrides& overrides = {});
 
 struct ControllerConfig {
   core::PositionControllerParams params;
-  double timeout = 0.2;
-  double watchdog_hz = 50;
-  double rate_hz = 50;       // cmd_vel rate: computed on state samples, at most this often
-  bool on_setpoint = true;   // trigger "setpoint" (default) or "state" (compute on state samples)
-  double uav_radius = 0.26;  // the scenario's: the contact margin of the clearance-aware gains
+  double timeout{};
+  double watchdog_hz{};
+  double rate_hz{};     // cmd_vel rate: computed on state samples, at most this often
+  bool on_setpoint{};   // trigger "setpoint" (default) or "state" (compute on state samples)
+  double uav_radius{};  // the scenario's: the contact margin of the clearance-aware gains
 };
 ControllerConfig controller_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides& overrides = {});
 
 struct SimConfig {
   core::QuadrotorParams model;  // uav_radius from the scenario
-  double state_rate_hz = 100;
-  double physics_rate_hz = 200;
-  double cmd_timeout = 0.3;
+  double state_rate_hz{};
+  double physics_rate_hz{};
+  double cmd_timeout{};
+  int start_readers{};  // the shell waits for this many /uav/state readers before the first tick
 };
 SimConfig sim_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides& overrides = {});
 /// The --disturbance option of uav_sim, the flight-lab emulator, the launch scripts and
@@ -66,11 +68,11 @@ double parse_disturbance(const std::string& text);
 
 struct OperatorConfig {
   core::SimulatedOperatorParams params;  // reaction_time for the chosen profile
-  double start_delay = 1.5;
-  double next_target_delay = 1.0;
-  std::string target_input = "gesture";
-  double myo_rate_hz = 10;
-  double hand_rate_hz = 100;
+  double start_delay{};
+  double next_target_delay{};
+  std::string target_input{};
+  double myo_rate_hz{};
+  double hand_rate_hz{};
 };
 /// profile: attentive, slow or absent (absent: reaction_time < 0).
 OperatorConfig operator_config(const io::YamlDoc& doc, const Scenario& sc, const std::string& profile,
@@ -84,7 +86,7 @@ ParameterHandlerConfig parameter_handler_config(const io::YamlDoc& doc, const Sc
 
 struct FeedbackConfig {
   core::HapticSchedulerParams params;
-  double tick_hz = 20;
+  double tick_hz{};
   /// The warning codes the operator feels (default: help requests, state and device loss,
   /// collisions); breaches and target-reached are on the screen only.
   std::vector<int> cue_codes;
@@ -94,8 +96,8 @@ FeedbackConfig feedback_config(const io::YamlDoc& doc, const Overrides& override
 struct TaskManagerConfig {
   core::TaskManagerParams params;
   core::Vec2 hand_offset{0, 0};  // hand_to_map: map = offset + scale * R(yaw) * hand
-  double hand_scale = 1.0;
-  double hand_yaw = 0.0;
+  double hand_scale{};
+  double hand_yaw{};
 };
 TaskManagerConfig task_manager_config(const io::YamlDoc& doc, const Overrides& overrides = {});
 

@@ -9,8 +9,18 @@
 #include <Eigen/Core>
 
 #include "bilateral_core/obstacle_map.hpp"
+#include "bilateral_core/param_decl.hpp"
+#include "bilateral_core/safety_limits.hpp"
 
 namespace bilateral::app {
+
+// The scenario's own keys (param_decl.hpp); the safety facts are the core's (experiment_decl).
+namespace scenario_decl {
+inline constexpr core::ParamDecl reach_tolerance =
+    core::positive_param("reach_tolerance", 0.15, 1, "m", "metres from a target that count as arrived");
+inline constexpr core::ParamDecl trial_timeout_s =
+    core::positive_param("trial_timeout_s", 60, 86400, "s", "a trial not ended by then is timed out");
+}  // namespace scenario_decl
 
 struct TrialRegion {
   core::Vec2 min, max;
@@ -36,21 +46,23 @@ struct Scenario {
   core::ObstacleMap map;
   Eigen::Vector3d start{0, 0, 1};
   std::vector<core::Vec2> targets;
-  double r_i = 0.31, r_o = 0.62;
-  int levels = 12;
-  double uav_radius = 0.26;
+  // The safety facts, declared in the core (core::experiment_decl).
+  double r_i = core::experiment_decl::r_i.default_value;
+  double r_o = core::experiment_decl::r_o.default_value;
+  int levels = static_cast<int>(core::experiment_decl::levels.default_value);
+  double uav_radius = core::experiment_decl::uav_radius.default_value;
   // Grid nodes closer to an obstacle than this are not traversable in every r_s mode: a gap
   // narrower than 2 hard_clearance is a wall to the planner. Default r_i; never below the UAV
   // radius.
-  double hard_clearance = 0.31;
+  double hard_clearance = r_i;
   // The least gap r_i must leave between the UAV's body and a wall (r_i >= uav_radius +
   // min_clearance): the position error under the modelled disturbance, 0.05 m measured.
-  double min_clearance = 0.05;
+  double min_clearance = core::experiment_decl::min_clearance.default_value;
   // A redefined target (unreachable x_t) is the closest reachable point at least this far from
   // every obstacle, so the UAV can hold it under the disturbance without help. Default r_o.
-  double hold_clearance = 0.62;
-  double reach_tolerance = 0.15;  // metres from a target that count as arrived
-  double trial_timeout_s = 60;
+  double hold_clearance = r_o;
+  double reach_tolerance = scenario_decl::reach_tolerance.default_value;
+  double trial_timeout_s = scenario_decl::trial_timeout_s.default_value;
   Outcome expect = Outcome::Reached;  // of the scenario's own targets
   bool expect_given = false;
   std::vector<TrialRegion> regions;

@@ -16,13 +16,21 @@
 
 namespace bilateral::core {
 
+// The search's parameters (path_generator's table, the scenario's hold_clearance; param_decl.hpp).
+namespace astar_decl {
+inline constexpr ParamDecl chi = ParamDecl{"chi", 0.99, 0, 1, true, "", "admissibility factor of the heuristic h"};
+// The thesis's worked example cuts corners; we do not by default.
+inline constexpr FlagDecl allow_corner_cutting{"allow_corner_cutting", false, "diagonal steps past a blocked node"};
+// x_{h,min} of an unreachable target is chosen among the reachable nodes at least this far from
+// every obstacle (a point the UAV can hold); if none is, among all of them (the thesis's rule).
+inline constexpr ParamDecl redefined_clearance =
+    real_param("redefined_clearance", 0.0, 0, 10, "m", "clearance of a redefined target (0: the thesis's rule)");
+}  // namespace astar_decl
+
 struct AStarOptions {
-  double chi = 0.99;                  // admissibility factor, (0, 1]
-  bool allow_corner_cutting = false;  // the thesis's worked example cuts corners; we do not by default
-  // x_{h,min} of an unreachable target is chosen among the reachable nodes at least this far
-  // from every obstacle (a point the UAV can hold); if none is, among all of them (the thesis's
-  // rule). 0 = the thesis's rule.
-  double redefined_clearance = 0.0;
+  double chi = astar_decl::chi.default_value;
+  bool allow_corner_cutting = astar_decl::allow_corner_cutting.default_value;
+  double redefined_clearance = astar_decl::redefined_clearance.default_value;
   void validate() const;
 };
 

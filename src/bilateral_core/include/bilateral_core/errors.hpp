@@ -10,11 +10,14 @@ namespace bilateral::core {
 class ParameterError : public std::invalid_argument {
  public:
   ParameterError(const std::string& parameter, const std::string& reason)
-      : std::invalid_argument(parameter + ": " + reason), parameter_(parameter) {}
+      : std::invalid_argument(parameter + ": " + reason), parameter_(parameter), reason_(reason) {}
   const std::string& parameter() const { return parameter_; }
+  /// Why, without the parameter's name.
+  const std::string& reason() const { return reason_; }
 
  private:
   std::string parameter_;
+  std::string reason_;
 };
 
 /// Throws ParameterError unless lo <= value <= hi (and value is finite).

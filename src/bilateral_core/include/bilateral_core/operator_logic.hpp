@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "bilateral_core/geometry.hpp"
+#include "bilateral_core/param_decl.hpp"
+#include "bilateral_core/safety_limits.hpp"
 
 namespace bilateral::core {
 
@@ -22,13 +24,23 @@ enum class Pose : uint8_t {
   Unknown = 255
 };
 
+// The parameter handler's parameters (parameter_handler's table; param_decl.hpp); r_i, r_o and
+// the number of levels are the experiment's.
+namespace handler_decl {
+inline constexpr ParamDecl initial_level =
+    integer_param("initial_level", -1, -1, 254, "-1: the top level (r_o), conservative; 0: r_i");
+inline constexpr ParamDecl roll_steps_per_level =
+    integer_param("roll_steps_per_level", 1, 1, 18, "quantised Myo roll steps (0..18) per level");
+inline constexpr FlagDecl invert_roll{"invert_roll", false, "false: rolling to a higher roll value lowers r_s"};
+}  // namespace handler_decl
+
 struct ParameterHandlerParams {
-  double r_i = 0.31;             // lowest r_s, metres
-  double r_o = 0.62;             // highest r_s, metres
-  int levels = 12;               // discrete levels (the Myo's quantised roll, paper VII-B)
-  int initial_level = -1;        // -1 = the top level (r_o): conservative by default
-  int roll_steps_per_level = 1;  // quantised roll steps (0..18) per r_s level
-  bool invert_roll = false;      // false: rolling the arm to a higher roll value lowers r_s
+  double r_i = experiment_decl::r_i.default_value;
+  double r_o = experiment_decl::r_o.default_value;
+  int levels = static_cast<int>(experiment_decl::levels.default_value);
+  int initial_level = static_cast<int>(handler_decl::initial_level.default_value);
+  int roll_steps_per_level = static_cast<int>(handler_decl::roll_steps_per_level.default_value);
+  bool invert_roll = handler_decl::invert_roll.default_value;
   void validate() const;
 };
 
@@ -59,8 +71,13 @@ class ParameterHandler {
   Pose last_pose_ = Pose::Rest;
 };
 
+namespace task_decl {
+inline constexpr ParamDecl hand_timeout =
+    positive_param("hand_timeout", 0.5, 60, "s", "an older hand position cannot select a target");
+}  // namespace task_decl
+
 struct TaskManagerParams {
-  double hand_timeout = 0.5;  // s: a hand position older than this cannot select a target
+  double hand_timeout = task_decl::hand_timeout.default_value;
   void validate() const;
 };
 
@@ -89,9 +106,16 @@ struct HapticCueOut {
   double t;
 };
 
+namespace haptic_decl {
+// Thesis 3.3.3: "e.g. each 3 s".
+inline constexpr ParamDecl period =
+    positive_param("period", 3.0, 600, "s", "between cues while a condition holds (thesis 3.3.3)");
+inline constexpr ParamDecl intensity = integer_param("intensity", 255, 1, 255, "peak PWM duty of a cue");
+}  // namespace haptic_decl
+
 struct HapticSchedulerParams {
-  double period = 3.0;  // s between cues while a condition holds (thesis 3.3.3: "e.g. each 3 s")
-  uint8_t intensity = 255;
+  double period = haptic_decl::period.default_value;
+  uint8_t intensity = static_cast<uint8_t>(haptic_decl::intensity.default_value);
   void validate() const;
 };
 

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "bilateral_core/geometry.hpp"
+#include "bilateral_core/param_decl.hpp"
 
 namespace bilateral::core {
 
@@ -27,22 +28,45 @@ struct TwistCommand {
   bool is_hover() const { return linear_x == 0 && linear_y == 0 && linear_z == 0 && angular_z == 0; }
 };
 
+// The controller's parameters (position_controller's table; param_decl.hpp).
+namespace controller_decl {
+inline constexpr ParamDecl kp = positive_param("kp", 2.0, 100, "1/s^2", "desired acceleration per metre of error");
+inline constexpr ParamDecl kd = real_param("kd", 2.2, 0, 100, "1/s", "damping per m/s");
+// The AR.Drone firmware allows up to 30 degrees.
+inline constexpr ParamDecl euler_angle_max =
+    real_param("euler_angle_max", 0.21, 0.01, 0.52, "rad", "must match the drone's configured maximum tilt");
+inline constexpr ParamDecl altitude = real_param("altitude", 1.0, 0.1, 10, "m", "elevation setpoint");
+inline constexpr ParamDecl kz = real_param("kz", 1.0, 0, 100, "1/s", "altitude gain");
+inline constexpr ParamDecl vz_max = positive_param("vz_max", 0.7, 2, "m/s", "climb rate at linear.z = 1");
+inline constexpr ParamDecl yaw_ref =
+    real_param("yaw_ref", 0.0, -3.14159265358979323846, 3.14159265358979323846, "rad", "heading setpoint");
+inline constexpr ParamDecl k_yaw = real_param("k_yaw", 1.5, 0, 100, "1/s", "heading gain");
+inline constexpr ParamDecl yaw_rate_max =
+    positive_param("yaw_rate_max", 1.75, 6.11, "rad/s", "yaw rate at angular.z = 1");
+// Clearance-aware stiffness: near an obstacle the gains stiffen so that a sustained gust of
+// gust_accel pushes the UAV at most half its contact margin (d_obs - uav_radius) off the setpoint
+// (the static offset of a PD loop is gust / kp), up to kp_max; kd keeps the damping ratio of
+// (kp, kd). gust_accel = 0: the fixed gains of the thesis's PD controller.
+inline constexpr ParamDecl gust_accel =
+    real_param("gust_accel", 1.0, 0, 20, "m/s^2",
+               "clearance-aware gains: a sustained gust this strong pushes the UAV at most half its contact margin "
+               "off the setpoint (0: fixed gains)");
+inline constexpr ParamDecl kp_max =
+    positive_param("kp_max", 8.0, 1000, "1/s^2", "the stiffest kp the clearance-aware gains use (never below kp)");
+}  // namespace controller_decl
+
 struct PositionControllerParams {
-  double kp = 2.0;                // 1/s^2: desired acceleration per metre of error
-  double kd = 2.2;                // 1/s: damping per m/s of velocity
-  double euler_angle_max = 0.21;  // rad, the drone's configured maximum tilt
-  double altitude = 1.0;          // elevation setpoint, metres
-  double kz = 1.0;                // 1/s
-  double vz_max = 0.7;            // m/s at linear.z = 1
-  double yaw_ref = 0.0;           // rad
-  double k_yaw = 1.5;             // 1/s
-  double yaw_rate_max = 1.75;     // rad/s at angular.z = 1
-  // Clearance-aware stiffness: near an obstacle the gains stiffen so that a sustained gust of
-  // gust_accel pushes the UAV at most half its contact margin (d_obs - uav_radius) off the
-  // setpoint (the static offset of a PD loop is gust / kp), up to kp_max; kd keeps the damping
-  // ratio of (kp, kd). gust_accel = 0: the fixed gains of the thesis's PD controller.
-  double gust_accel = 0.0;  // m/s^2
-  double kp_max = 8.0;      // 1/s^2
+  double kp = controller_decl::kp.default_value;
+  double kd = controller_decl::kd.default_value;
+  double euler_angle_max = controller_decl::euler_angle_max.default_value;
+  double altitude = controller_decl::altitude.default_value;
+  double kz = controller_decl::kz.default_value;
+  double vz_max = controller_decl::vz_max.default_value;
+  double yaw_ref = controller_decl::yaw_ref.default_value;
+  double k_yaw = controller_decl::k_yaw.default_value;
+  double yaw_rate_max = controller_decl::yaw_rate_max.default_value;
+  double gust_accel = controller_decl::gust_accel.default_value;
+  double kp_max = controller_decl::kp_max.default_value;
   double g = 9.81;
   void validate() const;
   /// The (kp, kd) used at this contact margin (metres; infinity: far from everything).

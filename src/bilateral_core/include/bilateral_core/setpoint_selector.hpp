@@ -8,22 +8,44 @@
 #include <vector>
 
 #include "bilateral_core/obstacle_map.hpp"
+#include "bilateral_core/param_decl.hpp"
 #include "bilateral_core/safety_limits.hpp"
 
 namespace bilateral::core {
 
+// The executor's parameters (setpoint_selector's table; param_decl.hpp).
+namespace selector_decl {
+inline constexpr ParamDecl r_max = positive_param("r_max", 0.6, 10, "m", "R_max: largest distance x_c -> x_sp");
+inline constexpr ParamDecl target_tolerance =
+    positive_param("target_tolerance", 0.10, 5, "m", "the target counts as reached within this");
+inline constexpr ParamDecl blocked_time =
+    positive_param("blocked_time", 2.0, 600, "s", "without progress before asking for help");
+inline constexpr ParamDecl progress_epsilon =
+    positive_param("progress_epsilon", 0.05, 5, "m", "progress that resets the no-progress timer");
+inline constexpr ParamDecl help_repeat_period =
+    positive_param("help_repeat_period", 3.0, 600, "s", "between repeated help requests while blocked");
+// A help request is withdrawn only once the UAV is this far through the constriction it waited
+// in front of (hover drift, creeping closer as r_s is lowered step by step, or a re-plan do not
+// withdraw it).
+inline constexpr ParamDecl help_clear_distance =
+    positive_param("help_clear_distance", 0.3, 5, "m",
+                   "a help request is withdrawn once the UAV is this far through the constriction it waited at");
+inline constexpr ParamDecl relocation_margin =
+    real_param("relocation_margin", 0.005, 0, 0.1, "m", "x_c is relocated this far outside the r_s border");
+// Not in the table: projection steps of the relocation (1 = single, 2+ = double, Fig. 6).
+inline constexpr ParamDecl max_relocations =
+    integer_param("max_relocations", 4, 1, 16, "projection steps of the relocation of x_c (Fig. 6)");
+}  // namespace selector_decl
+
 struct SetpointSelectorParams {
-  double r_max = 0.6;               // R_max: largest |x_sp - x_c|, metres
-  double target_tolerance = 0.10;   // |x_c - x_t| below which the target is reached, metres
-  double blocked_time = 2.0;        // seconds without progress before help is requested
-  double progress_epsilon = 0.05;   // metres of progress that count as progress
-  double help_repeat_period = 3.0;  // seconds between repeated help requests while blocked
-  // A help request is withdrawn only once the UAV is this far through the constriction it waited
-  // in front of (hover drift, creeping closer as r_s is lowered step by step, or a re-plan do
-  // not withdraw it).
-  double help_clear_distance = 0.3;  // metres
-  double relocation_margin = 0.005;  // x_c is relocated this far beyond the r_s border, metres
-  int max_relocations = 4;           // projection steps (1 = single, 2+ = double relocation, Fig. 6)
+  double r_max = selector_decl::r_max.default_value;
+  double target_tolerance = selector_decl::target_tolerance.default_value;
+  double blocked_time = selector_decl::blocked_time.default_value;
+  double progress_epsilon = selector_decl::progress_epsilon.default_value;
+  double help_repeat_period = selector_decl::help_repeat_period.default_value;
+  double help_clear_distance = selector_decl::help_clear_distance.default_value;
+  double relocation_margin = selector_decl::relocation_margin.default_value;
+  int max_relocations = static_cast<int>(selector_decl::max_relocations.default_value);
   void validate() const;
 };
 

@@ -12,15 +12,37 @@
 
 namespace bilateral::core {
 
+// The simulated supervisor's parameters (operator_sim's table; param_decl.hpp). The reaction time
+// is the chosen profile's (absent: < 0, never reacts).
+namespace operator_decl {
+inline constexpr ParamDecl reaction_time_attentive =
+    real_param("reaction_time.attentive", 1.0, 0, 600, "s", "from a help cue to the first gesture (attentive)");
+inline constexpr ParamDecl reaction_time_slow =
+    real_param("reaction_time.slow", 4.0, 0, 600, "s", "the same for the slow profile (absent never reacts)");
+inline constexpr ParamDecl step_interval =
+    positive_param("step_interval", 0.2, 60, "s", "between one-level roll steps while lowering r_s");
+inline constexpr ParamDecl arm_time =
+    positive_param("arm_time", 0.35, 10, "s", "the arm held at its start roll before the fist");
+inline constexpr ParamDecl min_level =
+    integer_param("min_level", 0, 0, 254, "never lower r_s below this level (at most the top level)");
+inline constexpr ParamDecl top_level = integer_param("top_level", 11, 1, 254, "the level r_s is raised back to");
+inline constexpr ParamDecl raise_distance =
+    positive_param("raise_distance", 1.0, 100, "m", "raise r_s once this far from where help was asked");
+inline constexpr ParamDecl clear_distance =
+    positive_param("clear_distance", 0.67, 100, "m", "... and d_obs(x_c) above this (r_o + 5 cm)");
+inline constexpr ParamDecl moved_on =
+    positive_param("moved_on", 0.5, 100, "m", "stop lowering once x_p has moved on this far");
+}  // namespace operator_decl
+
 struct SimulatedOperatorParams {
-  double reaction_time = 1.0;    // s from a help cue to the first gesture; < 0: absent (never reacts)
-  double step_interval = 0.2;    // s between one-level roll steps while lowering
-  double arm_time = 0.35;        // s the arm is held at its start roll before the fist
-  int min_level = 0;             // never below this level
-  int top_level = 11;            // the level to raise back to
-  double raise_distance = 1.0;   // m from where help was asked before raising ...
-  double clear_distance = 0.67;  // ... and d_obs(x_c) above this (r_o + 5 cm)
-  double moved_on = 0.5;         // m: x_p has moved on (the passage is open) when this far from where it was
+  double reaction_time = operator_decl::reaction_time_attentive.default_value;
+  double step_interval = operator_decl::step_interval.default_value;
+  double arm_time = operator_decl::arm_time.default_value;
+  int min_level = static_cast<int>(operator_decl::min_level.default_value);
+  int top_level = static_cast<int>(operator_decl::top_level.default_value);
+  double raise_distance = operator_decl::raise_distance.default_value;
+  double clear_distance = operator_decl::clear_distance.default_value;
+  double moved_on = operator_decl::moved_on.default_value;
   void validate() const;
 };
 

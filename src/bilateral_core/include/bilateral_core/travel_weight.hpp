@@ -5,14 +5,24 @@
 #include <vector>
 
 #include "bilateral_core/obstacle_map.hpp"
+#include "bilateral_core/param_decl.hpp"
+#include "bilateral_core/safety_limits.hpp"
 
 namespace bilateral::core {
 
+// Eq. (2)'s constants (path_generator's table; param_decl.hpp). beta is also at most 99 - alpha.
+namespace weight_decl {
+inline constexpr ParamDecl alpha =
+    real_param("alpha", 49, 0, 99, "", "eq. (2) scale factor: centres paths between obstacles");
+inline constexpr ParamDecl beta =
+    real_param("beta", 50, 1, 99, "", "eq. (2) offset, at most 99 - alpha: prefers detours away from obstacles");
+}  // namespace weight_decl
+
 struct TravelWeightParams {
-  double r_i = 0.31;  // lowest assignable safety distance, metres
-  double r_o = 0.62;  // highest assignable safety distance, metres
-  double alpha = 49;  // scale factor, [0, 99]
-  double beta = 50;   // weight offset, [1, 99 - alpha]
+  double r_i = experiment_decl::r_i.default_value;  // lowest assignable safety distance, metres
+  double r_o = experiment_decl::r_o.default_value;  // highest assignable safety distance, metres
+  double alpha = weight_decl::alpha.default_value;  // scale factor
+  double beta = weight_decl::beta.default_value;    // weight offset
   /// Throws ParameterError naming the first parameter outside its range.
   void validate() const;
 };

@@ -19,6 +19,10 @@ class ArgParser {
   /// A repeatable option: every occurrence appends its value.
   void option(const std::string& name, const std::string& metavar, const std::string& help,
               std::vector<std::string>* target);
+  /// An option checked by its own rule: check returns "" when it took the value, else why not
+  /// (the parse then exits 2 naming the option, the value and the reason).
+  void option(const std::string& name, const std::string& metavar, const std::string& help,
+              std::function<std::string(const std::string&)> check);
   void flag(const std::string& name, const std::string& help, bool* target);
   /// Text printed after the options by --help (e.g. the component's parameter table).
   void epilog(const std::string& text);
@@ -35,7 +39,7 @@ class ArgParser {
  private:
   struct Opt {
     std::string name, metavar, help;
-    std::function<bool(const std::string&)> set;  // false = bad value
+    std::function<std::string(const std::string&)> set;  // "" = taken, else why not
     bool is_flag = false;
   };
   struct Pos {

@@ -15,15 +15,32 @@
 #include <functional>
 #include <string>
 
+#include "bilateral_core/param_decl.hpp"
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/device_warning.hpp"  // FaultOutputs and how the binders attach them
 #include "bilateral_nodes/node_io.hpp"
 #include "bilateral_nodes/ports.hpp"
+#include "bilateral_protocols/ardrone.hpp"
 #include "bilateral_protocols/ardrone_flight.hpp"
 #include "bilateral_protocols/device_faults.hpp"
 #include "bilateral_protocols/sequence_filter.hpp"
 
 namespace bilateral::drivers {
+
+// ardrone_driver's parameters (its options and read-only parameters; core/param_decl.hpp).
+namespace ardrone_decl {
+inline constexpr core::TextDecl host{"host", "192.168.1.1", "", "the drone's address (its own Wi-Fi)"};
+inline constexpr core::ParamDecl at_port =
+    core::integer_param("at_port", protocols::kArdroneAtPort, 1, 65535, "AT command port");
+inline constexpr core::ParamDecl navdata_port =
+    core::integer_param("navdata_port", protocols::kArdroneNavdataPort, 1, 65535, "navdata port");
+inline constexpr core::ParamDecl cmd_timeout =
+    core::positive_param("cmd_timeout", 0.3, 10, "s", "hover when cmd_vel is older");
+inline constexpr core::ParamDecl navdata_timeout =
+    core::positive_param("navdata_timeout", 1, 60, "s", "DEVICE_LOST after this long without navdata");
+inline constexpr core::FlagDecl takeoff{"takeoff", false,
+                                        "take off on start (else: stay landed until a TAKEOFF flight command)"};
+}  // namespace ardrone_decl
 
 class ArdroneLinkNode {
  public:
@@ -40,10 +57,10 @@ class ArdroneLinkNode {
     b.input(nodes::topics::kFlightCommand, &ArdroneLinkNode::on_flight_command);
   }
   struct Config {
-    double cmd_timeout_s = 0.3;  // hover when cmd_vel is older, > 0
-    double nav_timeout_s = 1;    // DEVICE_LOST after this long without navdata, > 0
-    bool takeoff = false;        // take off on start, without a flight command
-    std::string host;            // the drone, named in warnings
+    double cmd_timeout_s = ardrone_decl::cmd_timeout.default_value;
+    double nav_timeout_s = ardrone_decl::navdata_timeout.default_value;
+    bool takeoff = ardrone_decl::takeoff.default_value;
+    std::string host;  // the drone, named in warnings
   };
   struct Outputs {
     nodes::Output<bilateral_msgs::msg::DroneStatus> status;

@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 
+#include "bilateral_core/param_decl.hpp"
 #include "bilateral_drivers/device_warning.hpp"  // FaultOutputs and how the binders attach them
 #include "bilateral_nodes/node_io.hpp"
 #include "bilateral_nodes/ports.hpp"
@@ -27,6 +28,12 @@ extern "C" {
 }
 
 namespace bilateral::drivers {
+
+// haptic_driver's parameters (its options and read-only parameters; core/param_decl.hpp).
+namespace armband_decl {
+inline constexpr core::TextDecl port{"port", "/dev/ttyACM0", "",
+                                     "serial port of the Arduino (a pty of haptic_sim works too)"};
+}  // namespace armband_decl
 
 class ArmbandLinkNode {
  public:

@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 
+#include "bilateral_core/param_decl.hpp"
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/device_warning.hpp"  // FaultOutputs and how the binders attach them
 #include "bilateral_nodes/node_io.hpp"
@@ -28,6 +29,15 @@
 #include "bilateral_protocols/myo_streamer.hpp"
 
 namespace bilateral::drivers {
+
+// myo_driver's parameters (its options and read-only parameters; core/param_decl.hpp).
+namespace myo_decl {
+inline constexpr core::TextDecl host{"host", "127.0.0.1", "", "streamer address (the Windows PC)"};
+inline constexpr core::ParamDecl port =
+    core::integer_param("port", protocols::kMyoDefaultPort, 1, 65535, "streamer UDP port");
+inline constexpr core::ParamDecl rate = core::positive_param("rate", 10, 100, "Hz", "poll rate");
+inline constexpr core::ParamDecl timeout = core::positive_param("timeout", 1, 60, "s", "silence before DEVICE_LOST");
+}  // namespace myo_decl
 
 class MyoPollerNode {
  public:
@@ -41,8 +51,8 @@ class MyoPollerNode {
     b.faults(nodes::topics::kWarning, &Outputs::faults);
   }
   struct Config {
-    double rate_hz = 10;   // poll rate, (0, 100]
-    double timeout_s = 1;  // silence before NoData, > 0
+    double rate_hz = myo_decl::rate.default_value;
+    double timeout_s = myo_decl::timeout.default_value;
   };
   struct Outputs {
     nodes::Output<bilateral_msgs::msg::MyoState> myo;

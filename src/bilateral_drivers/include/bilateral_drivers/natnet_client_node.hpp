@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "bilateral_core/param_decl.hpp"
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/device_warning.hpp"  // FaultOutputs and how the binders attach them
 #include "bilateral_nodes/node_io.hpp"
@@ -28,6 +29,28 @@
 #include "bilateral_protocols/sequence_filter.hpp"
 
 namespace bilateral::drivers {
+
+// optitrack_driver's parameters (its options and read-only parameters; core/param_decl.hpp).
+namespace natnet_decl {
+inline constexpr core::TextDecl server{"server", "127.0.0.1", "", "the Motive PC"};
+inline constexpr core::ParamDecl command_port =
+    core::integer_param("command_port", protocols::kNatNetCommandPort, 1, 65535, "Motive's command port");
+inline constexpr core::ParamDecl data_port =
+    core::integer_param("data_port", protocols::kNatNetDataPort, 1, 65535, "local port Motive streams to");
+inline constexpr core::TextDecl bind{"bind", "0.0.0.0", "", "local address for the data port"};
+inline constexpr core::ParamDecl rigid_body =
+    core::integer_param("rigid_body", 1, 0, 2147483647, "streaming ID of the UAV's rigid body");
+inline constexpr core::TextDecl up_axis{"up_axis", "z", "z|y",
+                                        "Motive's streaming up axis (Motive's own default is y: Y-up is turned into "
+                                        "the map's Z-up by (x, y, z) -> (x, -z, y))"};
+inline constexpr core::ParamDecl timeout =
+    core::positive_param("timeout", 1, 60, "s", "silence before DEVICE_LOST and reconnecting");
+inline constexpr core::TextDecl multicast{"multicast", "", "",
+                                          "receive frames from this multicast group on data_port, joined on the bind "
+                                          "interface (Motive's multicast mode, group 239.255.42.99); none: unicast"};
+inline constexpr core::ParamDecl velocity_filter =
+    core::positive_param("velocity_filter", 0.3, 1, "", "low-pass factor of the velocity estimate");
+}  // namespace natnet_decl
 
 class NatNetClientNode {
  public:
@@ -40,11 +63,11 @@ class NatNetClientNode {
     b.faults(nodes::topics::kWarning, &Outputs::faults);
   }
   struct Config {
-    int32_t rigid_body = 1;       // streaming ID of the UAV's rigid body
-    bool y_up = false;            // Motive streams Y-up (its default): (x, y, z) -> (x, -z, y)
-    double velocity_alpha = 0.3;  // low-pass factor of the velocity estimate, (0, 1]
-    double timeout_s = 1;         // silence before NoData and reconnecting, > 0
-    std::string where;            // the server, "host:port", named in warnings
+    int32_t rigid_body = static_cast<int32_t>(natnet_decl::rigid_body.default_value);
+    bool y_up = false;  // natnet_decl::up_axis "y": (x, y, z) -> (x, -z, y)
+    double velocity_alpha = natnet_decl::velocity_filter.default_value;
+    double timeout_s = natnet_decl::timeout.default_value;
+    std::string where;  // the server, "host:port", named in warnings
   };
   struct Outputs {
     nodes::Output<nav_msgs::msg::Odometry> state;

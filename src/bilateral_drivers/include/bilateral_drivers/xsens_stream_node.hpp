@@ -21,6 +21,7 @@
 #include <set>
 #include <string>
 
+#include "bilateral_core/param_decl.hpp"
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_drivers/device_warning.hpp"  // FaultOutputs and how the binders attach them
 #include "bilateral_nodes/node_io.hpp"
@@ -30,6 +31,26 @@
 #include "bilateral_protocols/sequence_filter.hpp"
 
 namespace bilateral::drivers {
+
+// xsens_driver's parameters (its options and read-only parameters; core/param_decl.hpp).
+namespace xsens_decl {
+inline constexpr core::TextDecl bind{"bind", "0.0.0.0", "", "address to listen on (the MVN PC sends to us)"};
+inline constexpr core::ParamDecl port = core::integer_param("port", protocols::kMvnDefaultPort, 1, 65535,
+                                                            "UDP port (MVN's default; the thesis used 25114)");
+inline constexpr core::ParamDecl character =
+    core::integer_param("character", 0, 0, 255, "MVN character ID of the operator (others on the port are ignored)");
+inline constexpr core::ParamDecl segment =
+    core::integer_param("segment", protocols::kMvnRightHand, 1, 23, "segment to publish (11: right hand)");
+inline constexpr core::TextDecl unit{
+    "unit", "per-type", "per-type|m|cm",
+    "unit of the stream's positions: per-type (type 02 in m, types 01 and 03 in cm, as Xsens's own "
+    "parser reads MVN Studio's stream), or m or cm for every type"};
+inline constexpr core::ParamDecl yaw = core::real_param("yaw", 0, -6.283185307179586, 6.283185307179586, "rad",
+                                                        "rotation of the MVN frame into the map frame");
+inline constexpr core::ParamDecl offset_x = core::real_param("offset_x", 0, -1e4, 1e4, "m", "map x of the MVN origin");
+inline constexpr core::ParamDecl offset_y = core::real_param("offset_y", 0, -1e4, 1e4, "m", "map y of the MVN origin");
+inline constexpr core::ParamDecl timeout = core::positive_param("timeout", 1, 60, "s", "silence before DEVICE_LOST");
+}  // namespace xsens_decl
 
 class XsensStreamNode {
  public:
@@ -54,13 +75,13 @@ class XsensStreamNode {
   static std::optional<Unit> parse_unit(const std::string& s);
 
   struct Config {
-    int port = protocols::kMvnDefaultPort;  // only named in warnings
-    int character = 0;                      // MVN character ID, 0..255
-    int segment = protocols::kMvnRightHand;
-    Unit unit = Unit::PerType;          // the positions' unit
-    double yaw = 0;                     // rotation of the MVN frame into the map frame, rad
-    double offset_x = 0, offset_y = 0;  // map position of the MVN origin, m
-    double timeout_s = 1;               // silence before NoData, > 0
+    int port = static_cast<int>(xsens_decl::port.default_value);  // only named in warnings
+    int character = static_cast<int>(xsens_decl::character.default_value);
+    int segment = static_cast<int>(xsens_decl::segment.default_value);
+    Unit unit = Unit::PerType;  // xsens_decl::unit's default
+    double yaw = xsens_decl::yaw.default_value;
+    double offset_x = xsens_decl::offset_x.default_value, offset_y = xsens_decl::offset_y.default_value;
+    double timeout_s = xsens_decl::timeout.default_value;
   };
   struct Outputs {
     nodes::Output<geometry_msgs::msg::PointStamped> hand;
