@@ -23,6 +23,13 @@ add_executable(bilateral_plots apps/plots.cpp)
 target_link_libraries(bilateral_plots PRIVATE bilateral_plot_axes bilateral_components::bilateral_app
   bilateral_record::bilateral_mcap opencv_core opencv_imgproc opencv_imgcodecs)
 
+# Node replay: a recording fed through the lockstep runner's node objects, outputs compared.
+add_library(bilateral_node_replay SHARED src/node_replay.cpp)
+target_include_directories(bilateral_node_replay PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(bilateral_node_replay PUBLIC bilateral_components::bilateral_app bilateral_record::bilateral_mcap)
+add_executable(node_replay apps/node_replay.cpp)
+target_link_libraries(node_replay PRIVATE bilateral_node_replay)
 add_executable(replay apps/replay.cpp)
 target_link_libraries(replay PRIVATE bilateral_components::bilateral_app bilateral_record::bilateral_mcap)
 
@@ -39,7 +46,7 @@ if(BUILD_TESTING)
   bilateral_add_gtest(test_axes SOURCES test/test_axes.cpp LIBS bilateral_plot_axes)
 endif()
 
-bilateral_install_package(TARGETS bilateral_plot_axes bilateral_gui_render bilateral_plots replay gui
+bilateral_install_package(TARGETS bilateral_plot_axes bilateral_gui_render bilateral_node_replay bilateral_plots replay node_replay gui
   DEPENDENCIES bilateral_components bilateral_record EXTRA_CONFIG [=[
 # The slim OpenCV packages ship no CMake config: recreate the imported targets.
 find_path(OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)

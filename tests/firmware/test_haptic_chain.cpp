@@ -4,23 +4,25 @@
 // the armband's port disappears and returns.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <thread>
 
 #include "child_process.hpp"
+#include "wait_until.hpp"
 
 using bilateral::test::ChildProcess;
 using bilateral::test::temp_path;
+using bilateral::test::wait_until;
 using namespace std::chrono_literals;
 
 namespace {
 bool wait_for_log(ChildProcess& p, const std::string& text, std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (p.log().find(text) != std::string::npos) return true;
-    std::this_thread::sleep_for(50ms);
-  }
-  return false;
+  return wait_until([&] { return p.log().find(text) != std::string::npos; }, timeout);
+}
+// The simulator's pty exists once it is ready for the driver.
+bool pty_ready(const std::string& pty) {
+  return wait_until([&] { return std::filesystem::exists(pty); }, 5.0);
 }
 std::vector<std::pair<long, long>> motor_on(const std::string& trace, int motor) {
   std::ifstream in(trace);
@@ -46,23 +48,36 @@ TEST(HapticChain, HelpRequestBecomesAWaveEveryThreeSecondsOnTheArmband) {
   const std::string pty = temp_path("chain_pty"), trace = temp_path("chain.csv");
   ChildProcess sim({HAPTIC_SIM, "--elf", FIRMWARE_ELF, "--pty", pty, "--trace", trace, "--duration", "14"},
                    temp_path("chain_sim.log"));
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(pty_ready(pty)) << sim.log();
   ChildProcess driver({HAPTIC_DRIVER, "--port", pty}, temp_path("chain_driver.log"), {"BILATERAL_LOG_LEVEL=info"});
   ChildProcess feedback({FEEDBACK_GENERATOR, "--config", FEEDBACK_CONFIG}, temp_path("chain_feedback.log"));
   ASSERT_TRUE(wait_for_log(driver, "armband connected", 5000ms)) << driver.log() << sim.log();
-  std::this_thread::sleep_for(1000ms);  // discovery between feedback_generator and us
+  // feedback_generator's cue writer and the driver's reader have matched: the driver is in the
+  // generator's ROS graph view as ours (bilateral_topic sees both nodes).
+  ASSERT_TRUE(wait_until(
+      [&] {
+        ChildProcess nodes({BILATERAL_TOPIC, "nodes", "--json", "--timeout", "1"}, temp_path("chain_nodes.log"));
+        nodes.wait(10);
+        return nodes.log().find("/haptic_driver") != std::string::npos &&
+               nodes.log().find("/feedback_generator") != std::string::npos;
+      },
+      20))
+      << "both nodes discovered";
   ChildProcess help(
       {BILATERAL_TOPIC, "pub", "/uav/warning",
        "{code: 1, severity: 1, active: true, source: setpoint_selector, text: blocked}", "--wait-match", "5"},
       temp_path("chain_help.log"));
   ASSERT_EQ(help.wait(15), 0) << help.log();
-  std::this_thread::sleep_for(4500ms);  // cues at about 0 s and 3 s
+  // Cues at about 0 s and 3 s: both on the first motor.
+  ASSERT_TRUE(wait_until([&] { return motor_on(trace, 0).size() >= 2; }, 8.0)) << driver.log();
   ChildProcess solved(
       {BILATERAL_TOPIC, "pub", "/uav/warning",
        "{code: 1, severity: 0, active: false, source: setpoint_selector, text: moving}", "--wait-match", "5"},
       temp_path("chain_solved.log"));
   ASSERT_EQ(solved.wait(15), 0);
-  std::this_thread::sleep_for(3500ms);  // no third cue after the solution
+  // No third cue after the solution: none within a period and a half (the next would come 3 s
+  // after the second).
+  EXPECT_FALSE(wait_until([&] { return motor_on(trace, 0).size() > 2; }, 3.5)) << "a cue after the solution";
   EXPECT_EQ(driver.stop(), 0) << driver.log();
   feedback.stop();
   sim.stop();
@@ -82,20 +97,22 @@ TEST(HapticChain, DriverReportsTheLostArmbandAndReconnects) {
   const std::string pty = temp_path("reconnect_pty");
   auto sim = std::make_unique<ChildProcess>(std::vector<std::string>{HAPTIC_SIM, "--elf", FIRMWARE_ELF, "--pty", pty},
                                             temp_path("rc_sim1.log"));
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(pty_ready(pty));
   ChildProcess echo({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "2", "--timeout", "30"},
                     temp_path("rc_echo.log"));
   ChildProcess driver({HAPTIC_DRIVER, "--port", pty}, temp_path("rc_driver.log"), {"BILATERAL_LOG_LEVEL=info"});
   ASSERT_TRUE(wait_for_log(driver, "armband connected", 5000ms)) << driver.log();
-  std::this_thread::sleep_for(1500ms);  // the driver's warning writer and our reader have matched
-  sim->stop();                          // the port disappears (USB unplugged)
+  // The echo may match the driver's warning writer after the loss: the driver announces its
+  // open fault to every reader that joins.
+  sim->stop();  // the port disappears (USB unplugged)
   ASSERT_TRUE(wait_for_log(driver, "lost", 5000ms)) << driver.log();
   sim = std::make_unique<ChildProcess>(std::vector<std::string>{HAPTIC_SIM, "--elf", FIRMWARE_ELF, "--pty", pty},
                                        temp_path("rc_sim2.log"));
   const auto log = driver.log();
   const auto first = log.find("armband connected");
-  std::this_thread::sleep_for(3000ms);
-  EXPECT_NE(driver.log().find("armband connected", first + 1), std::string::npos) << "reconnected\n" << driver.log();
+  EXPECT_TRUE(wait_until([&] { return driver.log().find("armband connected", first + 1) != std::string::npos; }, 10))
+      << "reconnected\n"
+      << driver.log();
   ASSERT_EQ(echo.wait(20), 0) << echo.log();
   EXPECT_NE(echo.log().find("\"code\":5,\"severity\":2,\"active\":true"), std::string::npos) << echo.log();
   EXPECT_NE(echo.log().find("\"code\":5,\"severity\":0,\"active\":false"), std::string::npos) << echo.log();

@@ -88,3 +88,86 @@ TEST(Differential, LiveOnDdsAndLockstepAgreeTrialForTrial) {
   EXPECT_EQ(json_number(live_json, "collisions"), 0);
   EXPECT_EQ(json_number(lock_json, "collisions"), 0);
 }
+
+namespace {
+// One node_replay call on the live recording, with --param overrides: exit code and JSON.
+struct Replay {
+  int rc;
+  std::string json;
+};
+Replay node_replay(const std::string& recording, const std::vector<std::string>& params, const std::string& tag) {
+  std::vector<std::string> argv = {kBin + "/node_replay", recording};
+  for (const auto& p : params) {
+    argv.push_back("--param");
+    argv.push_back(p);
+  }
+  ChildProcess p(argv, temp_path(tag));
+  const int rc = p.wait(120);
+  return {rc, last_json_line(p.log())};
+}
+// The verdict object of one node's topic in node_replay's JSON.
+std::string topic_verdict(const std::string& json, const std::string& node, const std::string& topic) {
+  const auto at = json.find("{\"node\":\"" + node + "\",\"topic\":\"" + topic + "\"");
+  if (at == std::string::npos) return "";
+  return json.substr(at, json.find('}', at) - at + 1);
+}
+bool agrees(const std::string& verdict) { return verdict.find("\"agree\":true") != std::string::npos; }
+}  // namespace
+
+// A live door run, recorded from uav_sim's first sample, fed node by node through the lockstep
+// runner's node objects (node_replay): every output sample of every simulated component (the
+// model's states, the setpoints, the commands, r_s, the warnings, gestures and cues) equals the
+// live one (1 um; discrete fields exactly; times within 50 ms / 0.1 s). Then the same recording
+// replayed with each of seven wrong models, parameters or operators, each of which the earlier
+// trial-level comparison could not tell from the right one: each must make the node it belongs to
+// disagree, on the output it changes.
+TEST(Differential, EveryOutputSampleOfALiveRunIsReproducedByTheNodeObjects) {
+  const std::string out = temp_path("differential_replay");
+  ChildProcess live({"/bin/bash", LAUNCH_SCRIPTS "/run_scenario.sh", "--environment", "door", "--seed", "1", "--param",
+                     "uav_sim.start_readers=5", "--out", out},
+                    out + ".log");
+  const int rc = live.wait(180);
+  if (rc == -1) live.stop(10);
+  ASSERT_EQ(rc, 0) << last_json_line(live.log()) << "\n" << live.log();
+  const std::string recording = out + "/recording.mcap";
+
+  const Replay right = node_replay(recording, {"uav_sim.start_readers=5"}, "replay_right.log");
+  ASSERT_NE(right.json.find("\"complete\":true"), std::string::npos) << right.json;
+  for (const auto& [node, topic] :
+       std::vector<std::pair<std::string, std::string>>{{"uav_sim", "/uav/state"},
+                                                        {"setpoint_selector", "/uav/setpoint"},
+                                                        {"setpoint_selector", "/uav/warning"},
+                                                        {"position_controller", "/uav/cmd_vel"},
+                                                        {"parameter_handler", "/uav/safety_distance"},
+                                                        {"operator_sim", "/operator/gesture"},
+                                                        {"operator_sim", "/operator/myo"},
+                                                        {"feedback_generator", "/operator/haptic"},
+                                                        {"path_generator", "/uav/path"},
+                                                        {"task_manager", "/uav/target"}}) {
+    const std::string v = topic_verdict(right.json, node, topic);
+    ASSERT_FALSE(v.empty()) << node << " " << topic << " replayed: " << right.json;
+    EXPECT_TRUE(agrees(v)) << node << " " << topic << ": " << v;
+    EXPECT_GT(json_number(v, "compared"), 0) << node << " " << topic << ": " << v;
+  }
+  EXPECT_EQ(right.rc, 0) << right.json;
+
+  // Each wrong variant, and the output that must show it.
+  struct Variant {
+    std::string param, node, topic, what;
+  };
+  const std::vector<Variant> wrong = {
+      {"uav_sim.model.disturbance_intensity=0", "uav_sim", "/uav/state", "no disturbance"},
+      {"uav_sim.model.disturbance_intensity=1.5", "uav_sim", "/uav/state", "1.5x the disturbance"},
+      {"operator_sim.reaction_time.attentive=0", "operator_sim", "/operator/gesture", "zero reaction time"},
+      {"uav_sim.model.drag=0.7", "uav_sim", "/uav/state", "double drag"},
+      {"uav_sim.model.tau_tilt=0.45", "uav_sim", "/uav/state", "triple attitude lag"},
+      {"setpoint_selector.blocked_time=3", "setpoint_selector", "/uav/warning", "another blocked time"},
+      {"setpoint_selector.r_max=0.5", "setpoint_selector", "/uav/setpoint", "another R_max"},
+  };
+  for (const auto& w : wrong) {
+    const Replay r = node_replay(recording, {"uav_sim.start_readers=5", w.param}, "replay_" + w.node + ".log");
+    EXPECT_EQ(r.rc, 1) << w.what << " (" << w.param << ") must not agree: " << r.json;
+    const std::string v = topic_verdict(r.json, w.node, w.topic);
+    EXPECT_FALSE(v.empty() || agrees(v)) << w.what << ": " << w.node << " " << w.topic << " must differ: " << v;
+  }
+}

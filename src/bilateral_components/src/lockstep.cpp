@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "bilateral_app/component.hpp"
+#include "bilateral_app/trial_nodes.hpp"
 #include "bilateral_dds/topics.hpp"
 #include "bilateral_nodes/feedback_generator_node.hpp"
 #include "bilateral_nodes/lockstep_binder.hpp"
@@ -85,39 +86,19 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
   // made (events of one instant are delivered in subscription order), with small distinct tick
   // phases: processes never tick at the same instant.
   N::LockstepBinder binder(bus);
-  auto& uav = binder.bind<N::UavSimNode>(
-      [&](N::UavSimNode::Outputs o) { return std::make_unique<N::UavSimNode>(sc_, cfg.sim, seed, start, o, stamp); },
-      0.0);
-  binder.bind<N::PathGeneratorNode>([&](N::PathGeneratorNode::Outputs o) {
-    return std::make_unique<N::PathGeneratorNode>(sc_, cfg.planner, o, stamp);
-  });
-  binder.bind<N::SetpointSelectorNode>(
-      [&](N::SetpointSelectorNode::Outputs o) {
-        return std::make_unique<N::SetpointSelectorNode>(sc_, cfg.selector, o, stamp);
-      },
-      0.0011);
+  TrialNodes make{sc_, cfg, plan, seed, initial_level, 0.0, stamp};
+  auto& uav = binder.bind<N::UavSimNode>([&](N::UavSimNode::Outputs o) { return make.uav_sim(o); }, 0.0);
+  binder.bind<N::PathGeneratorNode>([&](N::PathGeneratorNode::Outputs o) { return make.path_generator(o); });
+  binder.bind<N::SetpointSelectorNode>([&](N::SetpointSelectorNode::Outputs o) { return make.setpoint_selector(o); },
+                                       0.0011);
   binder.bind<N::PositionControllerNode>(
-      [&](N::PositionControllerNode::Outputs o) {
-        return std::make_unique<N::PositionControllerNode>(cfg.controller, o);
-      },
-      0.0023);
-  ParameterHandlerConfig handler_cfg = cfg.parameter_handler;
-  if (initial_level >= 0) handler_cfg.params.initial_level = initial_level;
-  auto& handler = binder.bind<N::ParameterHandlerNode>([&](N::ParameterHandlerNode::Outputs o) {
-    return std::make_unique<N::ParameterHandlerNode>(handler_cfg, o, stamp);
-  });
-  binder.bind<N::FeedbackGeneratorNode>(
-      [&](N::FeedbackGeneratorNode::Outputs o) {
-        return std::make_unique<N::FeedbackGeneratorNode>(cfg.feedback, o, stamp);
-      },
-      0.0031);
-  binder.bind<N::TaskManagerNode>(
-      [&](N::TaskManagerNode::Outputs o) { return std::make_unique<N::TaskManagerNode>(cfg.task_manager, o, stamp); });
-  binder.bind<N::OperatorSimNode>(
-      [&](N::OperatorSimNode::Outputs o) {
-        return std::make_unique<N::OperatorSimNode>(sc_, cfg.op, plan, false, o, stamp, 0.0);
-      },
-      0.0043);
+      [&](N::PositionControllerNode::Outputs o) { return make.position_controller(o); }, 0.0023);
+  auto& handler = binder.bind<N::ParameterHandlerNode>(
+      [&](N::ParameterHandlerNode::Outputs o) { return make.parameter_handler(o); });
+  binder.bind<N::FeedbackGeneratorNode>([&](N::FeedbackGeneratorNode::Outputs o) { return make.feedback_generator(o); },
+                                        0.0031);
+  binder.bind<N::TaskManagerNode>([&](N::TaskManagerNode::Outputs o) { return make.task_manager(o); });
+  binder.bind<N::OperatorSimNode>([&](N::OperatorSimNode::Outputs o) { return make.operator_sim(o); }, 0.0043);
   N::MissionMonitorNode::Options mo;
   mo.scenario_targets = scenario_targets;
   mo.absent = cfg.operator_absent;

@@ -49,7 +49,9 @@ class Recording {
     register_channel(specs_.size() - 1);
     return specs_.size() - 1;
   }
-  void write(std::size_t channel, uint64_t publish_time, std::vector<uint8_t> data) {
+  /// sequence: the DDS writer's sequence number of the sample (MCAP's "counter assigned by the
+  /// publisher"), so a reader of the file sees which samples the recording missed.
+  void write(std::size_t channel, uint64_t publish_time, uint64_t sequence, std::vector<uint8_t> data) {
     std::lock_guard<std::mutex> lock(m_);
     const uint64_t t = now_ns();
     if ((split_bytes_ > 0 && writer_->bytes_written() > split_bytes_) ||
@@ -61,7 +63,7 @@ class Recording {
     }
     mcap::Message msg;
     msg.channel_id = ids_[channel];
-    msg.sequence = ++sequence_[channel];
+    msg.sequence = static_cast<uint32_t>(sequence);
     msg.log_time = t;
     msg.publish_time = publish_time ? publish_time : t;
     msg.data = std::move(data);
@@ -93,7 +95,6 @@ class Recording {
     const uint16_t schema = writer_->add_schema(c.type, "ros2msg", c.schema);
     if (ids_.size() <= k) ids_.resize(k + 1);
     ids_[k] = writer_->add_channel(schema, c.topic, "cdr", {{"offered_qos_profiles", bd::offered_qos_yaml(c.qos)}});
-    if (sequence_.size() <= k) sequence_.resize(k + 1, 0);
   }
   std::string base_, path_;
   mcap::WriterOptions o_;
@@ -103,7 +104,6 @@ class Recording {
   std::unique_ptr<mcap::Writer> writer_;
   std::vector<ChannelSpec> specs_;
   std::vector<uint16_t> ids_;
-  std::vector<uint32_t> sequence_;
   std::vector<uint64_t> per_channel_;
   mutable std::mutex m_;
 };
@@ -168,15 +168,19 @@ int main(int argc, char** argv) {
         if (t->type != R::ros_name) return;
         const std::size_t ch =
             rec.add({node.dds_topic(t->name).substr(2), t->type, bd::ros2msg_schema(t->type), t->qos});
-        auto sub = std::make_shared<bd::Subscriber<T>>(node, t->name, t->qos, [&rec, ch](const T& msg) {
+        // The callback runs on the reader's thread once the subscriber exists; it asks the
+        // subscriber for the sample's writer sequence number.
+        auto self = std::make_shared<const bd::Subscriber<T>*>(nullptr);
+        auto sub = std::make_shared<bd::Subscriber<T>>(node, t->name, t->qos, [&rec, ch, self](const T& msg) {
           std::vector<uint8_t> cdr;
           if (!bd::to_cdr(msg, cdr)) return;
           uint64_t stamp = 0;
           if constexpr (HasHeader<T>::value) {
             stamp = static_cast<uint64_t>(msg.header().stamp().sec()) * 1000000000ull + msg.header().stamp().nanosec();
           }
-          rec.write(ch, stamp, std::move(cdr));
+          rec.write(ch, stamp, *self ? (*self)->current_sequence() : 0, std::move(cdr));
         });
+        *self = sub.get();
         recorded.push_back({t->name, bd::is_reliable(t->qos), ch, &sub->counters()});
         subs.push_back(sub);
       });

@@ -40,8 +40,11 @@ class OperatorSimNode {
     Output<bilateral_msgs::msg::MyoState> myo;       // /operator/myo (not in device mode)
     Output<bilateral_msgs::msg::Gesture> gesture;    // /operator/gesture (not in device mode)
   };
+  /// start_t: when the start delay begins; kStartAtFirstTick: at its first tick (the live shell:
+  /// the process may take a while between its start and its first decision cycle).
   OperatorSimNode(const app::Scenario& sc, const app::OperatorConfig& cfg, app::TrialPlan plan, bool devices,
                   Outputs out, Stamper stamp, double start_t);
+  static constexpr double kStartAtFirstTick = -1e300;
 
   void on_setpoint(const bilateral_msgs::msg::Setpoint& s, double t);
   void on_safety_distance(const bilateral_msgs::msg::SafetyDistance& r, double t);

@@ -58,6 +58,7 @@ void OperatorSimNode::on_warning(const bilateral_msgs::msg::Warning& w, double /
 }
 
 void OperatorSimNode::tick(double t) {
+  if (next_target_t_ < -1e299) next_target_t_ = t + cfg_.start_delay;  // kStartAtFirstTick
   // Targets, one after the other: the next one once the UAV reports the last reached.
   if (reached_) {
     reached_ = false;

@@ -78,8 +78,11 @@ int operator_sim_main(int argc, char** argv) {
                                          << myo_port);
     }
     const double t0 = app::mono_now();
+    // The start delay runs from the first decision cycle, which follows the parameter services'
+    // creation (up to 0.2 s later on a loaded host): node_replay knows the cycles, not the start.
     auto& n = binder.bind<N::OperatorSimNode>([&](N::OperatorSimNode::Outputs o) {
-      return std::make_unique<N::OperatorSimNode>(sc, cfg, plan, devices, o, app::wall_stamp, t0);
+      return std::make_unique<N::OperatorSimNode>(sc, cfg, plan, devices, o, app::wall_stamp,
+                                                  N::OperatorSimNode::kStartAtFirstTick);
     });
     LOG_INFO("profile '" << profile << "', " << plan.targets.size() << " target(s), input " << cfg.target_input);
     binder.serve_parameters(args.name, args.config, args.overrides);

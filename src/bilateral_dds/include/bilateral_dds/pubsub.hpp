@@ -208,6 +208,9 @@ class Subscriber {
     os << current_writer_;
     return os.str();
   }
+  /// The writer's sequence number of the sample being delivered (1 for its first sample): valid
+  /// inside the callback only (the recorder stores it, so a replay knows what it missed).
+  uint64_t current_sequence() const { return current_sequence_; }
   /// Called when the requested deadline is missed (e.g. state lost), on the listener thread.
   void on_deadline_missed(std::function<void()> cb) { events_.set_deadline_callback(std::move(cb)); }
   const EndpointCounters& counters() const { return counters_; }
@@ -231,6 +234,7 @@ class Subscriber {
       }
       ++counters_.samples;
       current_writer_ = info.sample_identity.writer_guid();
+      current_sequence_ = info.sample_identity.sequence_number().to64long();
       callback_(sample);
     }
   }
@@ -242,6 +246,7 @@ class Subscriber {
   std::mutex drain_mutex_;
   detail::SequenceGaps sequence_;
   eprosima::fastrtps::rtps::GUID_t current_writer_;
+  uint64_t current_sequence_ = 0;
   Callback callback_;
   EndpointCounters counters_;
   detail::ReaderEvents events_;
