@@ -32,7 +32,13 @@ TEST(DdsLatched, LateJoinerInAnotherProcessReceivesTheLatchedSafetyDistance) {
        "{r_s: 0.43, r_i: 0.31, r_o: 0.62, level: 4, level_count: 12, source: 1, set_by: late_test}", "--wait-match",
        "0", "--keep-alive", "20"},
       bilateral::test::temp_path("latched_pub.log"));
-  std::this_thread::sleep_for(1500ms);  // the sample is written before we exist
+  // The sample is written before we exist: another process has received it.
+  {
+    bilateral::test::ChildProcess first(
+        {BILATERAL_TOPIC, "echo", "/uav/safety_distance", "--count", "1", "--timeout", "10"},
+        bilateral::test::temp_path("latched_first.log"));
+    ASSERT_EQ(first.wait(15), 0) << "the publisher wrote its sample";
+  }
   ASSERT_TRUE(pub.running()) << pub.log();
   bd::Node node(options("late_joiner"));
   std::atomic<int> count{0};
@@ -62,8 +68,7 @@ TEST(DdsQos, BestEffortWriterAndReliableReaderAreReportedIncompatibleOnBothSides
   EXPECT_EQ(writer.counters().last_incompatible_policy.load(), 11);
   EXPECT_EQ(reader.counters().matched.load(), 0u);
   writer.publish(geometry_msgs::msg::Twist{});
-  std::this_thread::sleep_for(200ms);
-  EXPECT_EQ(got.load(), 0);
+  EXPECT_FALSE(wait_until([&] { return got.load() > 0; }, 500ms)) << "nothing crosses an incompatible pair";
 }
 
 TEST(DdsQos, ReliableWriterMatchesBestEffortReader) {

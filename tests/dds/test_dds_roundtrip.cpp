@@ -38,15 +38,20 @@ void expect_round_trip(bd::Node& node, int seed) {
   // a warm-up sample until one comes back (bounded), then test on a clean slate.
   const T warmup = bilateral::test::filled<T>(seed + 500);
   bool echoed = false;
+  std::size_t sent = 0;
   for (int i = 0; i < 100 && !echoed; ++i) {
     pub.publish(warmup);
+    ++sent;
     std::unique_lock<std::mutex> lock(m);
     echoed = cv.wait_for(lock, 50ms, [&] { return !got.empty(); });
   }
   ASSERT_TRUE(echoed) << short_name << ": no echo within 5 s";
-  std::this_thread::sleep_for(50ms);
   {
-    std::lock_guard<std::mutex> lock(m);
+    // The warm-ups sent before the echo writer knew us are lost; those after it may still be in
+    // flight: wait until no more arrives for a moment (bounded), then start clean.
+    std::unique_lock<std::mutex> lock(m);
+    std::size_t seen = got.size();
+    while (seen < sent && cv.wait_for(lock, 100ms, [&] { return got.size() > seen; })) seen = got.size();
     got.clear();
   }
   const T a = bilateral::test::filled<T>(seed);

@@ -14,6 +14,7 @@
 #include "child_process.hpp"
 #include "driver_run.hpp"
 #include "json_line.hpp"
+#include "wait_until.hpp"
 #include "process_set.hpp"
 #include "text_file.hpp"
 
@@ -127,7 +128,7 @@ TEST(DoorSystem, RealDroneModeTakesOffOnRequestOnceMocapArrives) {
   ChildProcess lab({kBin + "/ardrone_emulator", "--natnet-command-port", "1510", "--natnet-data-port", "1511",
                     "--start-x", "2.5", "--start-y", "1.2"},
                    temp_path("lab.log"));
-  std::this_thread::sleep_for(300ms);
+  // The script waits (10 s at most) for the mocap state the emulator streams once it is up.
   const auto r = run_script({"--real-drone", "127.0.0.1", "--motive", "127.0.0.1", "--no-record"}, 120,
                             {"BILATERAL_LOG_LEVEL=info"});
   EXPECT_EQ(lab.stop(), 0);
@@ -180,13 +181,27 @@ TEST(DoorSystem, RestartingPathGeneratorAndSetpointSelectorMidRunRecoversFromLat
   ProcessSet set(kBin, kConfig, dir);
   set.start_all();
   ChildProcess monitor({kBin + "/mission_monitor", "--scenario", kScenario, "--out", dir}, dir + "/monitor.log");
-  std::this_thread::sleep_for(4s);  // target set at 1.5 s; flying towards the door
+  // A path to the target: the operator set it and the UAV flies towards the door.
+  auto one_sample = [&](const std::string& topic, const std::string& tag) {
+    ChildProcess echo({kBin + "/bilateral_topic", "echo", topic, "--json", "--count", "1", "--timeout", "10"},
+                      dir + "/" + tag);
+    return echo.wait(15) == 0 ? last_json_line(echo.log()) : std::string();
+  };
+  ASSERT_FALSE(one_sample("/uav/path", "path1.log").empty()) << "a path";
   EXPECT_EQ(set.stop("path_generator"), 0) << "clean exit on SIGTERM";
   set.start("path_generator");  // replans from the latched target and the current state
-  std::this_thread::sleep_for(2s);
+  // The restarted planner's path (the old one left with its writer).
+  ASSERT_FALSE(one_sample("/uav/path", "path2.log").empty()) << "the restarted planner publishes a path";
   EXPECT_EQ(set.stop("setpoint_selector"), 0);
-  std::this_thread::sleep_for(300ms);  // the controller hovers meanwhile
-  set.start("setpoint_selector");      // latched path and r_s, then on as before
+  // The controller hovers meanwhile: all-zero commands once the setpoints stop.
+  EXPECT_TRUE(bilateral::test::wait_until(
+      [&] {
+        const std::string c = one_sample("/uav/cmd_vel", "hover.log");
+        return !c.empty() && json_number(c, "x") == 0 && json_number(c, "y") == 0;
+      },
+      10))
+      << "hover while no setpoint arrives";
+  set.start("setpoint_selector");  // latched path and r_s, then on as before
   const int rc = monitor.wait(90);
   const std::string json = last_json_line(monitor.log());
   ASSERT_FALSE(json.empty()) << monitor.log();
