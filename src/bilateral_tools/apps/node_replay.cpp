@@ -51,10 +51,12 @@ int main(int argc, char** argv) {
     const bilateral::mcap::ReadResult file = bilateral::mcap::read_file(recording);
     if (file.messages.empty())
       throw bilateral::io::ConfigError(recording, "", file.error.empty() ? "no messages" : file.error);
-    bilateral::replay::ReplaySetup setup{sc, app::load_lockstep_config(sc, config_dir, profile, params),
-                                         static_cast<uint64_t>(seed), trials};
-    setup.dump_topic = dump;
-    if (!dump.empty()) setup.dump = &std::cout;
+    bilateral::replay::ReplaySetup setup{sc,
+                                         app::load_lockstep_config(sc, config_dir, profile, params),
+                                         static_cast<uint64_t>(seed),
+                                         trials,
+                                         dump,
+                                         dump.empty() ? nullptr : &std::cout};
     const auto report = bilateral::replay::replay_recording(file, setup);
     if (!report.complete) std::printf("incomplete recording: %s\n", report.incomplete_why.c_str());
     for (const auto& t : report.topics) {
