@@ -34,6 +34,9 @@
 #   --out DIR            output folder (default runs/<environment>-<date>)
 #   --domain ID          ROS_DOMAIN_ID for this run (default $ROS_DOMAIN_ID or 0)
 #   --profile NAME       DDS profile (default localhost)
+#   --secure KEYSTORE    DDS Security: every process authenticated with its own identity of the
+#                        keystore (launch_scripts/keystore.sh init) and allowed only its declared
+#                        topics; --secure-encrypt also encrypts the payloads (docs/security.md)
 #   --disturbance X      disturbance intensity of the simulated UAV (default 1.0)
 #   --param C.KEY=VALUE  override a component's parameter (repeatable; the keys, defaults and
 #                        ranges: install/bin/bilateral_params), e.g. setpoint_selector.r_max=0.5
@@ -63,7 +66,8 @@ fi
 hardware=sim drone_ip="" motive_host="" xsens=0 xsens_port=9763 myo_host="" myo_port=5000 armband="" arduino_port=/dev/ttyACM0 gui=0 record=1 trial_timeout="" env_name=door trials=1 seed=1 operator=attentive out="" profile=localhost disturbance=1.0
 domain="${ROS_DOMAIN_ID:-0}"
 param_args=()
-usage() { sed -n '2,52p' "$0" | sed 's/^# \{0,1\}//'; }
+secure="" secure_encrypt=0
+usage() { sed -n '2,55p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -78,6 +82,8 @@ while [ $# -gt 0 ]; do
     --out) out="${2:?}"; shift ;;
     --domain) domain="${2:?}"; shift ;;
     --profile) profile="${2:?}"; shift ;;
+    --secure) secure="${2:?--secure needs a keystore directory}"; shift ;;
+    --secure-encrypt) secure_encrypt=1 ;;
     --disturbance) disturbance="${2:?}"; shift ;;
     --param) param_args+=(--param "${2:?--param needs COMPONENT.KEY=VALUE}"); shift ;;
     --trial-timeout) trial_timeout="${2:?}"; shift ;;
@@ -117,6 +123,16 @@ if [ "$hardware" = real ]; then
   [ "$trials" = 1 ] || die "--real-drone flies one trial (the scenario's start and first target)"
 fi
 [ -x "$bin/mission_monitor" ] || die "components not built: run launch_scripts/setup.sh first"
+# DDS Security: every participant of the run with its own enclave (each checks its files first).
+sec_args=()
+if [ -n "$secure" ]; then
+  [ -d "$secure/enclaves" ] || die "--secure $secure: not a keystore (launch_scripts/keystore.sh init $secure)"
+  sec_args=(--secure "$secure")
+  [ "$secure_encrypt" = 1 ] && sec_args+=(--secure-encrypt)
+elif [ "$secure_encrypt" = 1 ]; then
+  die "--secure-encrypt needs --secure KEYSTORE"
+fi
+topic_tool() { "$bin/bilateral_topic" --profile "$profile" "${sec_args[@]}" ${secure:+--identity /run_scenario} "$@"; }
 cfg_dir="$root/config/components"
 export ROS_DOMAIN_ID="$domain"
 # Everything is validated before anything starts, by the components' own loaders (--check:
@@ -126,7 +142,7 @@ export ROS_DOMAIN_ID="$domain"
 check_failed=0
 check() {  # check NAME ARGS...
   local msg
-  if ! msg="$("$bin/$1" --check --profile "$profile" "${@:2}" 2>&1 >/dev/null)"; then
+  if ! msg="$("$bin/$1" --check --profile "$profile" "${sec_args[@]}" "${@:2}" 2>&1 >/dev/null)"; then
     echo "${msg:-$1: invalid configuration}" | grep -v '^(see ' | head -3 >&2
     check_failed=1
   fi
@@ -192,14 +208,14 @@ trap 'echo "run_scenario: interrupted" >&2; exit 130' INT TERM
 mkdir -p "$out/stats"
 start() {  # start NAME ARGS...: one component, logs in $out/logs/NAME.log, exit statistics in $out/stats
   local name="$1"; shift
-  "$bin/$name" --profile "$profile" --stats "$out/stats/$name.json" "$@" > "$out/logs/$name.log" 2>&1 &
+  "$bin/$name" --profile "$profile" "${sec_args[@]}" --stats "$out/stats/$name.json" "$@" > "$out/logs/$name.log" 2>&1 &
   pids+=("$!")
   echo "$name $!" >> "$out/pids.txt"
 }
 common=(--scenario "$scenario")
 if [ "$record" = 1 ]; then
   # Started first and stopped last; SIGINT (a terminal's Ctrl-C) does not reach it, SIGTERM does.
-  "$bin/recorder" --profile "$profile" --stats "$out/stats/recorder.json" --term-only --out "$out/recording.mcap" \
+  "$bin/recorder" --profile "$profile" "${sec_args[@]}" --stats "$out/stats/recorder.json" --term-only --out "$out/recording.mcap" \
     > "$out/logs/recorder.log" 2>&1 &
   recorder_pid=$!
   echo "recorder $recorder_pid" >> "$out/pids.txt"
@@ -220,8 +236,8 @@ while IFS=$'\t' read -r -a entry; do
 done <<< "$devices_plan"
 if [ "$hardware" = real ]; then
   # The drone stays landed until the mocap state arrives; then the script asks for take-off.
-  if "$bin/bilateral_topic" --profile "$profile" echo /uav/state --count 1 --timeout 10 > /dev/null 2>&1; then
-    "$bin/bilateral_topic" --profile "$profile" pub /uav/flight_command '{command: 1, source: run_scenario}' \
+  if topic_tool echo /uav/state --count 1 --timeout 10 > /dev/null 2>&1; then
+    topic_tool pub /uav/flight_command '{command: 1, source: run_scenario}' \
       > "$out/logs/takeoff_request.log" 2>&1
     echo "run_scenario: mocap state arriving; take-off requested" >&2
   else
@@ -250,18 +266,18 @@ if [ "$gui" = 1 ]; then
 fi
 monitor_args=("${common[@]}" --trials "$trials" --seed "$seed" --operator "$operator" --out "$out")
 [ -n "$trial_timeout" ] && monitor_args+=(--trial-timeout "$trial_timeout")
-"$bin/mission_monitor" --profile "$profile" --stats "$out/stats/mission_monitor.json" "${monitor_args[@]}" > "$out/result.json" 2> >(trap "" INT; exec tee "$out/logs/mission_monitor.log" >&2) &
+"$bin/mission_monitor" --profile "$profile" "${sec_args[@]}" --stats "$out/stats/mission_monitor.json" "${monitor_args[@]}" > "$out/result.json" 2> >(trap "" INT; exec tee "$out/logs/mission_monitor.log" >&2) &
 monitor=$!
 pids+=("$monitor")
 wait "$monitor"
 rc=$?
 if [ "$hardware" = emulated ] || [ "$hardware" = real ]; then
   # Land on request (not by stopping the driver), and confirm it from the drone's navdata.
-  "$bin/bilateral_topic" --profile "$profile" pub /uav/flight_command '{command: 2, source: run_scenario}' \
+  topic_tool pub /uav/flight_command '{command: 2, source: run_scenario}' \
     > "$out/logs/land_request.log" 2>&1
   landed=0
   for _ in $(seq 1 10); do
-    if "$bin/bilateral_topic" --profile "$profile" echo /uav/drone_status --json --count 1 --timeout 2 2>/dev/null \
+    if topic_tool echo /uav/drone_status --json --count 1 --timeout 2 2>/dev/null \
         | grep -q '"state":2,'; then landed=1; break; fi
     sleep 0.5
   done

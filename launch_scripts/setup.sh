@@ -19,6 +19,8 @@ PACKAGES=(
   clang-format
   # DDS
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  # DDS Security: the keystore (launch_scripts/keystore.sh) and the enclave checks (libssl)
+  openssl libssl-dev
   # libraries
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-highgui-dev

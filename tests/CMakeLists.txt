@@ -75,6 +75,8 @@ bilateral_add_test(test_honest_flight bilateral_components SOURCES system/test_h
 bilateral_add_test(test_differential bilateral_components SOURCES system/test_differential.cpp DEFINES ${SYSTEM_DEFINES})
 bilateral_add_test(test_ros2_graph bilateral_dds SOURCES system/test_ros2_graph.cpp
   LIBS bilateral_components::bilateral_app DEFINES ${SYSTEM_DEFINES} ${DDS_TOOL_DEFINES})
+# DDS Security: the keystore, the secured door experiment, intruders and the encryption on the wire.
+bilateral_add_test(test_security bilateral_dds SOURCES system/test_security.cpp DEFINES ${SYSTEM_DEFINES})
 bilateral_add_test(test_recording_complete bilateral_record SOURCES system/test_recording_complete.cpp
   LIBS bilateral_record::bilateral_mcap bilateral_dds::bilateral_dds yaml-cpp DEFINES ${SYSTEM_DEFINES})
 

@@ -65,10 +65,11 @@ double pct(std::vector<double> v, double p) {
 }  // namespace
 
 // --echo: /bench/ping -> /bench/pong, unchanged, until SIGTERM.
-int run_echo(const std::string& profile) {
+int run_echo(const std::string& profile, const bd::SecurityOptions& security) {
   bd::NodeOptions o;
   o.name = "bench_latency_echo";
   o.profile = profile;
+  o.security = security;
   bd::Node node(o);
   bd::Publisher<nav_msgs::msg::Odometry> pong(node, "/bench/pong", bd::QosClass::StateStream);
   bd::Subscriber<nav_msgs::msg::Odometry> ping(node, "/bench/ping", bd::QosClass::StateStream,
@@ -140,6 +141,7 @@ int main(int argc, char** argv) {
   std::string bin = BILATERAL_BIN_DIR, config = BILATERAL_CONFIG_DIR, profile = "localhost";
   std::vector<std::string> params;
   bool composed = false, intraprocess = false;
+  bd::SecurityOptions security;  // --secure KEYSTORE [--secure-encrypt]; --identity for --echo
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--samples" && i + 1 < argc)
@@ -160,10 +162,16 @@ int main(int argc, char** argv) {
       intraprocess = true;
     else if (a == "--hop-floor")
       hop_floor = true;
+    else if (a == "--secure" && i + 1 < argc)
+      security.keystore = argv[++i];
+    else if (a == "--secure-encrypt")
+      security.encrypt = true;
+    else if (a == "--identity" && i + 1 < argc)
+      security.enclave = argv[++i];
     else {
       std::printf(
           "usage: bench_latency [--samples N] [--bin DIR] [--config-dir DIR] [--profile NAME] [--param C.KEY=VALUE]\n"
-          "                     [--composed [--intraprocess]] [--hop-floor]\n\n"
+          "                     [--composed [--intraprocess]] [--hop-floor] [--secure KEYSTORE [--secure-encrypt]]\n\n"
           "End-to-end latency "
           "state -> cmd_vel and target -> path through the component processes, and\nthe bare 2-hop round trip of this "
           "host as its floor (--echo is the helper it spawns).\n--composed: the components and the echo run as threads "
@@ -171,12 +179,20 @@ int main(int argc, char** argv) {
           "process (the shells of\nbilateral_container, each its own participant); --intraprocess: with Fast DDS "
           "intra-process delivery\n(see bilateral_container --help for its risk).\n--hop-floor: only one "
           "intra-process hop between two participants of this process, back to back\nand at 100 Hz (what the "
-          "idle host costs a hop).\n");
+          "idle host costs a hop).\n--secure: every participant with DDS Security (launch_scripts/keystore.sh init "
+          "KEYSTORE --bench\n"
+          "adds the bench's two identities, bench_latency and bench_latency_echo); --secure-encrypt: payloads "
+          "encrypted.\n");
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }
   bd::install_shutdown_handlers();
-  if (echo) return run_echo(profile);
+  if (echo) return run_echo(profile, security);
+  std::vector<std::string> secure_args;
+  if (!security.keystore.empty()) {
+    secure_args = {"--secure", security.keystore};
+    if (security.encrypt) secure_args.push_back("--secure-encrypt");
+  }
   if (hop_floor) {
     const std::string hop = hop_floor_json(profile, samples);
     std::printf("{\"hop_samples\":%d%s%s}\n", samples, hop.empty() ? "" : ",", hop.c_str());
@@ -194,6 +210,7 @@ int main(int argc, char** argv) {
   for (const char* name : {"path_generator", "setpoint_selector", "position_controller"}) {
     const auto e = bilateral::app::launch_entry(manifest, lv, name);
     std::vector<std::string> argv = {bin + "/" + name, "--profile", profile};
+    argv.insert(argv.end(), secure_args.begin(), secure_args.end());
     argv.insert(argv.end(), e.args.begin(), e.args.end());
     if (composed) {
       argv[0] = name;
@@ -214,15 +231,20 @@ int main(int argc, char** argv) {
         bilateral::shells::find(argv[0])(static_cast<int>(a.size() - 1), a.data());
       });
     }
-    composed_threads.emplace_back([&profile] { run_echo(profile); });
+    composed_threads.emplace_back([&profile, &security] { run_echo(profile, security); });
   } else {
-    kids.push_back(spawn({"/proc/self/exe", "--echo", "--profile", profile}));
+    std::vector<std::string> e = {"/proc/self/exe", "--echo", "--profile", profile};
+    e.insert(e.end(), secure_args.begin(), secure_args.end());
+    kids.push_back(spawn(e));
   }
   int rc = 0;
   {
     bd::NodeOptions o;
     o.name = "bench_latency";
     o.profile = profile;
+    o.security = security;
+    o.security.enclave.clear();  // its own identity, /bench_latency
+    const auto created = Clock::now();
     bd::Node node(o);
     bd::Publisher<nav_msgs::msg::Odometry> state_pub(node, bd::topics::kState);
     bd::Publisher<geometry_msgs::msg::PointStamped> target_pub(node, bd::topics::kTarget);
@@ -266,6 +288,9 @@ int main(int argc, char** argv) {
       send_state();
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+    // Time to discovery: from this participant's creation (the components were spawned just
+    // before) until every endpoint of the chain matched it, authentication included when secured.
+    const double discovery_ms = std::chrono::duration<double, std::milli>(Clock::now() - created).count();
     // 2. target -> path
     std::vector<double> plan_ms;
     for (int k = 0; k < 40 && !bd::shutdown_requested(); ++k) {
@@ -351,9 +376,11 @@ int main(int argc, char** argv) {
         "\"state_to_cmd_vel_p99_us\":%.1f,\"state_to_cmd_vel_max_us\":%.1f,\"target_to_path_p50_ms\":%.3f,"
         "\"target_to_path_p99_ms\":%.3f,\"plans\":%zu,\"state_to_setpoint_p50_us\":%.1f,"
         "\"state_to_setpoint_p99_us\":%.1f,\"round_trip_p50_us\":%.1f,\"round_trip_p99_us\":%.1f,"
+        "\"discovery_ms\":%.1f,\"secured\":%s,\"encrypted\":%s,"
         "\"profile\":\"%s\",\"composed\":%s,\"intraprocess\":%s%s%s}\n",
         samples, lat_us.size(), pct(lat_us, 0.5), pct(lat_us, 0.99), pct(lat_us, 1.0), pct(plan_ms, 0.5),
         pct(plan_ms, 0.99), plan_ms.size(), pct(sp_us, 0.5), pct(sp_us, 0.99), pct(rtt_us, 0.5), pct(rtt_us, 0.99),
+        discovery_ms, security.keystore.empty() ? "false" : "true", security.encrypt ? "true" : "false",
         profile.c_str(), composed ? "true" : "false", composed && intraprocess ? "true" : "false",
         hop.empty() ? "" : ",", hop.c_str());
     if (lat_us.empty() || plan_ms.empty()) rc = 1;

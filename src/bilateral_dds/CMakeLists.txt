@@ -10,13 +10,15 @@ find_package(bilateral_msgs_fastdds REQUIRED)
 find_package(bilateral_config REQUIRED)
 find_package(fastrtps REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(OpenSSL REQUIRED)  # DDS Security: the enclave's files checked before the participant exists
 
 add_library(bilateral_dds SHARED
   src/args.cpp src/contract.cpp src/log.cpp src/message_text.cpp src/node.cpp src/pubsub.cpp
-  src/parameter_server.cpp src/parameter_set.cpp src/qos.cpp src/ros_graph.cpp src/shutdown.cpp)
+  src/parameter_server.cpp src/parameter_set.cpp src/qos.cpp src/ros_graph.cpp src/security.cpp src/shutdown.cpp)
 target_include_directories(bilateral_dds PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
-target_link_libraries(bilateral_dds PUBLIC bilateral_msgs_fastdds::bilateral_msgs fastrtps yaml-cpp)
+target_link_libraries(bilateral_dds PUBLIC bilateral_msgs_fastdds::bilateral_msgs fastrtps yaml-cpp
+  PRIVATE OpenSSL::Crypto)
 # The installed profiles of bilateral_config (overridable at run time: --profiles-file,
 # $BILATERAL_DDS_PROFILES).
 target_compile_definitions(bilateral_dds PRIVATE

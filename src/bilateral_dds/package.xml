@@ -12,6 +12,7 @@
   <depend>bilateral_config</depend>
   <depend>fastrtps</depend>
   <depend>yaml-cpp</depend>
+  <depend>libssl-dev</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -80,6 +80,16 @@ void ArgParser::dds_options(NodeOptions* o) {
          "write the exit statistics here as JSON: samples written and received per topic, losses "
          "detected from writer sequence numbers (default: none)",
          &o->stats_file);
+  option("--secure", "KEYSTORE",
+         "DDS Security with this SROS2-layout keystore (launch_scripts/keystore.sh): authentication and access "
+         "control (default: $ROS_SECURITY_KEYSTORE when ROS_SECURITY_ENABLE=true; else unsecured)",
+         &o->security.keystore);
+  option("--identity", "ENCLAVE",
+         "the keystore enclave (identity and permissions) to run as (default: $ROS_SECURITY_ENCLAVE_OVERRIDE or "
+         "/<participant name>)",
+         &o->security.enclave);
+  flag("--secure-encrypt", "with --secure: payloads and metadata encrypted (AES-GCM; every participant alike)",
+       &o->security.encrypt);
   flag("--check",
        "load and validate the configuration (files, scenario, options) and exit: 0 when valid, 2 with one line "
        "naming the file, key and reason; joins no DDS domain",

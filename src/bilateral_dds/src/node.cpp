@@ -94,6 +94,21 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
     throw DdsSetupError("DDS profile '" + options_.profile + "' is not defined in '" + file +
                         "' (profiles there: localhost, localhost_shm, lan, discovery_client)");
   }
+  // DDS Security: the enclave's own files checked before the participant exists, so a bad file
+  // is named with its reason (Fast DDS only says "initialization error").
+  const ResolvedSecurity security = resolve_security(options_.security, options_.name);
+  std::string enclave = "/";
+  if (security.enabled) {
+    const std::string why = verify_enclave(security);
+    if (!why.empty() && !security.permissive)
+      throw DdsSetupError("DDS Security: " + why + "; refusing to start (enclave " + security.enclave + ")");
+    if (why.empty()) {
+      apply_security(security, pqos);
+      enclave = security.enclave;
+    } else {
+      LOG_WARN("DDS Security: " << why << "; ROS_SECURITY_STRATEGY=Permissive: running unsecured");
+    }
+  }
   if (options_.check_only) {      // the profile and the domain are valid: stop before joining DDS
     options_.stats_file.clear();  // nothing ran: no statistics
     throw CheckOnlyDone{};
@@ -101,14 +116,18 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   pqos.name(options_.name);
   // As every ROS 2 participant does (rmw_fastrtps): its security enclave in the USER_DATA, "/"
   // without DDS Security; the ROS 2 graph cache registers the participant from it.
-  const std::string enclave = "enclave=/;";
-  pqos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
+  const std::string user_data = "enclave=" + enclave + ";";
+  pqos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(user_data.begin(), user_data.end()));
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), pqos,
                                              options_.discovery_listener, fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsSetupError("cannot create DDS participant '" + options_.name + "' with profile '" + options_.profile +
-                        "' on domain " + std::to_string(domain_id_));
+                        "' on domain " + std::to_string(domain_id_) +
+                        (enclave != "/" ? " (DDS Security refused the enclave " + enclave +
+                                              ": the governance of the other participants must be the same)"
+                                        : ""));
   }
+  secured_ = enclave != "/";
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {

@@ -8,6 +8,7 @@
 
 int main(int argc, char** argv) {
   bool markdown = false, driver_parameters = false;
+  std::string dds_topics_of, ns;
   bilateral::dds::ArgParser p("bilateral_ports",
                               "The ports of every node (components and drivers) from their declarations: the topics\n"
                               "each subscribes and publishes, its start-up and tick, its run-time parameters.");
@@ -15,7 +16,23 @@ int main(int argc, char** argv) {
   p.flag("--driver-parameters",
          "the drivers' parameter tables (their options and read-only parameters), as in docs/hardware.md",
          &driver_parameters);
+  p.option("--dds-topics", "NODE",
+           "the DDS topics NODE publishes and subscribes (one 'publish TOPIC' or 'subscribe TOPIC' per line): its\n"
+           "declared ports, its ROS 2 graph announcement and, for a node with parameters, its parameter\n"
+           "services and events; what launch_scripts/keystore.sh grants it",
+           &dds_topics_of);
+  p.option("--ns", "NAMESPACE", "with --dds-topics: the node's ROS namespace (default: none)", &ns);
   p.parse(argc, argv);
+  if (!dds_topics_of.empty()) {
+    const auto topics = bilateral::drivers::dds_topics(dds_topics_of, ns);
+    if (topics.publish.empty()) {
+      std::fprintf(stderr, "bilateral_ports: no node '%s' (see bilateral_ports)\n", dds_topics_of.c_str());
+      return 2;
+    }
+    for (const auto& t : topics.publish) std::printf("publish %s\n", t.c_str());
+    for (const auto& t : topics.subscribe) std::printf("subscribe %s\n", t.c_str());
+    return 0;
+  }
   if (driver_parameters) {
     std::printf("%s", bilateral::drivers::driver_params_markdown().c_str());
     return 0;

@@ -17,6 +17,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "bilateral_dds/qos.hpp"
+#include "bilateral_dds/security.hpp"
 #include "bilateral_dds/ros_graph.hpp"
 
 namespace bilateral::dds {
@@ -47,6 +48,9 @@ struct NodeOptions {
   // Told of every participant, reader and writer discovered (tools that show the graph); none
   // of its data callbacks are used.
   eprosima::fastdds::dds::DomainParticipantListener* discovery_listener = nullptr;
+  // DDS Security (security.hpp): --secure KEYSTORE, --identity ENCLAVE, --secure-encrypt, or
+  // ROS 2's ROS_SECURITY_* environment.
+  SecurityOptions security;
 };
 
 /// Fast DDS's delivery between participants of one process (default: on). Call before the
@@ -107,6 +111,8 @@ class Node {
   /// The ROS 2 node this participant is (namespace "/" or "/ns", name: the participant name
   /// made a valid ROS 2 node name), as ros_discovery_info announces it.
   const std::string& ros_namespace() const { return ros_namespace_; }
+  /// Whether the participant runs with DDS Security (an enclave of a keystore).
+  bool secured() const { return secured_; }
   const std::string& ros_node_name() const { return ros_node_name_; }
   /// Every reader and writer of this node is announced on ros_discovery_info (the publishers,
   /// subscribers and services register themselves).
@@ -133,6 +139,7 @@ class Node {
  private:
   NodeOptions options_;
   int domain_id_ = 0;
+  bool secured_ = false;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -101,7 +101,9 @@ class Publisher {
         events_(name_, counters_) {
     auto* topic = node.topic(ros_topic, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
     writer_ = node.dds_publisher()->create_datawriter(topic, writer_qos(qos, node.options().timing), &events_);
-    if (writer_ == nullptr) throw DdsSetupError("cannot create writer on '" + name_ + "'");
+    if (writer_ == nullptr)
+      throw DdsSetupError("cannot create writer on '" + name_ + "'" +
+                          (node.secured() ? " (DDS Security: this identity's permissions do not allow it)" : ""));
     node.add_entity(writer_->guid(), false);
   }
   /// A reliable writer waits (bounded by NodeOptions::ack_timeout) until its matched readers
@@ -177,7 +179,9 @@ class Subscriber {
         events_(name_, counters_, [this] { drain(); }) {
     auto* topic = node.topic(ros_topic, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
     reader_ = node.dds_subscriber()->create_datareader(topic, reader_qos(qos, node.options().timing), &events_);
-    if (reader_ == nullptr) throw DdsSetupError("cannot create reader on '" + name_ + "'");
+    if (reader_ == nullptr)
+      throw DdsSetupError("cannot create reader on '" + name_ + "'" +
+                          (node.secured() ? " (DDS Security: this identity's permissions do not allow it)" : ""));
     node.add_entity(reader_->guid(), true);
   }
   ~Subscriber() {

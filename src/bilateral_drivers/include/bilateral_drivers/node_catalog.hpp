@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "bilateral_app/param_table.hpp"
 #include "bilateral_drivers/ardrone_link_node.hpp"
+#include "bilateral_drivers/driver_params.hpp"
 #include "bilateral_drivers/armband_link_node.hpp"
 #include "bilateral_drivers/myo_poller_node.hpp"
 #include "bilateral_drivers/natnet_client_node.hpp"
@@ -51,6 +53,39 @@ inline std::vector<nodes::PortList> all_port_lists() {
   std::vector<nodes::PortList> all;
   for_each_node_type([&](auto tag) { all.push_back(nodes::port_list<typename decltype(tag)::Type>()); });
   return all;
+}
+
+/// The DDS topics a node writes and reads: "rt<ns><topic>" for each declared port, the ROS 2
+/// graph's ros_discovery_info (every participant announces itself), and for a node with a
+/// parameter table its six parameter services ("rq<ns>/<node>/*" read, "rr<ns>/<node>/*"
+/// written) and its parameter events. Empty lists for an unknown node. What a least-privilege
+/// permissions file grants it (launch_scripts/keystore.sh).
+struct DdsTopics {
+  std::vector<std::string> publish, subscribe;
+};
+inline DdsTopics dds_topics(const std::string& node, std::string ns) {
+  if (!ns.empty() && ns.front() != '/') ns = "/" + ns;
+  while (!ns.empty() && ns.back() == '/') ns.pop_back();
+  DdsTopics t;
+  for (const auto& l : all_port_lists()) {
+    if (l.node != node) continue;
+    for (const auto& o : l.outputs) t.publish.push_back("rt" + ns + o);
+    for (const auto& i : l.inputs) t.subscribe.push_back("rt" + ns + i);
+    t.publish.push_back("ros_discovery_info");
+    bool serves = false;
+    driver_names();  // registers the drivers' tables
+    try {
+      app::param_table(node);
+      serves = true;
+    } catch (const std::out_of_range&) {
+    }
+    if (serves) {
+      t.publish.push_back("rt" + ns + "/parameter_events");
+      t.publish.push_back("rr" + ns + "/" + node + "/*");
+      t.subscribe.push_back("rq" + ns + "/" + node + "/*");
+    }
+  }
+  return t;
 }
 
 /// The ports table of docs/components.md, generated from the declarations.
