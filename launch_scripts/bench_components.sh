@@ -2,14 +2,22 @@
 # CPU share and resident memory of every component during the door experiment at nominal
 # rates (docs/performance.md). Samples /proc/PID/stat and /proc/PID/status of the processes the
 # run started (read from its pids.txt) over a window in the middle of the flight.
-#   launch_scripts/bench_components.sh [--window SECONDS]
+#   launch_scripts/bench_components.sh [--window SECONDS] [DOOR_EXPERIMENT_OPTIONS...]
+# Every other option goes to door_experiment.sh (e.g. --secure KEYSTORE --secure-encrypt).
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 window=8
-[ "${1:-}" = "--window" ] && window="${2:?}"
-[ "${1:-}" = "-h" ] || [ "${1:-}" = "--help" ] && { sed -n '2,5p' "$0"; exit 0; }
+pass=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --window) window="${2:?--window needs seconds}"; shift ;;
+    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    *) pass+=("$1") ;;
+  esac
+  shift
+done
 out="$(mktemp -d)"
-"$root/launch_scripts/door_experiment.sh" --out "$out" > "$out/run.txt" 2>&1 &
+"$root/launch_scripts/door_experiment.sh" --out "$out" "${pass[@]}" > "$out/run.txt" 2>&1 &
 run=$!
 trap 'kill -TERM $run 2>/dev/null; wait $run 2>/dev/null' EXIT
 for _ in $(seq 1 50); do [ -s "$out/pids.txt" ] && [ "$(wc -l < "$out/pids.txt")" -ge 8 ] && break; sleep 0.1; done

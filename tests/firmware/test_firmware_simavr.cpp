@@ -120,7 +120,7 @@ TEST(FirmwareSimavr, HandshakeAndPulsePatternTimingOnThePins) {
   ASSERT_TRUE(sim.ok()) << sim.log();
   sim.send(PROTO_HELLO, {PROTO_VERSION});
   sim.send(PROTO_START_PATTERN, {7, 1, 255});
-  for (int k = 0; k < 6; ++k) {  // keep the watchdog fed through the 1 s pattern
+  for (int k = 0; k < 6; ++k) {  // keep the watchdog fed through the 1 s pattern (a ping's pace, not a wait)
     std::this_thread::sleep_for(180ms);
     sim.send(PROTO_PING, {static_cast<uint8_t>(k)});
   }
@@ -152,7 +152,7 @@ TEST(FirmwareSimavr, WaveTravelsAroundTheArmWithHardwarePwm) {
   Sim sim(2.5);
   ASSERT_TRUE(sim.ok()) << sim.log();
   sim.send(PROTO_START_PATTERN, {1, 2, 255});
-  for (int k = 0; k < 6; ++k) {
+  for (int k = 0; k < 6; ++k) {  // the pings' pace (the firmware's watchdog), not a wait
     std::this_thread::sleep_for(180ms);
     sim.send(PROTO_PING, {static_cast<uint8_t>(k)});
   }

@@ -17,7 +17,8 @@ trap cleanup EXIT
 "$recorder" --out "$dir/r.mcap" --topics /uav/target,/uav/state,/operator/gesture > "$dir/rec.log" 2>&1 &
 rec=$!
 pids+=("$rec")
-sleep 1.5
+# Its readers exist once it logs "recording" (bounded); the publishers then wait for their match.
+for _ in $(seq 1 100); do grep -q "recording " "$dir/rec.log" 2>/dev/null && break; sleep 0.05; done
 "$topic_tool" pub /uav/target '{header: {frame_id: map}, point: {x: 4.25, y: -1.5}}' --wait-match 5 --keep-alive 1 >/dev/null 2>&1
 "$topic_tool" pub /operator/gesture '{gesture: 4, event_number: 9, source: fox}' --count 50 --rate 100 --wait-match 5 --keep-alive 1 >/dev/null 2>&1
 kill -TERM "$rec"; wait "$rec"; pids=()
