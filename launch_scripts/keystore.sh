@@ -5,7 +5,8 @@
 #       a CA (identity and permissions CA in one, as SROS2 makes it), the governance (signed;
 #       governance.p7s: authentication and access control; governance_encrypted.p7s: payloads and
 #       metadata encrypted too), and one enclave per node of the system (the components, the
-#       drivers, mission_monitor) and the recorder, each permitted exactly the DDS topics its
+#       drivers, mission_monitor), the recorder, the GUI and the launch script's own (take-off and
+#       landing requests to a real drone), each permitted exactly the DDS topics its
 #       node declares (install/bin/bilateral_ports --dds-topics NODE): DIR/enclaves/<name>/
 #       {cert.pem, key.pem, identity_ca.cert.pem, permissions_ca.cert.pem, governance.p7s,
 #       governance_encrypted.p7s, permissions.xml, permissions.p7s}; --bench adds the two
@@ -215,10 +216,14 @@ case "$cmd" in
     # take off and land once the mocap state arrives.
     issue_identity recorder
     grant recorder "ros_discovery_info" "$(printf 'rt%s/*\nros_discovery_info' "${ns:+/${ns#/}}")"
+    # The operator GUI (run_scenario.sh --gui): the scene, clicks and gestures.
+    issue_identity gui
+    grant gui "$(printf 'ros_discovery_info\n%s\n%s' "$(dds_name /operator/select_target)" "$(dds_name /operator/gesture)")" \
+      "$(printf 'ros_discovery_info'; for t in /uav/state /uav/path /uav/setpoint /uav/safety_distance /uav/target /uav/warning; do printf '\n%s' "$(dds_name $t)"; done)"
     issue_identity run_scenario
     grant run_scenario "$(printf 'ros_discovery_info\n%s' "$(dds_name /uav/flight_command)")" \
       "$(printf 'ros_discovery_info\n%s\n%s' "$(dds_name /uav/state)" "$(dds_name /uav/drone_status)")"
-    echo "keystore.sh: $ks: CA, governance and $(($(wc -w <<< "$nodes") + 2)) enclaves ($(echo $nodes) recorder run_scenario)"
+    echo "keystore.sh: $ks: CA, governance and $(($(wc -w <<< "$nodes") + 3)) enclaves ($(echo $nodes) recorder gui run_scenario)"
     if [ "$bench" = 1 ]; then
       "$0" add "$ks" bench_latency --publish /uav/state,/uav/target,/uav/safety_distance,/bench/ping \
         --subscribe /uav/cmd_vel,/uav/path,/uav/setpoint,/bench/pong
