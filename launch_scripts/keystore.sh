@@ -101,7 +101,7 @@ governance_xml() {  # governance_xml PROTECTION (NONE | ENCRYPT)
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
   <domain_access_rules>
     <domain_rule>
-      <domains><id_range><min>0</min><max>232</max></id_range></domains>
+      <domains><id_range><min>0</min><max>230</max></id_range></domains>
       <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>$1</discovery_protection_kind>
@@ -143,7 +143,7 @@ permissions_xml() {  # permissions_xml NAME PUBLISH_LINES SUBSCRIBE_LINES
   echo "      <subject_name>CN=/$name</subject_name>"
   echo "      <validity><not_before>$not_before</not_before><not_after>$(not_after)</not_after></validity>"
   echo '      <allow_rule>'
-  echo '        <domains><id_range><min>0</min><max>232</max></id_range></domains>'
+  echo '        <domains><id_range><min>0</min><max>230</max></id_range></domains>'
   if [ -n "$2" ]; then
     echo '        <publish><topics>'
     while read -r t; do [ -n "$t" ] && echo "          <topic>$t</topic>"; done <<< "$2"

@@ -3,6 +3,8 @@
 // exactly; our bilateral_topic decodes a PointStamped that Cyclone publishes. Loopback only.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "bilateral_dds/cdr.hpp"
@@ -122,4 +124,107 @@ TEST(CycloneInterop, CycloneDecodesOurRosDiscoveryInfoInTheJazzyLayout) {
   EXPECT_EQ(json_number(node, "readers"), 1) << "its /uav/state reader: " << node;
   EXPECT_EQ(json_number(node, "writers"), 0) << node;
   ours.stop();
+}
+
+namespace {
+// Cyclone DDS's own DDS Security plugins (libdds_security_*, a second implementation of the
+// standard), found where Debian installs them; "" when they are not there.
+std::string cyclone_security_dir() {
+  for (const char* root : {"/usr/lib", "/usr/local/lib"}) {
+    std::error_code ec;
+    for (auto it = std::filesystem::recursive_directory_iterator(root, ec);
+         !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+      if (it->path().filename() == "libdds_security_auth.so") return it->path().parent_path().string();
+    }
+  }
+  return "";
+}
+// A Cyclone configuration: our loopback settings plus DDS Security with an enclave of our keystore.
+std::string cyclone_secure_uri(const std::string& libs, const std::string& enclave_dir, const std::string& tag) {
+  std::ifstream in(CYCLONE_CONFIG);
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string f = "file:" + enclave_dir + "/";
+  const std::string security =
+      "    <Security>\n"
+      "      <Authentication>\n"
+      "        <Library path=\"" +
+      libs +
+      "/libdds_security_auth.so\" initFunction=\"init_authentication\" "
+      "finalizeFunction=\"finalize_authentication\"/>\n"
+      "        <IdentityCA>" +
+      f +
+      "identity_ca.cert.pem</IdentityCA>\n"
+      "        <IdentityCertificate>" +
+      f +
+      "cert.pem</IdentityCertificate>\n"
+      "        <PrivateKey>" +
+      f +
+      "key.pem</PrivateKey>\n"
+      "      </Authentication>\n"
+      "      <AccessControl>\n"
+      "        <Library path=\"" +
+      libs +
+      "/libdds_security_ac.so\" initFunction=\"init_access_control\" "
+      "finalizeFunction=\"finalize_access_control\"/>\n"
+      "        <PermissionsCA>" +
+      f +
+      "permissions_ca.cert.pem</PermissionsCA>\n"
+      "        <Governance>" +
+      f +
+      "governance.p7s</Governance>\n"
+      "        <Permissions>" +
+      f +
+      "permissions.p7s</Permissions>\n"
+      "      </AccessControl>\n"
+      "      <Cryptographic>\n"
+      "        <Library path=\"" +
+      libs +
+      "/libdds_security_crypto.so\" initFunction=\"init_crypto\" "
+      "finalizeFunction=\"finalize_crypto\"/>\n"
+      "      </Cryptographic>\n"
+      "    </Security>\n";
+  xml.insert(xml.rfind("  </Domain>"), security);
+  const std::string path = temp_path(tag + ".xml");
+  std::ofstream(path) << xml;
+  return "CYCLONEDDS_URI=file://" + path;
+}
+}  // namespace
+
+// Our keystore against a second implementation of DDS Security: a Cyclone DDS participant with
+// an enclave made by launch_scripts/keystore.sh (Cyclone's own plugins parse the certificates,
+// the governance and the permissions) authenticates with our secured parameter_handler and gets
+// its r_s; with an identity that may not publish r_s its writer is refused; unsecured it gets
+// nothing. (Cyclone accepts domain ids 0..230 in the governance: the keystore grants those.)
+TEST(CycloneInterop, ACycloneParticipantWithAnEnclaveOfOurKeystoreJoinsOurSecuredDomain) {
+  const std::string libs = cyclone_security_dir();
+  if (libs.empty()) GTEST_SKIP() << "Cyclone DDS's security plugins (libdds_security_auth.so) are not installed";
+  const std::string ks = temp_path("cyclone_keystore");
+  std::filesystem::remove_all(ks);
+  const std::string script = std::filesystem::path(RUN_SCENARIO).parent_path().string() + "/keystore.sh";
+  const std::vector<std::string> env = {std::string("BILATERAL_BIN=") + INSTALL_BIN};
+  auto keystore = [&](std::vector<std::string> args, const std::string& tag) {
+    args.insert(args.begin(), {"/bin/bash", script});
+    ChildProcess p(args, temp_path(tag), env);
+    return p.wait(60);
+  };
+  ASSERT_EQ(keystore({"init", ks}, "cyc_ks_init.log"), 0);
+  ASSERT_EQ(keystore({"add", ks, "observer", "--subscribe", "/uav/safety_distance"}, "cyc_ks_obs.log"), 0);
+  ASSERT_EQ(keystore({"add", ks, "intruder", "--publish", "/uav/target"}, "cyc_ks_intr.log"), 0);
+  ChildProcess handler({std::string(INSTALL_BIN) + "/parameter_handler", "--secure", ks},
+                       temp_path("cyc_sec_handler.log"));
+
+  ChildProcess observer({CYCLONE_PEER, "sub-safety-distance", "15"}, temp_path("cyc_sec_obs.log"),
+                        {cyclone_secure_uri(libs, ks + "/enclaves/observer", "cyclone_observer")});
+  ASSERT_EQ(observer.wait(30), 0) << "the secured Cyclone peer gets our r_s\n" << observer.log() << handler.log();
+  const std::string rs = last_json_line(observer.log());
+  EXPECT_DOUBLE_EQ(json_number(rs, "r_s"), 0.62) << rs;
+  EXPECT_EQ(json_number(rs, "level"), 11) << rs;
+
+  ChildProcess intruder({CYCLONE_PEER, "pub-safety-distance", "0.31", "1"}, temp_path("cyc_sec_intr.log"),
+                        {cyclone_secure_uri(libs, ks + "/enclaves/intruder", "cyclone_intruder")});
+  EXPECT_EQ(intruder.wait(30), 2) << "Cyclone refuses the writer the permissions do not allow\n" << intruder.log();
+
+  ChildProcess unsecured({CYCLONE_PEER, "sub-safety-distance", "4"}, temp_path("cyc_unsec.log"), {kCycloneUri});
+  EXPECT_EQ(unsecured.wait(20), 1) << "an unsecured Cyclone participant gets nothing\n" << unsecured.log();
+  EXPECT_EQ(handler.stop(), 0) << handler.log();
 }
