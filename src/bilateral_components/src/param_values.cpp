@@ -23,15 +23,6 @@ const char* kind_name(ParamKind k) {
   }
   return "?";
 }
-std::string range_text(const ParamSpec& s) {
-  if (s.kind != ParamKind::Real && s.kind != ParamKind::Integer && s.kind != ParamKind::IntList &&
-      s.kind != ParamKind::Vec2)
-    return "";
-  if (std::isinf(s.min) && std::isinf(s.max)) return "";
-  std::ostringstream os;
-  os << (s.min_exclusive ? "(" : "[") << s.min << ", " << s.max << "]";
-  return os.str();
-}
 bool is_section(const ParamTable& t, const std::string& prefix) {
   for (const auto& p : t.params)
     if (p.key.rfind(prefix + ".", 0) == 0) return true;
@@ -198,18 +189,30 @@ std::string params_help(const ParamTable& t) {
   return os.str();
 }
 
+std::string range_text(const ParamSpec& s) {
+  if (s.kind != ParamKind::Real && s.kind != ParamKind::Integer && s.kind != ParamKind::IntList &&
+      s.kind != ParamKind::Vec2)
+    return "";
+  if (std::isinf(s.min) && std::isinf(s.max)) return "";
+  std::ostringstream os;
+  os.precision(10);  // a port or an ID in full, not 2.14748e+09
+  os << (s.min_exclusive ? "(" : "[") << s.min << ", " << s.max << "]";
+  return os.str();
+}
+
+std::string allowed_text(const ParamSpec& s) {
+  if (s.choices.empty()) return range_text(s);
+  std::string r;
+  for (std::size_t k = 0; k < s.choices.size(); ++k) r += (k ? ", " : "") + s.choices[k];
+  return r;
+}
+
 std::string params_markdown(const ParamTable& t) {
   std::ostringstream os;
   os << "| key | default | range | unit | meaning |\n|---|---|---|---|---|\n";
-  for (const auto& s : t.params) {
-    std::string r = range_text(s);
-    if (!s.choices.empty()) {
-      r.clear();
-      for (std::size_t k = 0; k < s.choices.size(); ++k) r += (k ? ", " : "") + s.choices[k];
-    }
-    os << "| `" << s.key << "` | " << s.default_value << " | " << r << " | " << s.unit << " | " << s.description
-       << " |\n";
-  }
+  for (const auto& s : t.params)
+    os << "| `" << s.key << "` | " << s.default_value << " | " << allowed_text(s) << " | " << s.unit << " | "
+       << s.description << " |\n";
   return os.str();
 }
 

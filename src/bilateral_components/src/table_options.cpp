@@ -1,7 +1,6 @@
 #include "bilateral_app/table_options.hpp"
 
 #include <cctype>
-#include <cmath>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -31,10 +30,8 @@ std::string metavar(const ParamSpec& s) {
 }
 std::string help_of(const ParamSpec& s) {
   std::ostringstream os;
-  os.precision(10);
   os << s.description << " (default " << (s.default_value == "''" ? "none" : s.default_value);
-  if ((s.kind == ParamKind::Real || s.kind == ParamKind::Integer) && (std::isfinite(s.min) || std::isfinite(s.max)))
-    os << "; " << (s.min_exclusive ? "(" : "[") << s.min << ", " << s.max << "]";
+  if (!range_text(s).empty()) os << "; " << range_text(s);
   if (!s.unit.empty()) os << ' ' << s.unit;
   os << ')';
   return os.str();

@@ -1,6 +1,5 @@
 #include "bilateral_drivers/driver_params.hpp"
 
-#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -69,20 +68,11 @@ std::string driver_params_markdown() {
   for (const auto& name : driver_names()) {
     md << "#### " << name << "\n\n| option | default | range | unit | meaning |\n|---|---|---|---|---|\n";
     for (const auto& s : driver_param_table(name).params) {
-      std::string range;
-      if (!s.choices.empty()) {
-        for (const auto& c : s.choices) range += (range.empty() ? "" : ", ") + c;
-      } else if (std::isfinite(s.min) || std::isfinite(s.max)) {
-        std::ostringstream r;
-        r.precision(10);
-        r << (s.min_exclusive ? "(" : "[") << s.min << ", " << s.max << "]";
-        range = r.str();
-      }
       md << "| `" << app::TableOptions::option_name(s.key) << "` | "
          << (s.kind == app::ParamKind::Boolean ? "off"
              : s.default_value == "''"         ? "none"
                                                : s.default_value)
-         << " | " << range << " | " << s.unit << " | " << s.description << " |\n";
+         << " | " << app::allowed_text(s) << " | " << s.unit << " | " << s.description << " |\n";
     }
     md << "\n";
   }

@@ -163,25 +163,22 @@ std::map<std::string, std::vector<CapturedSample>> run_node(Make make, const Rec
                                                             double start_t, double end_t) {
   ReplayBinder b;
   b.bind<Node>(make);
-  std::vector<const Rec*> inputs;
-  for (const auto& topic : b.input_topics()) {
-    const auto it = rec.find(topic);
-    if (it == rec.end()) continue;
-    for (const auto& r : it->second) inputs.push_back(&r);
+  // The node's recorded inputs, each with its topic, in the order the recorder received them.
+  struct Input {
+    const Rec* rec;
+    const std::string* topic;
+  };
+  std::vector<Input> inputs;
+  for (const auto& [topic, samples] : rec) {
+    if (!b.takes(topic)) continue;
+    for (const auto& r : samples) inputs.push_back({&r, &topic});
   }
-  std::sort(inputs.begin(), inputs.end(), [](const Rec* a, const Rec* b) { return a->order < b->order; });
-  std::vector<std::string> topic_of(inputs.size());
-  for (std::size_t k = 0; k < inputs.size(); ++k)
-    for (const auto& topic : b.input_topics()) {
-      const auto it = rec.find(topic);
-      if (it != rec.end() && inputs[k] >= it->second.data() && inputs[k] < it->second.data() + it->second.size())
-        topic_of[k] = topic;
-    }
+  std::sort(inputs.begin(), inputs.end(), [](const Input& x, const Input& y) { return x.rec->order < y.rec->order; });
   if (b.has_tick() && ticks.empty()) {
     // The live process ticked from its start: before its first input when its first output
     // was a tick's (position_controller's hover before any setpoint), so the ticks begin at the
     // earlier of its first input and its first own output (warnings excepted: shared).
-    double first = inputs.empty() ? end_t : inputs.front()->t;
+    double first = inputs.empty() ? end_t : inputs.front().rec->t;
     for (const auto& topic : b.output_topics()) {
       const auto it = rec.find(topic);
       if (topic != T::kWarning.name && it != rec.end() && !it->second.empty())
@@ -193,8 +190,8 @@ std::map<std::string, std::vector<CapturedSample>> run_node(Make make, const Rec
   std::size_t i = 0, k = 0;
   while (i < inputs.size() || k < ticks.size()) {
     // An input that arrived before (or at) a tick is delivered first.
-    if (k >= ticks.size() || (i < inputs.size() && inputs[i]->t <= ticks[k])) {
-      b.deliver(topic_of[i], *inputs[i]->cdr, inputs[i]->t);
+    if (k >= ticks.size() || (i < inputs.size() && inputs[i].rec->t <= ticks[k])) {
+      b.deliver(*inputs[i].topic, *inputs[i].rec->cdr, inputs[i].rec->t);
       ++i;
     } else {
       if (b.has_tick()) b.tick(ticks[k]);

@@ -87,6 +87,11 @@ std::vector<dds::ParameterDecl> parameter_decls(const ParamTable& table, const P
 
 /// --help's parameter list of a component: key, default, range, unit, description.
 std::string params_help(const ParamTable& table);
+/// A number's range, "(0, 10]" ("" when unbounded or not a number), as every message, help text
+/// and table writes it.
+std::string range_text(const ParamSpec& spec);
+/// The values a parameter may take: its choices ("z, y"), else its range_text.
+std::string allowed_text(const ParamSpec& spec);
 /// The markdown table docs/components.md carries for a component.
 std::string params_markdown(const ParamTable& table);
 /// The one range and kind check of a value against its spec: "" when it is fine, else why not
