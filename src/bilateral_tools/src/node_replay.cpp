@@ -142,8 +142,11 @@ std::map<std::string, Judge> judges() {
   j[T::kState.name].min_exact = 0;
   j[T::kSetpoint.name].bound = 0.01;  // m
   j[T::kSetpoint.name].min_exact = 0.98;
+  // The controller computes each command from the latest state when a setpoint arrives, so a
+  // state and a setpoint reordered on the way make a command inexact: 1.1 % of them on an idle
+  // host, 2.3 % in a CI run on a loaded one; 95 % exact is required, no command beyond the bound.
   j[T::kCmdVel.name].bound = 0.1;  // of the full-scale command
-  j[T::kCmdVel.name].min_exact = 0.98;
+  j[T::kCmdVel.name].min_exact = 0.95;
   // The Myo: its pose changes. Its roll is not judged sample by sample: the simulated operator
   // stops rolling at the tick where it sees the path's furthest visible point move on, and a
   // setpoint that reached it just after a tick live but just before it in the recording makes

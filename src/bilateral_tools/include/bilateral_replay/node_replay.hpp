@@ -5,7 +5,7 @@
 // process ticked), so the node objects must reproduce the live outputs sample by sample: the
 // model's states within 1 mm (the same seed, the same commands, the same integration: exact
 // unless a command reached the live model one tick apart from where the recorder saw it), the
-// setpoints and the commands to 1 um in at least 98 % of the samples and none further apart than
+// setpoints and the commands to 1 um in at least 98 % and 95 % of the samples and none further apart than
 // 1 cm (0.1 of full scale for a command: an input that reached the live node in the other order
 // than the recorder saw it), r_s levels, warnings, gestures and cues exactly, each within the
 // stated time tolerance. A wrong model, parameter or operator anywhere shows as the first sample that
