@@ -52,49 +52,39 @@ TrialVerdict LockstepRunner::run_trial(int k, uint64_t seed) {
 }
 
 std::vector<TrialVerdict> LockstepRunner::run_plan(int trials, uint64_t seed) {
-  const TrialPlan plan = make_trial_plan(sc_, trials, seed);
-  std::vector<TrialVerdict> out;
-  Eigen::Vector3d start = plan.start;
-  int level = -1;  // the configured initial level, as parameter_handler starts
-  for (int k = 0; k < trials; ++k) {
-    if (!out.empty() && out.back().collided()) {
-      out.emplace_back();  // NotRun: a crash ended the run
-      out.back().target = plan.targets[static_cast<std::size_t>(k)];
-      continue;
-    }
-    int end_level = level;
-    out.push_back(run(start, plan.targets[static_cast<std::size_t>(k)],
-                      seed * 7919ull + 17ull + static_cast<uint64_t>(k), trials <= 1, level, &end_level));
-    start.head<2>() = out.back().end;  // where the UAV is when the next target is set
-    level = end_level;
-  }
-  return out;
+  // One system for the whole series, as run_scenario.sh runs it: the same nodes fly every
+  // trial, so the operator's memory, the r_s level, the model's random stream and the UAV's
+  // position carry over from one trial to the next exactly as they do in the live processes.
+  return run_series(make_trial_plan(sc_, trials, seed), seed * 7919ull + 17ull, trials <= 1);
 }
 
 TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2& target, uint64_t seed,
-                                 bool scenario_targets, int initial_level, int* final_level) {
+                                 bool scenario_targets) {
+  TrialPlan plan;
+  plan.start = start;
+  plan.targets = {target};
+  return run_series(plan, seed, scenario_targets).front();
+}
+
+std::vector<TrialVerdict> LockstepRunner::run_series(const TrialPlan& plan, uint64_t seed, bool scenario_targets) {
   namespace N = bilateral::nodes;
   namespace T = bilateral::dds::topics;  // for the trace only: the nodes declare their own ports
   const LockstepConfig& cfg = cfg_;
   N::LockstepBus bus(cfg.hop_latency);
   const N::Stamper stamp = N::stamp_from_seconds;
-  TrialPlan plan;
-  plan.start = start;
-  plan.targets = {target};
 
   // Every node bound from its port declaration, in the order the subscriptions were always
   // made (events of one instant are delivered in subscription order), with small distinct tick
   // phases: processes never tick at the same instant.
   N::LockstepBinder binder(bus);
-  TrialNodes make{sc_, cfg, plan, seed, initial_level, 0.0, stamp};
+  TrialNodes make{sc_, cfg, plan, seed, -1, 0.0, stamp};
   auto& uav = binder.bind<N::UavSimNode>([&](N::UavSimNode::Outputs o) { return make.uav_sim(o); }, 0.0);
   binder.bind<N::PathGeneratorNode>([&](N::PathGeneratorNode::Outputs o) { return make.path_generator(o); });
   binder.bind<N::SetpointSelectorNode>([&](N::SetpointSelectorNode::Outputs o) { return make.setpoint_selector(o); },
                                        0.0011);
   binder.bind<N::PositionControllerNode>(
       [&](N::PositionControllerNode::Outputs o) { return make.position_controller(o); }, 0.0023);
-  auto& handler = binder.bind<N::ParameterHandlerNode>(
-      [&](N::ParameterHandlerNode::Outputs o) { return make.parameter_handler(o); });
+  binder.bind<N::ParameterHandlerNode>([&](N::ParameterHandlerNode::Outputs o) { return make.parameter_handler(o); });
   binder.bind<N::FeedbackGeneratorNode>([&](N::FeedbackGeneratorNode::Outputs o) { return make.feedback_generator(o); },
                                         0.0031);
   binder.bind<N::TaskManagerNode>([&](N::TaskManagerNode::Outputs o) { return make.task_manager(o); });
@@ -124,14 +114,14 @@ TrialVerdict LockstepRunner::run(const Eigen::Vector3d& start, const core::Vec2&
   binder.start();
   // The target appears after the operator's start delay; the trial's own timeout runs from
   // there. The bound is a guard against a monitor that never ends.
-  const double limit = cfg.op.start_delay + 1.0 + cfg.timeout + 10.0;
+  const double limit = cfg.op.start_delay + 1.0 + static_cast<double>(plan.targets.size()) * (cfg.timeout + 10.0);
   using Status = N::MissionMonitorNode::Status;
   bus.run_until(limit, [&] { return monitor.status() != Status::Running; });
   if (monitor.status() == Status::Running) monitor.abort(bus.now());
-  TrialVerdict v = monitor.verdicts().front();
-  v.impact_speed = uav.model().impact_speed();
-  if (final_level) *final_level = handler.handler().level();
-  return v;
+  std::vector<TrialVerdict> out = monitor.verdicts();
+  for (auto& v : out)
+    if (v.collided()) v.impact_speed = uav.model().impact_speed();  // a crash ends the series: one at most
+  return out;
 }
 
 bool passed(const Scenario& sc, const TrialVerdict& v) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "bilateral_app/params.hpp"
 #include "bilateral_app/scenario.hpp"
@@ -51,23 +52,24 @@ class LockstepRunner {
   /// the expectation derived from the map. seed: the model's disturbances.
   /// scenario_targets: judged against the scenario's own `expect` (a one-trial run of the
   /// scenario's target, as mission_monitor does) instead of the map-derived expectation.
-  /// initial_level: the parameter handler's r_s level at the start (-1: its configured one);
-  /// final_level, when given, receives the level the trial ended with.
-  TrialVerdict run(const Eigen::Vector3d& start, const core::Vec2& target, uint64_t seed, bool scenario_targets = false,
-                   int initial_level = -1, int* final_level = nullptr);
+  TrialVerdict run(const Eigen::Vector3d& start, const core::Vec2& target, uint64_t seed,
+                   bool scenario_targets = false);
   /// Trial k of a Monte Carlo series: a random start/target pair on opposite sides
   /// (alternating direction), seeded by (seed, k) only, so any order or sharding of the trials
   /// gives the same verdicts.
   TrialVerdict run_trial(int k, uint64_t seed);
   /// The plan a live run flies (run_scenario.sh --trials N --seed S: the same make_trial_plan),
-  /// trial after trial as the live run flies it: each trial starts where the UAV ended the one
-  /// before and with the r_s level the operator left; a crash ends the series (the remaining
-  /// trials are not run), as it ends a live run. uav_sim's disturbance seed per trial is
-  /// seed * 7919 + 17 + k.
+  /// as the live run flies it: one set of nodes for the whole series, the operator setting each
+  /// target when the one before has ended, so every node's state (the UAV's position, the r_s
+  /// level, the operator's memory of its help requests, the model's random stream, seeded
+  /// seed * 7919 + 17 as uav_sim is) carries over; a crash ends the series (the remaining
+  /// trials are NotRun), as it ends a live run.
   std::vector<TrialVerdict> run_plan(int trials, uint64_t seed);
   LockstepConfig& config() { return cfg_; }
 
  private:
+  /// Every target of plan flown by one set of nodes, judged trial by trial by mission_monitor.
+  std::vector<TrialVerdict> run_series(const TrialPlan& plan, uint64_t seed, bool scenario_targets);
   const Scenario& sc_;
   LockstepConfig cfg_;
 };
