@@ -14,6 +14,10 @@ yaw_rate_max: 1.75
 # twice the modelled wall turbulence at intensity 4, moves the UAV at most half its contact margin.
 gust_accel: 1.0
 kp_max: 8.0
+# Overshoot prevention (docs/components.md): towards the nearest obstacle no faster than the UAV
+# can stop, after stop_latency, braking at the tilt limit less gust_accel, before r_i.
+approach_limit: true
+stop_latency: 0.2
 trigger: setpoint
 rate_hz: 50
 timeout: 0.2

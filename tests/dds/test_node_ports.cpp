@@ -50,7 +50,8 @@ struct Factory {
     if constexpr (std::is_same_v<Node, N::PathGeneratorNode>) return std::make_unique<Node>(sc, cfg.planner, o, stamp);
     if constexpr (std::is_same_v<Node, N::SetpointSelectorNode>)
       return std::make_unique<Node>(sc, cfg.selector, o, stamp);
-    if constexpr (std::is_same_v<Node, N::PositionControllerNode>) return std::make_unique<Node>(cfg.controller, o);
+    if constexpr (std::is_same_v<Node, N::PositionControllerNode>)
+      return std::make_unique<Node>(cfg.controller, &sc.map, o);
     if constexpr (std::is_same_v<Node, N::ParameterHandlerNode>)
       return std::make_unique<Node>(cfg.parameter_handler, o, stamp);
     if constexpr (std::is_same_v<Node, N::TaskManagerNode>) return std::make_unique<Node>(cfg.task_manager, o, stamp);

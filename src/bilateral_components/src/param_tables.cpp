@@ -68,6 +68,7 @@ std::vector<ParamTable> make_tables() {
                {dynamic(spec_from(cd::kp)), dynamic(spec_from(cd::kd)), spec_from(cd::euler_angle_max),
                 spec_from(cd::altitude), dynamic(spec_from(cd::kz)), spec_from(cd::vz_max), spec_from(cd::yaw_ref),
                 spec_from(cd::k_yaw), spec_from(cd::yaw_rate_max), spec_from(cd::gust_accel), spec_from(cd::kp_max),
+                spec_from(cd::approach_limit), spec_from(cd::stop_latency),
                 text("trigger", "setpoint", {"setpoint", "state"},
                      "setpoint: cmd_vel on each setpoint (the thesis's order); state: on a state sample"),
                 positive("rate_hz", "50", 1000, "Hz", "trigger state: at most this often"),

@@ -79,7 +79,10 @@ ControllerConfig controller_config(const io::YamlDoc& doc, const Scenario& sc, c
   p.yaw_rate_max = v.real("yaw_rate_max");
   p.gust_accel = v.real("gust_accel");
   p.kp_max = v.real("kp_max");
+  p.approach_limit = v.boolean("approach_limit");
+  p.stop_latency = v.real("stop_latency");
   c.uav_radius = sc.uav_radius;
+  c.r_i = sc.r_i;
   c.timeout = v.real("timeout");
   c.watchdog_hz = v.real("watchdog_hz");
   c.rate_hz = v.real("rate_hz");

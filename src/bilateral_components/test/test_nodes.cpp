@@ -111,7 +111,7 @@ TEST(SetpointSelectorNode, AnRsOutsideTheLimitsIsRefusedWithThePublisherNamedAnd
 
 TEST(PositionControllerNode, StaleSetpointOrStateGivesTheZeroHoverCommand) {
   Sink<geometry_msgs::msg::Twist> cmd;
-  nodes::PositionControllerNode n(app::controller_config(cfg("position_controller"), door()), {cmd.out()});
+  nodes::PositionControllerNode n(app::controller_config(cfg("position_controller"), door()), nullptr, {cmd.out()});
   msg::Setpoint s;
   s.x_sp(app::point({3.5, 1.2}, 1.0));
   n.on_state(odom(2.5, 1.2), 0.00);

@@ -385,7 +385,34 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
       return best_node;
     };
     int32_t best_node = options.redefined_clearance > 0 ? scan(options.redefined_clearance) : -1;
-    if (best_node < 0) best_node = scan(0.0);
+    if (best_node < 0) {
+      best_node = scan(0.0);
+      if (options.redefined_clearance > 0) {
+        // No node of the component can be held with the redefined clearance (a closed box, a
+        // narrow corridor): the closest node is a corner. Hold instead the node of most
+        // clearance within redefined_clearance of it (the box's centre, the corridor's middle),
+        // the one closest to the target among equals.
+        const int bx = best_node % pw_, by = best_node / pw_;
+        const double reach = options.redefined_clearance / g.resolution;
+        const int k_max = static_cast<int>(std::ceil(reach));
+        double most = weights_.d_obs(g.index(bx - 1, by - 1)), best_h = kInf;
+        int32_t held = best_node;
+        for (int k = 0; k <= k_max; ++k) {
+          for_each_in_ring(bx, by, k, pw_, ph_, [&](int n, int x, int y) {
+            if (component_[n] != c || std::hypot(x - bx, y - by) > reach) return;
+            const double d = weights_.d_obs(g.index(x - 1, y - 1));
+            const double dx = std::abs(x - tx0), dy = std::abs(y - ty0);
+            const double hk = kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy);
+            if (d > most + 1e-9 || (d > most - 1e-9 && (hk < best_h || (hk == best_h && n < held)))) {
+              most = std::max(most, d);
+              best_h = hk;
+              held = n;
+            }
+          });
+        }
+        best_node = held;
+      }
+    }
     t_eff = best_node;
   }
   int best_h_node = s;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace bilateral::core {
 
@@ -34,6 +35,11 @@ std::optional<Vec2> first_contact(const ObstacleMap& map, const Vec2& from, cons
     s = std::min(length, s + std::max(clearance - slack, min_advance));
   }
   return std::nullopt;  // a grazing move of 100000 advances: it never came within the tolerance
+}
+
+double free_distance(const ObstacleMap& map, const Vec2& from, const Vec2& dir, double radius, double up_to) {
+  const auto hit = first_contact(map, from, from + up_to * dir, radius);
+  return hit ? (*hit - from).norm() : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace bilateral::core

@@ -64,7 +64,6 @@ std::pair<Vec2, int> SetpointSelector::relocate(const Vec2& x_c) const {
   // A second step handles a second obstacle within r_s (double relocation, e.g. a corner).
   Vec2 x = x_c;
   int steps = 0;
-  int last_obstacle = -1;
   for (int k = 0; k < p_.max_relocations; ++k) {
     const auto [q, idx] = map_.nearest_obstacle(x);
     Vec2 away = x - q;
@@ -85,10 +84,35 @@ std::pair<Vec2, int> SetpointSelector::relocate(const Vec2& x_c) const {
     }
     x = q + away * (r_s_ + p_.relocation_margin);
     ++steps;
-    last_obstacle = idx;
   }
-  (void)last_obstacle;
+  // In a space narrower than 2 r_s no point is r_s from every wall: the pushes only move x_c
+  // from one wall towards the opposite one. Then x_c goes to the point of most clearance near
+  // it instead (the middle of a corridor or a door), never closer to a wall than it was.
+  if (steps > 0 && map_.d_obs(x) < r_s_) x = most_clearance_near(x_c, r_s_);
   return {x, steps};
+}
+
+Vec2 SetpointSelector::most_clearance_near(const Vec2& from, double reach) const {
+  // Hill climbing on d_obs away from the nearest obstacle point; d_obs is 1-Lipschitz, so a step
+  // that does not gain is halved, down to 1 mm. Stops at a ridge (two walls equally near).
+  Vec2 x = from;
+  double d = map_.d_obs(x);
+  double step = 0.5 * reach;
+  while (step > 1e-3) {
+    const Vec2 q = map_.nearest_obstacle_point(x);
+    const Vec2 away = x - q;
+    const double n = away.norm();
+    if (n < 1e-9) break;
+    const Vec2 next = x + away * (step / n);
+    const double dn = map_.d_obs(next);
+    if (dn > d + 1e-6 && (next - from).norm() <= reach) {
+      x = next;
+      d = dn;
+    } else {
+      step *= 0.5;
+    }
+  }
+  return x;
 }
 
 std::optional<std::size_t> SetpointSelector::line_of_sight(const Vec2& x_c) const {

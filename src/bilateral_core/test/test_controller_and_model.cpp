@@ -226,3 +226,73 @@ TEST(PositionController, GainsStiffenNearObstaclesSoAGustCannotPushTheUavIntoThe
   p.kp_max = 1.0;
   EXPECT_DOUBLE_EQ(p.gains_at(0.05).first, p.kp) << "a kp_max below kp never softens the base gains";
 }
+
+// Overshoot prevention (the thesis's future work): the speed along the direction of travel is
+// limited by the stopping distance to the obstacle ahead. The formula's two directions agree,
+// and the limit grows with the free way.
+TEST(PositionController, TheApproachSpeedLimitIsTheSpeedThatStopsWithinTheFreeWay) {
+  core::PositionControllerParams p;
+  EXPECT_TRUE(p.approach_limit) << "on by default";
+  EXPECT_NEAR(p.braking_accel(), 9.81 * std::tan(0.21) - 1.0, 1e-12) << "the tilt limit less the worst gust";
+  for (double v : {0.05, 0.3, 0.6, 1.2}) EXPECT_NEAR(p.approach_speed_limit(p.stopping_distance(v)), v, 1e-12);
+  EXPECT_EQ(p.approach_speed_limit(0.0), 0.0);
+  EXPECT_EQ(p.approach_speed_limit(-0.1), 0.0) << "inside r_i: no approach at all";
+  EXPECT_LT(p.approach_speed_limit(0.1), p.approach_speed_limit(0.3));
+  p.gust_accel = 50;  // stronger than the tilt can hold: a quarter of the tilt's braking is kept
+  EXPECT_NEAR(p.braking_accel(), 0.25 * 9.81 * std::tan(0.21), 1e-12);
+}
+
+// Flown at a wall with the setpoint inside it (the worst setpoint a fault could give: the PD law
+// then accelerates at the wall at full tilt): with the overshoot prevention the UAV stops with
+// its disc of r_i short of the wall, from every start distance; without it, it crashes. Flown
+// along the same wall, the limit takes nothing from the speed. Mutations checked: braking at
+// the rate of stop_latency instead of half of it ends 1.4 cm inside r_i; without the rule of no
+// approach inside the r_i band the UAV creeps on into the wall (contact).
+TEST(PositionController, OvershootPreventionStopsTheUavBeforeRiFlownAtAWall) {
+  const double r_i = 0.31;
+  const auto map =
+      core::ObstacleMap::from_segments({{{-10.0, 3.0}, {20.0, 3.0}}}, core::Bounds{{-10, -10}, {20, 20}}, 0.05, false);
+  core::QuadrotorParams qp;
+  qp.disturbance_intensity = 0;
+  for (const bool limit : {true, false}) {
+    core::PositionControllerParams cp;
+    cp.approach_limit = limit;
+    core::PositionController pc(cp);
+    int crashed = 0;
+    // The further the start, the faster the UAV is when the wall comes within stopping distance
+    // (2.5 m/s from 6 m away, at full tilt the whole way).
+    for (const double y0 : {-3.0, -1.0, 0.0, 1.0, 2.0, 2.5}) {
+      core::QuadrotorModel m(qp, 1);
+      m.reset({0, y0, 1});
+      double closest = 1e9;
+      for (int k = 0; k < static_cast<int>(8.0 / 0.005) && !m.crashed(); ++k) {
+        const auto ahead = core::travel_ahead(map, m.state(), r_i, pc.params());
+        const double margin = map.d_obs(m.state().position.head<2>()) - qp.uav_radius;
+        m.step(pc.compute(Vec2(0, 3.2), m.state(), margin, ahead ? &*ahead : nullptr), 0.005, &map);
+        closest = std::min(closest, map.d_obs(m.state().position.head<2>()));
+      }
+      crashed += m.crashed();
+      if (!limit) continue;
+      // From 1 m and more: stopped at r_i (within 1 cm). From 0.5 m the UAV is already within
+      // its stopping distance while its tilt builds up at full command (the lag carries 2 cm
+      // more): still 3 cm from contact.
+      EXPECT_GE(closest, r_i - (y0 <= 2.0 ? 0.01 : 0.02)) << "from y = " << y0;
+    }
+    if (limit) {
+      EXPECT_EQ(crashed, 0);
+    } else {
+      EXPECT_EQ(crashed, 6) << "without the limit the PD law flies into the wall";
+    }
+  }
+  // Along the wall at 0.4 m: the way ahead is free, so the speed is the PD law's.
+  core::PositionController pc({});
+  core::UavState s;
+  s.position = {0, 2.6, 1};
+  s.velocity = {0.8, 0, 0};
+  const auto ahead = core::travel_ahead(map, s, r_i, pc.params());
+  ASSERT_TRUE(ahead.has_value());
+  EXPECT_TRUE(std::isinf(ahead->free));
+  const auto with = pc.compute(Vec2(3, 2.6), s, 0.14, &*ahead), without = pc.compute(Vec2(3, 2.6), s, 0.14);
+  EXPECT_DOUBLE_EQ(with.linear_x, without.linear_x);
+  EXPECT_DOUBLE_EQ(with.linear_y, without.linear_y);
+}

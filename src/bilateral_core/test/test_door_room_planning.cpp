@@ -227,3 +227,31 @@ TEST(HardClearance, AStartInsideTheBandPlansFromTheNearestTraversableNode) {
   EXPECT_GE(m.d_obs(r.points.front()), 0.31);
   EXPECT_LT((r.points.front() - Vec2(1.0, 2.75)).norm(), 0.1);
 }
+
+// A target outside a closed 1 m box, planned from inside it: no node of the box has r_o (0.62 m)
+// of clearance, so the target cannot be redefined to a point the UAV holds with r_o; it is the
+// node of most clearance near the closest one (the box's middle, 0.5 m from every wall), not
+// the closest node itself (the corner towards the target, 0.35 m from two walls: held there
+// under disturbance, 46 of 50 trials crashed). Mutation checked: the closest node alone (the
+// earlier rule) ends 0.35 m from two walls and fails this.
+TEST(HardClearance, ATargetOutsideAClosedBoxIsRedefinedToTheBoxsPointOfMostClearance) {
+  const core::Bounds b{{0, 0}, {5, 5}};
+  const auto m = core::ObstacleMap::from_segments(
+      {{{2, 2}, {3, 2}}, {{3, 2}, {3, 3}}, {{3, 3}, {2, 3}}, {{2, 3}, {2, 2}}}, b, 0.05, true);
+  const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits, 0.62, false, 0.31);
+  core::AStarPlanner p(wg);
+  core::AStarOptions o;
+  o.redefined_clearance = 0.62;
+  for (const Vec2& target : {Vec2(4.5, 4.5), Vec2(2.5, 0.5), Vec2(0.5, 2.7)}) {
+    const auto r = p.plan(Vec2(2.45, 2.55), target, o);
+    ASSERT_EQ(r.status, core::PlanStatus::TargetRedefined);
+    const Vec2 end = r.points.back();
+    EXPECT_GE(m.d_obs(end), 0.5 - 1e-9) << "target " << target.transpose() << ": held at " << end.transpose();
+    EXPECT_NEAR(end.x(), 2.5, 1e-9);
+    EXPECT_NEAR(end.y(), 2.5, 1e-9);
+  }
+  // Where some node has r_o of clearance the rule is unchanged: the closest such node.
+  const auto r = p.plan(Vec2(1.0, 1.0), Vec2(2.5, 2.5), o);
+  ASSERT_EQ(r.status, core::PlanStatus::TargetRedefined);
+  EXPECT_GE(m.d_obs(r.points.back()), 0.62);
+}

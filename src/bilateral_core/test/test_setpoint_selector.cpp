@@ -249,3 +249,27 @@ TEST(SetpointSelector, RefusesAnRsOutsideItsLimitsAndKeepsTheLastValidOne) {
   EXPECT_TRUE(sel.set_r_s(0.31, 6.0)) << "the limits themselves are valid";
   EXPECT_THROW(core::SetpointSelector(map, {}, 0.2, kLimits), core::ParameterError) << "nor is it a valid start";
 }
+
+// In a space narrower than 2 r_s (a 1 m corridor at r_s = r_o = 0.62 m) no point is r_s from
+// both walls: relocation (Fig. 6) pushed x_c to r_s from one wall, 0.375 m from the other, and
+// the UAV held there before its first target (at intensity 4, 21 of 100 trials crashed within
+// 3 s). The hold point is now the corridor's middle, wherever in the corridor the UAV is.
+// Mutation checked: without the fallback to the point of most clearance the hold point is
+// 0.375 m from a wall and this fails.
+TEST(SetpointSelector, InASpaceNarrowerThanTwiceRsTheHoldPointIsItsMiddle) {
+  const auto corridor = core::ObstacleMap::from_segments({}, core::Bounds{{0, 0}, {8, 1}}, 0.05, true);
+  for (const double y : {0.5, 0.45, 0.62, 0.3}) {
+    core::SetpointSelector sel(corridor, {}, 0.62, kLimits);
+    const auto out = sel.update(Vec2(3, y), 0.0);
+    EXPECT_TRUE(out.hover);
+    EXPECT_NEAR(out.x_sp.y(), 0.5, 0.002) << "from y = " << y;
+    EXPECT_NEAR(out.x_sp.x(), 3.0, 0.002) << "along the corridor it stays";
+    EXPECT_GE(corridor.d_obs(out.x_sp), 0.498);
+  }
+  // Where the space allows r_s, Fig. 6 is unchanged: onto the r_s border.
+  const auto room = open_room();
+  core::SetpointSelector sel(room, {}, 0.62, kLimits);
+  const auto [x, steps] = sel.relocate(Vec2(0.4, 5));
+  EXPECT_EQ(steps, 1);
+  EXPECT_NEAR(x.x(), 0.625, 1e-9);
+}

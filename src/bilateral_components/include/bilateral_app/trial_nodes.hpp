@@ -39,7 +39,7 @@ struct TrialNodes {
     return std::make_unique<nodes::SetpointSelectorNode>(sc, cfg.selector, std::move(o), stamp);
   }
   std::unique_ptr<nodes::PositionControllerNode> position_controller(nodes::PositionControllerNode::Outputs o) const {
-    return std::make_unique<nodes::PositionControllerNode>(cfg.controller, std::move(o));
+    return std::make_unique<nodes::PositionControllerNode>(cfg.controller, &sc.map, std::move(o));
   }
   std::unique_ptr<nodes::ParameterHandlerNode> parameter_handler(nodes::ParameterHandlerNode::Outputs o) const {
     ParameterHandlerConfig c = cfg.parameter_handler;

@@ -2,13 +2,15 @@
 // trigger "setpoint" (the thesis's order): a command on each setpoint with the latest state;
 // trigger "state": on state samples (at most rate_hz) with the latest setpoint. tick() is the
 // watchdog: while the setpoint or the state is older than the timeout, the all-zero hover
-// command at watchdog_hz.
+// command at watchdog_hz. With a map, the overshoot prevention limits the speed along the
+// direction of travel by the free way ahead (core::TravelAhead).
 #pragma once
 #include <limits>
 #include <memory>
 #include <optional>
 
 #include "bilateral_app/params.hpp"
+#include "bilateral_core/obstacle_map.hpp"
 #include "bilateral_core/position_controller.hpp"
 #include "bilateral_core/stream_watchdog.hpp"
 #include "bilateral_nodes/node_io.hpp"
@@ -32,7 +34,8 @@ class PositionControllerNode {
   struct Outputs {
     Output<geometry_msgs::msg::Twist> cmd_vel;
   };
-  PositionControllerNode(const app::ControllerConfig& cfg, Outputs out);
+  /// map: the scenario's obstacles, for the overshoot prevention (nullptr: no limit).
+  PositionControllerNode(const app::ControllerConfig& cfg, const core::ObstacleMap* map, Outputs out);
 
   void on_setpoint(const bilateral_msgs::msg::Setpoint& s, double t);
   void on_state(const nav_msgs::msg::Odometry& o, double t);
@@ -46,7 +49,11 @@ class PositionControllerNode {
 
  private:
   void command(double t);
+  /// The free way along the direction of travel from the latest state (nothing without a map,
+  /// with the limit off, or hovering still).
+  std::optional<core::TravelAhead> travel_ahead() const;
   const app::ControllerConfig cfg_;
+  const core::ObstacleMap* map_;
   Outputs out_;
   std::unique_ptr<core::PositionController> pc_;
   core::StreamWatchdog setpoint_watch_, state_watch_;

@@ -5,8 +5,10 @@
 
 namespace bilateral::nodes {
 
-PositionControllerNode::PositionControllerNode(const app::ControllerConfig& cfg, Outputs out)
+PositionControllerNode::PositionControllerNode(const app::ControllerConfig& cfg, const core::ObstacleMap* map,
+                                               Outputs out)
     : cfg_(cfg),
+      map_(map),
       out_(std::move(out)),
       pc_(std::make_unique<core::PositionController>(cfg.params)),
       setpoint_watch_(cfg.timeout),
@@ -14,9 +16,15 @@ PositionControllerNode::PositionControllerNode(const app::ControllerConfig& cfg,
 
 void PositionControllerNode::command(double t) {
   last_cmd_t_ = t;
-  const core::TwistCommand cmd = pc_->compute(*x_sp_, *state_, d_obs_ - cfg_.uav_radius);
+  const std::optional<core::TravelAhead> ahead = travel_ahead();
+  const core::TwistCommand cmd = pc_->compute(*x_sp_, *state_, d_obs_ - cfg_.uav_radius, ahead ? &*ahead : nullptr);
   hovering_ = cmd.is_hover();
   out_.cmd_vel(app::to_twist(cmd));
+}
+
+std::optional<core::TravelAhead> PositionControllerNode::travel_ahead() const {
+  if (!map_ || map_->segments().empty()) return std::nullopt;
+  return core::travel_ahead(*map_, *state_, cfg_.r_i, pc_->params());
 }
 
 void PositionControllerNode::on_setpoint(const bilateral_msgs::msg::Setpoint& s, double t) {

@@ -17,7 +17,8 @@ namespace bilateral::shells {
 int position_controller_main(int argc, char** argv) {
   std::string scenario_file = app::default_scenario();
   app::ComponentArgs args("position_controller", "PD position controller: /uav/setpoint, /uav/state -> /uav/cmd_vel.");
-  args.parser.option("--scenario", "FILE", "scenario: the UAV's radius (default " + scenario_file + ")",
+  args.parser.option("--scenario", "FILE",
+                     "scenario: the UAV's radius, r_i and the obstacles (default " + scenario_file + ")",
                      &scenario_file);
   args.parse(argc, argv);
   return app::run_component(args.name, [&] {
@@ -30,8 +31,9 @@ int position_controller_main(int argc, char** argv) {
       LOG_INFO("cmd_vel on state samples, at most " << cfg.rate_hz << " Hz (trigger: state)");
     bilateral::dds::Node node(args.node);
     app::DdsBinder binder(node);
-    binder.bind<N::PositionControllerNode>(
-        [&](N::PositionControllerNode::Outputs o) { return std::make_unique<N::PositionControllerNode>(cfg, o); });
+    binder.bind<N::PositionControllerNode>([&](N::PositionControllerNode::Outputs o) {
+      return std::make_unique<N::PositionControllerNode>(cfg, &sc.map, o);
+    });
     binder.serve_parameters(args.name, args.config, args.overrides);  // the gains: the next command uses them
     binder.run();
     return 0;

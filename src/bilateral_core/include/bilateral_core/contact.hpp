@@ -21,4 +21,8 @@ inline bool touches(double d_obs, double uav_radius) { return d_obs < uav_radius
 /// raster maps the advance is shortened by the resolution (their d_obs is per cell).
 std::optional<Vec2> first_contact(const ObstacleMap& map, const Vec2& from, const Vec2& to, double uav_radius);
 
+/// How far a disc of `radius` moves from `from` along the unit vector `dir` before it touches an
+/// obstacle, looked for up to `up_to` metres (infinity when it does not touch within them).
+double free_distance(const ObstacleMap& map, const Vec2& from, const Vec2& dir, double radius, double up_to);
+
 }  // namespace bilateral::core

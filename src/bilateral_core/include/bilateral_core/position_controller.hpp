@@ -9,9 +9,11 @@
 #pragma once
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "bilateral_core/geometry.hpp"
+#include "bilateral_core/obstacle_map.hpp"
 #include "bilateral_core/param_decl.hpp"
 
 namespace bilateral::core {
@@ -53,7 +55,29 @@ inline constexpr ParamDecl gust_accel =
                "off the setpoint (0: fixed gains)");
 inline constexpr ParamDecl kp_max =
     positive_param("kp_max", 8.0, 1000, "1/s^2", "the stiffest kp the clearance-aware gains use (never below kp)");
+// Overshoot prevention (the thesis's future work): the speed along the direction of travel is
+// held below the speed from which the UAV still stops before its disc of r_i would touch an
+// obstacle ahead, braking at the tilt limit less a gust of gust_accel after stop_latency (see
+// approach_speed_limit). Braking along the travel direction only: a push sideways would move the
+// UAV off its path (towards the other post of a door).
+inline constexpr FlagDecl approach_limit = {
+    "approach_limit", true,
+    "overshoot prevention: the speed is limited by the stopping distance to the obstacle ahead"};
+inline constexpr ParamDecl stop_latency =
+    real_param("stop_latency", 0.2, 0, 2, "s",
+               "overshoot prevention: the time before braking takes hold (command period, link, attitude lag)");
 }  // namespace controller_decl
+
+/// The way ahead, for the overshoot prevention: `direction` the unit vector of travel, `free` how
+/// far the UAV can move along it before its disc of r_i touches an obstacle (metres; infinity:
+/// further than it needs to stop). Inside the r_i band already, `inside` is set and `toward` is
+/// the unit vector to the nearest obstacle point: no speed and no acceleration towards it.
+struct TravelAhead {
+  Vec2 direction{0, 0};
+  double free = std::numeric_limits<double>::infinity();
+  bool inside = false;
+  Vec2 toward{0, 0};
+};
 
 struct PositionControllerParams {
   double kp = controller_decl::kp.default_value;
@@ -67,19 +91,39 @@ struct PositionControllerParams {
   double yaw_rate_max = controller_decl::yaw_rate_max.default_value;
   double gust_accel = controller_decl::gust_accel.default_value;
   double kp_max = controller_decl::kp_max.default_value;
+  bool approach_limit = controller_decl::approach_limit.default_value;
+  double stop_latency = controller_decl::stop_latency.default_value;
   double g = 9.81;
   void validate() const;
   /// The (kp, kd) used at this contact margin (metres; infinity: far from everything).
   std::pair<double, double> gains_at(double margin) const;
+  /// The braking the overshoot prevention counts on: the tilt limit's acceleration less the
+  /// worst modelled gust (gust_accel), never below a quarter of the tilt limit's.
+  double braking_accel() const;
+  /// How far the UAV moving at `speed` travels before it stands: speed * stop_latency +
+  /// speed^2 / (2 braking_accel).
+  double stopping_distance(double speed) const;
+  /// The fastest speed from which the UAV still stops within `free` metres (the inverse of
+  /// stopping_distance); 0 for free <= 0.
+  double approach_speed_limit(double free) const;
 };
+
+/// The free way along the UAV's direction of travel for its disc of r_i (inside the r_i band
+/// already: of the clearance it has now, less 2 cm, so flying along a wall is not read as
+/// flying into it, and the direction to the nearest obstacle), looked for as far as the UAV
+/// needs to stop. Nothing when the limit is off, or the UAV is still outside the r_i band.
+std::optional<TravelAhead> travel_ahead(const ObstacleMap& map, const UavState& s, double r_i,
+                                        const PositionControllerParams& p);
 
 class PositionController {
  public:
   explicit PositionController(PositionControllerParams p);
   /// One control step: setpoint x_sp (map frame) and the UAV state -> command. margin: the
   /// UAV's contact margin, d_obs - uav_radius (metres), for the clearance-aware gains.
-  TwistCommand compute(const Vec2& x_sp, const UavState& s,
-                       double margin = std::numeric_limits<double>::infinity()) const;
+  /// ahead: the free way along the direction of travel, for the overshoot prevention (none: no
+  /// limit).
+  TwistCommand compute(const Vec2& x_sp, const UavState& s, double margin = std::numeric_limits<double>::infinity(),
+                       const TravelAhead* ahead = nullptr) const;
   const PositionControllerParams& params() const { return p_; }
 
  private:

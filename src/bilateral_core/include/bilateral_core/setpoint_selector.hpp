@@ -106,8 +106,12 @@ class SetpointSelector {
   /// Events raised since the last call.
   std::vector<SelectorEvent> take_events();
 
-  /// Relocation alone (Fig. 6): returns x_c moved onto the r_s border and the step count.
+  /// Relocation alone (Fig. 6): returns x_c moved onto the r_s border and the step count. In a
+  /// space narrower than 2 r_s (no point of the r_s border is r_s from every wall) x_c goes to
+  /// the point of most clearance near it instead (most_clearance_near).
   std::pair<Vec2, int> relocate(const Vec2& x_c) const;
+  /// The local maximum of d_obs reached by climbing from `from`, at most `reach` away.
+  Vec2 most_clearance_near(const Vec2& from, double reach) const;
   /// Algorithm 1 alone: index of the furthest path point visible from x_c with clearance > r_s,
   /// or nullopt.
   std::optional<std::size_t> line_of_sight(const Vec2& x_c) const;
