@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # node-ar-drone (npm ar-drone 0.3.3) as the oracle of the AR.Drone side: it flies ardrone_emulator
 # (fly.mjs), and judges the driver's AT commands and navdata readings (compare.mjs against
-# ardrone_oracle_vectors). Exit 77 (skipped) when Node.js or node_modules are missing
-# (launch_scripts/run_tests.sh installs them with `npm ci --prefix tests/ardrone_js`).
+# ardrone_oracle_vectors). Exit 77 (skipped) when Node.js or node_modules are missing, a failure
+# with BILATERAL_REQUIRE_JS=1 as CI runs it (launch_scripts/run_tests.sh installs them with
+# `npm ci --prefix tests/ardrone_js`).
 #   oracle.sh ARDRONE_EMULATOR ARDRONE_ORACLE_VECTORS
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 emulator="$1" vectors="$2"
 if ! command -v node >/dev/null || [ ! -d "$here/node_modules/ar-drone" ]; then
   echo "SKIPPED: Node.js or tests/ardrone_js/node_modules missing (run: npm ci --prefix tests/ardrone_js)"
+  # CI (BILATERAL_REQUIRE_JS=1, set by .ci/run) must run it: a missing reader is a failure there.
+  [ "${BILATERAL_REQUIRE_JS:-0}" = 1 ] && { echo "FAILED: BILATERAL_REQUIRE_JS=1 and the npm packages are missing"; exit 1; }
   exit 77
 fi
 dir="$(mktemp -d)"

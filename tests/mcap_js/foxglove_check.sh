@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Records a few contract topics with the recorder, then reads the file with Foxglove's own
 # libraries (verify.mjs): indexed reading (chunks + summary) and ros2msg/CDR decoding.
-# Exit 77 (skipped) when Node.js or the npm packages are missing (launch_scripts/run_tests.sh
-# installs them with `npm ci` when npm is available).
+# Exit 77 (skipped) when Node.js or the npm packages are missing, a failure with
+# BILATERAL_REQUIRE_JS=1 as CI runs it (launch_scripts/run_tests.sh installs them with `npm ci`
+# when npm is available).
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 recorder="$1" topic_tool="$2"
 if ! command -v node >/dev/null || [ ! -d "$here/node_modules/@mcap/core" ]; then
   echo "SKIPPED: Node.js or tests/mcap_js/node_modules missing (run: npm ci --prefix tests/mcap_js)"
+  # CI (BILATERAL_REQUIRE_JS=1, set by .ci/run) must run it: a missing reader is a failure there.
+  [ "${BILATERAL_REQUIRE_JS:-0}" = 1 ] && { echo "FAILED: BILATERAL_REQUIRE_JS=1 and the npm packages are missing"; exit 1; }
   exit 77
 fi
 dir="$(mktemp -d)"

@@ -185,6 +185,33 @@ TEST(NatNetGolden, FramesWithAndWithoutTheEndOfDataTagAreBothReadAndANonZeroTagI
   }
 }
 
+// NatNet 4.0: PacketClient.cpp (UnpackFrameSuffixData) reads the precision timestamp from 4.1
+// only, the SDK's Python client (NatNetClient.py __unpack_mocap_data) from 4.0. A 4.0 frame laid
+// out either way, with and without the end-of-data tag, gives the same pose and stamp; a 3.0
+// frame with the 8 extra bytes is still refused. Mutation checked: reading the precision
+// timestamp from 4.1 only (the previous parser) refuses the Python layout ("12 bytes after the
+// end of the frame").
+TEST(NatNetGolden, ANatNet40FrameIsReadAsPacketClientAndAsThePythonClientLayIt) {
+  const pr::NatNetVersion v40{4, 0};
+  std::vector<uint8_t> packet_client = kNatNet30;  // 4.0 frames are laid out as 3.0's (PacketClient)
+  std::vector<uint8_t> python(packet_client.begin(), packet_client.end() - 6);  // before params and tag
+  const uint8_t precision[8] = {0x10, 0x00, 0x00, 0x00, 0x20, 0x00, 0x00, 0x00};
+  python.insert(python.end(), precision, precision + 8);
+  python.insert(python.end(), packet_client.end() - 6, packet_client.end());
+  python[2] = static_cast<uint8_t>(python.size() - 4);
+  std::vector<uint8_t> python_no_tag(python.begin(), python.end() - 4);
+  python_no_tag[2] = static_cast<uint8_t>(python_no_tag.size() - 4);
+  for (const auto* bytes : {&packet_client, &python, &python_no_tag}) {
+    std::string why;
+    const auto f = pr::parse_frame(bytes->data(), bytes->size(), v40, &why);
+    ASSERT_TRUE(f.has_value()) << bytes->size() << " bytes: " << why;
+    expect_golden_body(*f);
+  }
+  std::string why;
+  EXPECT_FALSE(pr::parse_frame(python.data(), python.size(), pr::NatNetVersion{3, 0}, &why).has_value())
+      << "3.x has no precision timestamp";
+}
+
 TEST(NatNetGolden, TheEmulatorsServerWritesTheSameBytes) {
   const auto f = golden_mocap_frame();
   EXPECT_EQ(dev::natnet_frame(f, 3, 0), kNatNet30);

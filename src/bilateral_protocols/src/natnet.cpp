@@ -219,12 +219,18 @@ std::optional<NatNetFrame> parse_frame(const uint8_t* d, std::size_t n, NatNetVe
       f.has_timestamp = true;
       if (!std::isfinite(f.timestamp_s)) return fail("non-finite frame timestamp");
     }
-    if (v.major >= 3) r.skip(24);      // camera mid-exposure, data received, transmit (u64 each)
-    if (at_least(v, 4, 1)) r.skip(8);  // precision timestamp: seconds, fraction (4.1 on; 4.0 is 3.x's suffix)
-    if (at_least(v, 2, 6)) r.u16();    // frame params
-    // The end-of-data tag: every public client reads an int32 (0) here (the SDK's PacketClient.cpp
-    // "end of data tag", NatNetClient.py, mocap_optitrack's natnet_messages.cpp "eod"), so Motive
-    // sends it; the SDK's packet description leaves it out. Both readings are accepted.
+    if (v.major >= 3) r.skip(24);  // camera mid-exposure, data received, transmit (u64 each)
+    // The precision timestamp (seconds, fraction): PacketClient reads it from 4.1 (its 4.0 suffix
+    // is 3.x's), the SDK's Python client from 4.0. A 4.0 frame is read either way: with it the
+    // suffix is 8 bytes longer (10 or 14 bytes left here instead of 2 or 6), so the two readings
+    // cannot be mistaken for each other.
+    const std::size_t left = n - r.i;
+    if (at_least(v, 4, 1) || (v.major == 4 && (left == 10 || left == 14))) r.skip(8);
+    if (at_least(v, 2, 6)) r.u16();  // frame params
+    // The end-of-data tag: the SDK's PacketClient.cpp ("end of data tag") and mocap_optitrack's
+    // natnet_messages.cpp ("eod") read an int32 (0) here, so Motive sends it; the SDK's Python
+    // client NatNetClient.py stops at the frame params and the SDK's packet description leaves it
+    // out. Both readings are accepted.
     if (n - r.i == 4) {
       const int32_t eod = r.i32();
       if (eod != 0) return fail("end-of-data tag " + std::to_string(eod) + " where 0 is sent");
