@@ -9,9 +9,12 @@
 #include <thread>
 
 #include "child_process.hpp"
+#include "json_line.hpp"
 #include "wait_until.hpp"
 
 using bilateral::test::ChildProcess;
+using bilateral::test::json_number;
+using bilateral::test::last_json_line;
 using bilateral::test::temp_path;
 using bilateral::test::wait_until;
 using namespace std::chrono_literals;
@@ -116,6 +119,27 @@ TEST(HapticChain, DriverReportsTheLostArmbandAndReconnects) {
   ASSERT_EQ(echo.wait(20), 0) << echo.log();
   EXPECT_NE(echo.log().find("\"code\":5,\"severity\":2,\"active\":true"), std::string::npos) << echo.log();
   EXPECT_NE(echo.log().find("\"code\":5,\"severity\":0,\"active\":false"), std::string::npos) << echo.log();
+  EXPECT_NE(echo.log().find("\"reason\":2"), std::string::npos) << "no_data (the port closed), with its reason code\n"
+                                                                 << echo.log();
   driver.stop();
   sim->stop();
+}
+
+// An armband missing at start (no such port) is reported with its reason (no_answer, 1) before
+// any reader exists, and a reader that joins later still gets it within 2 s (the driver
+// announces its open faults to every reader that matches).
+TEST(HapticChain, AMissingArmbandAtStartReachesAReaderThatJoinsLaterWithItsReason) {
+  ChildProcess driver({HAPTIC_DRIVER, "--port", temp_path("no_such_armband")}, temp_path("late_driver.log"));
+  ChildProcess early({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "1", "--timeout", "15"},
+                     temp_path("late_early.log"));
+  ASSERT_EQ(early.wait(20), 0) << "the missing armband is reported: " << driver.log();
+  EXPECT_EQ(json_number(last_json_line(early.log()), "reason"), 1) << early.log();
+  ChildProcess late({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "1", "--timeout", "2"},
+                    temp_path("late_late.log"));
+  ASSERT_EQ(late.wait(10), 0) << "a reader joining after the fault gets it within 2 s: " << late.log();
+  const std::string w = last_json_line(late.log());
+  EXPECT_EQ(json_number(w, "code"), 5) << w;
+  EXPECT_EQ(json_number(w, "reason"), 1) << w;
+  EXPECT_NE(w.find("\"active\":true"), std::string::npos) << w;
+  EXPECT_EQ(driver.stop(), 0);
 }

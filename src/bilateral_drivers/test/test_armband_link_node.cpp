@@ -191,3 +191,143 @@ TEST(ArmbandLinkNode, AgainstTheFirmwareACueRunsTheMotorsPingsKeepItAliveAndStop
   step(1.020);
   for (uint8_t d : duty) EXPECT_EQ(d, 0) << "STOP leaves the armband quiet";
 }
+
+namespace {
+// The serial line between the node and the armband's firmware (armband.c), turned every 5 ms,
+// with what a real USB-serial line does to it: a byte corrupted by noise in either direction,
+// bytes lost, a frame arriving twice, the line silent for a while, the board resetting.
+struct NoisyLine {
+  Line host;  // what the node writes
+  Bytes replies;
+  armband band{};
+  uint8_t duty[PE_MOTORS] = {};
+  drv::ArmbandLinkNode node;
+  double t = 0;
+  bool motors_ran = false;
+  // One-shot impairments: of the next START the node sends, of the next reply of the firmware.
+  bool flip_to_band = false, flip_to_host = false, drop_to_band = false, duplicate_to_band = false;
+  double silent_until = -1;
+
+  NoisyLine() : node(make(host)) { reset_band(); }
+  void reset_band() {
+    armband_init(
+        &band,
+        [](const uint8_t* b, size_t n, void* user) {
+          auto* r = static_cast<Bytes*>(user);
+          r->insert(r->end(), b, b + n);
+        },
+        &replies, static_cast<uint32_t>(t * 1000));
+  }
+  // Applied to the first frame of `in` whose CMD is `cmd` (0: any); kept armed until one comes.
+  static Bytes impair(const Bytes& in, uint8_t cmd, bool* flip, bool* drop, bool* duplicate) {
+    if (!(*flip || *drop || *duplicate)) return in;
+    for (std::size_t i = 0; i + 2 < in.size(); ++i) {
+      if (in[i] != 0x7E || (cmd != 0 && in[i + 2] != cmd)) continue;
+      const std::size_t end = std::min(in.size(), i + in[i + 1] + 3);  // 0x7E LEN CMD..PAYLOAD CRC
+      Bytes out = in;
+      if (*flip) out[i + 2] ^= 0x10;  // noise on the CMD byte
+      if (*drop) out.erase(out.begin() + static_cast<long>(i + 1), out.begin() + static_cast<long>(i + 3));
+      if (*duplicate) out.insert(out.begin() + static_cast<long>(end), in.begin() + static_cast<long>(i),
+                                 in.begin() + static_cast<long>(end));
+      *flip = *drop = *duplicate = false;
+      return out;
+    }
+    return in;
+  }
+  void step() {
+    t += 0.005;
+    const uint32_t ms = static_cast<uint32_t>(t * 1000);
+    const bool silent = t < silent_until;
+    if (node.wants_open(t)) node.on_opened(t);
+    Bytes to_band = impair(host.written, PROTO_START_PATTERN, &flip_to_band, &drop_to_band, &duplicate_to_band);
+    host.written.clear();
+    bool no = false;
+    if (!silent)
+      for (uint8_t b : to_band) armband_rx(&band, b, ms);
+    armband_tick(&band, ms, duty);
+    for (uint8_t d : duty) motors_ran |= d > 0;
+    Bytes to_host = impair(replies, 0, &flip_to_host, &no, &no);
+    replies.clear();
+    if (!silent && node.port_open()) node.on_bytes(to_host.data(), to_host.size(), t);
+    node.tick(t);
+  }
+  void run(double seconds) {
+    for (double end = t + seconds; t < end - 1e-9;) step();
+  }
+  // From a quiet armband (a STOP first), a cue, then 0.3 s: did the motors run?
+  bool cue_runs(uint32_t number) {
+    node.on_cue(cue(0, number));
+    run(0.1);
+    motors_ran = false;
+    node.on_cue(cue(1, number));
+    run(0.3);
+    return motors_ran;
+  }
+};
+}  // namespace
+
+// Item by item, what a real serial line does, against the firmware: each impairment is counted
+// where it lands, loses at most the frame it hit, and the next cue runs the motors; a silence
+// longer than the reply timeout is one reported loss that the returning line clears; a board
+// reset mid-run keeps the link (the firmware needs no new HELLO). Mutations checked: a node
+// that treats a garbled reply as a lost armband reports a fault here; one without the reply
+// timeout never reports the 1.5 s silence.
+TEST(ArmbandLinkNode, OverANoisySerialLineEveryImpairmentLosesAtMostOneFrameAndTheLinkRecovers) {
+  NoisyLine line;
+  const auto& faults = line.host.faults;
+  line.run(0.1);
+  ASSERT_TRUE(line.node.connected());
+  ASSERT_TRUE(line.cue_runs(1));
+
+  // Noise on a command (the START of cue 2): the firmware's CRC refuses it and says so (a
+  // NACK), the motors stay still for that cue; the next cue runs.
+  line.flip_to_band = true;
+  EXPECT_FALSE(line.cue_runs(2));
+  EXPECT_GE(line.node.counters().nacks, 1u) << "the firmware answered the garbled frame with a NACK";
+  EXPECT_TRUE(line.cue_runs(3));
+
+  // Noise on a reply: counted as garbled, no loss.
+  line.flip_to_host = true;
+  line.run(0.3);
+  EXPECT_GE(line.node.counters().garbled, 1u);
+  EXPECT_TRUE(line.node.connected());
+
+  // Bytes lost from a command: that cue is lost, the firmware resynchronises on the next 0x7E.
+  line.drop_to_band = true;
+  EXPECT_FALSE(line.cue_runs(5));
+  EXPECT_TRUE(line.cue_runs(6));
+
+  // A command arriving twice: acknowledged twice, no harm.
+  const uint64_t acks = line.node.counters().acks;
+  line.duplicate_to_band = true;
+  EXPECT_TRUE(line.cue_runs(7));
+  EXPECT_GE(line.node.counters().acks, acks + 2);
+  EXPECT_TRUE(line.node.connected());
+  EXPECT_TRUE(faults.all.empty()) << "none of these is a lost armband";
+
+  // The board resets (a brown-out, the reset button): the firmware needs no new HELLO, the
+  // PINGs go on being answered, the next cue runs, nothing is reported.
+  line.reset_band();
+  line.run(0.5);
+  EXPECT_TRUE(line.node.connected());
+  EXPECT_TRUE(line.cue_runs(8));
+  EXPECT_TRUE(faults.all.empty());
+
+  // The line silent for 1.5 s: the firmware's watchdog stops the motors within 0.5 s; the node
+  // reports one loss (NoData, no reply to PING) after its 1 s reply timeout, gives the port up,
+  // reopens it a second later, and the returning armband clears the loss; cues run again.
+  line.node.on_cue(cue(2, 9));  // a long pattern, still running when the line goes silent
+  line.run(0.05);
+  line.silent_until = line.t + 1.5;
+  line.run(0.6);
+  for (uint8_t d : line.duty) EXPECT_EQ(d, 0) << "the firmware's watchdog stopped the motors";
+  line.run(0.6);
+  ASSERT_EQ(faults.count(DeviceFault::NoData), 1u) << "one loss";
+  EXPECT_NE(faults.all[0].text.find("no reply to PING"), std::string::npos) << faults.all[0].text;
+  EXPECT_FALSE(line.node.connected());
+  line.run(2.0);
+  EXPECT_EQ(faults.count(DeviceFault::NoData), 1u) << "still one loss";
+  EXPECT_EQ(faults.count(DeviceFault::NoData, /*cleared=*/true), 1u) << "the armband back";
+  EXPECT_TRUE(line.node.connected());
+  EXPECT_TRUE(line.cue_runs(10));
+}
