@@ -113,4 +113,21 @@ std::vector<uint8_t> mvn_time_code_datagram(uint8_t character, uint32_t sample, 
   return finish(h, p);
 }
 
+std::vector<MvnSegmentPose> standing_person(double x, double y) {
+  // Height and sideways offset (right is -y) of each segment's origin, m.
+  static const double kZ[23] = {1.00, 1.10, 1.20, 1.30, 1.40, 1.55, 1.70, 1.45, 1.35, 1.10, 0.85, 1.45,
+                                1.35, 1.10, 0.85, 0.90, 0.50, 0.08, 0.03, 0.90, 0.50, 0.08, 0.03};
+  static const double kY[23] = {0,    0,    0,    0,     0,     0,     0,     -0.20, -0.22, -0.24, -0.25, 0.20,
+                                0.22, 0.24, 0.25, -0.10, -0.10, -0.10, -0.10, 0.10,  0.10,  0.10,  0.10};
+  std::vector<MvnSegmentPose> segs(23);
+  for (int k = 0; k < 23; ++k) {
+    auto& s = segs[static_cast<std::size_t>(k)];
+    s.segment_id = k + 1;
+    s.x = x;
+    s.y = y + kY[k];
+    s.z = kZ[k];
+  }
+  return segs;
+}
+
 }  // namespace bilateral::device_side

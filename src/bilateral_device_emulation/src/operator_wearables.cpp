@@ -5,11 +5,7 @@
 namespace bilateral::device_side {
 
 std::vector<std::vector<uint8_t>> OperatorWearables::suit_sample(double hand_x, double hand_y, uint32_t time_ms) {
-  std::vector<MvnSegmentPose> segs(23);
-  for (int k = 0; k < 23; ++k) {
-    segs[static_cast<std::size_t>(k)].segment_id = k + 1;
-    segs[static_cast<std::size_t>(k)].z = 1.0;
-  }
+  std::vector<MvnSegmentPose> segs = standing_person(hand_x, hand_y + 0.25);  // the operator by the hand
   MvnSegmentPose& hand = segs[kRightHandSegment - 1];
   hand.x = hand_x;
   hand.y = hand_y;

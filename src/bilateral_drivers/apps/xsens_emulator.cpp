@@ -70,18 +70,22 @@ int main(int argc, char** argv) {
       ++sample;
       for (int ch = 0; ch < characters; ++ch) {
         const bool mover = ch == character || characters == 1;
-        std::vector<dev::MvnSegmentPose> segs;
+        // The right hand (segment ID 11) where the pointing puts it, the person standing by it
+        // (the other characters elsewhere), props and fingers at the person.
+        const double hx = mover ? fx + a * (tx - fx) : 5.0 + ch, hy = mover ? fy + a * (ty - fy) : -1.0;
+        std::vector<dev::MvnSegmentPose> segs = dev::standing_person(hx, hy + 0.25);
         const int count = 23 + props + (fingers ? 40 : 0);
-        for (int k = 0; k < count; ++k) {
+        for (int k = 23; k < count; ++k) {
           dev::MvnSegmentPose s;
-          s.segment_id = k < 23 ? k + 1 : k < 23 + props ? 24 + (k - 23) : 24 + props + (k - 23 - props);
-          s.x = ch * 3.0;  // the other characters stand elsewhere
+          s.segment_id = k < 23 + props ? 24 + (k - 23) : 24 + props + (k - 23 - props);
+          s.x = hx;
+          s.y = hy;
           s.z = 1.0;
           segs.push_back(s);
         }
-        dev::MvnSegmentPose& hand = segs[10];  // segment ID 11, the right hand
-        hand.x = mover ? fx + a * (tx - fx) : 5.0 + ch;
-        hand.y = mover ? fy + a * (ty - fy) : -1.0;
+        dev::MvnSegmentPose& hand = segs[10];
+        hand.x = hx;
+        hand.y = hy;
         hand.z = 1.2;
         hand.qw = std::cos(yaw_deg * M_PI / 360);
         hand.qz = std::sin(yaw_deg * M_PI / 360);

@@ -1,5 +1,7 @@
 #include "bilateral_drivers/xsens_stream_node.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -86,19 +88,39 @@ void XsensStreamNode::on_sample(const protocols::MvnSampleAssembler::Sample& sam
   pos /= found;
   if (hand_watch_.feed(t) == core::StreamWatchdog::Edge::Back)
     out_.faults.cleared(DeviceFault::NoData, "MVN stream back");
-  // A hand farther from the suit's origin than anyone walks in a lab is in the other unit, not
-  // a position: reported, never published.
+  // Positions in the other unit are no positions: reported with the fix, never published. Two
+  // tests, one per direction: a hand farther from the suit's origin than anyone walks in a lab
+  // (a cm stream read as m), and a whole body smaller or larger than a person (a full-body
+  // sample's segments spanning under kMinBodySpanM: an m stream read as cm; or over
+  // kMaxBodySpanM).
   const double scale = metres_per_unit(cfg_.unit, sample.type);
-  if ((scale * pos).cwiseAbs().maxCoeff() > kMaxReachM) {
+  const char* read_in = scale == 1.0 ? "m" : "cm";
+  const char* fix = scale == 1.0 ? "cm? --unit cm" : "m? --unit m";
+  auto implausible = [&](const std::string& what) {
     ++n_.implausible;
+    const std::string text = what + ", not published (is the stream in " + fix + ")";
+    if (out_.faults.fault(DeviceFault::ImplausibleValue, t, text, 1)) LOG_WARN(text);
+    implausible_ = true;
+  };
+  if ((scale * pos).cwiseAbs().maxCoeff() > kMaxReachM) {
     std::ostringstream os;
     os << "MVN segment " << cfg_.segment << " of a type 0" << sample.type << " sample at (" << pos.x() << ", "
-       << pos.y() << ", " << pos.z() << ") read in " << (scale == 1.0 ? "m" : "cm") << ": over " << kMaxReachM
-       << " m from the origin, not published (is the stream in " << (scale == 1.0 ? "cm? --unit cm" : "m? --unit m")
-       << ")";
-    if (out_.faults.fault(DeviceFault::ImplausibleValue, t, os.str(), 1)) LOG_WARN(os.str());
-    implausible_ = true;
+       << pos.y() << ", " << pos.z() << ") read in " << read_in << ": over " << kMaxReachM << " m from the origin";
+    implausible(os.str());
     return;
+  }
+  if (sample.items.size() >= kMinItemsForSpan) {
+    Eigen::AlignedBox3d box;
+    for (const auto& it : sample.items) box.extend(Eigen::Vector3d(it.x, it.y, it.z));
+    const double span = scale * box.diagonal().norm();
+    if (span < kMinBodySpanM || span > kMaxBodySpanM) {
+      std::ostringstream os;
+      os << "the " << sample.items.size() << " items of a type 0" << sample.type << " sample read in " << read_in
+         << " span " << span << " m: no person is " << (span < kMinBodySpanM ? "under " : "over ")
+         << (span < kMinBodySpanM ? kMinBodySpanM : kMaxBodySpanM) << " m";
+      implausible(os.str());
+      return;
+    }
   }
   if (implausible_) {
     implausible_ = false;

@@ -219,6 +219,36 @@ TEST(XsensStreamNode, AHandTensOfMetresAwayIsReportedAndNotPublished) {
   EXPECT_EQ(right.faults.count(DeviceFault::ImplausibleValue), 0u);
 }
 
+// The other direction: a stream in metres read as centimetres (--unit cm, or a type 01/03 stream
+// MVN Studio sent in m) shrinks a 1.7 m person to 1.7 cm: its hand is near the origin, so only
+// the body's span tells. Reported as implausible, naming the fix, and not published; read in
+// metres the same samples are published. Mutation checked: without the span check the 1.7 cm
+// body's hand is published (10 hands).
+TEST(XsensStreamNode, AWholeBodyAFewCentimetresTallIsAMetreStreamReadAsCentimetres) {
+  std::vector<dev::MvnSegmentPose> person;  // feet at 0, head at 1.7 m, arms 0.8 m out
+  for (int id = 1; id <= 23; ++id) {
+    dev::MvnSegmentPose p;
+    p.segment_id = id;
+    p.x = id == kHand ? 0.8 : 0.0;
+    p.y = 0.1;
+    p.z = 1.7 * (id - 1) / 22.0;
+    person.push_back(p);
+  }
+  drv::XsensStreamNode::Config cm;
+  cm.unit = drv::XsensStreamNode::Unit::Centimetres;
+  Harness wrong(cm);
+  for (uint32_t k = 0; k < 10; ++k) wrong.sample(2, k, person, 0.1 * k);
+  EXPECT_TRUE(wrong.hands.empty());
+  EXPECT_EQ(wrong.node.counters().implausible, 10u);
+  ASSERT_GE(wrong.faults.count(DeviceFault::ImplausibleValue), 1u);
+  EXPECT_NE(wrong.faults.all.back().text.find("--unit m"), std::string::npos) << wrong.faults.all.back().text;
+  Harness right;  // per type: 02 in metres
+  for (uint32_t k = 0; k < 10; ++k) right.sample(2, k, person, 0.1 * k);
+  ASSERT_EQ(right.hands.size(), 10u);
+  EXPECT_NEAR(right.hands[0].point().x(), 0.8, 1e-6);
+  EXPECT_EQ(right.faults.count(DeviceFault::ImplausibleValue), 0u);
+}
+
 TEST(XsensStreamNode, BadSettingsAreRefused) {
   const drv::XsensStreamNode::Outputs none{};
   drv::XsensStreamNode::Config c;

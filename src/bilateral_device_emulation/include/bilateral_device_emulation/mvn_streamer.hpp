@@ -18,6 +18,11 @@ struct MvnSegmentPose {
   double qw = 1, qx = 0, qy = 0, qz = 0;
 };
 
+/// The 23 body segments of a person standing at (x, y) on the floor, in MVN's segment order
+/// (pelvis, spine, neck, head, right arm, left arm, right leg, left leg), 1.7 m tall: what
+/// MVN Studio streams of a suit, so that a driver's plausibility checks see a body.
+std::vector<MvnSegmentPose> standing_person(double x = 0, double y = 0);
+
 struct MvnStreamSettings {
   int message_type = 2;  // 1, 2 or 3
   uint8_t character = 0;

@@ -95,10 +95,16 @@ class XsensStreamNode {
     uint64_t not_used = 0;         // documented datagram types that are not poses
     uint64_t other_character = 0;  // pose datagrams of other characters
     uint64_t without_segment = 0;  // samples of the character without the segment
-    uint64_t implausible = 0;      // samples with the segment farther than kMaxReachM: not published
+    uint64_t implausible = 0;      // samples in the other unit (hand beyond kMaxReachM, body span): not published
   };
   /// No hand in a lab is farther from the suit's origin (m): beyond it the unit is wrong.
   static constexpr double kMaxReachM = 20.0;
+  /// A sample of at least this many items is a whole body (a full-body pose has 23 segments),
+  /// and a person's segments span (the diagonal of their bounding box, m) at least
+  /// kMinBodySpanM (crouched: head to feet) and at most kMaxBodySpanM (arms up, outstretched).
+  static constexpr std::size_t kMinItemsForSpan = 10;
+  static constexpr double kMinBodySpanM = 0.3;
+  static constexpr double kMaxBodySpanM = 5.0;
 
   /// Throws std::invalid_argument for a character outside 0..255 or timeout <= 0.
   /// A port that never streams counts as silent timeout_s after t0.
