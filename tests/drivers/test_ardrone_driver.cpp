@@ -243,6 +243,13 @@ TEST(ArdroneDriver, AnEmergencyWhoseFirstDatagramIsLostStillCutsTheMotors) {
   const double resent = json_number(relay, "resent_after_ms");
   EXPECT_GE(resent, 0) << relay;
   EXPECT_LT(resent, 200) << "the emergency bit again within 0.2 s of the lost datagram: " << relay;
+  // And the drone's motors: cut within 0.2 s of the lost datagram, on the host's monotonic clock
+  // (the relay's drop and the emulator's motor cut, each process's own record).
+  const std::string drone = last_json_line(emu.log());
+  const double cut = json_number(drone, "motors_cut_steady_s"), lost = json_number(relay, "dropped_at_steady_s");
+  ASSERT_GT(cut, 0) << drone;
+  EXPECT_GT(cut, lost) << drone << relay;
+  EXPECT_LT(cut - lost, 0.2) << "the motors cut within 0.2 s of the lost emergency datagram: " << drone << relay;
 }
 
 // A 1.5 s navdata outage in flight (the relay on the navdata port silent both ways, AT commands

@@ -211,12 +211,13 @@ int main(int argc, char** argv) {
   char line[512];
   std::snprintf(line, sizeof line,
                 "{\"up\":%llu,\"down\":%llu,\"impaired_seen\":%llu,\"dropped\":%llu,\"duplicated\":%llu,"
-                "\"reordered\":%llu,\"silenced\":%llu,\"sent\":%llu,\"matched\":%s,\"resent_after_ms\":%.1f}",
+                "\"reordered\":%llu,\"silenced\":%llu,\"sent\":%llu,\"matched\":%s,\"resent_after_ms\":%.1f,"
+                "\"dropped_at_steady_s\":%.6f}",
                 static_cast<unsigned long long>(n_up), static_cast<unsigned long long>(n_down),
                 static_cast<unsigned long long>(seen), static_cast<unsigned long long>(dropped),
                 static_cast<unsigned long long>(duplicated), static_cast<unsigned long long>(reordered),
                 static_cast<unsigned long long>(silenced), static_cast<unsigned long long>(sent),
-                matched ? "true" : "false", resent_after_ms);
+                matched ? "true" : "false", resent_after_ms, dropped_at);
   std::puts(line);
   if (!o.stats.empty()) std::ofstream(o.stats) << line << "\n";
   ::close(front);

@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
     enum { Landed = 2, Flying = 3, Hovering = 4, TakingOff = 6, Landing = 8 } state = Landed;
     bool emergency = false, have_client = false, last_bit8 = false, command_ack = false;
     unsigned long ftrims = 0;
+    double motors_cut_steady_s = -1;  // the first emergency edge, on the host's monotonic clock
     sockaddr_in client{};
     core::TwistCommand cmd;
     auto last_at = Clock::now(), next_nav = Clock::now(), next_step = Clock::now();
@@ -121,6 +122,9 @@ int main(int argc, char** argv) {
             if (edge) {
               emergency = !emergency;
               if (emergency) {  // motors off: it drops where it is
+                if (motors_cut_steady_s < 0)
+                  motors_cut_steady_s =
+                      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
                 state = Landed;
                 model.reset({model.state().position.x(), model.state().position.y(), 0}, model.state().yaw);
               }
@@ -230,6 +234,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "ardrone_emulator: %lu malformed AT command(s), %lu flat trim(s) on the ground, command ack %s\n",
                  bad_at, ftrims, command_ack ? "still pending" : "clear");
+    // The same as one JSON line on stdout, for tests: motors_cut_steady_s is when a REF's
+    // emergency edge first cut the motors (CLOCK_MONOTONIC seconds, comparable across the
+    // processes of one host; -1: never).
+    std::printf("{\"malformed_at\":%lu,\"flat_trims\":%lu,\"motors_cut_steady_s\":%.6f}\n", bad_at, ftrims,
+                motors_cut_steady_s);
+    std::fflush(stdout);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ardrone_emulator: error: %s\n", e.what());

@@ -77,7 +77,14 @@ void ArdroneLinkNode::cycle(double t) {
   const bool held_before = flight_.edge_held();
   const pr::ArdroneFlight::Cycle c = flight_.cycle(seq_);
   out_.at(c.commands);
-  if (!c.unconfirmed.empty()) {
+  if (c.unconfirmed == "takeoff") {
+    LOG_ERROR("take-off not confirmed by navdata within 5 s: given up");
+    out_.faults.fault(DeviceFault::CommandUnconfirmed, t,
+                      "TAKE-OFF (flat trim and REF bit 9) sent for 5 s but navdata still shows the drone on the "
+                      "ground: given up (battery? request it again)",
+                      1);
+    takeoff_unconfirmed_ = true;
+  } else if (!c.unconfirmed.empty()) {
     const std::string what = c.unconfirmed == "emergency" ? "EMERGENCY (motors off)" : "emergency RESET";
     LOG_ERROR(what << " not confirmed by navdata within 1 s: given up");
     out_.faults.fault(DeviceFault::CommandUnconfirmed, t,
@@ -126,6 +133,11 @@ void ArdroneLinkNode::on_navdata(const uint8_t* data, std::size_t size, double t
   if (restarted) LOG_WARN("navdata sequence restarted at " << d->sequence << ": the drone rebooted");
   if (was_held && !flight_.edge_held())
     out_.faults.cleared(DeviceFault::CommandUnconfirmed, "the AR.Drone confirmed the command");
+  const uint32_t cs = d->ctrl_state >> 16;
+  if (takeoff_unconfirmed_ && (cs == 3 || cs == 4 || cs == 6)) {  // flying, hovering, taking off: a new take-off worked
+    takeoff_unconfirmed_ = false;
+    out_.faults.cleared(DeviceFault::CommandUnconfirmed, "the AR.Drone took off");
+  }
   if (flight_.in_emergency() && !was_emergency)
     out_.faults.fault(DeviceFault::DeviceEmergency, t, "the AR.Drone reports emergency (motors off)", 1);
   else if (!flight_.in_emergency() && was_emergency)

@@ -23,7 +23,7 @@ using bilateral::protocols::DeviceFault;
 
 namespace {
 
-constexpr uint32_t kLanded = 2, kFlying = 3;  // navdata demo major control states
+constexpr uint32_t kLanded = 2, kFlying = 3, kHovering = 4;  // navdata demo major control states
 constexpr uint32_t kFlyingBit = 1u << 0, kEmergencyBit = 1u << 31;
 
 struct Harness {
@@ -305,4 +305,78 @@ TEST(ArdroneLinkNode, ALongOutageLandsAnnouncedAndAnEmergencyIsHeldUntilNavdataS
   e.node.cycle(0.12);
   EXPECT_EQ(Harness::last(e.take(), "REF")->args, std::vector<std::string>{"290717696"}) << "dropped once confirmed";
   EXPECT_EQ(e.faults.count(DeviceFault::CommandUnconfirmed), 0u);
+}
+
+// What the node publishes when a command is never confirmed: an EMERGENCY navdata never shows
+// within 1 s is one COMMAND_UNCONFIRMED fault naming it (the REF bit no longer held after it);
+// a take-off navdata never shows within 5 s another, cleared when a later take-off works.
+// Mutation checked: a node ignoring the cycle's `unconfirmed` reports nothing here.
+TEST(ArdroneLinkNode, CommandsTheDroneNeverConfirmsAreReportedAsUnconfirmed) {
+  Harness e(/*takeoff=*/true);
+  e.node.start(0.0);
+  e.navdata(0.01, kFlyingBit, kFlying);
+  e.command(FC::EMERGENCY);
+  double t = 0.03;
+  for (; t < 1.5; t += 0.03) {
+    e.navdata(t, kFlyingBit, kFlying);  // the drone flies on: it never saw the bit
+    e.node.cycle(t);
+  }
+  ASSERT_EQ(e.faults.count(DeviceFault::CommandUnconfirmed), 1u);
+  EXPECT_NE(e.faults.all.back().text.find("EMERGENCY"), std::string::npos) << e.faults.all.back().text;
+  e.take();
+  e.node.cycle(t);
+  EXPECT_EQ(Harness::last(e.take(), "REF")->args, std::vector<std::string>{"290717696"}) << "given up: not held";
+
+  Harness g(/*takeoff=*/true);
+  g.node.start(0.0);
+  for (t = 0.01; t < 6.0; t += 0.03) {
+    g.navdata(t, 0, kLanded);  // stays on the ground
+    g.node.cycle(t);
+  }
+  ASSERT_EQ(g.faults.count(DeviceFault::CommandUnconfirmed), 1u);
+  EXPECT_NE(g.faults.all.back().text.find("TAKE-OFF"), std::string::npos) << g.faults.all.back().text;
+  EXPECT_FALSE(g.node.flight().want_flying());
+  g.command(FC::TAKEOFF);
+  for (double end = t + 1.0; t < end; t += 0.03) {
+    g.navdata(t, kFlyingBit, kHovering);
+    g.node.cycle(t);
+  }
+  EXPECT_EQ(g.faults.count(DeviceFault::CommandUnconfirmed, /*cleared=*/true), 1u) << "the second take-off worked";
+}
+
+// A drone that rebooted during a navdata outage counts its navdata sequence from 1 again: the
+// new stream is read (not dropped as out of order: the order is forgotten on the loss, and the
+// sequence filter takes a restart), the reboot is recognised, and the drone, back on the ground
+// within the blind hover, is told to land: no take-off unasked. Mutation checked: without the
+// flight's rule for navdata returning within the blind hover, the take-off level and its trim
+// are sent again here.
+TEST(ArdroneLinkNode, ADroneThatRebootedDuringAnOutageIsReadAgainAndNotTakenOffUnasked) {
+  Harness h(/*takeoff=*/true);
+  h.node.start(0.0);
+  double t = 0.01;
+  for (; t < 1.0; t += 0.03) {
+    h.navdata(t, kFlyingBit, kHovering);
+    h.node.check(t);
+    h.node.cycle(t);
+  }
+  const std::size_t before = h.statuses.size();
+  for (double end = t + 1.5; t < end; t += 0.03) {  // silent: rebooting
+    h.node.check(t);
+    h.node.cycle(t);
+  }
+  EXPECT_EQ(h.faults.count(DeviceFault::NoData), 1u);
+  h.nav_seq = 0;  // the rebooted drone counts from 1
+  for (double end = t + 0.5; t < end; t += 0.03) {
+    h.navdata(t, 0, kLanded);
+    h.node.check(t);
+    h.node.cycle(t);
+  }
+  EXPECT_GE(h.statuses.size(), before + 10) << "the rebooted drone's navdata is read";
+  EXPECT_EQ(h.statuses.back().navdata_sequence(), h.nav_seq);
+  EXPECT_FALSE(h.node.flight().want_flying()) << "back on the ground after the outage: no take-off unasked";
+  h.take();
+  h.node.cycle(t);
+  const auto c = h.take();
+  EXPECT_EQ(Harness::last(c, "REF")->args, std::vector<std::string>{"290717696"});
+  EXPECT_EQ(Harness::last(c, "FTRIM"), nullptr);
 }

@@ -85,6 +85,14 @@ ArdroneFlight::Cycle ArdroneFlight::cycle(uint32_t& seq) {
     want_flying_ = false;
     c.failsafe_landing = true;
   }
+  if (want_flying_ && landed()) {
+    if (++takeoff_cycles_ > kTakeoffCycles) {  // the drone does not lift off: give the take-off up
+      want_flying_ = false;
+      c.unconfirmed = "takeoff";
+    }
+  } else {
+    takeoff_cycles_ = 0;
+  }
   const bool hold_level = want_flying_ && (known_ || blind_cycles_ > 0);
   if (want_flying_ && landed()) c.commands += "AT*FTRIM=" + std::to_string(++seq) + ",\r";
   c.commands += at_ref(++seq, hold_level ? kRefTakeoff : kRefBase);

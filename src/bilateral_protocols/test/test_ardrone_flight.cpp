@@ -175,3 +175,31 @@ TEST(ArdroneFlight, TheCommandAckBitIsAnsweredWithCtrlFive) {
   f.on_navdata(0, kLanded);
   EXPECT_EQ(f.cycle(seq).commands, "AT*REF=13,290717696\r") << "acknowledged: the bit cleared";
 }
+
+// A take-off the drone never performs (navdata shows it on the ground 5 s on: a low battery, a
+// drone that refuses) is given up and reported once, and the level dropped: the same drone put
+// down later never takes off unasked. Mutation checked: without the deadline the take-off level
+// and its trims go on forever and nothing is reported.
+TEST(ArdroneFlight, ATakeOffTheDroneNeverPerformsIsGivenUpAfterFiveSecondsAndReported) {
+  pr::ArdroneFlight f;
+  uint32_t seq = 0;
+  f.request(Req::Takeoff);
+  int unconfirmed = 0, cycles_with_level = 0;
+  for (int k = 0; k < 400; ++k) {  // 12 s of 30 ms cycles, navdata on the ground throughout
+    f.on_navdata(0, kLanded);
+    const auto c = f.cycle(seq);
+    unconfirmed += c.unconfirmed == "takeoff";
+    cycles_with_level += c.commands.find("290718208") != std::string::npos;
+  }
+  EXPECT_EQ(unconfirmed, 1);
+  EXPECT_EQ(cycles_with_level, pr::ArdroneFlight::kTakeoffCycles) << "about 5 s of take-off level, then none";
+  EXPECT_FALSE(f.want_flying());
+  // A take-off that works (airborne within the deadline) is never given up.
+  pr::ArdroneFlight g;
+  g.request(Req::Takeoff);
+  for (int k = 0; k < 400; ++k) {
+    g.on_navdata(k < 60 ? 0 : 1, k < 60 ? kLanded : kHovering);
+    EXPECT_TRUE(g.cycle(seq).unconfirmed.empty());
+  }
+  EXPECT_TRUE(g.want_flying());
+}

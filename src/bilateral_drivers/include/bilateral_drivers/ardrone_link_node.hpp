@@ -110,7 +110,8 @@ class ArdroneLinkNode {
   core::StreamWatchdog nav_watch_;
   protocols::SequenceFilter nav_order_;
   uint32_t nav_errors_ = 0;
-  uint32_t seq_before_loss_ = 0;  // the last navdata sequence before a loss (0: no loss pending)
+  uint32_t seq_before_loss_ = 0;      // the last navdata sequence before a loss (0: no loss pending)
+  bool takeoff_unconfirmed_ = false;  // a take-off was given up and reported: cleared when one succeeds
   uint64_t refused_ = 0;
 };
 

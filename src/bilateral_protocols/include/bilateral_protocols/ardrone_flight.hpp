@@ -11,7 +11,10 @@
 //    change not seen within kConfirmCycles (about 1 s) is given up and reported (unconfirmed).
 //  - AT*FTRIM (flat trim) travels in the same datagram as every take-off REF sent while navdata
 //    still shows the drone on the ground, so no take-off can arrive without its trim (a lost
-//    datagram loses both). Take-off in emergency is refused.
+//    datagram loses both). Take-off in emergency is refused. A take-off whose navdata still
+//    shows the drone on the ground after kTakeoffCycles (about 5 s: a low battery, a drone
+//    that refuses) is given up and reported (unconfirmed "takeoff"): the level is dropped, so a
+//    drone picked up and put down later cannot take off unasked.
 //  - navdata's command-ACK bit 6 set (a CONFIG was received) is answered by AT*CTRL=seq,5,0.
 //  - Navdata lost in flight (on_connection_lost while meant to fly): the drone is not known to
 //    be in emergency or on the ground, and AT commands may still reach it. Policy, for safety:
@@ -39,6 +42,7 @@ class ArdroneFlight {
   enum class Request { Takeoff, Land, Emergency, ResetEmergency };
   static constexpr int kConfirmCycles = 34;     // ~1 s of 30 ms cycles to see EMERGENCY / RESET in navdata
   static constexpr int kBlindHoverCycles = 67;  // ~2 s hovering after navdata loss in flight, then land
+  static constexpr int kTakeoffCycles = 167;    // ~5 s of take-off level with navdata showing the ground
   /// Applies a request; returns "" when accepted, else why it is refused (for the warning).
   std::string request(Request r);
   /// Every valid navdata datagram: the drone state bits and the control state (the demo
@@ -53,7 +57,7 @@ class ArdroneFlight {
   struct Cycle {
     std::string commands;           // AT commands of this cycle, in order ("AT*FTRIM=..\rAT*REF=..\r")
     bool pcmd_allowed = false;      // cmd_vel may be forwarded (meant to fly, airborne, no emergency)
-    std::string unconfirmed;        // "emergency" or "reset": given up this cycle, navdata never showed it
+    std::string unconfirmed;        // "emergency", "reset" or "takeoff": given up this cycle, navdata never showed it
     bool failsafe_landing = false;  // this cycle starts the landing after the blind hover
   };
   /// The commands of one cycle; `seq` is incremented for each command.
@@ -79,7 +83,8 @@ class ArdroneFlight {
   enum class Held { None, Emergency, Reset };
   Held held_ = Held::None;
   int held_cycles_ = 0;
-  int blind_cycles_ = 0;  // > 0: hovering blind, counting down to the failsafe landing
+  int blind_cycles_ = 0;    // > 0: hovering blind, counting down to the failsafe landing
+  int takeoff_cycles_ = 0;  // cycles of take-off level while navdata shows the drone on the ground
 };
 
 }  // namespace bilateral::protocols
