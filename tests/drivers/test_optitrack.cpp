@@ -7,6 +7,8 @@
 // as Z-up, an unsupported version. Counts from the exit statistics, not from log text.
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -222,4 +224,58 @@ TEST(OptitrackDriver, AfterAReconnectTheNewServersVersionIsLearnedBeforeItsFrame
   // parsed: about 120 at 120 Hz (measured 120-122; without the fix 1, the old server's first).
   EXPECT_GE(json_number(json_section(s, "device"), "before_version"), 10)
       << "the frames before the new server's info were dropped, not parsed as 3.0: " << s;
+}
+
+// Two mocap outages within 5 s, each announced on /uav/warning: lost, back, lost again (a
+// consumer must never see lost -> back -> back). Before DeviceFaultLog's episodes, the 5 s rate
+// limit of the first report swallowed the second outage while its "cleared" went out. Mutation
+// checked: DeviceFaultLog rate-limiting across episodes (the old behaviour) fails this.
+TEST(OptitrackDriver, ASecondMocapOutageWithinFiveSecondsIsAnnouncedAgain) {
+  using bilateral::test::wait_until;
+  using Clock = std::chrono::steady_clock;
+  const int base = bilateral::test::test_port(45000, 44);
+  const std::string cmd = std::to_string(base), data = std::to_string(base + 1);
+  ChildProcess warnings({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "40", "--timeout", "40"},
+                        temp_path("ot_twice_warn.log"));
+  ChildProcess driver({OPTITRACK_DRIVER, "--command-port", cmd, "--data-port", data, "--bind", "127.0.0.1"},
+                      temp_path("ot_twice_driver.log"));
+  // The no_data (reason 2) reports on the warning stream, in order: true for a loss, false for its end.
+  auto episodes = [&] {
+    std::vector<bool> out;
+    const std::string log = warnings.log();
+    for (std::size_t at = log.find("\"reason\":2"); at != std::string::npos; at = log.find("\"reason\":2", at + 1)) {
+      const std::size_t from = log.rfind("{\"header\"", at);  // the start of this warning's line
+      out.push_back(log.substr(from, log.find('\n', at) - from).find("\"active\":true") != std::string::npos);
+    }
+    return out;
+  };
+  auto streams = [&](const std::string& tag) {
+    ChildProcess echo({BILATERAL_TOPIC, "echo", "/uav/state", "--json", "--count", "5", "--timeout", "10"},
+                      temp_path("ot_twice_echo_" + tag + ".log"));
+    return echo.wait(15) == 0;
+  };
+  Clock::time_point lost_at[2];
+  for (int k = 0; k < 2; ++k) {
+    {
+      ChildProcess emu({OPTITRACK_EMULATOR, "--command-port", cmd, "--data-port", data},
+                       temp_path("ot_twice_emu" + std::to_string(k) + ".log"));
+      ASSERT_TRUE(streams(std::to_string(k))) << driver.log();
+      if (k == 1) {
+        ASSERT_TRUE(wait_until(
+            [&] {
+              return episodes() == std::vector<bool>{true, false};
+            },
+            5))
+            << "the first outage's end announced: " << warnings.log();
+      }
+      emu.stop();  // the outage
+    }
+    const std::vector<bool> expected = k == 0 ? std::vector<bool>{true} : std::vector<bool>{true, false, true};
+    ASSERT_TRUE(wait_until([&] { return episodes() == expected; }, 10))
+        << "outage " << k + 1 << " announced: " << warnings.log();
+    lost_at[k] = Clock::now();
+  }
+  EXPECT_LT(std::chrono::duration<double>(lost_at[1] - lost_at[0]).count(), 5.0)
+      << "the second outage fell inside the first report's 5 s: the case the rate limit swallowed";
+  EXPECT_EQ(driver.stop(), 0);
 }
