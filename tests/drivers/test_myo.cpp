@@ -5,6 +5,11 @@
 // a silent streamer raises DEVICE_LOST. Counts from the exit statistics.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "child_process.hpp"
 #include "driver_run.hpp"
 #include "json_line.hpp"
@@ -113,4 +118,38 @@ TEST(MyoDriver, AStreamerSlowerThanThePollWindowIsPublishedAtThePollRateAndNever
   const std::string s = read_file(stats);
   EXPECT_GE(json_number(json_section(s, "device"), "late"), 25) << s;
   EXPECT_EQ(json_number(json_section(s, "device_faults"), "no_data"), 0) << "never lost: " << s;
+}
+
+// The streamer restarted (its process killed, a new one on the same port): the driver reports
+// the silent streamer once (DEVICE_LOST, no_data) and, without a restart of its own, publishes
+// the new streamer's poses within a second of its first reply and clears the loss.
+TEST(MyoDriver, ARestartedStreamerIsPolledAgainAndItsLossCleared) {
+  const std::string port = std::to_string(bilateral::test::test_port(20000, 5));
+  const std::string stats = temp_path("myo_restart_stats.json");
+  // The streamer first, so that the driver's only loss is the restart's.
+  auto emu1 =
+      std::make_unique<ChildProcess>(std::vector<std::string>{MYO_EMULATOR, "--port", port, "--script", "0:fist:9"},
+                                     temp_path("myo_restart_emu1.log"));
+  ChildProcess driver({MYO_DRIVER, "--port", port, "--stats", stats}, temp_path("myo_restart_driver.log"));
+  ChildProcess warnings({BILATERAL_TOPIC, "echo", "/uav/warning", "--json", "--count", "10", "--timeout", "30"},
+                        temp_path("myo_restart_warn.log"));
+  auto states = [&](const std::string& tag, int count) {
+    ChildProcess echo(
+        {BILATERAL_TOPIC, "echo", "/operator/myo", "--json", "--count", std::to_string(count), "--timeout", "10"},
+        temp_path("myo_restart_echo_" + tag + ".log"));
+    return echo.wait(15) == 0;
+  };
+  ASSERT_TRUE(states("1", 5)) << driver.log();
+  emu1.reset();  // killed
+  ASSERT_TRUE(wait_until([&] { return warnings.log().find("\"active\":true") != std::string::npos; }, 10))
+      << "the silent streamer reported: " << warnings.log();
+  ChildProcess emu({MYO_EMULATOR, "--port", port, "--script", "0:fingersSpread:9"}, temp_path("myo_restart_emu2.log"));
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(states("2", 3)) << "the new streamer's poses: " << driver.log();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 3.0);
+  EXPECT_TRUE(wait_until([&] { return warnings.log().find("\"active\":false") != std::string::npos; }, 5))
+      << "the loss cleared: " << warnings.log();
+  EXPECT_EQ(driver.stop(), 0);
+  const std::string s = read_file(stats);
+  EXPECT_EQ(json_number(json_section(s, "device_faults"), "no_data"), 1) << "one loss: " << s;
 }
