@@ -175,7 +175,10 @@ void NatNetClientNode::on_body(const pr::NatNetRigidBody& b, double timestamp_s,
       out_.faults.cleared(DeviceFault::WrongUpAxis, "rigid body " + std::to_string(cfg_.rigid_body) + " level again");
     }
   }
-  if (wrong_axis_) {  // a state in the wrong frame would steer the UAV wrongly: none is better
+  // A state in the wrong frame would steer the UAV wrongly: none is better. Withheld from the
+  // first implausible pose on (a quadrotor tilted over 60 deg, or under the floor, is no state
+  // to fly by either), reported once it has lasted 1 s.
+  if (wrong_axis_ || tilted_since_ >= 0) {
     ++n_.withheld;
     have_prev_ = false;
     return;

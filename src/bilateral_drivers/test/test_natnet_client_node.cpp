@@ -180,16 +180,19 @@ TEST(NatNetClientNode, TheYawRateIsMeasuredAcrossTheWrap) {
   EXPECT_NEAR(h.states[1].twist().twist().angular().z(), 2.0, 0.01);
 }
 
-// A wrong up axis is not only reported: once it has lasted 1 s the states stop (they would steer
-// the UAV in the wrong frame), until the body is level again. Mutation checked: publishing on
-// (the previous behaviour) fails the count.
+// A wrong up axis is not only reported (once it has lasted 1 s): no state of the implausible
+// pose is published at all (they would steer the UAV in the wrong frame), until the body is
+// level again. Mutations checked: publishing on (the behaviour before the withholding) fails
+// the count; withholding only once reported publishes the first second's 67 states.
 TEST(NatNetClientNode, StatesInAWrongUpAxisAreWithheldUntilTheBodyIsLevelAgain) {
   Harness z;
   z.server_info(0.0);
   for (int k = 1; k <= 100; ++k) z.frame(0.015 * k, k, 0.015 * k, {body_at(1.0f, 1.5f, -2.0f)});  // 1.5 s
   const std::size_t published = z.states.size();
-  EXPECT_LT(published, 70u) << "states stop once the axis has been wrong for 1 s";
-  EXPECT_EQ(z.node.counters().withheld, 100u - published);
+  EXPECT_EQ(published, 0u) << "no state of a pose under the floor";
+  EXPECT_EQ(z.node.counters().withheld, 100u);
+  ASSERT_GE(z.faults.count(DeviceFault::WrongUpAxis), 1u);
+  EXPECT_GT(z.faults.all.front().t, 1.0) << "reported once it has lasted 1 s";
   z.frame(1.6, 101, 1.6, {body_at(1.0f, 1.5f, 1.0f)});
   EXPECT_EQ(z.states.size(), published + 1) << "level again: published";
   EXPECT_EQ(z.faults.count(DeviceFault::WrongUpAxis, /*cleared=*/true), 1u);
