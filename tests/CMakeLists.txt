@@ -145,6 +145,12 @@ bilateral_add_test(test_myo bilateral_drivers SOURCES drivers/test_myo.cpp LIBS 
   DEFINES ${DDS_TOOL_DEFINES} ${RELAY_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")
 
+# PathFinding.js (npm pathfinding) as a foreign check of the planner's costs on every shipped
+# Moving AI map: its A* and JPS against bilateral_planner --scen (tests/pathfinding_js).
+add_test(NAME test_pathfinding_js COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/pathfinding_js/check.sh"
+  "$<TARGET_FILE:bilateral_core::bilateral_planner>" "${bilateral_core_MOVINGAI_DIR}")
+set_tests_properties(test_pathfinding_js PROPERTIES TIMEOUT 320 SKIP_RETURN_CODE 77 LABELS "bilateral_core")
+
 # node-ar-drone (npm ar-drone, the AR.Drone client most people used) as the oracle: it flies the
 # emulator and judges the driver's AT commands and navdata readings (tests/ardrone_js).
 find_package(bilateral_device_emulation REQUIRED)

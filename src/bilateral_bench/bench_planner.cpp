@@ -88,7 +88,8 @@ double boost_query(const Graph& graph, int nx, int s, int t, std::vector<double>
 }
 
 struct Compare {
-  double ours_us = 0, boost_us = 0;
+  double ours_us = 0, astar_us = 0, boost_us = 0;  // ours: the planner as it plans (jump points where they apply)
+  std::size_t ours_expansions = 0, astar_expansions = 0;
   int queries = 0, equal = 0;
 };
 
@@ -101,24 +102,36 @@ Compare compare(const core::WeightGrid& wg, const std::vector<std::pair<core::Ce
   core::AStarOptions opt;
   opt.chi = 1.0;  // the same (exact, admissible) heuristic as the Boost run
   Compare c;
+  core::AStarOptions plain = opt;
+  plain.jump_points = false;  // the same planner without jump points: what they buy
   for (const auto& [s, t] : queries) {
     auto t0 = Clock::now();
     const auto r = planner.plan(s, t, opt);
     c.ours_us += us_since(t0);
+    c.ours_expansions += r.expansions;
+    t0 = Clock::now();
+    const auto a = planner.plan(s, t, plain);
+    c.astar_us += us_since(t0);
+    c.astar_expansions += a.expansions;
+    const bool same = (a.status == r.status) && std::abs(a.cost - r.cost) < 1e-6 * std::max(1.0, a.cost);
     t0 = Clock::now();
     const double b = boost_query(graph, nx, wg.grid().index(s.i, s.j), wg.grid().index(t.i, t.j), dist, cost, pred);
     c.boost_us += us_since(t0);
     ++c.queries;
     const bool both_unreachable = r.status != core::PlanStatus::Reached && std::isinf(b);
-    c.equal +=
-        both_unreachable || (r.status == core::PlanStatus::Reached && std::abs(r.cost - b) < 1e-6 * std::max(1.0, b));
+    c.equal += same && (both_unreachable ||
+                        (r.status == core::PlanStatus::Reached && std::abs(r.cost - b) < 1e-6 * std::max(1.0, b)));
   }
   return c;
 }
 
 void print_compare(const char* name, const Compare& c) {
-  std::printf("%-28s queries %4d  equal costs %4d  ours %10.1f us/query  boost %10.1f us/query  speed-up %.2fx\n", name,
-              c.queries, c.equal, c.ours_us / c.queries, c.boost_us / c.queries, c.boost_us / c.ours_us);
+  std::printf(
+      "%-28s queries %4d  equal costs %4d  ours %10.1f us/query (%8.0f expansions)  plain A* %10.1f us (%8.0f)  boost "
+      "%10.1f us/query  speed-up %.2fx (plain A* %.2fx)\n",
+      name, c.queries, c.equal, c.ours_us / c.queries, static_cast<double>(c.ours_expansions) / c.queries,
+      c.astar_us / c.queries, static_cast<double>(c.astar_expansions) / c.queries, c.boost_us / c.queries,
+      c.boost_us / c.ours_us, c.boost_us / c.astar_us);
 }
 }  // namespace
 

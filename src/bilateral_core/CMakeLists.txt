@@ -9,7 +9,7 @@ find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 add_library(bilateral_core SHARED
-  src/geometry.cpp src/obstacle_map.cpp src/travel_weight.cpp src/astar.cpp
+  src/geometry.cpp src/obstacle_map.cpp src/travel_weight.cpp src/astar.cpp src/jump_point_search.cpp
   src/setpoint_selector.cpp src/position_controller.cpp src/quadrotor_model.cpp src/contact.cpp src/disc_connectivity.cpp src/operator_logic.cpp
   src/simulated_operator.cpp src/safety_limits.cpp src/stream_watchdog.cpp src/param_decl.cpp)
 target_include_directories(bilateral_core PUBLIC

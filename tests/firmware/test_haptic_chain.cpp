@@ -120,7 +120,7 @@ TEST(HapticChain, DriverReportsTheLostArmbandAndReconnects) {
   EXPECT_NE(echo.log().find("\"code\":5,\"severity\":2,\"active\":true"), std::string::npos) << echo.log();
   EXPECT_NE(echo.log().find("\"code\":5,\"severity\":0,\"active\":false"), std::string::npos) << echo.log();
   EXPECT_NE(echo.log().find("\"reason\":2"), std::string::npos) << "no_data (the port closed), with its reason code\n"
-                                                                 << echo.log();
+                                                                << echo.log();
   driver.stop();
   sim->stop();
 }

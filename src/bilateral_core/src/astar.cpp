@@ -420,7 +420,11 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
   const bool large = state_.size() >= kRadixHeapMinNodes;
   const bool flat = uniform_ && !options.allow_corner_cutting;
   bool reached;
-  if (flat) {
+  const bool jumped = flat && options.jump_points;
+  if (jumped) {
+    reached = large ? jump_search(radix_, s, t_eff, options, &result.expansions)
+                    : jump_search(quaternary_, s, t_eff, options, &result.expansions);
+  } else if (flat) {
     reached = large ? search<true>(radix_, s, t_eff, options, &result.expansions, &best_h_node)
                     : search<true>(quaternary_, s, t_eff, options, &result.expansions, &best_h_node);
   } else {
@@ -434,7 +438,14 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
   result.status = (reached && t_eff == t) ? PlanStatus::Reached : PlanStatus::TargetRedefined;
   result.target = unpadded(end);
   result.cost = state_[end].g;
-  for (int k = end; k != -1; k = state_[k].parent) result.cells.push_back(unpadded(k));
+  for (int k = end; k != -1; k = state_[k].parent) {
+    result.cells.push_back(unpadded(k));
+    const int p = state_[k].parent;
+    if (!jumped || p < 0) continue;
+    // The nodes between two jump points: a straight or diagonal run from k back to p.
+    const int dx = (xy_[p].x > xy_[k].x) - (xy_[p].x < xy_[k].x), dy = (xy_[p].y > xy_[k].y) - (xy_[p].y < xy_[k].y);
+    for (int n = k + dx + dy * pw_; n != p; n += dx + dy * pw_) result.cells.push_back(unpadded(n));
+  }
   std::reverse(result.cells.begin(), result.cells.end());
   result.points.reserve(result.cells.size());
   for (const Cell& c : result.cells) result.points.push_back(grid.point(c.i, c.j));

@@ -82,10 +82,11 @@ core::WeightGrid banded_grid(int n, uint64_t seed) {
   return core::WeightGrid(g, free, w);
 }
 
-void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, double chi = 1.0) {
+void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, double chi = 1.0, bool jump_points = true) {
   core::AStarPlanner planner(wg);
   core::AStarOptions opt;
   opt.chi = chi;
+  opt.jump_points = jump_points;
   std::mt19937_64 rng(seed);
   const auto& g = wg.grid();
   std::uniform_int_distribution<int> ui(0, g.nx - 1), uj(0, g.ny - 1);
@@ -101,9 +102,27 @@ void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, doub
       ASSERT_EQ(r.status, core::PlanStatus::Reached);
       EXPECT_NEAR(r.cost, ref, 1e-9 * std::max(1.0, ref))
           << "(" << s.i << "," << s.j << ")->(" << t.i << "," << t.j << ")";
-      // The path's own eq. (1) cost is the reported one (nothing skipped).
+      // The path's own eq. (1) cost is the reported one (nothing skipped): every step to an
+      // 8-neighbour, traversable, no corner cut.
       EXPECT_EQ(r.cells.front(), s);
       EXPECT_EQ(r.cells.back(), t);
+      double own = 0;
+      for (std::size_t k = 1; k < r.cells.size(); ++k) {
+        const core::Cell a = r.cells[k - 1], b = r.cells[k];
+        const int di = b.i - a.i, dj = b.j - a.j;
+        ASSERT_TRUE(std::max(std::abs(di), std::abs(dj)) == 1) << "a gap in the path at step " << k;
+        ASSERT_TRUE(wg.traversable(g.index(b.i, b.j)));
+        const double w = wg.w(g.index(b.i, b.j));
+        if (di != 0 && dj != 0) {
+          ASSERT_TRUE(wg.traversable(g.index(a.i + di, a.j)) && wg.traversable(g.index(a.i, a.j + dj)))
+              << "a corner cut at step " << k;
+          const double side = 0.5 * (wg.w(g.index(a.i + di, a.j)) + wg.w(g.index(a.i, a.j + dj)));
+          own += std::sqrt(w * w + side * side);
+        } else {
+          own += w;
+        }
+      }
+      EXPECT_NEAR(own, r.cost, 1e-9 * std::max(1.0, ref));
     }
     ++checked;
   }
@@ -138,6 +157,47 @@ TEST(AStarOptimality, UniformRandomGridsEqualDijkstra) {
     const core::WeightGrid wg(g, free);
     expect_optimal(wg, n == 50 ? 150 : 25, 13);
   }
+}
+
+// Jump point search (the flat case: one weight, no corner cutting) against Dijkstra on random
+// uniform grids from sparse to dense, with the thesis's chi and without, and against plain A*'s
+// work: far fewer expansions, the same costs, valid paths. Mutations checked: a straight jump
+// without the forced-neighbour test misses reachable targets here, and a diagonal jump that
+// does not stop where its straight sub-jumps find a jump point gives costs above Dijkstra's.
+TEST(AStarOptimality, JumpPointSearchOnUniformGridsEqualsDijkstraWithFewerExpansions) {
+  for (const double density : {0.05, 0.2, 0.35}) {
+    for (const int n : {40, 280}) {
+      std::mt19937_64 rng(static_cast<uint64_t>(1000 * density) + static_cast<uint64_t>(n));
+      core::Grid g;
+      g.nx = g.ny = n;
+      g.resolution = 1.0;
+      std::vector<uint8_t> free(static_cast<size_t>(n) * n);
+      std::bernoulli_distribution obstacle(density);
+      for (auto& f : free) f = obstacle(rng) ? 0 : 1;
+      const core::WeightGrid wg(g, free);
+      SCOPED_TRACE("density " + std::to_string(density) + ", n " + std::to_string(n));
+      expect_optimal(wg, n == 40 ? 200 : 30, 17, 1.0);
+      expect_optimal(wg, n == 40 ? 100 : 15, 19, 0.99);
+      expect_optimal(wg, n == 40 ? 50 : 10, 23, 1.0, /*jump_points=*/false);
+    }
+  }
+  // The work: an open 200 x 200 grid with a few walls, corner to corner.
+  core::Grid g;
+  g.nx = g.ny = 200;
+  g.resolution = 1.0;
+  std::vector<uint8_t> free(200 * 200, 1);
+  for (int j = 20; j < 180; ++j) free[static_cast<size_t>(j) * 200 + 100] = 0;
+  for (int i = 30; i < 170; ++i) free[static_cast<size_t>(60) * 200 + i] = 0;
+  const core::WeightGrid wg(g, free);
+  core::AStarPlanner planner(wg);
+  core::AStarOptions jps, plain;
+  plain.jump_points = false;
+  const auto a = planner.plan(core::Cell{0, 0}, core::Cell{199, 199}, jps);
+  const auto b = planner.plan(core::Cell{0, 0}, core::Cell{199, 199}, plain);
+  ASSERT_EQ(a.status, core::PlanStatus::Reached);
+  EXPECT_NEAR(a.cost, b.cost, 1e-9 * b.cost);
+  EXPECT_EQ(a.cells.back(), (core::Cell{199, 199}));
+  EXPECT_LT(a.expansions * 20, b.expansions) << a.expansions << " jump points vs " << b.expansions << " nodes";
 }
 
 TEST(AStarOptimality, PremiumCutsTheFigure4WorstCase) {

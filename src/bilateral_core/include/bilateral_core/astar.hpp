@@ -30,6 +30,9 @@ inline constexpr ParamDecl redefined_clearance =
 struct AStarOptions {
   double chi = astar_decl::chi.default_value;
   bool allow_corner_cutting = astar_decl::allow_corner_cutting.default_value;
+  // Jump point search where it is exact and applies (one weight everywhere, no corner
+  // cutting); false: plain A* there too (the benchmarks' comparison).
+  bool jump_points = true;
   double redefined_clearance = astar_decl::redefined_clearance.default_value;
   void validate() const;
 };
@@ -89,6 +92,11 @@ class AStarPlanner {
   const std::vector<double>& corner_cut_diag_cost();
   template <bool kUniform, class Open>
   bool search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions, int* best_h_node);
+  // Jump point search for the flat case (jump_point_search.cpp): uniform weight, no corner cutting.
+  template <class Open>
+  bool jump_search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions);
+  int jump_straight(int n, int step, int side, int to) const;
+  int jump_diagonal(int n, int sx, int sy, int to) const;
   static constexpr std::size_t kRadixHeapMinNodes = 1u << 16;  // measured: bench_planner
 
   const WeightGrid& weights_;
