@@ -227,8 +227,9 @@ struct NoisyLine {
       Bytes out = in;
       if (*flip) out[i + 2] ^= 0x10;  // noise on the CMD byte
       if (*drop) out.erase(out.begin() + static_cast<long>(i + 1), out.begin() + static_cast<long>(i + 3));
-      if (*duplicate) out.insert(out.begin() + static_cast<long>(end), in.begin() + static_cast<long>(i),
-                                 in.begin() + static_cast<long>(end));
+      if (*duplicate)
+        out.insert(out.begin() + static_cast<long>(end), in.begin() + static_cast<long>(i),
+                   in.begin() + static_cast<long>(end));
       *flip = *drop = *duplicate = false;
       return out;
     }
