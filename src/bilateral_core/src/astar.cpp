@@ -102,6 +102,7 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
   }
   xy_.resize(n);
   for (size_t k = 0; k < n; ++k) xy_[k] = {static_cast<int32_t>(k % pw_), static_cast<int32_t>(k / pw_)};
+  if (uniform_) build_straight_jumps();  // jump point search's tables (the flat case)
 
   // Connected components by breadth-first flood fill.
   component_.assign(n, -1);
@@ -438,6 +439,12 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
   result.status = (reached && t_eff == t) ? PlanStatus::Reached : PlanStatus::TargetRedefined;
   result.target = unpadded(end);
   result.cost = state_[end].g;
+  std::size_t length = 1;  // the number of nodes of the path, to allocate it once
+  for (int k = end; state_[k].parent != -1; k = state_[k].parent) {
+    const int p = state_[k].parent;
+    length += static_cast<std::size_t>(std::max(std::abs(xy_[p].x - xy_[k].x), std::abs(xy_[p].y - xy_[k].y)));
+  }
+  result.cells.reserve(length);
   for (int k = end; k != -1; k = state_[k].parent) {
     result.cells.push_back(unpadded(k));
     const int p = state_[k].parent;

@@ -27,22 +27,55 @@ constexpr int kStepX[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kStepY[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 }  // namespace
 
-int AStarPlanner::jump_straight(int n, int step, int side, int to) const {
-  // `step` moves along the run, `side` is the perpendicular offset (pw_ or 1).
-  for (;;) {
-    if (!free_[n]) return -1;
-    if (n == to) return n;
-    if ((free_[n + side] && !free_[n - step + side]) || (free_[n - side] && !free_[n - step - side])) return n;
-    n += step;
+void AStarPlanner::build_straight_jumps() {
+  const int n = pw_ * ph_;
+  const int step[4] = {1, -1, pw_, -pw_}, side[4] = {pw_, pw_, 1, 1};
+  for (int d = 0; d < 4; ++d) {
+    std::vector<int32_t>& jd = straight_jump_[d];
+    jd.assign(static_cast<std::size_t>(n), 0);
+    const int s = step[d], o = side[d];
+    // A node m entered moving by s is a jump point when a free side node's predecessor column
+    // (side node - s) is blocked: that side node is a forced neighbour.
+    auto forced = [&](int m) { return (free_[m + o] && !free_[m - s + o]) || (free_[m - o] && !free_[m - s - o]); };
+    // Sweep against the direction, so that node + s is done before node (the padded border is
+    // blocked, so every ray ends inside the array).
+    auto visit = [&](int k) {
+      const int next = k + s;
+      if (!free_[k] || !free_[next]) return;  // blocked, or blocked right after: 0
+      if (forced(next))
+        jd[k] = 1;
+      else
+        jd[k] = jd[next] > 0 ? jd[next] + 1 : jd[next] - 1;
+    };
+    if (s > 0) {
+      for (int k = n - 1 - pw_; k >= pw_; --k) visit(k);
+    } else {
+      for (int k = pw_; k < n - pw_; ++k) visit(k);
+    }
   }
+}
+
+int AStarPlanner::jump_straight(int x, int d, int to) const {
+  const int jd = straight_jump_[d][x];
+  // The target on the way: on the ray from x, no further than the jump point (or the last free
+  // node). Checked first only when the target shares x's row (east, west) or column.
+  const bool horizontal = d < 2;
+  if (horizontal ? xy_[to].y == xy_[x].y : xy_[to].x == xy_[x].x) {
+    const int delta = horizontal ? xy_[to].x - xy_[x].x : xy_[to].y - xy_[x].y;
+    const int along = (d & 1) ? -delta : delta;
+    if (along >= 1 && along <= (jd > 0 ? jd : -jd)) return to;
+  }
+  if (jd <= 0) return -1;
+  return x + jd * (horizontal ? ((d & 1) ? -1 : 1) : ((d & 1) ? -pw_ : pw_));
 }
 
 int AStarPlanner::jump_diagonal(int n, int sx, int sy, int to) const {
   // sx = +-1 (x step), sy = +-pw_ (y step); n was entered diagonally without cutting a corner.
+  const int dx = sx > 0 ? 0 : 1, dy = sy > 0 ? 2 : 3;
   for (;;) {
     if (!free_[n]) return -1;
     if (n == to) return n;
-    if (jump_straight(n + sx, sx, pw_, to) >= 0 || jump_straight(n + sy, sy, 1, to) >= 0) return n;
+    if (jump_straight(n, dx, to) >= 0 || jump_straight(n, dy, to) >= 0) return n;
     if (!free_[n + sx] || !free_[n + sy]) return -1;  // the next diagonal step would cut a corner
     n += sx + sy;
   }
@@ -59,7 +92,9 @@ bool AStarPlanner::jump_search(Open& open, int from, int to, const AStarOptions&
   const uint32_t open_stamp = gen_, closed_stamp = gen_ + 1;
   state_[from] = {0.0, -1, open_stamp};
   open.clear();
+  ties_.clear();
   open.push(h(from), from);
+  double fx = 0;  // f of the node being expanded: successors that tie with it skip the heap (as in A*)
   // A jump from x in direction (dx, dy) (each -1, 0 or 1): relax the jump point it finds.
   auto relax = [&](int x, double gx, int dx, int dy) {
     const int sx = dx, sy = dy * pw_;
@@ -68,7 +103,7 @@ bool AStarPlanner::jump_search(Open& open, int from, int to, const AStarOptions&
       if (!free_[x + sx] || !free_[x + sy]) return;  // no corner cutting
       y = jump_diagonal(x + sx + sy, sx, sy, to);
     } else {
-      y = jump_straight(x + sx + sy, sx + sy, dx != 0 ? pw_ : 1, to);
+      y = jump_straight(x, dx > 0 ? 0 : dx < 0 ? 1 : dy > 0 ? 2 : 3, to);
     }
     if (y < 0) return;
     const int steps = std::max(std::abs(xy_[y].x - xy_[x].x), std::abs(xy_[y].y - xy_[x].y));
@@ -82,11 +117,26 @@ bool AStarPlanner::jump_search(Open& open, int from, int to, const AStarOptions&
     } else {
       return;
     }
-    open.push(gy + h(y), y);
+    const double fy = gy + h(y);
+    if (fy <= fx + 1e-12 * fx) {
+      ties_.emplace_back();
+      ties_.back().f = fy;
+      ties_.back().node = y;
+    } else {
+      open.push(fy, y);
+    }
   };
-  while (!open.empty()) {
-    const OpenEntry e = open.pop();
-    const int x = e.node;
+  while (!ties_.empty() || !open.empty()) {
+    int x;
+    if (!ties_.empty()) {
+      fx = ties_.back().f;
+      x = ties_.back().node;
+      ties_.pop_back();
+    } else {
+      const OpenEntry e = open.pop();
+      fx = e.f;
+      x = e.node;
+    }
     NodeState& sx = state_[x];
     if (sx.stamp == closed_stamp) continue;  // stale entry (lazy deletion)
     sx.stamp = closed_stamp;

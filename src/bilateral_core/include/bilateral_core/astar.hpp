@@ -95,8 +95,15 @@ class AStarPlanner {
   // Jump point search for the flat case (jump_point_search.cpp): uniform weight, no corner cutting.
   template <class Open>
   bool jump_search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions);
-  int jump_straight(int n, int step, int side, int to) const;
+  // The jump point of a straight jump from x in cardinal direction d (0 east, 1 west, 2 north,
+  // 3 south: steps +1, -1, +pw_, -pw_), or the target if it lies on the way, or -1.
+  int jump_straight(int x, int d, int to) const;
   int jump_diagonal(int n, int sx, int sy, int to) const;
+  void build_straight_jumps();
+  // JPS+ style, built once per grid in the flat case: for each node and cardinal direction, k > 0
+  // if the first jump point of a straight jump is k steps away, else -k: k free steps, then
+  // blocked. A straight jump is a lookup, a diagonal one a lookup per diagonal step.
+  std::vector<int32_t> straight_jump_[4];
   static constexpr std::size_t kRadixHeapMinNodes = 1u << 16;  // measured: bench_planner
 
   const WeightGrid& weights_;
