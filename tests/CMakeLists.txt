@@ -145,6 +145,12 @@ bilateral_add_test(test_myo bilateral_drivers SOURCES drivers/test_myo.cpp LIBS 
   DEFINES ${DDS_TOOL_DEFINES} ${RELAY_DEFINES} MYO_DRIVER="$<TARGET_FILE:bilateral_drivers::myo_driver>"
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")
 
+# Two test hosts (network namespaces created and deleted by the script, static_peers profile):
+# reliable events through a 3 s link outage (tests/network). Skipped without root.
+add_test(NAME test_link_outage COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/link_outage.sh"
+  "$<TARGET_FILE:bilateral_dds::bilateral_topic>" "${bilateral_config_SHARE_DIR}/dds/profiles.xml")
+set_tests_properties(test_link_outage PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE LABELS "bilateral_dds")
+
 # PathFinding.js (npm pathfinding) as a foreign check of the planner's costs on every shipped
 # Moving AI map: its A* and JPS against bilateral_planner --scen (tests/pathfinding_js).
 add_test(NAME test_pathfinding_js COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/pathfinding_js/check.sh"

@@ -13,6 +13,9 @@
   discovery_client Client of a Fast DDS Discovery Server at 127.0.0.1:11811 (server id 0), no
                    multicast. Start one with: fastdds discovery -i 0 -l 127.0.0.1 -p 11811
                    Edit the address for a server on another machine.
+  static_peers     Several machines without any multicast: UDPv4 on every interface, discovery by
+                   unicast to a fixed list of hosts. Edit initialPeersList: one locator per machine
+                   of the deployment (docs/deployment.md); the same file on every machine.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -119,6 +122,30 @@
         </builtin>
         <userTransports>
           <transport_id>udp_loopback</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+    <participant profile_name="static_peers">
+      <rtps>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+          <!-- Listening for discovery on unicast only (every interface): no multicast at all. -->
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4/></locator>
+          </metatrafficUnicastLocatorList>
+          <!-- The machines of the deployment: edit these (ground station, operator station, drone link). -->
+          <initialPeersList>
+            <locator><udpv4><address>192.168.10.1</address></udpv4></locator>
+            <locator><udpv4><address>192.168.10.2</address></udpv4></locator>
+            <locator><udpv4><address>192.168.10.3</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+        <userTransports>
+          <transport_id>udp_any</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>

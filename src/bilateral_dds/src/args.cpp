@@ -68,7 +68,7 @@ void ArgParser::positional(const std::string& metavar, const std::string& help, 
 void ArgParser::dds_options(NodeOptions* o) {
   option("--profile", "NAME",
          "DDS participant profile in the profiles file (default: " + o->profile +
-             "; others: localhost_shm, lan, discovery_client)",
+             "; others: localhost_shm, lan, discovery_client, static_peers)",
          &o->profile);
   option("--profiles-file", "PATH",
          "Fast DDS XML profiles file (default: $BILATERAL_DDS_PROFILES or " + default_profiles_file() + ")",

@@ -92,7 +92,7 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   fdds::DomainParticipantQos pqos;
   if (factory->get_participant_qos_from_profile(options_.profile, pqos) != ReturnCode_t::RETCODE_OK) {
     throw DdsSetupError("DDS profile '" + options_.profile + "' is not defined in '" + file +
-                        "' (profiles there: localhost, localhost_shm, lan, discovery_client)");
+                        "' (profiles there: localhost, localhost_shm, lan, discovery_client, static_peers)");
   }
   // DDS Security: the enclave's own files checked before the participant exists, so a bad file
   // is named with its reason (Fast DDS only says "initialization error").

@@ -23,8 +23,10 @@ struct QosTiming {
   // writer that offers none (e.g. `ros2 topic pub`), so components detect stale streams with
   // their own injected-time watchdogs instead, and writers always offer their deadline.
   bool reader_deadlines = false;
-  // Heartbeat of reliable writers: late joiners get latched samples within this (docs/platform_notes.md).
-  std::chrono::milliseconds heartbeat{200};
+  // Heartbeat of reliable writers: late joiners get latched samples within this, and after a link
+  // outage reliable events flow again within it (measured between two test hosts: 15-113 ms;
+  // 170 ms with 200 ms; 2.2 s with Fast DDS's default 3 s: tests/network/link_outage.sh).
+  std::chrono::milliseconds heartbeat{100};
 };
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(QosClass q, const QosTiming& t = QosTiming{});
