@@ -122,7 +122,7 @@ TEST(MyoDriver, AStreamerSlowerThanThePollWindowIsPublishedAtThePollRateAndNever
 
 // The streamer restarted (its process killed, a new one on the same port): the driver reports
 // the silent streamer once (DEVICE_LOST, no_data) and, without a restart of its own, publishes
-// the new streamer's poses within a second of its first reply and clears the loss.
+// the new streamer's poses within 3 s of its start (measured: about 1 s) and clears the loss.
 TEST(MyoDriver, ARestartedStreamerIsPolledAgainAndItsLossCleared) {
   const std::string port = std::to_string(bilateral::test::test_port(20000, 5));
   const std::string stats = temp_path("myo_restart_stats.json");

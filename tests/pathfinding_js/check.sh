@@ -12,7 +12,7 @@ if ! command -v node >/dev/null || [ ! -d "$here/node_modules/pathfinding" ]; th
   [ "${BILATERAL_REQUIRE_JS:-0}" = 1 ] && { echo "FAILED: BILATERAL_REQUIRE_JS=1 and the npm packages are missing"; exit 1; }
   exit 77
 fi
-scens=()
-for s in "$maps"/*.scen; do scens+=("$s"); done
+shopt -s nullglob
+scens=("$maps"/*.scen)
 [ "${#scens[@]}" -gt 0 ] || { echo "no .scen files in $maps"; exit 1; }
 timeout 300 node "$here/compare.mjs" "$planner" "${scens[@]}"

@@ -53,8 +53,13 @@ for (const scen of scens) {
   // compared all the same (that is what this check is for).
   const run = spawnSync(planner, ["--scen", scen], { encoding: "utf8", maxBuffer: 1 << 26 });
   if (run.error) throw run.error;
+  if (run.signal || (run.status !== 0 && run.status !== 1))
+    throw new Error(`bilateral_planner --scen ${scen} ended with ${run.signal || "exit " + run.status}: ${run.stderr}`);
   const out = run.stdout;
   const queries = out.split("\n").filter((l) => /^\d+\t\(/.test(l));
+  const expected = readFileSync(scen, "utf8").split(/\r?\n/).filter((l) => /^\d+\t/.test(l)).length;
+  if (queries.length !== expected)
+    throw new Error(`bilateral_planner printed ${queries.length} of the ${expected} queries of ${scen}`);
   let astarEqual = 0, jpsEqual = 0;
   const differences = [];
   for (const q of queries) {
@@ -62,7 +67,8 @@ for (const scen of scens) {
     if (!m) throw new Error(`unreadable line of bilateral_planner: ${q}`);
     const [, id, sx, sy, gx, gy, status, length] = m;
     const ours = status === "reached" ? Number(length) : Infinity;
-    const a = cost(new PF.AStarFinder(opts).findPath(+sx, +sy, +gx, +gy, grid.clone()));
+    const astarPath = new PF.AStarFinder(opts).findPath(+sx, +sy, +gx, +gy, grid.clone());
+    const a = astarPath.length ? cost(astarPath) : Infinity;  // [] is "no path"
     const jpsPath = new PF.JumpPointFinder(opts).findPath(+sx, +sy, +gx, +gy, grid.clone());
     const j = jpsPath.length ? cost(jpsPath) : Infinity;
     const same = (x, y) => Math.abs(x - y) < 1e-6 * Math.max(1, y);

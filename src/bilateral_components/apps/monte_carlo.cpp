@@ -142,7 +142,8 @@ int main(int argc, char** argv) {
   p.flag("--plan",
          "fly the plan of a live run instead of independent random pairs: run_scenario.sh --trials N --seed S's\n"
          "start and targets, flown in order: each trial from where the UAV ended the one before, with the r_s\n"
-         "the operator left; a crash ends the series, as it ends the live run (to compare the two, trial for trial)",
+         "the operator left; a crash or a trial ending blocked or timed out ends the series, as it ends the live run\n"
+         "(to compare the two, trial for trial)",
          &plan);
   p.flag("--hold",
          "every trial lasts its whole timeout: after arriving the UAV must hold its goal (a later contact "

@@ -82,7 +82,7 @@ ControllerConfig controller_config(const io::YamlDoc& doc, const Scenario& sc, c
   p.approach_limit = v.boolean("approach_limit");
   p.stop_latency = v.real("stop_latency");
   c.uav_radius = sc.uav_radius;
-  c.r_i = sc.r_i;
+  c.r_i = std::min(sc.r_i, sc.hard_clearance);  // paths may pass that close: brake short of it, not of r_i
   c.timeout = v.real("timeout");
   c.watchdog_hz = v.real("watchdog_hz");
   c.rate_hz = v.real("rate_hz");

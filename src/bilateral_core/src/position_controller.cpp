@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "bilateral_core/contact.hpp"
 #include "bilateral_core/errors.hpp"
@@ -62,13 +63,16 @@ std::optional<TravelAhead> travel_ahead(const ObstacleMap& map, const UavState& 
   const double d = map.d_obs(x);
   TravelAhead a;
   double radius = r_i;
+  // How much less than the present clearance still counts as "along": 2 cm, or a raster map's
+  // cell (its d_obs changes in whole cells).
+  const double slack = std::max(0.02, map.is_raster() ? map.resolution() : 0.0);
   if (d < r_i) {
     const Vec2 q = map.nearest_obstacle_point(x);
     if ((q - x).norm() > 1e-9) {
       a.inside = true;
       a.toward = (q - x).normalized();
     }
-    radius = d - 0.02;
+    radius = d - slack;
   }
   if (speed < 1e-3) {
     if (!a.inside) return std::nullopt;
@@ -102,6 +106,11 @@ TwistCommand PositionController::compute(const Vec2& x_sp, const UavState& s, do
     if (std::isfinite(ahead->free) && ahead->direction.squaredNorm() > 0)
       limit(ahead->direction, p_.approach_speed_limit(ahead->free), kInfinity);
     if (ahead->inside) limit(ahead->toward, 0.0, 0.0);
+    // The tilt limit below clamps each body axis on its own, so a large sideways demand of the PD
+    // law can clip part of the braking (flying diagonally). Kept so, measured: keeping the
+    // braking at the expense of the sideways correction (or scaling the whole demand) brought the
+    // UAV closer to the walls in Monte Carlo at intensity 4 (corridor: a crash, closest gap 0 m
+    // instead of 0.05 m; corridor_1m 0.019-0.035 m instead of 0.049 m).
   }
   // Into the body frame, then tilt: a = g tan(theta)  ->  fraction of euler_angle_max.
   const double c = std::cos(s.yaw), sn = std::sin(s.yaw);

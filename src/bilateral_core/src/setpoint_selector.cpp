@@ -88,24 +88,38 @@ std::pair<Vec2, int> SetpointSelector::relocate(const Vec2& x_c) const {
   // In a space narrower than 2 r_s no point is r_s from every wall: the pushes only move x_c
   // from one wall towards the opposite one. Then x_c goes to the point of most clearance near
   // it instead (the middle of a corridor or a door), never closer to a wall than it was.
-  if (steps > 0 && map_.d_obs(x) < r_s_) x = most_clearance_near(x_c, r_s_);
+  if (steps > 0 && map_.d_obs(x) < r_s_) {
+    const Vec2 climbed = most_clearance_near(x_c, r_s_);
+    if (map_.d_obs(climbed) >= map_.d_obs(x)) x = climbed;  // never worse than the pushes
+  }
   return {x, steps};
 }
 
 Vec2 SetpointSelector::most_clearance_near(const Vec2& from, double reach) const {
-  // Hill climbing on d_obs away from the nearest obstacle point; d_obs is 1-Lipschitz, so a step
-  // that does not gain is halved, down to 1 mm. Stops at a ridge (two walls equally near).
+  // Hill climbing on d_obs: away from the nearest obstacle point, or, where a second obstacle is
+  // about as near (a corner, the end of a corridor), along the bisector of the two; a step that
+  // does not gain is halved, down to 1 mm. No step is longer than the clearance where it starts
+  // (d_obs is 1-Lipschitz: it cannot cross a wall), none leaves the map or `reach` from `from`,
+  // and the climb is bounded (200 steps).
   Vec2 x = from;
   double d = map_.d_obs(x);
   double step = 0.5 * reach;
-  while (step > 1e-3) {
-    const Vec2 q = map_.nearest_obstacle_point(x);
-    const Vec2 away = x - q;
-    const double n = away.norm();
-    if (n < 1e-9) break;
-    const Vec2 next = x + away * (step / n);
+  for (int k = 0; k < 200 && step > 1e-3; ++k) {
+    const auto [q, idx] = map_.nearest_obstacle(x);
+    Vec2 away = x - q;
+    if (away.norm() < 1e-9) break;
+    away.normalize();
+    if (idx >= 0) {
+      const auto [q2, idx2] = map_.nearest_obstacle(x, idx);
+      const Vec2 away2 = x - q2;
+      if (idx2 >= 0 && away2.norm() > 1e-9 && away2.norm() < d + step) {
+        const Vec2 both = away + away2.normalized();
+        if (both.norm() > 1e-6) away = both.normalized();
+      }
+    }
+    const Vec2 next = x + away * std::min(step, std::max(d, 1e-3));
     const double dn = map_.d_obs(next);
-    if (dn > d + 1e-6 && (next - from).norm() <= reach) {
+    if (dn > d + 1e-6 && (next - from).norm() <= reach && map_.bounds().contains(next)) {
       x = next;
       d = dn;
     } else {

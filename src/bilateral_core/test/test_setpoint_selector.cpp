@@ -266,6 +266,16 @@ TEST(SetpointSelector, InASpaceNarrowerThanTwiceRsTheHoldPointIsItsMiddle) {
     EXPECT_NEAR(out.x_sp.x(), 3.0, 0.002) << "along the corridor it stays";
     EXPECT_GE(corridor.d_obs(out.x_sp), 0.498);
   }
+  // At the corridor's closed end, from the corner (two walls equally near): the climb follows
+  // their bisector out to the middle, not stopping in the corner (0.30 m from two walls).
+  // Mutation checked: without the bisector step the climb stalls there and the pushes' point,
+  // 0.375 m from two walls, is held.
+  const auto closed_end = core::ObstacleMap::from_segments({}, core::Bounds{{0, 0}, {8, 1}}, 0.05, true);
+  for (const Vec2& corner : {Vec2(0.3, 0.3), Vec2(0.31, 0.29), Vec2(0.27, 0.7)}) {
+    core::SetpointSelector sel(closed_end, {}, 0.62, kLimits);
+    const auto out = sel.update(corner, 0.0);
+    EXPECT_GE(closed_end.d_obs(out.x_sp), 0.49) << "from " << corner.transpose() << ": " << out.x_sp.transpose();
+  }
   // Where the space allows r_s, Fig. 6 is unchanged: onto the r_s border.
   const auto room = open_room();
   core::SetpointSelector sel(room, {}, 0.62, kLimits);

@@ -207,6 +207,7 @@ struct NoisyLine {
   // One-shot impairments: of the next START the node sends, of the next reply of the firmware.
   bool flip_to_band = false, flip_to_host = false, drop_to_band = false, duplicate_to_band = false;
   double silent_until = -1;
+  int start_acks = 0;  // ACK frames of START on the line to the node
 
   NoisyLine() : node(make(host)) { reset_band(); }
   void reset_band() {
@@ -249,6 +250,8 @@ struct NoisyLine {
     for (uint8_t d : duty) motors_ran |= d > 0;
     Bytes to_host = impair(replies, 0, &flip_to_host, &no, &no);
     replies.clear();
+    for (std::size_t i = 0; i + 2 < to_host.size(); ++i)  // the firmware's acknowledgements of START
+      start_acks += to_host[i] == 0x7E && to_host[i + 2] == (PROTO_ACK_MASK | PROTO_START_PATTERN);
     if (!silent && node.port_open()) node.on_bytes(to_host.data(), to_host.size(), t);
     node.tick(t);
   }
@@ -298,11 +301,14 @@ TEST(ArmbandLinkNode, OverANoisySerialLineEveryImpairmentLosesAtMostOneFrameAndT
   EXPECT_FALSE(line.cue_runs(5));
   EXPECT_TRUE(line.cue_runs(6));
 
-  // A command arriving twice: acknowledged twice, no harm.
-  const uint64_t acks = line.node.counters().acks;
+  // A command arriving twice: acknowledged twice (once without the duplicate), no harm.
+  int before = line.start_acks;
+  EXPECT_TRUE(line.cue_runs(7));
+  EXPECT_EQ(line.start_acks - before, 1);
+  before = line.start_acks;
   line.duplicate_to_band = true;
   EXPECT_TRUE(line.cue_runs(7));
-  EXPECT_GE(line.node.counters().acks, acks + 2);
+  EXPECT_EQ(line.start_acks - before, 2);
   EXPECT_TRUE(line.node.connected());
   EXPECT_TRUE(faults.all.empty()) << "none of these is a lost armband";
 

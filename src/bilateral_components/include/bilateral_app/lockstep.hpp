@@ -62,7 +62,8 @@ class LockstepRunner {
   /// as the live run flies it: one set of nodes for the whole series, the operator setting each
   /// target when the one before has ended, so every node's state (the UAV's position, the r_s
   /// level, the operator's memory of its help requests, the model's random stream, seeded
-  /// seed * 7919 + 17 as uav_sim is) carries over; a crash ends the series (the remaining
+  /// seed * 7919 + 17 as uav_sim is) carries over; a crash, or a trial that ends without arriving
+  /// (blocked, timed out: the operator sets the next target only after an arrival), ends the series (the remaining
   /// trials are NotRun), as it ends a live run.
   std::vector<TrialVerdict> run_plan(int trials, uint64_t seed);
   LockstepConfig& config() { return cfg_; }

@@ -51,7 +51,7 @@ struct ControllerConfig {
   double rate_hz{};     // cmd_vel rate: computed on state samples, at most this often
   bool on_setpoint{};   // trigger "setpoint" (default) or "state" (compute on state samples)
   double uav_radius{};  // the scenario's: the contact margin of the clearance-aware gains
-  double r_i{};         // the scenario's: the overshoot prevention stops the UAV before it
+  double r_i{};  // the scenario's r_i (or its hard_clearance, if smaller): the overshoot prevention stops before it
 };
 ControllerConfig controller_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides& overrides = {});
 

@@ -76,7 +76,13 @@ void MissionMonitorNode::on_safety_distance(const bilateral_msgs::msg::SafetyDis
   referee_.on_r_s(r_s_);
 }
 
-void MissionMonitorNode::abort(double t) { referee_.abort(t); }
+void MissionMonitorNode::abort(double t) {
+  referee_.abort(t);
+  if (current_ >= 0 && current_ > judged_) {  // the trial in flight keeps its (aborted) verdict
+    verdicts_[static_cast<std::size_t>(current_)] = referee_.verdict();
+    judged_ = current_;
+  }
+}
 void MissionMonitorNode::interrupt(double t) { referee_.interrupt(t); }
 
 MissionMonitorNode::Status MissionMonitorNode::judge(double t) {
@@ -98,6 +104,14 @@ MissionMonitorNode::Status MissionMonitorNode::judge(double t) {
                    app::to_string(v.outcome), v.time_to_goal(), app::to_string(v.expected));
     if (v.collided()) {
       if (o_.progress) std::fprintf(stderr, "[mission_monitor] crash: the run ends here\n");
+      return Status::Done;
+    }
+    // A trial that ended without arriving (blocked, timed out) ends the series too: the
+    // operator sets the next target only once the UAV has arrived, so nothing would follow.
+    if (v.outcome != app::Outcome::Reached && v.outcome != app::Outcome::Redefined) {
+      if (o_.progress && current_ + 1 < static_cast<int>(verdicts_.size()))
+        std::fprintf(stderr, "[mission_monitor] trial %d ended %s: the run ends here\n", current_ + 1,
+                     app::to_string(v.outcome));
       return Status::Done;
     }
     if (current_ + 1 == static_cast<int>(verdicts_.size())) {

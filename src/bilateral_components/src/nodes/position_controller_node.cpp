@@ -23,7 +23,7 @@ void PositionControllerNode::command(double t) {
 }
 
 std::optional<core::TravelAhead> PositionControllerNode::travel_ahead() const {
-  if (!map_ || map_->segments().empty()) return std::nullopt;
+  if (!map_) return std::nullopt;
   return core::travel_ahead(*map_, *state_, cfg_.r_i, pc_->params());
 }
 

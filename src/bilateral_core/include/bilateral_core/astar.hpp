@@ -22,7 +22,8 @@ inline constexpr ParamDecl chi = ParamDecl{"chi", 0.99, 0, 1, true, "", "admissi
 // The thesis's worked example cuts corners; we do not by default.
 inline constexpr FlagDecl allow_corner_cutting{"allow_corner_cutting", false, "diagonal steps past a blocked node"};
 // x_{h,min} of an unreachable target is chosen among the reachable nodes at least this far from
-// every obstacle (a point the UAV can hold); if none is, among all of them (the thesis's rule).
+// every obstacle (a point the UAV can hold); if none is, the node of most clearance within this
+// distance of the closest reachable node (0: the thesis's rule, the closest node itself).
 inline constexpr ParamDecl redefined_clearance =
     real_param("redefined_clearance", 0.0, 0, 10, "m", "clearance of a redefined target (0: the thesis's rule)");
 }  // namespace astar_decl
@@ -53,8 +54,9 @@ struct Cell {
 struct PlanResult {
   PlanStatus status = PlanStatus::StartBlocked;
   // TargetRedefined: without corner cutting the target's unreachability is known from the
-  // connected components before searching, and x_{h,min} (least h over every node reachable
-  // from the start, ties to the lowest node index) is searched for directly.
+  // connected components before searching, and x_{h,min} (least h over the reachable nodes
+  // with the redefined clearance, else the node of most clearance near the closest one; ties
+  // to the lowest node index) is searched for directly.
   std::vector<Cell> cells;     // from start to (possibly redefined) target
   std::vector<Vec2> points;    // the same in world coordinates
   Cell target;                 // the target actually used (x_t, or x_{h,min})

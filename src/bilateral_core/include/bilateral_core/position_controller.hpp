@@ -109,7 +109,7 @@ struct PositionControllerParams {
 };
 
 /// The free way along the UAV's direction of travel for its disc of r_i (inside the r_i band
-/// already: of the clearance it has now, less 2 cm, so flying along a wall is not read as
+/// already: of the clearance it has now, less 2 cm (a raster map's cell), so flying along a wall is not read as
 /// flying into it, and the direction to the nearest obstacle), looked for as far as the UAV
 /// needs to stop. Nothing when the limit is off, or the UAV is still outside the r_i band.
 std::optional<TravelAhead> travel_ahead(const ObstacleMap& map, const UavState& s, double r_i,

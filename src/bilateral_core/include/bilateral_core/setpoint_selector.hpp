@@ -110,7 +110,8 @@ class SetpointSelector {
   /// space narrower than 2 r_s (no point of the r_s border is r_s from every wall) x_c goes to
   /// the point of most clearance near it instead (most_clearance_near).
   std::pair<Vec2, int> relocate(const Vec2& x_c) const;
-  /// The local maximum of d_obs reached by climbing from `from`, at most `reach` away.
+  /// The point of most clearance reached by climbing d_obs from `from` (away from the nearest
+  /// obstacle, or along the bisector of the two nearest), at most `reach` away, inside the map.
   Vec2 most_clearance_near(const Vec2& from, double reach) const;
   /// Algorithm 1 alone: index of the furthest path point visible from x_c with clearance > r_s,
   /// or nullopt.
