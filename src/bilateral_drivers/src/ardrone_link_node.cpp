@@ -77,20 +77,27 @@ void ArdroneLinkNode::cycle(double t) {
   const bool held_before = flight_.edge_held();
   const pr::ArdroneFlight::Cycle c = flight_.cycle(seq_);
   out_.at(c.commands);
-  if (c.unconfirmed == "takeoff") {
-    LOG_ERROR("take-off not confirmed by navdata within 5 s: given up");
-    out_.faults.fault(DeviceFault::CommandUnconfirmed, t,
-                      "TAKE-OFF (flat trim and REF bit 9) sent for 5 s but navdata still shows the drone on the "
-                      "ground: given up (battery? request it again)",
-                      1);
-    takeoff_unconfirmed_ = true;
-  } else if (!c.unconfirmed.empty()) {
-    const std::string what = c.unconfirmed == "emergency" ? "EMERGENCY (motors off)" : "emergency RESET";
-    LOG_ERROR(what << " not confirmed by navdata within 1 s: given up");
-    out_.faults.fault(DeviceFault::CommandUnconfirmed, t,
-                      what + " sent for 1 s but navdata never showed it: check the drone", 1);
+  if (!c.unconfirmed.empty()) {
+    // One fault kind for three commands: another command's open episode is closed first, so
+    // each unconfirmed command is an episode of its own and always announced.
+    if (!open_unconfirmed_.empty() && open_unconfirmed_ != c.unconfirmed)
+      out_.faults.cleared(DeviceFault::CommandUnconfirmed, "superseded: " + c.unconfirmed + " unconfirmed");
+    open_unconfirmed_ = c.unconfirmed;
+    if (c.unconfirmed == "takeoff") {
+      LOG_ERROR("take-off not confirmed by navdata within 5 s: given up");
+      out_.faults.fault(DeviceFault::CommandUnconfirmed, t,
+                        "TAKE-OFF (flat trim and REF bit 9) sent for 5 s but navdata still shows the drone on the "
+                        "ground: given up (battery? request it again)",
+                        1);
+    } else {
+      const std::string what = c.unconfirmed == "emergency" ? "EMERGENCY (motors off)" : "emergency RESET";
+      LOG_ERROR(what << " not confirmed by navdata within 1 s: given up");
+      out_.faults.fault(DeviceFault::CommandUnconfirmed, t,
+                        what + " sent for 1 s but navdata never showed it: check the drone", 1);
+    }
   } else if (held_before && !flight_.edge_held()) {
     out_.faults.cleared(DeviceFault::CommandUnconfirmed, "the AR.Drone confirmed the command");
+    open_unconfirmed_.clear();
   }
   if (c.failsafe_landing) {
     LOG_ERROR("navdata still lost after hovering blind: landing");
@@ -131,11 +138,13 @@ void ArdroneLinkNode::on_navdata(const uint8_t* data, std::size_t size, double t
   const bool was_held = flight_.edge_held();
   flight_.on_navdata(d->state, d->ctrl_state >> 16, restarted);
   if (restarted) LOG_WARN("navdata sequence restarted at " << d->sequence << ": the drone rebooted");
-  if (was_held && !flight_.edge_held())
+  if (was_held && !flight_.edge_held()) {
     out_.faults.cleared(DeviceFault::CommandUnconfirmed, "the AR.Drone confirmed the command");
+    open_unconfirmed_.clear();
+  }
   const uint32_t cs = d->ctrl_state >> 16;
-  if (takeoff_unconfirmed_ && (cs == 3 || cs == 4 || cs == 6)) {  // flying, hovering, taking off: a new take-off worked
-    takeoff_unconfirmed_ = false;
+  if (open_unconfirmed_ == "takeoff" && (cs == 3 || cs == 4 || cs == 6)) {  // flying, hovering, taking off
+    open_unconfirmed_.clear();
     out_.faults.cleared(DeviceFault::CommandUnconfirmed, "the AR.Drone took off");
   }
   if (flight_.in_emergency() && !was_emergency)

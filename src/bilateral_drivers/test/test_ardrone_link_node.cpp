@@ -342,6 +342,26 @@ TEST(ArdroneLinkNode, CommandsTheDroneNeverConfirmsAreReportedAsUnconfirmed) {
     g.node.cycle(t);
   }
   EXPECT_EQ(g.faults.count(DeviceFault::CommandUnconfirmed, /*cleared=*/true), 1u) << "the second take-off worked";
+
+  // A take-off given up, then within 5 s an EMERGENCY the drone never shows: two episodes, the
+  // second announced too (one fault kind for three commands: the first is closed first).
+  // Mutation checked: without closing the take-off's episode the EMERGENCY is the same episode,
+  // which a rate-limited fault log (DeviceWarnings) would not announce.
+  Harness k(/*takeoff=*/true);
+  k.node.start(0.0);
+  for (t = 0.01; t < 5.5; t += 0.03) {
+    k.navdata(t, 0, kLanded);
+    k.node.cycle(t);
+  }
+  ASSERT_EQ(k.faults.count(DeviceFault::CommandUnconfirmed), 1u);
+  k.command(FC::EMERGENCY);
+  for (double end = t + 1.5; t < end; t += 0.03) {
+    k.navdata(t, 0, kLanded);
+    k.node.cycle(t);
+  }
+  ASSERT_EQ(k.faults.count(DeviceFault::CommandUnconfirmed), 2u);
+  EXPECT_EQ(k.faults.count(DeviceFault::CommandUnconfirmed, /*cleared=*/true), 1u) << "the take-off's episode closed";
+  EXPECT_NE(k.faults.all.back().text.find("EMERGENCY"), std::string::npos) << k.faults.all.back().text;
 }
 
 // A drone that rebooted during a navdata outage counts its navdata sequence from 1 again: the

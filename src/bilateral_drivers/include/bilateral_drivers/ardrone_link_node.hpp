@@ -110,8 +110,10 @@ class ArdroneLinkNode {
   core::StreamWatchdog nav_watch_;
   protocols::SequenceFilter nav_order_;
   uint32_t nav_errors_ = 0;
-  uint32_t seq_before_loss_ = 0;      // the last navdata sequence before a loss (0: no loss pending)
-  bool takeoff_unconfirmed_ = false;  // a take-off was given up and reported: cleared when one succeeds
+  uint32_t seq_before_loss_ = 0;  // the last navdata sequence before a loss (0: no loss pending)
+  // The command whose COMMAND_UNCONFIRMED episode is open ("takeoff", "emergency", "reset"; "":
+  // none): a take-off's ends when one succeeds, an edge's when navdata shows one.
+  std::string open_unconfirmed_;
   uint64_t refused_ = 0;
 };
 

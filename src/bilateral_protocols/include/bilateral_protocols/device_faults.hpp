@@ -22,7 +22,7 @@ enum class DeviceFault : uint8_t {
   UnsupportedVersion = 7,   // a protocol version the driver cannot parse
   LateReplies = 8,          // replies after their request's window
   ImplausibleValue = 9,     // values no real device sends (a hand tens of metres away): not published
-  CommandUnconfirmed = 10,  // a command the device never confirmed by its deadline (emergency, reset)
+  CommandUnconfirmed = 10,  // a command the device never confirmed by its deadline (emergency, reset, take-off)
   FailsafeAction = 11,      // the driver acted on its own for safety (a landing after navdata loss)
 };
 inline constexpr int kDeviceFaultKinds = 11;
