@@ -57,7 +57,8 @@ std::vector<ParamTable> make_tables() {
         positive("flight_height", "1.0", 10, "m", "z of the published path")}});
   namespace sd = core::selector_decl;
   t.push_back({"setpoint_selector",
-               {positive("rate_hz", "50", 1000, "Hz", "setpoint rate (computed on the state sample that makes it due)"),
+               {positive("rate_hz", "50", 1000, "Hz",
+                         "setpoint rate (computed on the state sample that makes it due, counted on the state stamps)"),
                 dynamic(spec_from(sd::r_max)), spec_from(sd::target_tolerance), spec_from(sd::blocked_time),
                 spec_from(sd::progress_epsilon), spec_from(sd::help_repeat_period), spec_from(sd::help_clear_distance),
                 spec_from(sd::relocation_margin),

@@ -30,10 +30,10 @@ bilateral::io::YamlDoc cfg(const std::string& component) {
   return bilateral::io::YamlDoc::load(kConfig + component + ".yaml");
 }
 
-nav_msgs::msg::Odometry odom(double x, double y) {
+nav_msgs::msg::Odometry odom(double x, double y, double stamp = 0) {
   core::UavState s;
   s.position = {x, y, 1.0};
-  return app::to_odometry(s, nodes::stamp_from_seconds(0));
+  return app::to_odometry(s, nodes::stamp_from_seconds(stamp));
 }
 geometry_msgs::msg::PointStamped point(double x, double y) {
   geometry_msgs::msg::PointStamped p;
@@ -88,6 +88,40 @@ TEST(SetpointSelectorNode, StateLossHoversAtTheLastPositionWithOneWarningAndReco
   n.on_state(odom(2.5, 1.4), 2.0);
   EXPECT_FALSE(n.state_lost());
   EXPECT_EQ(count_code(warn.got, WC::STATE_LOST, false), 1) << "restored once";
+}
+
+// Which state samples the selector computes on is decided by the stream's stamps, not by when
+// each arrived: a sample delayed on the way (here 3 ms, then 9 ms) still leaves the selection on
+// every second sample, so a replay of the recorded stream selects the same samples. Mutation:
+// pacing on the arrival time selects the 9 ms late sample 41 (then 44, not 42). A path or r_s
+// change selects once more without shifting the phase.
+TEST(SetpointSelectorNode, SelectsEverySecondSampleOfTheStreamByItsStampsDespiteArrivalJitter) {
+  const app::Scenario sc = door();
+  Sink<msg::Setpoint> sp;
+  Sink<msg::Warning> warn;
+  nodes::SetpointSelectorNode n(sc, app::selector_config(cfg("setpoint_selector")), {sp.out(), warn.out()},
+                                nodes::stamp_from_seconds);
+  nav_msgs::msg::Path path;
+  for (double y : {1.2, 2.0, 3.0}) {
+    geometry_msgs::msg::PoseStamped ps;
+    ps.pose().position(app::point({2.5, y}, 1.0));
+    path.poses().push_back(ps);
+  }
+  n.on_path(path, 0.0);
+  sp.got.clear();
+  std::vector<int> selected;
+  for (int k = 0; k < 60; ++k) {
+    const double stamp = 100.0 + 0.01 * k;
+    const double delay = k == 19 ? 0.003 : (k == 41 ? 0.009 : 0.0005);
+    if (k == 30) n.on_safety_distance(r_s(0.40, "parameter_handler"), "", stamp - 0.005);
+    const std::size_t before = sp.got.size();
+    n.on_state(odom(2.5, 1.2 + 0.001 * k, stamp), 0.01 * k + delay);
+    if (sp.got.size() > before) selected.push_back(k);
+  }
+  std::vector<int> every_second;
+  for (int k = 0; k < 60; k += 2) every_second.push_back(k);
+  EXPECT_EQ(selected, every_second);
+  EXPECT_EQ(sp.got.size(), every_second.size() + 1) << "one more on the r_s change";
 }
 
 TEST(SetpointSelectorNode, AnRsOutsideTheLimitsIsRefusedWithThePublisherNamedAndNeverReachesTheCore) {

@@ -1,5 +1,6 @@
 // setpoint_selector's behaviour (paper IV-A): /uav/state, /uav/path, /uav/safety_distance ->
-// /uav/setpoint (at most rate_hz, computed on the state sample) and /uav/warning (help
+// /uav/setpoint (rate_hz, on every second sample of a 100 Hz state stream, counted on the
+// stream's stamps; one more on each path and r_s change) and /uav/warning (help
 // requests, breaches, target reached, refused r_s naming its writer, state loss). On state loss
 // (no sample for state_timeout) it holds the last position: hover setpoints at rate_hz from
 // tick() and one STATE_LOST warning; the core is not stepped on stale state.
@@ -59,7 +60,9 @@ class SetpointSelectorNode {
   core::StreamWatchdog watchdog_;
   std::optional<core::Vec2> x_c_;
   double z_ = 1.0;
-  double last_publish_t_ = -1e9;
+  // The state stamp (or arrival time) of the last sample selected on; a path or r_s change
+  // selects in between without moving it.
+  double last_selected_pace_ = -1e18;
   double period_;
 };
 

@@ -69,7 +69,6 @@ void SetpointSelectorNode::select(double t) {
   s.blocked(o.blocked);
   s.hover(o.hover);
   out_.setpoint(s);
-  last_publish_t_ = t;
 }
 
 void SetpointSelectorNode::on_state(const nav_msgs::msg::Odometry& o, double t) {
@@ -79,8 +78,18 @@ void SetpointSelectorNode::on_state(const nav_msgs::msg::Odometry& o, double t) 
     LOG_INFO("state is back");
     warn(WC::STATE_LOST, WC::SEVERITY_INFO, false, *x_c_, "state feedback restored", t);
   }
-  // A 2 ms slack keeps a 100 Hz stream at exactly every second sample despite jitter.
-  if (t - last_publish_t_ >= period_ - 0.002) select(t);
+  // The rate is kept on the state stream's own clock (its header stamps, the arrival time for an
+  // unstamped stream): which samples are selected is then a function of the stream, not of when
+  // each sample happened to arrive (a sample delayed by a few ms on the way would otherwise be
+  // selected instead of the next and shift every later selection by one sample, which no replay
+  // of the recording could reproduce). A 2 ms slack keeps a 100 Hz stream at exactly every
+  // second sample; a clock that went back (a restarted source) starts a new phase.
+  const double stamp = app::stamp_seconds(o.header().stamp());
+  const double pace = stamp > 0 ? stamp : t;
+  if (pace - last_selected_pace_ >= period_ - 0.002 || pace < last_selected_pace_) {
+    last_selected_pace_ = pace;
+    select(t);
+  }
 }
 
 void SetpointSelectorNode::on_path(const nav_msgs::msg::Path& p, double t) {
