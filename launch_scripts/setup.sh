@@ -30,6 +30,8 @@ PACKAGES=(
   libboost-graph-dev
   # haptic armband firmware (ATmega328P)
   gcc-avr avr-libc simavr libsimavr-dev libelf-dev
+  # network tests on test hosts (namespaces, veth, a bridge; packet loss by nftables)
+  iproute2 nftables
   # Monte Carlo across processes and machines (mpirun -n N monte_carlo ...)
   libopenmpi-dev openmpi-bin
   # libFuzzer targets of the protocol parsers

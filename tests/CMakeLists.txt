@@ -146,10 +146,22 @@ bilateral_add_test(test_myo bilateral_drivers SOURCES drivers/test_myo.cpp LIBS 
   MYO_EMULATOR="$<TARGET_FILE:bilateral_drivers::myo_emulator>")
 
 # Two test hosts (network namespaces created and deleted by the script, static_peers profile):
-# reliable events through a 3 s link outage (tests/network). Skipped without root.
+# reliable events through a 3 s link outage, no write blocked (tests/network). Skipped without root.
 add_test(NAME test_link_outage COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/link_outage.sh"
   "$<TARGET_FILE:bilateral_dds::bilateral_topic>" "${bilateral_config_SHARE_DIR}/dds/profiles.xml")
 set_tests_properties(test_link_outage PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE LABELS "bilateral_dds")
+# 10 % packet loss on one link (nftables in a test host): every reliable event delivered, p95
+# delay below 0.2 s. Skipped without root or nft.
+add_test(NAME test_packet_loss COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/packet_loss.sh"
+  "$<TARGET_FILE:bilateral_dds::bilateral_topic>" "${bilateral_config_SHARE_DIR}/dds/profiles.xml")
+set_tests_properties(test_packet_loss PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE LABELS "bilateral_dds")
+# The Discovery Server killed and restarted mid-run (three test hosts, the discovery_client
+# profile's two servers): participants joining meanwhile and after get events within 3 s.
+# Skipped without root or fast-discovery-server.
+add_test(NAME test_discovery_server COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/discovery_server.sh"
+  "$<TARGET_FILE:bilateral_dds::bilateral_topic>" "${bilateral_config_SHARE_DIR}/dds/profiles.xml")
+set_tests_properties(test_discovery_server PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+  LABELS "bilateral_dds")
 
 # PathFinding.js (npm pathfinding) as a foreign check of the planner's costs on every shipped
 # Moving AI map: its A* and JPS against bilateral_planner --scen (tests/pathfinding_js).

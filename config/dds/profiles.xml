@@ -10,9 +10,10 @@
   localhost_shm    As localhost, plus the shared-memory transport (same latency here, docs/platform_notes.md).
   lan              Builtin transports on every interface, SPDP multicast discovery. Only when the
                    user picks it, for a real multi-machine lab.
-  discovery_client Client of a Fast DDS Discovery Server at 127.0.0.1:11811 (server id 0), no
-                   multicast. Start one with: fastdds discovery -i 0 -l 127.0.0.1 -p 11811
-                   Edit the address for a server on another machine.
+  discovery_client Client of two Fast DDS Discovery Servers, no multicast: server id 0 at
+                   127.0.0.1:11811 and server id 1 at 127.0.0.1:11812. Start them with
+                   fastdds discovery -i 0 -l ADDR -p 11811 -b (and -i 1 ... on another machine;
+                   -b: a restarted server restores its state). Edit the addresses.
   static_peers     Several machines without any multicast: UDPv4 on every interface, discovery by
                    unicast to a fixed list of hosts. Edit initialPeersList: one locator per machine
                    of the deployment (docs/deployment.md); the same file on every machine.
@@ -37,6 +38,7 @@
         <transport_id>udp_any</transport_id>
         <type>UDPv4</type>
         <maxInitialPeersRange>32</maxInitialPeersRange>
+        <non_blocking_send>true</non_blocking_send>
       </transport_descriptor>
     </transport_descriptors>
 
@@ -107,21 +109,28 @@
           <discovery_config>
             <discoveryProtocol>CLIENT</discoveryProtocol>
             <discoveryServersList>
-              <!-- GUID prefix of server id 0, as `fastdds discovery -i 0` uses. -->
+              <!-- GUID prefix of server id 0, as `fastdds discovery -i 0` uses: the first server. -->
               <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
                 <metatrafficUnicastLocatorList>
                   <locator><udpv4><address>127.0.0.1</address><port>11811</port></udpv4></locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+              <!-- Server id 1 (`fastdds discovery -i 1`), on another machine: while one server is
+                   down the other keeps discovery going for participants that join meanwhile. -->
+              <RemoteServer prefix="44.53.01.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator><udpv4><address>127.0.0.1</address><port>11812</port></udpv4></locator>
                 </metatrafficUnicastLocatorList>
               </RemoteServer>
             </discoveryServersList>
             <clientAnnouncementPeriod><sec>0</sec><nanosec>100000000</nanosec></clientAnnouncementPeriod>
           </discovery_config>
           <metatrafficUnicastLocatorList>
-            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+            <locator><udpv4/></locator>
           </metatrafficUnicastLocatorList>
         </builtin>
         <userTransports>
-          <transport_id>udp_loopback</transport_id>
+          <transport_id>udp_any</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>

@@ -1,86 +1,59 @@
 #!/usr/bin/env bash
-# Two test hosts (network namespaces joined by veth pairs and a bridge, no default route, no
-# multicast: the static_peers profile of config/dds/profiles.xml with the hosts' addresses), a
-# reliable event stream (/operator/gesture, 5 Hz) from host A to host B, and a 3 s link outage
-# of host A (its interface down: the carrier is lost). Measured: the time from the link's return
-# to the first event arriving on B, and whether every event arrived. Ends with one JSON line.
+# Two test hosts (test_hosts.sh: network namespaces, veth pairs, a bridge, no default route, no
+# multicast: the static_peers profile of config/dds/profiles.xml with the hosts' addresses).
+# From host 1 to host 2: a reliable event stream (/operator/gesture, 5 Hz), then a 3 s link
+# outage of host 1 (its bridge port down: the carrier is lost). Measured: the time from the
+# link's return to the first event arriving on host 2, whether every event arrived, and the
+# publisher's longest write() (a write must not block a control loop: without the profile's
+# non_blocking_send one write per outage blocked 0.84-0.97 s). Ends with one JSON line.
 # Needs root (network namespaces); exit 77 (skipped) without.
-#   link_outage.sh BILATERAL_TOPIC PROFILES_XML [MAX_RECOVERY_S]
+#   link_outage.sh BILATERAL_TOPIC PROFILES_XML [MAX_RECOVERY_S] [MAX_WRITE_S]
 set -uo pipefail
-topic="$1" profiles="$2" max_recovery="${3:-0.2}"
-if [ "$(id -u)" != 0 ] || ! command -v ip >/dev/null || ! ip netns add "bl_probe_$$" 2>/dev/null; then
-  echo "SKIPPED: network namespaces need root and iproute2"
-  exit 77
-fi
-ip netns del "bl_probe_$$"
-tag=$$ a="bl_a_$tag" b="bl_b_$tag" br="bl_br_$tag" dir="$(mktemp -d)"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
-  for p in "${pids[@]}"; do wait "$p" 2>/dev/null; done
-  for n in "$a" "$b" "$br"; do ip netns del "$n" 2>/dev/null; done
-  rm -rf "$dir"
-}
-trap cleanup EXIT
+topic="$1" profiles="$2" max_recovery="${3:-0.2}" max_write="${4:-0.05}"
+source "$(dirname "$0")/test_hosts.sh"
+test_hosts_require_root
+test_hosts_create 2
+dir="$test_hosts_dir"
+test_hosts_profiles "$profiles" "$dir/profiles.xml"
 now() { date +%s.%N; }
-# The hosts and the bridge between them (addresses only inside the namespaces).
-ip netns add "$a" && ip netns add "$b" && ip netns add "$br" || { echo "cannot create namespaces"; exit 1; }
-ip -n "$br" link add br0 type bridge && ip -n "$br" link set br0 up
-k=1
-for h in "$a" "$b"; do
-  ip link add "veth$k$tag" type veth peer name "port$k$tag"
-  ip link set "veth$k$tag" netns "$h" && ip link set "port$k$tag" netns "$br"
-  ip -n "$br" link set "port$k$tag" master br0 && ip -n "$br" link set "port$k$tag" up
-  ip -n "$h" addr add "10.77.0.$k/24" dev "veth$k$tag" && ip -n "$h" link set "veth$k$tag" up && ip -n "$h" link set lo up
-  k=$((k + 1))
-done
-# The shipped static_peers profile with the test hosts as its peers.
-python3 - "$profiles" "$dir/profiles.xml" <<'PY' || { echo "cannot derive the profiles"; exit 1; }
-import sys, xml.etree.ElementTree as ET
-ns = "http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"
-ET.register_namespace("", ns)
-tree = ET.parse(sys.argv[1])
-q = lambda tag: "{%s}%s" % (ns, tag)
-done = False
-for p in tree.getroot().iter(q("participant")):
-    if p.get("profile_name") != "static_peers":
-        continue
-    peers = p.find(".//" + q("initialPeersList"))
-    for loc in list(peers):
-        peers.remove(loc)
-    for addr in ("10.77.0.1", "10.77.0.2"):
-        loc = ET.SubElement(peers, q("locator"))
-        ET.SubElement(ET.SubElement(loc, q("udpv4")), q("address")).text = addr
-    done = True
-if not done:
-    sys.exit("no static_peers profile in " + sys.argv[1])
-tree.write(sys.argv[2], xml_declaration=True, encoding="UTF-8")
-PY
 dds=(--profile static_peers --profiles-file "$dir/profiles.xml")
-# B: every event with its arrival time.
-ip netns exec "$b" timeout 40 "$topic" echo /operator/gesture --json --count 60 --timeout 35 "${dds[@]}" 2>"$dir/echo.err" |
+# Host 2: every event with its arrival time.
+on_host 2 timeout 40 "$topic" echo /operator/gesture --json --count 60 --timeout 35 "${dds[@]}" 2>"$dir/echo.err" |
   while IFS= read -r line; do printf '%s %s\n' "$(now)" "$line"; done > "$dir/arrivals" &
-pids+=($!)
-# A: 60 events at 5 Hz (12 s); it waits for B to match before the first.
-ip netns exec "$a" timeout 40 "$topic" pub /operator/gesture '{gesture: 1, source: outage_test}' --count 60 --rate 5 \
-  "${dds[@]}" > "$dir/pub.log" 2>&1 &
+test_pids+=($!)
+# Host 1: 60 events at 5 Hz (12 s); it waits for its reader first.
+on_host 1 timeout 40 "$topic" pub /operator/gesture '{gesture: 1, source: outage_test}' --count 60 --rate 5 --json \
+  "${dds[@]}" > "$dir/pub.json" 2> "$dir/pub.err" &
 pub=$!
-pids+=("$pub")
+test_pids+=("$pub")
 arrived() { wc -l < "$dir/arrivals"; }
 for _ in $(seq 100); do [ "$(arrived)" -ge 5 ] && break; sleep 0.1; done
-[ "$(arrived)" -ge 5 ] || { echo "no events across the bridge:"; cat "$dir/echo.err" "$dir/pub.log"; exit 1; }
-# The outage: host A's link down for 3 s (the stimulus), then back.
-ip -n "$a" link set "veth1$tag" down
+[ "$(arrived)" -ge 5 ] || { echo "no events across the bridge:"; cat "$dir/echo.err" "$dir/pub.err"; exit 1; }
+# The outage: host 1's link down for 3 s (the stimulus), then back.
+port="port1$test_hosts_tag" bridge="bl_br_$test_hosts_tag"
+ip -n "$bridge" link set "$port" down
 sleep 3
 up=$(now)
-ip -n "$a" link set "veth1$tag" up
+ip -n "$bridge" link set "$port" up
 before=$(awk -v t="$up" '$1 <= t' "$dir/arrivals" | wc -l)
 for _ in $(seq 50); do [ "$(awk -v t="$up" '$1 > t' "$dir/arrivals" | wc -l)" -ge 1 ] && break; sleep 0.1; done
 first=$(awk -v t="$up" '$1 > t {print $1; exit}' "$dir/arrivals")
 wait "$pub" 2>/dev/null
 for _ in $(seq 100); do [ "$(arrived)" -ge 60 ] && break; sleep 0.1; done
 received=$(arrived)
-recovery=$(python3 -c "print('%.3f' % (float('${first:-inf}') - $up))")
-echo "{\"published\":60,\"received\":$received,\"before_return\":$before,\"recovery_s\":$recovery,\"max_recovery_s\":$max_recovery}"
-ok=$(python3 -c "print(int($received == 60 and float('$recovery') < $max_recovery))")
-[ "$ok" = 1 ]
+python3 - "$received" "${first:-inf}" "$up" "$before" "$max_recovery" "$max_write" "$dir/pub.json" <<'PY'
+import json, sys
+received, first, up, before, max_recovery, max_write = int(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4]), float(sys.argv[5]), float(sys.argv[6])
+def summary(path):
+    try:
+        return json.loads(open(path).read().strip().splitlines()[-1])
+    except Exception:
+        return {"write_max_s": float("inf"), "failed": -1}
+events = summary(sys.argv[7])
+recovery = first - up
+print(json.dumps({"published": 60, "received": received, "before_return": before, "recovery_s": round(recovery, 3),
+                  "max_recovery_s": max_recovery, "write_max_s": events["write_max_s"],
+                  "failed_writes": events.get("failed"), "max_write_s": max_write}))
+ok = received == 60 and recovery < max_recovery and events["write_max_s"] < max_write and events.get("failed") == 0
+sys.exit(0 if ok else 1)
+PY

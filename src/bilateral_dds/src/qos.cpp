@@ -86,8 +86,12 @@ fdds::DataWriterQos writer_qos(QosClass q, const QosTiming& t) {
   if (q == QosClass::Latched || q == QosClass::Event || q == QosClass::EventKeepAll) {
     qos.reliable_writer_qos().times.heartbeatPeriod = to_duration(t.heartbeat);
   }
-  // Writers on state/command streams must never block a control loop (docs/platform_notes.md: a write on
-  // a lost carrier blocked 0.1-0.6 s): best-effort writes do not block.
+  // A write must not block a control loop when the network is gone. Best-effort writes did not
+  // (100 Hz through a 3 s carrier loss: 0.6 ms at most). A reliable writer's did, in the socket:
+  // 2.0 s at 100 Hz, until the profiles for real networks sent without blocking
+  // (non_blocking_send: 0.1 s, the history's max_blocking_time once its 32 samples are
+  // unacknowledged; events at their real rates never fill it). Asynchronous publication was
+  // measured no better (1.95 s): its sender thread blocked in the socket with the writer locked.
   return qos;
 }
 

@@ -95,7 +95,7 @@ TEST(Qos, PresetsMatchTheContract) {
   EXPECT_EQ(latched.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(latched.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
   EXPECT_EQ(latched.history().depth, 1);
-  EXPECT_EQ(latched.reliable_writer_qos().times.heartbeatPeriod.nanosec, 100000000u);  // docs/dds.md
+  EXPECT_EQ(latched.reliable_writer_qos().times.heartbeatPeriod.nanosec, 50000000u);  // docs/dds.md
   const auto gestures = bd::reader_qos(bd::QosClass::EventKeepAll);
   EXPECT_EQ(gestures.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
   EXPECT_EQ(gestures.resource_limits().max_samples, 256);

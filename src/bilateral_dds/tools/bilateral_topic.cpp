@@ -1,8 +1,11 @@
 // bilateral_topic: the topic contract and the ROS 2 graph from a shell, for users without ROS 2.
 //   list | echo TOPIC | pub TOPIC SAMPLE | hz TOPIC | nodes | node info NODE | param ...
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <deque>
+#include <type_traits>
+#include <vector>
 #include <iostream>
 #include <mutex>
 #include <thread>
@@ -26,6 +29,7 @@ struct Settings {
   std::string type;  // override for topics outside the contract
   std::string qos;   // override of the QoS class
   bool json = false;
+  bool stamp = false;  // pub: each sample's header stamped with the time of its write
   int count = 0;       // echo: stop after N (0 = unlimited); pub: N samples (default 1)
   double timeout = 0;  // echo/hz: stop after S seconds (0 = until Ctrl-C)
   double rate = 1.0;   // pub: samples per second when count > 1
@@ -80,6 +84,19 @@ int cmd_echo(const Settings& s, bd::QosClass q) {
   return 0;
 }
 
+// Messages with a std_msgs/Header (their stamp can be set at each write).
+template <class T, class = void>
+struct HasHeader : std::false_type {};
+template <class T>
+struct HasHeader<T, std::void_t<decltype(std::declval<T&>().header().stamp())>> : std::true_type {};
+
+void stamp_now(builtin_interfaces::msg::Time& t) {
+  const auto ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  t.sec(static_cast<int32_t>(ns / 1000000000));
+  t.nanosec(static_cast<uint32_t>(ns % 1000000000));
+}
+
 template <class T>
 int cmd_pub(const Settings& s, bd::QosClass q) {
   T msg{};
@@ -105,16 +122,48 @@ int cmd_pub(const Settings& s, bd::QosClass q) {
     std::fprintf(stderr, "bilateral_topic: no subscriber matched %s within %.1f s; publishing anyway\n",
                  pub.dds_name().c_str(), s.wait_match);
   }
+  if constexpr (HasHeader<T>::value) {
+    if (s.stamp) stamp_now(msg.header().stamp());
+  } else if (s.stamp) {
+    std::fprintf(stderr, "bilateral_topic: %s has no header to stamp\n",
+                 bilateral_msgs_reflection::Reflect<T>::ros_name);
+    return 2;
+  }
   const int n = s.count > 0 ? s.count : 1;
   const auto period = std::chrono::duration<double>(1.0 / (s.rate > 0 ? s.rate : 1.0));
+  // Each write()'s duration: a write must not block its caller (a control loop), even when the
+  // network is gone (tests/network: the link outage).
+  std::vector<double> write_s;
+  write_s.reserve(static_cast<std::size_t>(n));
+  auto next = Clock::now();
+  int published = 0, failed = 0;
   for (int i = 0; i < n && !bd::shutdown_requested(); ++i) {
-    if (!pub.publish(msg)) return 1;
-    if (i + 1 < n) std::this_thread::sleep_for(period);
+    if constexpr (HasHeader<T>::value) {
+      if (s.stamp) stamp_now(msg.header().stamp());
+    }
+    const auto w0 = Clock::now();
+    const bool ok = pub.publish(msg);
+    write_s.push_back(std::chrono::duration<double>(Clock::now() - w0).count());
+    if (ok)
+      ++published;
+    else
+      ++failed;
+    // On a fixed schedule: a slow write does not shift the samples after it.
+    next += std::chrono::duration_cast<Clock::duration>(period);
+    if (i + 1 < n) std::this_thread::sleep_until(next);
   }
   // Give reliable/latched samples time to reach (late) readers before the writer disappears.
   bd::wait_for_shutdown(std::chrono::milliseconds(static_cast<int>(s.keep_alive * 1000)));
-  std::fprintf(stderr, "bilateral_topic: published %d sample(s) on %s\n", n, pub.dds_name().c_str());
-  return 0;
+  std::fprintf(stderr, "bilateral_topic: published %d sample(s) on %s\n", published, pub.dds_name().c_str());
+  if (s.json) {
+    std::vector<double> sorted = write_s;
+    std::sort(sorted.begin(), sorted.end());
+    const double p50 = sorted.empty() ? 0 : sorted[sorted.size() / 2];
+    const double max = sorted.empty() ? 0 : sorted.back();
+    std::printf("{\"published\":%d,\"failed\":%d,\"matched\":%d,\"write_p50_s\":%.6f,\"write_max_s\":%.6f}\n",
+                published, failed, static_cast<int>(pub.counters().matched.load()), p50, max);
+  }
+  return failed > 0 ? 1 : 0;
 }
 
 template <class T>
@@ -181,7 +230,8 @@ int main(int argc, char** argv) {
   p.positional("SAMPLE", "pub: the sample as YAML or JSON (node/param: the node)", &s.sample, false);
   p.positional("NAME", "param get/set/describe: the parameter", &s.arg3, false);
   p.positional("VALUE", "param set: the value", &s.arg4, false);
-  p.flag("--json", "echo: one JSON line per sample", &s.json);
+  p.flag("--json", "echo: one JSON line per sample; pub: a JSON summary (writes' durations)", &s.json);
+  p.flag("--stamp", "pub: stamp each sample's header with the wall-clock time of its write", &s.stamp);
   p.option("--count", "N", "echo: exit after N samples; pub: publish N samples (default 1)", &s.count);
   p.option("--timeout", "SECONDS", "echo/hz: stop after this long (default: until Ctrl-C)", &s.timeout);
   p.option("--rate", "HZ", "pub: rate when --count > 1 (default 1)", &s.rate);

@@ -24,9 +24,10 @@ struct QosTiming {
   // their own injected-time watchdogs instead, and writers always offer their deadline.
   bool reader_deadlines = false;
   // Heartbeat of reliable writers: late joiners get latched samples within this, and after a link
-  // outage reliable events flow again within it (measured between two test hosts: 15-113 ms;
-  // 170 ms with 200 ms; 2.2 s with Fast DDS's default 3 s: tests/network/link_outage.sh).
-  std::chrono::milliseconds heartbeat{100};
+  // outage reliable events flow again within it plus the address resolution's ~0.1 s (measured
+  // between two test hosts with sends that do not block: 0.16 s; 0.21 s with 100 ms, over the
+  // 0.2 s goal; 2.2 s with Fast DDS's default 3 s: tests/network/link_outage.sh).
+  std::chrono::milliseconds heartbeat{50};
 };
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(QosClass q, const QosTiming& t = QosTiming{});
