@@ -54,6 +54,14 @@
 #                        0.0.0.0:--xsens-port (default 9763; the thesis used 25114) for the MVN PC
 #   --myo HOST           the real Myo (with --operator human): myo_driver polls the Myo
 #                        streamer on HOST (the Windows PC) port --myo-port (default 5000)
+#   --test-hosts         each component on the test host of its machine (the manifest's host:
+#                        ground_station 10.77.0.1, operator_station .2, drone_link .3):
+#                        network namespaces joined by veth pairs and a bridge, no default route,
+#                        the static_peers profile with those addresses; created for the run and
+#                        deleted on exit (root). Their names: DIR/test_hosts.txt
+#   --link-outage HOST:AT:DURATION  with --test-hosts: HOST's link down AT seconds after the
+#                        mission starts, for DURATION seconds (its carrier lost); the times in
+#                        DIR/link_outage.json
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -67,7 +75,8 @@ hardware=sim drone_ip="" motive_host="" xsens=0 xsens_port=9763 myo_host="" myo_
 domain="${ROS_DOMAIN_ID:-0}"
 param_args=()
 secure="" secure_encrypt=0
-usage() { sed -n '2,55p' "$0" | sed 's/^# \{0,1\}//'; }
+test_hosts=0 outage=""
+usage() { sed -n '2,63p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -97,6 +106,8 @@ while [ $# -gt 0 ]; do
     --xsens-port) xsens_port="${2:?}"; shift ;;
     --myo) myo_host="${2:?--myo needs the address of the streamer}"; shift ;;
     --myo-port) myo_port="${2:?}"; shift ;;
+    --test-hosts) test_hosts=1 ;;
+    --link-outage) outage="${2:?--link-outage needs HOST:AT:DURATION}"; shift ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
@@ -123,6 +134,23 @@ if [ "$hardware" = real ]; then
   [ "$trials" = 1 ] || die "--real-drone flies one trial (the scenario's start and first target)"
 fi
 [ -x "$bin/mission_monitor" ] || die "components not built: run launch_scripts/setup.sh first"
+# Test hosts: one network namespace per machine of the manifest (launch_scripts/lib/test_hosts.sh).
+host_index() { case "$1" in ground_station) echo 1 ;; operator_station) echo 2 ;; drone_link) echo 3 ;; *) return 1 ;; esac; }
+outage_host="" outage_at="" outage_for=""
+if [ -n "$outage" ]; then
+  [ "$test_hosts" = 1 ] || die "--link-outage needs --test-hosts"
+  IFS=: read -r outage_host outage_at outage_for <<< "$outage"
+  host_index "$outage_host" > /dev/null || die "--link-outage $outage: the host must be ground_station, operator_station or drone_link"
+  [[ "$outage_at" =~ ^[0-9]+(\.[0-9]+)?$ && "$outage_for" =~ ^[0-9]+(\.[0-9]+)?$ ]] ||
+    die "--link-outage $outage: AT and DURATION must be seconds"
+fi
+if [ "$test_hosts" = 1 ]; then
+  source "$root/launch_scripts/lib/test_hosts.sh"
+  test_hosts_can_create || die "--test-hosts needs root and iproute2 (network namespaces)"
+  [ "$profile" = localhost ] || die "--test-hosts uses the static_peers profile with the test hosts' addresses; drop --profile"
+  [ "$hardware" != real ] || die "--test-hosts and --real-drone exclude each other"
+  profile=static_peers
+fi
 # DDS Security: every participant of the run with its own enclave (each checks its files first).
 sec_args=()
 if [ -n "$secure" ]; then
@@ -132,7 +160,10 @@ if [ -n "$secure" ]; then
 elif [ "$secure_encrypt" = 1 ]; then
   die "--secure-encrypt needs --secure KEYSTORE"
 fi
-topic_tool() { "$bin/bilateral_topic" --profile "$profile" "${sec_args[@]}" ${secure:+--identity /run_scenario} "$@"; }
+# The DDS options of every process (with --test-hosts: the derived profiles file, set below).
+dds_args=(--profile "$profile")
+on_host_of() { :; }  # the command prefix that runs a process on its host (none without --test-hosts)
+topic_tool() { $(on_host_of ground_station) "$bin/bilateral_topic" "${dds_args[@]}" "${sec_args[@]}" ${secure:+--identity /run_scenario} "$@"; }
 cfg_dir="$root/config/components"
 export ROS_DOMAIN_ID="$domain"
 # Everything is validated before anything starts, by the components' own loaders (--check:
@@ -142,7 +173,7 @@ export ROS_DOMAIN_ID="$domain"
 check_failed=0
 check() {  # check NAME ARGS...
   local msg
-  if ! msg="$("$bin/$1" --check --profile "$profile" "${sec_args[@]}" "${@:2}" 2>&1 >/dev/null)"; then
+  if ! msg="$("$bin/$1" --check "${dds_args[@]}" "${sec_args[@]}" "${@:2}" 2>&1 >/dev/null)"; then
     echo "${msg:-$1: invalid configuration}" | grep -v '^(see ' | head -3 >&2
     check_failed=1
   fi
@@ -159,19 +190,28 @@ device_args=()
 plan_of() {  # plan_of STAGE: the manifest's lines of that stage
   "$bin/bilateral_launch_plan" --manifest "$root/config/launch/system.yaml" --scenario "$scenario" \
     --config-dir "$cfg_dir" --hardware "$hardware" --operator "$operator" --trials "$trials" --seed "$seed" \
-    --disturbance "$disturbance" --stage "$1" --set "drone_ip=$drone_ip" --set "motive_host=$motive_host" \
+    --disturbance "$disturbance" --stage "$1" --hosts --set "drone_ip=$drone_ip" --set "motive_host=$motive_host" \
     --set "xsens_port=$xsens_port" --set "myo_host=$myo_host" --set "myo_port=$myo_port" \
     "${device_args[@]}" "${param_args[@]}" 2>&1
 }
 devices_plan="$(plan_of devices)" || { echo "$devices_plan" | grep -v '^(see ' >&2; exit 2; }
 system_plan="$(plan_of system)" || { echo "$system_plan" | grep -v '^(see ' >&2; exit 2; }
 while IFS=$'\t' read -r -a entry; do
-  if [ "${#entry[@]}" -gt 0 ]; then check "${entry[@]}"; fi
+  if [ "${#entry[@]}" -gt 1 ]; then check "${entry[@]:1}"; fi
 done <<< "$devices_plan"$'\n'"$system_plan"
 [ "$check_failed" = 0 ] || exit 2
 [ -n "$out" ] || out="$root/runs/$env_name-$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$out/logs" || die "cannot create $out"
 unset ROS_DISCOVERY_SERVER
+if [ "$test_hosts" = 1 ]; then
+  test_hosts_create 3
+  test_hosts_profiles "$root/config/dds/profiles.xml" "$out/test_hosts_profiles.xml"
+  dds_args=(--profile static_peers --profiles-file "$out/test_hosts_profiles.xml")
+  on_host_of() { echo "ip netns exec ${test_host[$(host_index "$1")]}"; }
+  for h in ground_station operator_station drone_link; do
+    echo "$h ${test_host[$(host_index "$h")]} 10.77.0.$(host_index "$h")" >> "$out/test_hosts.txt"
+  done
+fi
 
 pids=()
 recorder_pid=""
@@ -196,26 +236,29 @@ stop_recorder() {
   stop_pid "$recorder_pid" 10
   recorder_pid=""
 }
+outage_pid=""
 cleanup() {
   trap - EXIT INT TERM
+  [ -n "$outage_pid" ] && stop_pid "$outage_pid" 1
   stop_components
   stop_recorder
+  if [ "$test_hosts" = 1 ]; then test_hosts_cleanup; fi
 }
 trap cleanup EXIT
 trap 'echo "run_scenario: interrupted" >&2; exit 130' INT TERM
 
 
 mkdir -p "$out/stats"
-start() {  # start NAME ARGS...: one component, logs in $out/logs/NAME.log, exit statistics in $out/stats
-  local name="$1"; shift
-  "$bin/$name" --profile "$profile" "${sec_args[@]}" --stats "$out/stats/$name.json" "$@" > "$out/logs/$name.log" 2>&1 &
+start() {  # start HOST NAME ARGS...: one component on its host, logs in $out/logs/NAME.log, exit statistics in $out/stats
+  local host="$1" name="$2"; shift 2
+  $(on_host_of "$host") "$bin/$name" "${dds_args[@]}" "${sec_args[@]}" --stats "$out/stats/$name.json" "$@" > "$out/logs/$name.log" 2>&1 &
   pids+=("$!")
   echo "$name $!" >> "$out/pids.txt"
 }
 common=(--scenario "$scenario")
 if [ "$record" = 1 ]; then
   # Started first and stopped last; SIGINT (a terminal's Ctrl-C) does not reach it, SIGTERM does.
-  "$bin/recorder" --profile "$profile" "${sec_args[@]}" --stats "$out/stats/recorder.json" --term-only --out "$out/recording.mcap" \
+  $(on_host_of ground_station) "$bin/recorder" "${dds_args[@]}" "${sec_args[@]}" --stats "$out/stats/recorder.json" --term-only --out "$out/recording.mcap" \
     > "$out/logs/recorder.log" 2>&1 &
   recorder_pid=$!
   echo "recorder $recorder_pid" >> "$out/pids.txt"
@@ -227,12 +270,12 @@ echo "run_scenario: $env_name, $trials trial(s), operator $operator, domain $dom
 if [ "$hardware" = emulated ]; then
   # The flight lab flies the scenario's room with uav_sim's model and disturbance: it crashes
   # into the same walls. Its drivers are in the manifest.
-  "$bin/ardrone_emulator" --natnet-command-port 1510 --natnet-data-port 1511 --scenario "$scenario" \
+  $(on_host_of drone_link) "$bin/ardrone_emulator" --natnet-command-port 1510 --natnet-data-port 1511 --scenario "$scenario" \
     --config "$cfg_dir/uav_sim.yaml" --disturbance "$disturbance" --seed "$seed" > "$out/logs/ardrone_emulator.log" 2>&1 &
   pids+=("$!"); echo "ardrone_emulator $!" >> "$out/pids.txt"
 fi
 while IFS=$'\t' read -r -a entry; do
-  if [ "${#entry[@]}" -gt 0 ]; then start "${entry[@]}"; fi
+  if [ "${#entry[@]}" -gt 1 ]; then start "${entry[@]}"; fi
 done <<< "$devices_plan"
 if [ "$hardware" = real ]; then
   # The drone stays landed until the mocap state arrives; then the script asks for take-off.
@@ -245,30 +288,42 @@ if [ "$hardware" = real ]; then
   fi
 fi
 while IFS=$'\t' read -r -a entry; do
-  if [ "${#entry[@]}" -gt 0 ]; then start "${entry[@]}"; fi
+  if [ "${#entry[@]}" -gt 1 ]; then start "${entry[@]}"; fi
 done <<< "$system_plan"
 if [ "$armband" = sim ]; then
-  "$bin/haptic_sim" --elf "$bin/../share/haptic_firmware/haptic_armband.elf" --pty "$out/armband_pty" \
+  $(on_host_of operator_station) "$bin/haptic_sim" --elf "$bin/../share/haptic_firmware/haptic_armband.elf" --pty "$out/armband_pty" \
     --trace "$out/armband_motors.csv" > "$out/logs/haptic_sim.log" 2>&1 &
   pids+=("$!"); echo "haptic_sim $!" >> "$out/pids.txt"
   for _ in $(seq 1 50); do [ -e "$out/armband_pty" ] && break; sleep 0.1; done
-  start haptic_driver --port "$out/armband_pty"
+  start operator_station haptic_driver --port "$out/armband_pty"
 elif [ "$armband" = real ]; then
-  start haptic_driver --port "$arduino_port"
+  start operator_station haptic_driver --port "$arduino_port"
 fi
 if [ "$gui" = 1 ]; then
   if [ -n "${DISPLAY:-}" ] || [ -n "${QT_QPA_PLATFORM:-}" ]; then
-    start gui "${common[@]}" --snapshot "$out/gui_last.png"
+    start operator_station gui "${common[@]}" --snapshot "$out/gui_last.png"
   else
     mkdir -p "$out/gui"
-    start gui "${common[@]}" --headless --rate 5 --frames-dir "$out/gui" --snapshot "$out/gui_last.png"
+    start operator_station gui "${common[@]}" --headless --rate 5 --frames-dir "$out/gui" --snapshot "$out/gui_last.png"
   fi
 fi
 monitor_args=("${common[@]}" --trials "$trials" --seed "$seed" --operator "$operator" --out "$out")
 [ -n "$trial_timeout" ] && monitor_args+=(--trial-timeout "$trial_timeout")
-"$bin/mission_monitor" --profile "$profile" "${sec_args[@]}" --stats "$out/stats/mission_monitor.json" "${monitor_args[@]}" > "$out/result.json" 2> >(trap "" INT; exec tee "$out/logs/mission_monitor.log" >&2) &
+$(on_host_of ground_station) "$bin/mission_monitor" "${dds_args[@]}" "${sec_args[@]}" --stats "$out/stats/mission_monitor.json" "${monitor_args[@]}" > "$out/result.json" 2> >(trap "" INT; exec tee "$out/logs/mission_monitor.log" >&2) &
 monitor=$!
 pids+=("$monitor")
+if [ -n "$outage_host" ]; then
+  # The fault: the host's port on the bridge down (its carrier lost), then up again.
+  (
+    sleep "$outage_at"
+    k=$(host_index "$outage_host")
+    down=$(date +%s.%N); test_hosts_set_link "$k" down
+    sleep "$outage_for"
+    up=$(date +%s.%N); test_hosts_set_link "$k" up
+    echo "{\"host\":\"$outage_host\",\"down_at\":$down,\"up_at\":$up}" > "$out/link_outage.json"
+  ) &
+  outage_pid=$!
+fi
 wait "$monitor"
 rc=$?
 if [ "$hardware" = emulated ] || [ "$hardware" = real ]; then

@@ -163,6 +163,13 @@ add_test(NAME test_discovery_server COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ne
 set_tests_properties(test_discovery_server PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
   LABELS "bilateral_dds")
 
+# The door experiment on three test hosts (run_scenario.sh --test-hosts) with a 3 s outage of
+# the drone link: reached without contact, state loss reported and recovered. Skipped without root.
+add_test(NAME test_door_on_test_hosts COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/door_on_test_hosts.sh"
+  "${REPO_ROOT}/launch_scripts/run_scenario.sh" "$<TARGET_FILE:bilateral_dds::bilateral_topic>")
+set_tests_properties(test_door_on_test_hosts PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+  LABELS "bilateral_components")
+
 # PathFinding.js (npm pathfinding) as a foreign check of the planner's costs on every shipped
 # Moving AI map: its A* and JPS against bilateral_planner --scen (tests/pathfinding_js).
 add_test(NAME test_pathfinding_js COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/pathfinding_js/check.sh"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The Discovery Server killed and restarted mid-run, on three test hosts (test_hosts.sh: network
+# The Discovery Server killed and restarted mid-run, on three test hosts (launch_scripts/lib/test_hosts.sh: network
 # namespaces, veth pairs, a bridge, no default route, no multicast). Server id 0 on host 1,
 # server id 1 (the backup of the shipped discovery_client profile) on host 2, both started with
 # -b (a restarted server restores its state from its file); every participant is a client of
@@ -14,8 +14,9 @@
 #   discovery_server.sh BILATERAL_TOPIC PROFILES_XML [MAX_JOIN_S]
 set -uo pipefail
 topic="$1" profiles="$2" max_join="${3:-3}"
-source "$(dirname "$0")/test_hosts.sh"
+source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
 test_hosts_require_root
+test_hosts_trap
 server_bin="$(command -v fast-discovery-server || true)"
 [ -n "$server_bin" ] || { echo "SKIPPED: fast-discovery-server (fastdds-tools) is not installed"; exit 77; }
 test_hosts_create 3

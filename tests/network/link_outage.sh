@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Two test hosts (test_hosts.sh: network namespaces, veth pairs, a bridge, no default route, no
+# Two test hosts (launch_scripts/lib/test_hosts.sh: network namespaces, veth pairs, a bridge, no default route, no
 # multicast: the static_peers profile of config/dds/profiles.xml with the hosts' addresses).
 # From host 1 to host 2: a reliable event stream (/operator/gesture, 5 Hz), then a 3 s link
 # outage of host 1 (its bridge port down: the carrier is lost). Measured: the time from the
@@ -10,8 +10,9 @@
 #   link_outage.sh BILATERAL_TOPIC PROFILES_XML [MAX_RECOVERY_S] [MAX_WRITE_S]
 set -uo pipefail
 topic="$1" profiles="$2" max_recovery="${3:-0.2}" max_write="${4:-0.05}"
-source "$(dirname "$0")/test_hosts.sh"
+source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
 test_hosts_require_root
+test_hosts_trap
 test_hosts_create 2
 dir="$test_hosts_dir"
 test_hosts_profiles "$profiles" "$dir/profiles.xml"
@@ -30,11 +31,10 @@ arrived() { wc -l < "$dir/arrivals"; }
 for _ in $(seq 100); do [ "$(arrived)" -ge 5 ] && break; sleep 0.1; done
 [ "$(arrived)" -ge 5 ] || { echo "no events across the bridge:"; cat "$dir/echo.err" "$dir/pub.err"; exit 1; }
 # The outage: host 1's link down for 3 s (the stimulus), then back.
-port="port1$test_hosts_tag" bridge="bl_br_$test_hosts_tag"
-ip -n "$bridge" link set "$port" down
+test_hosts_set_link 1 down
 sleep 3
 up=$(now)
-ip -n "$bridge" link set "$port" up
+test_hosts_set_link 1 up
 before=$(awk -v t="$up" '$1 <= t' "$dir/arrivals" | wc -l)
 for _ in $(seq 50); do [ "$(awk -v t="$up" '$1 > t' "$dir/arrivals" | wc -l)" -ge 1 ] && break; sleep 0.1; done
 first=$(awk -v t="$up" '$1 > t {print $1; exit}' "$dir/arrivals")

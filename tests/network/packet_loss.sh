@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# 10 % packet loss on one link, between two test hosts (test_hosts.sh: network namespaces, veth
+# 10 % packet loss on one link, between two test hosts (launch_scripts/lib/test_hosts.sh: network namespaces, veth
 # pairs, a bridge, no default route, no multicast: the static_peers profile). nftables inside
 # host 1 drops 10 % of the packets its interface sends and 10 % of those it receives, at random
 # (the kernel here has no netem). 200 reliable events (/operator/gesture, 20 Hz, each stamped
@@ -11,8 +11,9 @@
 #   packet_loss.sh BILATERAL_TOPIC PROFILES_XML [MAX_P95_S]
 set -uo pipefail
 topic="$1" profiles="$2" max_p95="${3:-0.2}"
-source "$(dirname "$0")/test_hosts.sh"
+source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
 test_hosts_require_root
+test_hosts_trap
 command -v nft >/dev/null || { echo "SKIPPED: nft (nftables) is not installed"; exit 77; }
 test_hosts_create 2
 dir="$test_hosts_dir"

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   v.scenario = app::default_scenario();
   bilateral::dds::ArgParser p("bilateral_launch_plan",
                               "The components of a run from the launch manifest, in start order: one line each,\n"
-                              "NAME<TAB>ARG<TAB>ARG...");
+                              "NAME<TAB>ARG<TAB>ARG... (with --hosts: HOST<TAB>NAME<TAB>ARG...)");
   p.option("--manifest", "FILE", "launch manifest (default " + manifest + ")", &manifest);
   p.option("--scenario", "FILE", "scenario (default " + v.scenario + ")", &v.scenario);
   p.option("--config-dir", "DIR", "the components' parameter files (default: the installed ones)", &v.config_dir);
@@ -29,6 +29,10 @@ int main(int argc, char** argv) {
   p.option("--set", "KEY=VALUE", "a further placeholder, e.g. drone_ip=192.168.1.1 (repeatable)", &sets);
   p.option("--device", "NAME", "a real operator device in use: xsens or myo (repeatable)", &v.devices);
   p.option("--stage", "STAGE", "only the devices (started first) or the system stage (default: both)", &v.stage);
+  bool hosts = false;
+  p.flag("--hosts",
+         "begin each line with the machine the component runs on (ground_station, operator_station, drone_link)",
+         &hosts);
   p.parse(argc, argv);
   return app::run_component("bilateral_launch_plan", [&] {
     for (const auto& o : v.params) app::check_override(o);
@@ -39,7 +43,7 @@ int main(int argc, char** argv) {
       v.values[kv.substr(0, eq)] = kv.substr(eq + 1);
     }
     for (const auto& e : app::launch_plan(manifest, v)) {
-      std::string line = e.name;
+      std::string line = hosts ? e.host + "\t" + e.name : e.name;
       for (const auto& a : e.args) {
         if (a.find('\t') != std::string::npos || a.find('\n') != std::string::npos)
           throw std::runtime_error("argument with a tab or newline: '" + a + "'");

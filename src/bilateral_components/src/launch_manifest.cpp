@@ -63,6 +63,11 @@ void require_known(const std::vector<std::string>& values, const std::vector<std
 }
 }  // namespace
 
+const std::vector<std::string>& launch_hosts() {
+  static const std::vector<std::string> hosts = {"ground_station", "operator_station", "drone_link"};
+  return hosts;
+}
+
 std::string default_manifest() {
   const std::string cfg = default_config("x");  // .../components/x.yaml
   return cfg.substr(0, cfg.rfind("/components/")) + "/launch/system.yaml";
@@ -85,12 +90,18 @@ std::vector<LaunchEntry> launch_plan(const std::string& manifest_file, const Lau
     for (const auto& kv : c) {
       const std::string key = kv.first.as<std::string>();
       if (key != "name" && key != "hardware" && key != "operator" && key != "config" && key != "args" &&
-          key != "args_in" && key != "stage" && key != "needs")
-        doc.fail(at + "." + key, "unknown key (known: name, stage, hardware, operator, needs, config, args, args_in)");
+          key != "args_in" && key != "stage" && key != "needs" && key != "host")
+        doc.fail(at + "." + key,
+                 "unknown key (known: name, host, stage, hardware, operator, needs, config, args, args_in)");
     }
     if (!c["name"] || !c["name"].IsScalar()) doc.fail(at + ".name", "missing");
     LaunchEntry e;
     e.name = c["name"].Scalar();
+    if (const YAML::Node h = c["host"]) {
+      if (!h.IsScalar()) doc.fail(at + ".host", "must be a host name");
+      e.host = h.Scalar();
+      require_known({e.host}, launch_hosts(), doc.file(), at + ".host");
+    }
     const auto modes = words(c["hardware"], doc.file(), at + ".hardware");
     const auto profiles = words(c["operator"], doc.file(), at + ".operator");
     require_known(modes, kModes, doc.file(), at + ".hardware");

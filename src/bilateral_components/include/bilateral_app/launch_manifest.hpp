@@ -22,9 +22,13 @@ struct LaunchVars {
   std::string stage;                          // "devices", "system" or "" (both)
 };
 
+/// The machines of a deployment (docs/deployment.md), as the manifest names them.
+const std::vector<std::string>& launch_hosts();  // ground_station, operator_station, drone_link
+
 struct LaunchEntry {
-  std::string name;               // the executable
-  std::vector<std::string> args;  // its arguments (without the DDS options the caller adds)
+  std::string name;                     // the executable
+  std::string host = "ground_station";  // the machine it runs on (one of launch_hosts())
+  std::vector<std::string> args;        // its arguments (without the DDS options the caller adds)
 };
 
 /// The installed manifest.

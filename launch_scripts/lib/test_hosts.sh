@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
-# Test hosts for the network tests, sourced: network namespaces joined by veth pairs and a
-# bridge (in a namespace of its own), addresses 10.77.0.K/24 only inside the namespaces, no
-# default route anywhere, so no packet can leave them. Deleted on exit (with the processes the
-# test started, by PID: add them to test_pids).
+# Test hosts, sourced by the network tests and by run_scenario.sh --test-hosts: network
+# namespaces joined by veth pairs and a bridge (in a namespace of its own), addresses
+# 10.77.0.K/24 only inside the namespaces, no default route anywhere, so no packet can leave
+# them. test_hosts_cleanup stops the processes in test_pids (by PID) and deletes them all;
+# test_hosts_trap makes it the EXIT trap (for the tests; run_scenario.sh calls it from its own).
 #   test_hosts_require_root          exit 77 (skipped) unless namespaces can be made
+#   test_hosts_can_create            true when namespaces can be made (root, iproute2)
 #   test_hosts_create N              hosts ${test_host[1..N]} at 10.77.0.1 .. 10.77.0.N
+#   test_hosts_port K                host K's port on the bridge (down: its carrier is lost)
+#   test_hosts_set_link K up|down    host K's link
 #   test_hosts_link K                host K's interface name (inside its namespace)
 #   test_hosts_profiles SRC DST      SRC's static_peers profile with the hosts as its peers,
 #                                    and its discovery_client profile with servers on hosts 1, 2
@@ -14,12 +18,15 @@ test_host=()
 test_hosts_tag=$$
 test_hosts_dir="$(mktemp -d)"
 
+test_hosts_can_create() {
+  [ "$(id -u)" = 0 ] && command -v ip >/dev/null && ip netns add "bl_probe_$$" 2>/dev/null || return 1
+  ip netns del "bl_probe_$$"
+}
 test_hosts_require_root() {
-  if [ "$(id -u)" != 0 ] || ! command -v ip >/dev/null || ! ip netns add "bl_probe_$$" 2>/dev/null; then
+  if ! test_hosts_can_create; then
     echo "SKIPPED: network namespaces need root and iproute2"
     exit 77
   fi
-  ip netns del "bl_probe_$$"
 }
 
 test_hosts_cleanup() {
@@ -28,7 +35,9 @@ test_hosts_cleanup() {
   for n in "${test_host[@]}" "bl_br_$test_hosts_tag"; do ip netns del "$n" 2>/dev/null; done
   rm -rf "$test_hosts_dir"
 }
-trap test_hosts_cleanup EXIT
+test_hosts_trap() { trap test_hosts_cleanup EXIT; }
+test_hosts_port() { echo "port$1$test_hosts_tag"; }
+test_hosts_set_link() { ip -n "bl_br_$test_hosts_tag" link set "port$1$test_hosts_tag" "$2"; }
 
 test_hosts_link() { echo "veth$1$test_hosts_tag"; }
 
