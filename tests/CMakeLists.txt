@@ -170,6 +170,13 @@ add_test(NAME test_door_on_test_hosts COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(test_door_on_test_hosts PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
   LABELS "bilateral_components")
 
+# Monte Carlo across two test hosts (mpirun through the netns launch agent, TCP across the
+# bridge): the same table, byte for byte, as one process. Skipped without root or mpirun.
+add_test(NAME test_mpi_across_hosts COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/mpi_across_hosts.sh"
+  "$<TARGET_FILE:bilateral_components::monte_carlo>")
+set_tests_properties(test_mpi_across_hosts PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+  LABELS "bilateral_components")
+
 # PathFinding.js (npm pathfinding) as a foreign check of the planner's costs on every shipped
 # Moving AI map: its A* and JPS against bilateral_planner --scen (tests/pathfinding_js).
 add_test(NAME test_pathfinding_js COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/pathfinding_js/check.sh"
