@@ -15,6 +15,9 @@ add_library(bilateral_core SHARED
 target_include_directories(bilateral_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(bilateral_core PUBLIC Eigen3::Eigen)
+# Calls between the core's own functions (the planner's jump helpers) may be inlined: nothing
+# interposes them (measured: bench_planner, the jump helpers were called through the PLT).
+target_compile_options(bilateral_core PRIVATE -fno-semantic-interposition)
 
 add_library(bilateral_io SHARED src/io/yaml_access.cpp src/io/map_io.cpp)
 target_link_libraries(bilateral_io PUBLIC bilateral_core yaml-cpp)
