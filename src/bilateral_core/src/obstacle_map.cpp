@@ -131,9 +131,21 @@ double ObstacleMap::d_obs(const Vec2& p) const {
     // to within res * (sqrt(2) - 1) / 2.
     return std::max(0.0, static_cast<double>(raster_dist_[static_cast<size_t>(j) * r.width + i]) - 0.5 * r.resolution);
   }
-  double best = kInf;
-  for (const auto& s : segments_) best = std::min(best, distance(s, p));
-  return best;
+  // The least squared distance, one square root: the same value as the least of
+  // distance(s, p) (the square root is monotonic and correctly rounded), the arithmetic of
+  // closest_point inline (the door room's weight grid at 1 cm: 14.5 -> 11.8 ms).
+  double best2 = kInf;
+  for (const auto& s : segments_) {
+    const Vec2 d = s.b - s.a;
+    const double len2 = d.squaredNorm();
+    // clamp(num / len2, 0, 1) without the division where it clamps (num <= 0 gives 0 and
+    // num >= len2 gives 1 exactly, also after rounding).
+    const double num = (p - s.a).dot(d);
+    const double t = !(len2 > 0.0) || num <= 0.0 ? 0.0 : num >= len2 ? 1.0 : num / len2;
+    const Vec2 c = s.a + t * d;
+    best2 = std::min(best2, (c - p).squaredNorm());
+  }
+  return std::sqrt(best2);
 }
 
 double ObstacleMap::d_obs(const Vec2& p, const Vec2& q) const {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "bilateral_core/astar.hpp"
 #include "bilateral_core/errors.hpp"
@@ -33,6 +34,26 @@ TEST(DoorRoom, ObstacleDistanceIsExact) {
   EXPECT_NEAR(m.d_obs(Vec2(2.5, 3.5)), std::hypot(0.35, 0.5), 1e-12);  // to the wall's end
   EXPECT_DOUBLE_EQ(m.d_obs(Vec2(2.5, 2.0), Vec2(2.5, 4.0)), 0.35);     // straight through the door
   EXPECT_DOUBLE_EQ(m.d_obs(Vec2(1.0, 2.0), Vec2(1.0, 4.0)), 0.0);      // through the wall
+}
+
+// d_obs folds the segments' squared distances and takes one square root: it must equal, bit
+// for bit, the least of geometry.hpp's distance() to each segment (degenerate ones included),
+// or the weight grids and every result computed from them would move.
+TEST(ObstacleMap, SegmentDistanceEqualsTheLeastSegmentDistanceBitForBit) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 7);
+  std::vector<core::Segment> segs;
+  for (int k = 0; k < 40; ++k) segs.push_back({{u(rng), u(rng)}, {u(rng), u(rng)}});
+  segs.push_back({{1, 1}, {1, 1}});
+  const auto m = core::ObstacleMap::from_segments(segs, core::Bounds{{-1, -1}, {7, 7}}, 0.05, false);
+  int differ = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const Vec2 p(u(rng), u(rng));
+    double best = INFINITY;
+    for (const auto& s : m.segments()) best = std::min(best, core::distance(s, p));
+    differ += best != m.d_obs(p);
+  }
+  EXPECT_EQ(differ, 0);
 }
 
 TEST(DoorRoom, GridMatchesFigure4) {
