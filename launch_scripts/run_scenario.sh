@@ -62,6 +62,13 @@
 #   --link-outage HOST:AT:DURATION  with --test-hosts: HOST's link down AT seconds after the
 #                        mission starts, for DURATION seconds (its carrier lost); the times in
 #                        DIR/link_outage.json
+#   --hosts-file FILE    run on test hosts that exist already (launch_scripts/fleet_experiment.sh
+#                        makes them): lines "MACHINE NETNS ADDRESS" for ground_station,
+#                        operator_station and drone_link; with --hosts-profiles PROFILES_XML
+#                        (its static_peers profile lists their addresses; or --profile
+#                        discovery_client: its servers' addresses)
+#   --ns NAMESPACE       every topic of the run under this ROS namespace (/uav1/uav/state ...):
+#                        several runs share one domain without seeing each other's samples
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -75,8 +82,8 @@ hardware=sim drone_ip="" motive_host="" xsens=0 xsens_port=9763 myo_host="" myo_
 domain="${ROS_DOMAIN_ID:-0}"
 param_args=()
 secure="" secure_encrypt=0
-test_hosts=0 outage=""
-usage() { sed -n '2,63p' "$0" | sed 's/^# \{0,1\}//'; }
+test_hosts=0 outage="" hosts_file="" hosts_profiles="" ns=""
+usage() { sed -n '2,70p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -107,6 +114,9 @@ while [ $# -gt 0 ]; do
     --myo) myo_host="${2:?--myo needs the address of the streamer}"; shift ;;
     --myo-port) myo_port="${2:?}"; shift ;;
     --test-hosts) test_hosts=1 ;;
+    --hosts-file) hosts_file="${2:?--hosts-file needs a file}"; shift ;;
+    --hosts-profiles) hosts_profiles="${2:?--hosts-profiles needs a profiles file}"; shift ;;
+    --ns) ns="${2:?--ns needs a namespace}"; shift ;;
     --link-outage) outage="${2:?--link-outage needs HOST:AT:DURATION}"; shift ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
@@ -144,6 +154,24 @@ if [ -n "$outage" ]; then
   [[ "$outage_at" =~ ^[0-9]+(\.[0-9]+)?$ && "$outage_for" =~ ^[0-9]+(\.[0-9]+)?$ ]] ||
     die "--link-outage $outage: AT and DURATION must be seconds"
 fi
+if [ -n "$hosts_file" ]; then
+  [ "$test_hosts" = 0 ] || die "--hosts-file and --test-hosts exclude each other (--test-hosts makes its own)"
+  [ -r "$hosts_file" ] || die "--hosts-file $hosts_file: cannot read it"
+  [ -n "$hosts_profiles" ] && [ -r "$hosts_profiles" ] || die "--hosts-file needs --hosts-profiles PROFILES_XML"
+  for h in ground_station operator_station drone_link; do
+    awk -v h="$h" '$1 == h {found = 1} END {exit !found}' "$hosts_file" || die "--hosts-file $hosts_file: no line for $h"
+  done
+  [ "$(id -u)" = 0 ] || die "--hosts-file needs root (ip netns exec)"
+  case "$profile" in
+    localhost) profile=static_peers ;;  # the default on test hosts
+    static_peers|discovery_client) ;;
+    *) die "--hosts-file takes the static_peers (default) or discovery_client profile of --hosts-profiles" ;;
+  esac
+elif [ -n "$hosts_profiles" ]; then
+  die "--hosts-profiles needs --hosts-file"
+fi
+# The keystore's permissions name the contract's topics as they are, without a namespace.
+[ -z "$ns" ] || [ -z "$secure" ] || die "--ns and --secure exclude each other (the keystore's permissions name un-namespaced topics)"
 if [ "$test_hosts" = 1 ]; then
   source "$root/launch_scripts/lib/test_hosts.sh"
   test_hosts_can_create || die "--test-hosts needs root and iproute2 (network namespaces)"
@@ -162,6 +190,8 @@ elif [ "$secure_encrypt" = 1 ]; then
 fi
 # The DDS options of every process (with --test-hosts: the derived profiles file, set below).
 dds_args=(--profile "$profile")
+ns_args=()
+[ -n "$ns" ] && ns_args=(--ns "$ns")
 on_host_of() { :; }  # the command prefix that runs a process on its host (none without --test-hosts)
 topic_tool() { $(on_host_of ground_station) "$bin/bilateral_topic" "${dds_args[@]}" "${sec_args[@]}" ${secure:+--identity /run_scenario} "$@"; }
 cfg_dir="$root/config/components"
@@ -211,7 +241,12 @@ if [ "$test_hosts" = 1 ]; then
   for h in ground_station operator_station drone_link; do
     echo "$h ${test_host[$(host_index "$h")]} 10.77.0.$(host_index "$h")" >> "$out/test_hosts.txt"
   done
+elif [ -n "$hosts_file" ]; then
+  dds_args=(--profile "$profile" --profiles-file "$hosts_profiles")
+  on_host_of() { echo "ip netns exec $(awk -v h="$1" '$1 == h {print $2; exit}' "$hosts_file")"; }
+  cp "$hosts_file" "$out/test_hosts.txt"
 fi
+dds_args+=("${ns_args[@]}")
 
 pids=()
 recorder_pid=""

@@ -177,6 +177,12 @@ add_test(NAME test_mpi_across_hosts COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ne
 set_tests_properties(test_mpi_across_hosts PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
   LABELS "bilateral_components")
 
+# Two UAVs at once (launch_scripts/fleet_experiment.sh), on test hosts (root) and on loopback:
+# both reach without contact, the namespaces keep them apart on one domain.
+add_test(NAME test_fleet_experiment COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/fleet_experiment_check.sh"
+  "${REPO_ROOT}/launch_scripts/fleet_experiment.sh")
+set_tests_properties(test_fleet_experiment PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "bilateral_components")
+
 # PathFinding.js (npm pathfinding) as a foreign check of the planner's costs on every shipped
 # Moving AI map: its A* and JPS against bilateral_planner --scen (tests/pathfinding_js).
 add_test(NAME test_pathfinding_js COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/pathfinding_js/check.sh"

@@ -10,10 +10,9 @@
   localhost_shm    As localhost, plus the shared-memory transport (same latency here, docs/platform_notes.md).
   lan              Builtin transports on every interface, SPDP multicast discovery. Only when the
                    user picks it, for a real multi-machine lab.
-  discovery_client Client of two Fast DDS Discovery Servers, no multicast: server id 0 at
-                   127.0.0.1:11811 and server id 1 at 127.0.0.1:11812. Start them with
-                   fastdds discovery -i 0 -l ADDR -p 11811 -b (and -i 1 ... on another machine;
-                   -b: a restarted server restores its state). Edit the addresses.
+  discovery_client Client of a Fast DDS Discovery Server at 127.0.0.1:11811 (server id 0),
+                   no multicast. Start it as a backup server (its state kept in a file):
+                   fastdds discovery -i 0 -l ADDR -p 11811 -b. Edit the address.
   static_peers     Several machines without any multicast: UDPv4 on every interface, discovery by
                    unicast to a fixed list of hosts. Edit initialPeersList: one locator per machine
                    of the deployment (docs/deployment.md); the same file on every machine.
@@ -109,17 +108,12 @@
           <discovery_config>
             <discoveryProtocol>CLIENT</discoveryProtocol>
             <discoveryServersList>
-              <!-- GUID prefix of server id 0, as `fastdds discovery -i 0` uses: the first server. -->
+              <!-- GUID prefix of server id 0, as `fastdds discovery -i 0` uses. Run it as a backup
+                   server (-b): a restarted server restores its state from its file, so no
+                   participant starves after a restart. -->
               <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
                 <metatrafficUnicastLocatorList>
                   <locator><udpv4><address>127.0.0.1</address><port>11811</port></udpv4></locator>
-                </metatrafficUnicastLocatorList>
-              </RemoteServer>
-              <!-- Server id 1 (`fastdds discovery -i 1`), on another machine: while one server is
-                   down the other keeps discovery going for participants that join meanwhile. -->
-              <RemoteServer prefix="44.53.01.5f.45.50.52.4f.53.49.4d.41">
-                <metatrafficUnicastLocatorList>
-                  <locator><udpv4><address>127.0.0.1</address><port>11812</port></udpv4></locator>
                 </metatrafficUnicastLocatorList>
               </RemoteServer>
             </discoveryServersList>
@@ -139,8 +133,13 @@
       <rtps>
         <builtin>
           <discovery_config>
-            <leaseDuration><sec>5</sec></leaseDuration>
-            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+            <!-- Every participant announces itself to every port of every host in the list: at
+                 0.5 s that flooded the links from 4 UAVs on (44 participants: 11 MB/s on the
+                 ground station's link). A new participant announces itself 5 times 0.1 s apart,
+                 then every 3 s; the lease outlives a 3 s outage plus an announcement period. -->
+            <initialAnnouncements><count>5</count><period><sec>0</sec><nanosec>100000000</nanosec></period></initialAnnouncements>
+            <leaseDuration><sec>10</sec></leaseDuration>
+            <leaseAnnouncement><sec>3</sec></leaseAnnouncement>
           </discovery_config>
           <!-- Listening for discovery on unicast only (every interface): no multicast at all. -->
           <metatrafficUnicastLocatorList>

@@ -1,12 +1,14 @@
 #include "bilateral_dds/node.hpp"
 
 #include <mutex>
+#include <sys/resource.h>
 #include <set>
 
 #include <fastrtps/attributes/LibrarySettingsAttributes.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -225,6 +227,16 @@ std::string Node::exit_stats_json() const {
     first = false;
   }
   os << "}";
+  // The process's CPU time (user + system) and the participant's age: what this component
+  // costs its machine (docs/performance.md, scale).
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  const double cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                     1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  const double up = std::chrono::duration<double>(std::chrono::steady_clock::now() - created_).count();
+  char load[96];
+  std::snprintf(load, sizeof load, ",\"cpu_s\":%.3f,\"uptime_s\":%.3f", cpu, up);
+  os << load;
   for (const auto& [key, value] : extra_stats_) os << ",\"" << key << "\":" << value;
   os << "}";
   return os.str();

@@ -2,12 +2,12 @@
 // subscribers on ROS 2-named topics. Each component process owns exactly one Node.
 #pragma once
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
-#include <chrono>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -148,6 +148,8 @@ class Node {
   mutable std::mutex mutex_;
   std::vector<EndpointRecord> records_;
   std::vector<std::pair<std::string, std::string>> extra_stats_;
+  // When the participant was made: the exit statistics' uptime (CPU load = cpu_s / uptime_s).
+  std::chrono::steady_clock::time_point created_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace bilateral::dds

@@ -1,0 +1,155 @@
+#!/usr/bin/env bash
+# Several UAVs at once, each its own door crossing: one run_scenario.sh per UAV, every one of its
+# processes under the ROS namespace /uavK (so the runs share one DDS domain without seeing each
+# other's samples), on test hosts: network namespaces this script creates and deletes (the
+# ground station 10.77.0.1, the operator station 10.77.0.2, UAV K's drone link 10.77.0.(K+2)),
+# joined by veth pairs and a bridge, no default route, the static_peers profile listing every
+# address; or all on this machine's loopback with --local. Ends with one JSON line: the keys of
+# run_scenario.sh totalled over the fleet (trials, reached, collisions, help_requests, ...; the
+# least min_clearance_m and min_gap_m; as_expected counted), "uavs":N, "per_uav":[{...}, ...] with
+# each UAV's own line, and "load": the wall time, each station's CPU time per second of it (the
+# sum over its processes, from their exit statistics) and, on test hosts, each link's traffic.
+# Exit 0 exactly when every UAV's run ended as expected without contact.
+#
+# What this is not yet (docs/deployment.md): one operator for the fleet. Each UAV has its own
+# simulated operator (and parameter handler, task manager, feedback generator) in its namespace,
+# all on the operator station; the UAVs fly separate copies of the room and do not see each other.
+# Discovery is the static_peers profile: measured here, two UAVs fly, from four on some do not
+# start within mission_monitor's 20 s (docs/performance.md, scale).
+#
+# usage: launch_scripts/fleet_experiment.sh --uavs N [options]
+#   --uavs N             how many UAVs (1-16)
+#   --local              every process on this machine's loopback (no root needed)
+#   --environment NAME   the scenario every UAV flies (default door)
+#   --trials N           trials per UAV (default 1)
+#   --seed N             UAV K flies seed N + K - 1 (default 1)
+#   --out DIR            output folder (default runs/fleet-<date>); UAV K's run in DIR/uavK
+#   --record             record each UAV's topics into DIR/uavK/recording.mcap
+#   -h, --help
+set -uo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0
+usage() { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; }
+die() { echo "fleet_experiment: $*" >&2; exit 2; }
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --uavs) uavs="${2:?--uavs needs a number}"; shift ;;
+    --local) local_run=1 ;;
+    --environment) env_name="${2:?}"; shift ;;
+    --trials) trials="${2:?}"; shift ;;
+    --seed) seed="${2:?}"; shift ;;
+    --out) out="${2:?}"; shift ;;
+    --record) record=1 ;;
+    -h|--help) usage; exit 0 ;;
+    *) die "unknown option '$1' (see --help)" ;;
+  esac
+  shift
+done
+[[ "$uavs" =~ ^[1-9][0-9]*$ ]] && [ "$uavs" -le 16 ] || die "--uavs needs a number from 1 to 16"
+[[ "$trials" =~ ^[1-9][0-9]*$ ]] || die "--trials needs a positive integer"
+[[ "$seed" =~ ^[0-9]+$ ]] || die "--seed needs a non-negative integer"
+bin="$root/install/bin"
+[ -x "$bin/mission_monitor" ] || die "components not built: run launch_scripts/setup.sh first"
+source "$root/launch_scripts/lib/test_hosts.sh"
+if [ "$local_run" = 0 ]; then
+  test_hosts_can_create || die "test hosts need root and iproute2 (network namespaces); or give --local"
+fi
+[ -n "$out" ] || out="$root/runs/fleet-$(date +%Y%m%d-%H%M%S)-$$"
+mkdir -p "$out" || die "cannot create $out"
+
+runs=()
+cleanup() {
+  trap - EXIT INT TERM
+  local p
+  for p in "${runs[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  for p in "${runs[@]}"; do wait "$p" 2>/dev/null; done
+  [ "$local_run" = 1 ] || test_hosts_cleanup
+}
+trap cleanup EXIT
+trap 'echo "fleet_experiment: interrupted" >&2; exit 130' INT TERM
+
+# A link's bytes (received + sent) as its host sees them.
+link_bytes() {  # link_bytes K
+  ip -n "${test_host[$1]}" -s -j link show dev "$(test_hosts_link "$1")" 2>/dev/null |
+    python3 -c 'import json, sys; s = json.load(sys.stdin)[0]["stats64"]; print(s["rx"]["bytes"] + s["tx"]["bytes"])'
+}
+if [ "$local_run" = 0 ]; then
+  test_hosts_create "$((uavs + 2))"
+  test_hosts_profiles "$root/config/dds/profiles.xml" "$out/test_hosts_profiles.xml"
+  declare -A bytes0
+  for k in $(seq "$((uavs + 2))"); do bytes0[$k]=$(link_bytes "$k"); done
+fi
+record_arg=--no-record
+[ "$record" = 1 ] && record_arg=--record
+t0=$(date +%s.%N)
+for k in $(seq "$uavs"); do
+  args=(--environment "$env_name" --trials "$trials" --seed "$((seed + k - 1))" --ns "/uav$k" --out "$out/uav$k"
+    "$record_arg")
+  if [ "$local_run" = 0 ]; then
+    hosts="$out/hosts_uav$k.txt"
+    printf 'ground_station %s 10.77.0.1\noperator_station %s 10.77.0.2\ndrone_link %s 10.77.0.%d\n' \
+      "${test_host[1]}" "${test_host[2]}" "${test_host[$((k + 2))]}" "$((k + 2))" > "$hosts"
+    args+=(--hosts-file "$hosts" --hosts-profiles "$out/test_hosts_profiles.xml")
+  fi
+  "$root/launch_scripts/run_scenario.sh" "${args[@]}" > "$out/uav$k.json" 2> "$out/uav$k.log" &
+  runs+=("$!")
+done
+echo "fleet_experiment: $uavs UAV(s) in $env_name, $trials trial(s) each, $([ "$local_run" = 1 ] && echo "on loopback" || echo "on $((uavs + 2)) test hosts"), output $out" >&2
+rc=0
+for k in $(seq "$uavs"); do
+  wait "${runs[$((k - 1))]}" || rc=1
+done
+runs=()
+wall=$(python3 -c "import time; print(time.time() - $t0)")
+links="{}"
+if [ "$local_run" = 0 ]; then
+  links="{"
+  for k in $(seq "$((uavs + 2))"); do
+    name=$([ "$k" = 1 ] && echo ground_station || { [ "$k" = 2 ] && echo operator_station || echo "uav$((k - 2))"; })
+    b=$(link_bytes "$k")
+    links+="$([ "$k" = 1 ] || echo ,)\"$name\":$(python3 -c "print(round(($b - ${bytes0[$k]}) / 1000 / $wall, 1))")"
+  done
+  links+="}"
+fi
+# Which machine each component runs on (the manifest), for the stations' CPU time.
+"$bin/bilateral_launch_plan" --hosts 2>/dev/null | cut -f1,2 > "$out/machines.txt"
+python3 - "$out" "$uavs" "$wall" "$links" <<'PY'
+import glob, json, os, sys
+out, uavs, wall, links = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), json.loads(sys.argv[4])
+machine = {"recorder": "ground_station", "mission_monitor": "ground_station"}
+for line in open(os.path.join(out, "machines.txt")):
+    host, name = line.split()
+    machine[name] = host
+per_uav, cpu = [], {"ground_station": 0.0, "operator_station": 0.0, "drone_link": 0.0}
+for k in range(1, uavs + 1):
+    try:
+        per_uav.append(json.loads(open(os.path.join(out, "uav%d.json" % k)).read().strip().splitlines()[-1]))
+    except (OSError, ValueError, IndexError):
+        per_uav.append({"error": "no result (see uav%d.log)" % k})
+    for f in glob.glob(os.path.join(out, "uav%d" % k, "stats", "*.json")):
+        try:
+            s = json.load(open(f))
+        except ValueError:
+            continue
+        cpu[machine.get(s.get("node"), "ground_station")] += s.get("cpu_s", 0.0)
+ok = [r for r in per_uav if "error" not in r]
+total = {}
+for key in ("trials", "reached", "collisions", "help_requests", "operator_interventions", "redefined", "blocked",
+            "as_expected"):
+    total[key] = sum(r.get(key, 0) for r in ok)
+for key in ("min_clearance_m", "min_gap_m"):
+    values = [r[key] for r in ok if isinstance(r.get(key), (int, float)) and r[key] >= 0]  # -1: never flew
+    total[key] = min(values) if values else None
+times = [(r["mean_time_to_target_s"], r.get("reached", 0)) for r in ok if r.get("reached")]
+total["mean_time_to_target_s"] = round(sum(t * n for t, n in times) / sum(n for _, n in times), 2) if times else None
+total["uav_radius_m"] = ok[0].get("uav_radius_m") if ok else None
+total["uavs"] = uavs
+total["operator_per_uav"] = True
+total["per_uav"] = per_uav
+total["load"] = {"wall_s": round(wall, 2),
+                 "cpu_per_s": {m: round(c / wall, 3) for m, c in cpu.items()},
+                 "link_kB_per_s": links}
+print(json.dumps(total, separators=(",", ":")))
+PY
+[ "$rc" = 0 ] || echo "fleet_experiment: FAILED (details in $out)" >&2
+exit "$rc"

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# launch_scripts/fleet_experiment.sh with two UAVs, on four test hosts and then on loopback
+# (--local): every UAV reaches its target without contact, the fleet's JSON totals its UAVs'
+# lines, and the namespaces keep the UAVs apart on the one DDS domain: each UAV's setpoint
+# selector and mission monitor read /uav/state from exactly one writer, its own uav_sim (two,
+# if the namespaces leaked). Ends with one JSON line per mode. Needs root for the test hosts;
+# without it only --local runs.
+#   fleet_experiment_check.sh FLEET_EXPERIMENT
+set -uo pipefail
+fleet="$1"
+dir="$(mktemp -d)"
+trap 'rm -rf "$dir"' EXIT
+source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
+modes=(--local)
+test_hosts_can_create && modes=(hosts --local)
+fail=0
+for mode in "${modes[@]}"; do
+  out="$dir/${mode#--}"
+  extra=()
+  [ "$mode" = --local ] && extra=(--local)
+  timeout 240 "$fleet" --uavs 2 "${extra[@]}" --out "$out" > "$out.json" 2> "$out.err"
+  rc=$?
+  python3 - "$rc" "$out" "$mode" <<'PY' || fail=1
+import json, sys
+rc, out, mode = int(sys.argv[1]), sys.argv[2], sys.argv[3]
+try:
+    r = json.loads(open(out + ".json").read().strip().splitlines()[-1])
+except (OSError, ValueError, IndexError):
+    print(json.dumps({"mode": mode, "rc": rc, "error": "no JSON line"}))
+    sys.exit(1)
+writers = {}
+for k in (1, 2):
+    for node in ("setpoint_selector", "mission_monitor"):
+        try:
+            s = json.load(open("%s/uav%d/stats/%s.json" % (out, k, node)))
+            writers["uav%d/%s" % (k, node)] = s["received"]["/uav/state"]["writers"]
+        except (OSError, ValueError, KeyError):
+            writers["uav%d/%s" % (k, node)] = None
+per = r.get("per_uav", [])
+print(json.dumps({"mode": mode, "rc": rc, "uavs": r.get("uavs"), "reached": r.get("reached"),
+                  "collisions": r.get("collisions"), "per_uav_reached": [p.get("reached") for p in per],
+                  "state_writers": writers, "load": r.get("load")}))
+ok = (rc == 0 and r.get("uavs") == 2 and r.get("trials") == 2 and r.get("reached") == 2 and r.get("collisions") == 0
+      and len(per) == 2 and all(p.get("reached") == 1 and p.get("collisions") == 0 for p in per)
+      and r.get("reached") == sum(p.get("reached", 0) for p in per)
+      and all(v == 1 for v in writers.values()))
+sys.exit(0 if ok else 1)
+PY
+done
+exit "$fail"
