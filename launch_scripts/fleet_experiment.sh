@@ -29,7 +29,7 @@
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0
-usage() { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }  # the header above
 die() { echo "fleet_experiment: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in

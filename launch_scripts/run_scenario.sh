@@ -83,7 +83,7 @@ domain="${ROS_DOMAIN_ID:-0}"
 param_args=()
 secure="" secure_encrypt=0
 test_hosts=0 outage="" hosts_file="" hosts_profiles="" ns=""
-usage() { sed -n '2,70p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }  # the header above
 die() { echo "run_scenario: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
