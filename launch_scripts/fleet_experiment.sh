@@ -63,7 +63,7 @@ cleanup() {
   local p
   for p in "${runs[@]}"; do kill -TERM "$p" 2>/dev/null; done
   for p in "${runs[@]}"; do wait "$p" 2>/dev/null; done
-  [ "$local_run" = 1 ] || test_hosts_cleanup
+  if [ "$local_run" = 1 ]; then rm -rf "$test_hosts_dir"; else test_hosts_cleanup; fi
 }
 trap cleanup EXIT
 trap 'echo "fleet_experiment: interrupted" >&2; exit 130' INT TERM
