@@ -170,6 +170,11 @@ if [ -n "$hosts_file" ]; then
 elif [ -n "$hosts_profiles" ]; then
   die "--hosts-profiles needs --hosts-file"
 fi
+# A namespace is checked by the components' own rule (bilateral_topic list resolves the names
+# without DDS), before anything starts.
+if [ -n "$ns" ]; then
+  ns_error="$("$bin/bilateral_topic" list --ns "$ns" 2>&1 >/dev/null)" || die "--ns '$ns': ${ns_error#bilateral_topic: error: }"
+fi
 # The keystore's permissions name the contract's topics as they are, without a namespace.
 [ -z "$ns" ] || [ -z "$secure" ] || die "--ns and --secure exclude each other (the keystore's permissions name un-namespaced topics)"
 if [ "$test_hosts" = 1 ]; then
