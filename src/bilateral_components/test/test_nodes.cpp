@@ -5,6 +5,8 @@
 // selection by gesture.
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+
 #include <vector>
 
 #include "bilateral_app/convert.hpp"
@@ -34,6 +36,16 @@ nav_msgs::msg::Odometry odom(double x, double y, double stamp = 0) {
   core::UavState s;
   s.position = {x, y, 1.0};
   return app::to_odometry(s, nodes::stamp_from_seconds(stamp));
+}
+// A path up the door room's centre line (x = 2.5) through these y.
+nav_msgs::msg::Path path_through_the_door(std::initializer_list<double> ys) {
+  nav_msgs::msg::Path path;
+  for (double y : ys) {
+    geometry_msgs::msg::PoseStamped ps;
+    ps.pose().position(app::point({2.5, y}, 1.0));
+    path.poses().push_back(ps);
+  }
+  return path;
 }
 geometry_msgs::msg::PointStamped point(double x, double y) {
   geometry_msgs::msg::PointStamped p;
@@ -66,13 +78,7 @@ TEST(SetpointSelectorNode, StateLossHoversAtTheLastPositionWithOneWarningAndReco
   Sink<msg::Warning> warn;
   nodes::SetpointSelectorNode n(sc, app::selector_config(cfg("setpoint_selector")), {sp.out(), warn.out()},
                                 nodes::stamp_from_seconds);
-  nav_msgs::msg::Path path;
-  for (double y : {1.2, 2.0, 3.0, 4.0, 4.8}) {
-    geometry_msgs::msg::PoseStamped ps;
-    ps.pose().position(app::point({2.5, y}, 1.0));
-    path.poses().push_back(ps);
-  }
-  n.on_path(path, 0.0);
+  n.on_path(path_through_the_door({1.2, 2.0, 3.0, 4.0, 4.8}), 0.0);
   for (int k = 0; k < 50; ++k) n.on_state(odom(2.5, 1.2 + 0.004 * k), 0.01 * k);  // 0.5 s of state
   const std::size_t live = sp.got.size();
   EXPECT_GE(live, 20u) << "50 Hz of setpoints from 100 Hz of state";
@@ -101,13 +107,7 @@ TEST(SetpointSelectorNode, SelectsEverySecondSampleOfTheStreamByItsStampsDespite
   Sink<msg::Warning> warn;
   nodes::SetpointSelectorNode n(sc, app::selector_config(cfg("setpoint_selector")), {sp.out(), warn.out()},
                                 nodes::stamp_from_seconds);
-  nav_msgs::msg::Path path;
-  for (double y : {1.2, 2.0, 3.0}) {
-    geometry_msgs::msg::PoseStamped ps;
-    ps.pose().position(app::point({2.5, y}, 1.0));
-    path.poses().push_back(ps);
-  }
-  n.on_path(path, 0.0);
+  n.on_path(path_through_the_door({1.2, 2.0, 3.0}), 0.0);
   sp.got.clear();
   std::vector<int> selected;
   for (int k = 0; k < 60; ++k) {
