@@ -9,7 +9,7 @@ find_package(bilateral_components REQUIRED)
 find_package(bilateral_config REQUIRED)
 find_package(Boost REQUIRED)
 
-add_executable(bench_planner bench_planner.cpp)
+add_executable(bench_planner bench_planner.cpp reference_jps.cpp)
 target_link_libraries(bench_planner PRIVATE bilateral_core::bilateral_io Boost::boost)
 # The Moving AI maps as bilateral_core installs them.
 target_compile_definitions(bench_planner PRIVATE BILATERAL_MOVINGAI_DIR="${bilateral_core_MOVINGAI_DIR}")

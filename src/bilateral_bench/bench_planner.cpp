@@ -1,5 +1,7 @@
 // bench_planner: the planner's performance figures of docs/performance.md, with Boost Graph's
-// astar_search on the identical graph and movement rule as the baseline in the same run.
+// astar_search on the identical graph and movement rule as the baseline in the same run, and on
+// the uniform maps a second peer: a plain jump point search written from the paper
+// (reference_jps.hpp), never part of the core.
 //   bench_planner [--movingai DIR] [--queries N] [--seed N] [--case SUBSTRING]
 #include <algorithm>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include "bilateral_core/astar.hpp"
 #include "bilateral_core/setpoint_selector.hpp"
 #include "bilateral_io/map_io.hpp"
+#include "reference_jps.hpp"
 
 namespace core = bilateral::core;
 namespace io = bilateral::io;
@@ -89,9 +92,16 @@ double boost_query(const Graph& graph, int nx, int s, int t, std::vector<double>
 
 struct Compare {
   double ours_us = 0, astar_us = 0, boost_us = 0;  // ours: the planner as it plans (jump points where they apply)
-  std::size_t ours_expansions = 0, astar_expansions = 0;
-  int queries = 0, equal = 0;
+  double jps_us = 0;                               // the plain JPS peer (uniform grids only)
+  std::size_t ours_expansions = 0, astar_expansions = 0, jps_expansions = 0;
+  int queries = 0, equal = 0, jps_equal = 0;
+  bool uniform = false;
 };
+
+bool is_uniform(const core::WeightGrid& wg) {
+  const auto& w = wg.weights();
+  return std::all_of(w.begin(), w.end(), [](float x) { return x == 1.0f; });
+}
 
 Compare compare(const core::WeightGrid& wg, const std::vector<std::pair<core::Cell, core::Cell>>& queries) {
   const Graph graph = build_boost_graph(wg);
@@ -102,6 +112,10 @@ Compare compare(const core::WeightGrid& wg, const std::vector<std::pair<core::Ce
   core::AStarOptions opt;
   opt.chi = 1.0;  // the same (exact, admissible) heuristic as the Boost run
   Compare c;
+  c.uniform = is_uniform(wg);
+  std::vector<uint8_t> free(dist.size());
+  for (std::size_t k = 0; k < free.size(); ++k) free[k] = wg.traversable(static_cast<int>(k)) ? 1 : 0;
+  bilateral::bench::ReferenceJps jps(nx, wg.grid().ny, std::move(free));
   core::AStarOptions plain = opt;
   plain.jump_points = false;  // the same planner without jump points: what they buy
   for (const auto& [s, t] : queries) {
@@ -117,6 +131,13 @@ Compare compare(const core::WeightGrid& wg, const std::vector<std::pair<core::Ce
     t0 = Clock::now();
     const double b = boost_query(graph, nx, wg.grid().index(s.i, s.j), wg.grid().index(t.i, t.j), dist, cost, pred);
     c.boost_us += us_since(t0);
+    if (c.uniform) {
+      t0 = Clock::now();
+      const auto j = jps.search(wg.grid().index(s.i, s.j), wg.grid().index(t.i, t.j));
+      c.jps_us += us_since(t0);
+      c.jps_expansions += j.expansions;
+      c.jps_equal += (j.cost < 0 && std::isinf(b)) || (j.cost >= 0 && std::abs(j.cost - b) < 1e-6 * std::max(1.0, b));
+    }
     ++c.queries;
     const bool both_unreachable = r.status != core::PlanStatus::Reached && std::isinf(b);
     c.equal += same && (both_unreachable ||
@@ -132,6 +153,10 @@ void print_compare(const char* name, const Compare& c) {
       name, c.queries, c.equal, c.ours_us / c.queries, static_cast<double>(c.ours_expansions) / c.queries,
       c.astar_us / c.queries, static_cast<double>(c.astar_expansions) / c.queries, c.boost_us / c.queries,
       c.boost_us / c.ours_us, c.boost_us / c.astar_us);
+  if (c.uniform)
+    std::printf("%-28s plain JPS peer %10.1f us/query (%8.0f expansions)  equal costs %4d  ours / JPS %.2fx\n", "",
+                c.jps_us / c.queries, static_cast<double>(c.jps_expansions) / c.queries, c.jps_equal,
+                c.jps_us / c.ours_us);
 }
 }  // namespace
 
@@ -154,7 +179,8 @@ int run(int argc, char** argv) {
     } else {
       std::printf(
           "usage: bench_planner [--movingai DIR] [--queries N] [--seed N] [--case SUBSTRING]\n\n"
-          "Planner benchmarks of docs/performance.md; Boost Graph astar_search as the baseline.\n"
+          "Planner benchmarks of docs/performance.md; Boost Graph astar_search as the baseline and, on\n"
+          "uniform maps, a plain jump point search from the paper as a second peer (costs compared).\n"
           "--case runs only the cases whose name contains SUBSTRING (fig4, random, movingai_den312d,\n"
           "door_room, ...).\n");
       return a == "-h" || a == "--help" ? 0 : 2;
