@@ -25,10 +25,13 @@
 #   --seed N             UAV K flies seed N + K - 1 (default 1)
 #   --out DIR            output folder (default runs/fleet-<date>); UAV K's run in DIR/uavK
 #   --record             record each UAV's topics into DIR/uavK/recording.mcap
+#   --link-outage uavK:AT:DURATION  on test hosts: UAV K's drone link host loses its carrier AT
+#                        seconds after that UAV's mission starts, for DURATION seconds (the
+#                        other UAVs' links stay up); the times in DIR/link_outage.json
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0
+uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage=""
 usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }  # the header above
 die() { echo "fleet_experiment: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -40,6 +43,7 @@ while [ $# -gt 0 ]; do
     --seed) seed="${2:?}"; shift ;;
     --out) out="${2:?}"; shift ;;
     --record) record=1 ;;
+    --link-outage) outage="${2:?--link-outage needs uavK:AT:DURATION}"; shift ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
@@ -48,6 +52,16 @@ done
 [[ "$uavs" =~ ^[1-9][0-9]*$ ]] && [ "$uavs" -le 16 ] || die "--uavs needs a number from 1 to 16"
 [[ "$trials" =~ ^[1-9][0-9]*$ ]] || die "--trials needs a positive integer"
 [[ "$seed" =~ ^[0-9]+$ ]] || die "--seed needs a non-negative integer"
+outage_uav="" outage_at="" outage_for=""
+if [ -n "$outage" ]; then
+  [ "$local_run" = 0 ] || die "--link-outage needs test hosts (not --local)"
+  IFS=: read -r outage_uav outage_at outage_for <<< "$outage"
+  [[ "$outage_uav" =~ ^uav([1-9][0-9]*)$ ]] && [ "${BASH_REMATCH[1]}" -le "$uavs" ] ||
+    die "--link-outage $outage: the host must be uav1 to uav$uavs"
+  outage_uav="${BASH_REMATCH[1]}"
+  [[ "$outage_at" =~ ^[0-9]+([.][0-9]+)?$ && "$outage_for" =~ ^[0-9]+([.][0-9]+)?$ ]] ||
+    die "--link-outage $outage: AT and DURATION must be seconds"
+fi
 bin="$root/install/bin"
 [ -x "$bin/mission_monitor" ] || die "components not built: run launch_scripts/setup.sh first"
 source "$root/launch_scripts/lib/test_hosts.sh"
@@ -63,6 +77,7 @@ cleanup() {
   local p
   for p in "${runs[@]}"; do kill -TERM "$p" 2>/dev/null; done
   for p in "${runs[@]}"; do wait "$p" 2>/dev/null; done
+  [ -n "${outage_pid:-}" ] && kill "$outage_pid" 2>/dev/null && wait "$outage_pid" 2>/dev/null
   if [ "$local_run" = 1 ]; then rm -rf "$test_hosts_dir"; else test_hosts_cleanup; fi
 }
 trap cleanup EXIT
@@ -94,6 +109,19 @@ for k in $(seq "$uavs"); do
   "$root/launch_scripts/run_scenario.sh" "${args[@]}" > "$out/uav$k.json" 2> "$out/uav$k.log" &
   runs+=("$!")
 done
+if [ -n "$outage_uav" ]; then
+  # The fault: UAV K's drone link port on the bridge down, then up, timed from the start of its
+  # mission (its mission_monitor opens DIR/uavK/result.json when it starts).
+  (
+    for _ in $(seq 1200); do [ -e "$out/uav$outage_uav/result.json" ] && break; sleep 0.05; done
+    sleep "$outage_at"
+    down=$(date +%s.%N); test_hosts_set_link "$((outage_uav + 2))" down
+    sleep "$outage_for"
+    up=$(date +%s.%N); test_hosts_set_link "$((outage_uav + 2))" up
+    echo "{\"uav\":$outage_uav,\"down_at\":$down,\"up_at\":$up}" > "$out/link_outage.json"
+  ) &
+  outage_pid=$!
+fi
 echo "fleet_experiment: $uavs UAV(s) in $env_name, $trials trial(s) each, $([ "$local_run" = 1 ] && echo "on loopback" || echo "on $((uavs + 2)) test hosts"), output $out" >&2
 rc=0
 for k in $(seq "$uavs"); do
@@ -146,6 +174,10 @@ total["uav_radius_m"] = ok[0].get("uav_radius_m") if ok else None
 total["uavs"] = uavs
 total["operator_per_uav"] = True
 total["per_uav"] = per_uav
+try:
+    total["link_outage"] = json.load(open(os.path.join(out, "link_outage.json")))
+except (OSError, ValueError):
+    pass
 total["load"] = {"wall_s": round(wall, 2),
                  "cpu_per_s": {m: round(c / wall, 3) for m, c in cpu.items()},
                  "link_kB_per_s": links}

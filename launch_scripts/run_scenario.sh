@@ -62,6 +62,11 @@
 #   --link-outage HOST:AT:DURATION  with --test-hosts: HOST's link down AT seconds after the
 #                        mission starts, for DURATION seconds (its carrier lost); the times in
 #                        DIR/link_outage.json
+#   --restart NAME:AT    the component NAME (of the system stage) stopped AT seconds after the
+#                        mission starts (SIGTERM, by PID) and started again on its host with
+#                        the same arguments: it rejoins from the latched topics (repeatable;
+#                        its second life logs to logs/NAME.restarted.log, stats/NAME.restarted.json;
+#                        the times in DIR/restarts.json, a line each)
 #   --hosts-file FILE    run on test hosts that exist already (launch_scripts/fleet_experiment.sh
 #                        makes them): lines "MACHINE NETNS ADDRESS" for ground_station,
 #                        operator_station and drone_link; with --hosts-profiles PROFILES_XML
@@ -82,7 +87,7 @@ hardware=sim drone_ip="" motive_host="" xsens=0 xsens_port=9763 myo_host="" myo_
 domain="${ROS_DOMAIN_ID:-0}"
 param_args=()
 secure="" secure_encrypt=0
-test_hosts=0 outage="" hosts_file="" hosts_profiles="" ns=""
+test_hosts=0 outage="" hosts_file="" hosts_profiles="" ns="" restarts=()
 usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }  # the header above
 die() { echo "run_scenario: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -118,6 +123,7 @@ while [ $# -gt 0 ]; do
     --hosts-profiles) hosts_profiles="${2:?--hosts-profiles needs a profiles file}"; shift ;;
     --ns) ns="${2:?--ns needs a namespace}"; shift ;;
     --link-outage) outage="${2:?--link-outage needs HOST:AT:DURATION}"; shift ;;
+    --restart) restarts+=("${2:?--restart needs NAME:AT}"); shift ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
@@ -235,6 +241,11 @@ while IFS=$'\t' read -r -a entry; do
   if [ "${#entry[@]}" -gt 1 ]; then check "${entry[@]:1}"; fi
 done <<< "$devices_plan"$'\n'"$system_plan"
 [ "$check_failed" = 0 ] || exit 2
+for r in "${restarts[@]}"; do
+  [[ "$r" =~ ^([a-z_]+):([0-9]+([.][0-9]+)?)$ ]] || die "--restart $r: NAME:AT (AT in seconds)"
+  awk -F'\t' -v n="${BASH_REMATCH[1]}" '$2 == n {found = 1} END {exit !found}' <<< "$system_plan" ||
+    die "--restart $r: '${BASH_REMATCH[1]}' is not a component this run starts in its system stage"
+done
 [ -n "$out" ] || out="$root/runs/$env_name-$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$out/logs" || die "cannot create $out"
 unset ROS_DISCOVERY_SERVER
@@ -266,6 +277,9 @@ stop_pid() {  # stop_pid PID GRACE_S: SIGTERM, wait up to GRACE_S, then SIGKILL
 # its readers' acknowledgements before it exits, so the grace covers that.
 stop_components() {
   local pid
+  # The components a restart started again (children of its subshell, not of this shell).
+  while read -r pid; do pids+=("$pid"); done < <(cat "$out/restarted_pids.txt" 2>/dev/null)
+  rm -f "$out/restarted_pids.txt"
   for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null; done
   for pid in "${pids[@]}"; do stop_pid "$pid" 6; done
   pids=()
@@ -277,9 +291,12 @@ stop_recorder() {
   recorder_pid=""
 }
 outage_pid=""
+restart_pids=()
 cleanup() {
   trap - EXIT INT TERM
   [ -n "$outage_pid" ] && stop_pid "$outage_pid" 1
+  local p
+  for p in "${restart_pids[@]}"; do stop_pid "$p" 1; done
   stop_components
   stop_recorder
   if [ "$test_hosts" = 1 ]; then test_hosts_cleanup; fi
@@ -364,6 +381,22 @@ if [ -n "$outage_host" ]; then
   ) &
   outage_pid=$!
 fi
+for r in "${restarts[@]}"; do
+  # The fault: one component stopped by its PID, then the same command again on the same host.
+  (
+    name="${r%%:*}" at="${r#*:}"
+    sleep "$at"
+    pid=$(awk -v n="$name" '$1 == n {p = $2} END {print p}' "$out/pids.txt")
+    killed=$(date +%s.%N)
+    stop_pid "$pid" 6
+    IFS=$'\t' read -r -a entry < <(awk -F'\t' -v n="$name" '$2 == n {print; exit}' <<< "$system_plan")
+    $(on_host_of "${entry[0]}") "$bin/$name" "${dds_args[@]}" "${sec_args[@]}" --stats "$out/stats/$name.restarted.json" \
+      "${entry[@]:2}" > "$out/logs/$name.restarted.log" 2>&1 &
+    echo "$!" >> "$out/restarted_pids.txt"
+    echo "{\"name\":\"$name\",\"pid\":$pid,\"stopped_at\":$killed,\"started_at\":$(date +%s.%N),\"new_pid\":$!}" >> "$out/restarts.json"
+  ) &
+  restart_pids+=("$!")
+done
 wait "$monitor"
 rc=$?
 if [ "$hardware" = emulated ] || [ "$hardware" = real ]; then
@@ -384,7 +417,9 @@ for log in "$out"/logs/*.log; do
   if grep -q "error:" "$log"; then echo "run_scenario: errors in $(basename "$log"):" >&2; grep "error:" "$log" | head -3 >&2; fi
 done
 # Everything but the recorder stops first, then the recorder (the order of the recording's
-# completeness: the last TARGET_REACHED is in the file).
+# completeness: the last TARGET_REACHED is in the file). A restart still pending is not done.
+for p in "${restart_pids[@]}"; do stop_pid "$p" 1; done
+restart_pids=()
 stop_components
 stop_recorder
 if [ "$record" = 1 ]; then

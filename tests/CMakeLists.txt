@@ -170,6 +170,14 @@ add_test(NAME test_door_on_test_hosts COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(test_door_on_test_hosts PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
   LABELS "bilateral_components")
 
+# The door experiment on three test hosts with the planner and the executor killed and restarted
+# mid-flight (run_scenario.sh --restart): they rejoin from latched topics across the bridge and
+# the target is reached without contact. Skipped without root.
+add_test(NAME test_restart_on_test_hosts COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/restart_on_test_hosts.sh"
+  "${REPO_ROOT}/launch_scripts/run_scenario.sh")
+set_tests_properties(test_restart_on_test_hosts PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+  LABELS "bilateral_components")
+
 # Monte Carlo across two test hosts (mpirun through the netns launch agent, TCP across the
 # bridge): the same table, byte for byte, as one process. Skipped without root or mpirun.
 add_test(NAME test_mpi_across_hosts COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/mpi_across_hosts.sh"
@@ -182,6 +190,13 @@ set_tests_properties(test_mpi_across_hosts PROPERTIES TIMEOUT 300 SKIP_RETURN_CO
 add_test(NAME test_fleet_experiment COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/fleet_experiment_check.sh"
   "${REPO_ROOT}/launch_scripts/fleet_experiment.sh")
 set_tests_properties(test_fleet_experiment PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "bilateral_components")
+
+# Two UAVs on test hosts, UAV 1's link lost for 3 s: it reports the state lost within its
+# state_timeout and resumes; UAV 2 sees no state loss; both reach without contact. Skipped without root.
+add_test(NAME test_fleet_link_outage COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/fleet_link_outage.sh"
+  "${REPO_ROOT}/launch_scripts/fleet_experiment.sh" "$<TARGET_FILE:bilateral_dds::bilateral_topic>")
+set_tests_properties(test_fleet_link_outage PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+  LABELS "bilateral_components")
 
 # PathFinding.js (npm pathfinding) as a foreign check of the planner's costs on every shipped
 # Moving AI map: its A* and JPS against bilateral_planner --scen (tests/pathfinding_js).
