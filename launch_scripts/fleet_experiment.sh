@@ -14,6 +14,7 @@
 # What this is not yet (docs/deployment.md): one operator for the fleet. Each UAV has its own
 # simulated operator (and parameter handler, task manager, feedback generator) in its namespace,
 # all on the operator station; the UAVs fly separate copies of the room and do not see each other.
+# One GUI shows them all (--gui).
 # Discovery is the static_peers profile: measured here, two UAVs fly, from four on some do not
 # start within mission_monitor's 20 s (docs/performance.md, scale).
 #
@@ -25,13 +26,16 @@
 #   --seed N             UAV K flies seed N + K - 1 (default 1)
 #   --out DIR            output folder (default runs/fleet-<date>); UAV K's run in DIR/uavK
 #   --record             record each UAV's topics into DIR/uavK/recording.mcap
+#   --gui                one GUI for the whole fleet on the operator station (gui --fleet): every
+#                        UAV in one map, keys 1-9 select the one supervised; a window with a
+#                        display, else headless frames in DIR/gui/ and DIR/gui_last.png
 #   --link-outage uavK:AT:DURATION  on test hosts: UAV K's drone link host loses its carrier AT
 #                        seconds after that UAV's mission starts, for DURATION seconds (the
 #                        other UAVs' links stay up); the times in DIR/link_outage.json
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage=""
+uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage="" gui=0
 usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }  # the header above
 die() { echo "fleet_experiment: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -43,6 +47,7 @@ while [ $# -gt 0 ]; do
     --seed) seed="${2:?}"; shift ;;
     --out) out="${2:?}"; shift ;;
     --record) record=1 ;;
+    --gui) gui=1 ;;
     --link-outage) outage="${2:?--link-outage needs uavK:AT:DURATION}"; shift ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
@@ -78,6 +83,7 @@ cleanup() {
   for p in "${runs[@]}"; do kill -TERM "$p" 2>/dev/null; done
   for p in "${runs[@]}"; do wait "$p" 2>/dev/null; done
   [ -n "${outage_pid:-}" ] && kill "$outage_pid" 2>/dev/null && wait "$outage_pid" 2>/dev/null
+  [ -n "${gui_pid:-}" ] && kill -TERM "$gui_pid" 2>/dev/null && wait "$gui_pid" 2>/dev/null
   if [ "$local_run" = 1 ]; then rm -rf "$test_hosts_dir"; else test_hosts_cleanup; fi
 }
 trap cleanup EXIT
@@ -109,6 +115,24 @@ for k in $(seq "$uavs"); do
   "$root/launch_scripts/run_scenario.sh" "${args[@]}" > "$out/uav$k.json" 2> "$out/uav$k.log" &
   runs+=("$!")
 done
+gui_pid=""
+if [ "$gui" = 1 ]; then
+  fleet_ns=$(seq -s, -f "/uav%g" "$uavs")
+  case "$env_name" in *.yaml) gui_scenario="$env_name" ;; *) gui_scenario="$root/config/scenarios/$env_name.yaml" ;; esac
+  gui_args=(--scenario "$gui_scenario" --config "$root/config/components/path_generator.yaml"
+    --fleet "$fleet_ns" --snapshot "$out/gui_last.png")
+  if [ -z "${DISPLAY:-}" ] && [ -z "${QT_QPA_PLATFORM:-}" ]; then
+    mkdir -p "$out/gui"
+    gui_args+=(--headless --rate 5 --frames-dir "$out/gui")
+  fi
+  if [ "$local_run" = 1 ]; then
+    "$bin/gui" "${gui_args[@]}" > "$out/gui.log" 2>&1 &
+  else
+    ip netns exec "${test_host[2]}" "$bin/gui" --profile static_peers --profiles-file "$out/test_hosts_profiles.xml" \
+      "${gui_args[@]}" > "$out/gui.log" 2>&1 &
+  fi
+  gui_pid=$!
+fi
 if [ -n "$outage_uav" ]; then
   # The fault: UAV K's drone link port on the bridge down, then up, timed from the start of its
   # mission (its mission_monitor opens DIR/uavK/result.json when it starts).

@@ -20,5 +20,5 @@ approach_limit: true
 stop_latency: 0.2
 trigger: setpoint
 rate_hz: 50
-timeout: 0.2
+timeout: 0.08
 watchdog_hz: 50

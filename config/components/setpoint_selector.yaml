@@ -9,5 +9,5 @@ progress_epsilon: 0.05
 help_repeat_period: 3.0
 help_clear_distance: 0.3
 relocation_margin: 0.005
-state_timeout: 0.2
+state_timeout: 0.07
 breach_warnings: true

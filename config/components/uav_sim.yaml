@@ -3,7 +3,7 @@
 # Override one at launch with --param uav_sim.KEY=VALUE.
 state_rate_hz: 100
 physics_rate_hz: 200
-cmd_timeout: 0.3
+cmd_timeout: 0.1
 model:
   euler_angle_max: 0.21
   tau_tilt: 0.15

@@ -1,10 +1,14 @@
 // The operator GUI: known elements appear where the state says they are (pixel checks on the
 // rendered frame), a synthetic click in the headless GUI publishes the clicked target, and the
-// real window runs (Qt offscreen platform) and writes its last frame.
+// real window runs (Qt offscreen platform) and writes its last frame. A fleet's GUI shows every
+// UAV and sends the click to the selected one's namespace only.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
+#include <memory>
+#include <tuple>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -71,6 +75,37 @@ TEST(GuiRender, ElementsAppearWhereTheStateSaysTheyAre) {
   EXPECT_NEAR(q.y(), 4.4, 1.0 / view.scale());
 }
 
+TEST(GuiRender, AFleetFrameShowsEveryUavLabelledAndAStatusLineEach) {
+  const auto map = door();
+  const core::WeightGrid wg(map, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
+  const gui::View view(map.bounds(), 800, gui::fleet_status_px(2));
+  const cv::Mat bg = gui::render_background(map, wg, view);
+  std::vector<gui::FleetMember> fleet(2);
+  fleet[0].name = "uav1";
+  fleet[0].state.x_c = core::Vec2(1.0, 1.0);
+  fleet[0].state.r_s = 0.5;
+  fleet[1].name = "uav2";
+  fleet[1].state.x_c = core::Vec2(4.0, 1.5);
+  fleet[1].state.r_s = 0.4;
+  fleet[1].state.blocked = true;  // it asks for help: its label is red
+  const cv::Mat f = gui::render_fleet_frame(bg, view, fleet, 0);
+  EXPECT_TRUE(near_colour(f, view.px(core::Vec2(1.5, 1.0)), gui::kRsRed)) << "uav1's r_s circle";
+  EXPECT_TRUE(near_colour(f, view.px(core::Vec2(4.4, 1.5)), gui::kRsRed)) << "uav2's r_s circle";
+  auto red_label_near = [&](const core::Vec2& x_c) {  // the k-th label: 8 px right of x_c, 8 + 16 k px up
+    const cv::Point c = view.px(x_c);
+    for (int y = c.y - 40; y <= c.y - 6; ++y)
+      for (int x = c.x + 8; x <= c.x + 60; ++x) {
+        const cv::Vec3b v = f.at<cv::Vec3b>(y, x);
+        if (v[2] > 200 && v[1] < 60 && v[0] < 60) return true;
+      }
+    return false;
+  };
+  EXPECT_TRUE(red_label_near(*fleet[1].state.x_c)) << "uav2 HELP, in red";
+  EXPECT_FALSE(red_label_near(*fleet[0].state.x_c)) << "uav1 asks for nothing";
+  EXPECT_EQ(f.rows, view.size().height);
+  EXPECT_EQ(gui::fleet_status_px(2), 2 * gui::fleet_status_px(1) - 2) << "a status line per UAV";
+}
+
 TEST(GuiProcess, SyntheticClickPublishesTheClickedTarget) {
   const gui::View view(door().bounds(), 800);
   const cv::Point c = view.px(core::Vec2(4.0, 5.0));
@@ -132,4 +167,47 @@ TEST(GuiProcess, WindowModeRunsOnTheOffscreenPlatform) {
   const auto p = g.log().find("gui: ");
   ASSERT_NE(p, std::string::npos) << g.log();
   EXPECT_GE(std::atoi(g.log().c_str() + p + 5), 10) << g.log();
+}
+
+TEST(GuiProcess, AFleetGuiShowsEveryUavAndClicksGoToTheSelectedOne) {
+  const gui::View view(door().bounds(), 800, gui::fleet_status_px(2));
+  const cv::Point c = view.px(core::Vec2(4.0, 5.0));
+  const std::string snap = temp_path("gui_fleet.png");
+  ChildProcess echo2({BILATERAL_TOPIC, "echo", "/operator/select_target", "--ns", "/uav2", "--json", "--count", "1",
+                      "--timeout", "15"},
+                     temp_path("fleet_echo2.log"));
+  ChildProcess echo1(
+      {BILATERAL_TOPIC, "echo", "/operator/select_target", "--ns", "/uav1", "--json", "--count", "1", "--timeout", "8"},
+      temp_path("fleet_echo1.log"));
+  ChildProcess g({GUI, "--headless", "--scenario", SCENARIO, "--config", PLANNER_CONFIG, "--fleet", "/uav1,/uav2",
+                  "--select", "2", "--duration", "6", "--click", std::to_string(c.x) + "," + std::to_string(c.y),
+                  "--click-at", "3", "--snapshot", snap},
+                 temp_path("gui_fleet.log"));
+  std::vector<std::unique_ptr<ChildProcess>> pubs;
+  for (const auto& [ns, x, y] : {std::tuple{"/uav1", "1.0", "1.0"}, std::tuple{"/uav2", "4.0", "1.5"}}) {
+    pubs.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{
+            BILATERAL_TOPIC, "pub", "/uav/state", "--ns", ns,
+            std::string("{pose: {pose: {position: {x: ") + x + ", y: " + y + ", z: 1.0}, orientation: {w: 1.0}}}}",
+            "--count", "80", "--rate", "20", "--wait-match", "3"},
+        temp_path(std::string("fleet_state") + (ns + 1) + ".log")));
+    pubs.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{BILATERAL_TOPIC, "pub", "/uav/safety_distance", "--ns", ns,
+                                 "{r_s: 0.5, r_i: 0.31, r_o: 0.62, level: 7, level_count: 12}", "--wait-match", "3",
+                                 "--keep-alive", "5"},
+        temp_path(std::string("fleet_rs") + (ns + 1) + ".log")));
+  }
+  ASSERT_EQ(echo2.wait(20), 0) << echo2.log() << g.log();
+  EXPECT_NE(echo1.wait(20), 0) << "the unselected UAV gets no target: " << echo1.log();
+  EXPECT_EQ(g.wait(20), 0) << g.log();
+  const std::string json = last_json_line(echo2.log());
+  const auto pos = json.find("\"point\":");
+  ASSERT_NE(pos, std::string::npos) << json;
+  EXPECT_NEAR(json_number(json.substr(pos), "x"), 4.0, 2.0 / view.scale());
+  EXPECT_NEAR(json_number(json.substr(pos), "y"), 5.0, 2.0 / view.scale());
+  const cv::Mat shot = cv::imread(snap);
+  ASSERT_FALSE(shot.empty());
+  EXPECT_EQ(shot.rows, view.size().height);
+  EXPECT_TRUE(near_colour(shot, view.px(core::Vec2(1.5, 1.0)), gui::kRsRed)) << "uav1 drawn where its state says";
+  EXPECT_TRUE(near_colour(shot, view.px(core::Vec2(4.5, 1.5)), gui::kRsRed)) << "uav2 drawn where its state says";
 }

@@ -4,12 +4,13 @@
 # default route, the static_peers profile), with a 3 s link outage of the drone link host
 # 4 s into the mission (its carrier lost). The trial must still reach its target without
 # contact; the ground station's setpoint selector must report the state lost (one STATE_LOST
-# warning) within its state_timeout plus one tick of the outage's start, and restored within
+# warning) within 0.1 s of the outage's start (its state_timeout, 0.07 s, plus at most one 50 Hz
+# tick and the warning's way), and restored within
 # 0.5 s of the link's return. Measured from the warnings' stamps (every host shares the clock).
 # Ends with one JSON line. Needs root; exit 77 (skipped) without.
-#   door_on_test_hosts.sh RUN_SCENARIO BILATERAL_TOPIC [STATE_TIMEOUT_S]
+#   door_on_test_hosts.sh RUN_SCENARIO BILATERAL_TOPIC
 set -uo pipefail
-run_scenario="$1" topic="$2" state_timeout="${3:-0.2}"
+run_scenario="$1" topic="$2"
 source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
 test_hosts_require_root
 dir="$(mktemp -d)"
@@ -32,9 +33,9 @@ pids+=($!)
 rc=124
 for _ in $(seq 1200); do kill -0 "$run" 2>/dev/null || { wait "$run"; rc=$?; break; }; sleep 0.1; done
 [ "$rc" = 124 ] && echo "run_scenario did not end within 120 s"
-python3 - "$rc" "$dir/run.out" "$dir/run/link_outage.json" "$dir/warnings" "$state_timeout" <<'PY'
+python3 - "$rc" "$dir/run.out" "$dir/run/link_outage.json" "$dir/warnings" <<'PY'
 import json, sys
-rc, state_timeout = int(sys.argv[1]), float(sys.argv[5])
+rc = int(sys.argv[1])
 def last_json(path):
     try:
         return json.loads(open(path).read().strip().splitlines()[-1])
@@ -55,10 +56,9 @@ detect = min(lost) - down if lost else float("inf")
 resume = min([t for t in back if t >= up], default=float("inf")) - up
 out = {"rc": rc, "reached": result.get("reached"), "collisions": result.get("collisions"),
        "outage_s": round(up - down, 3) if lost else None, "state_lost_warnings": len(lost),
-       "state_lost_after_s": round(detect, 3), "state_back_after_s": round(resume, 3),
-       "state_timeout_s": state_timeout}
+       "state_lost_after_s": round(detect, 3), "state_back_after_s": round(resume, 3)}
 print(json.dumps(out))
 ok = (rc == 0 and result.get("reached") == 1 and result.get("collisions") == 0 and len(lost) == 1
-      and 0 <= detect <= state_timeout + 0.05 and 0 <= resume <= 0.5)
+      and 0 <= detect <= 0.1 and 0 <= resume <= 0.5)
 sys.exit(0 if ok else 1)
 PY

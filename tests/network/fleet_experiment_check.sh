@@ -3,7 +3,8 @@
 # (--local): every UAV reaches its target without contact, the fleet's JSON totals its UAVs'
 # lines, and the namespaces keep the UAVs apart on the one DDS domain: each UAV's setpoint
 # selector and mission monitor read /uav/state from exactly one writer, its own uav_sim (two,
-# if the namespaces leaked). Ends with one JSON line per mode. Needs root for the test hosts;
+# if the namespaces leaked). The loopback run also starts the fleet's one GUI (--gui, headless),
+# which must have drawn frames and written its last one. Ends with one JSON line per mode. Needs root for the test hosts;
 # without it only --local runs.
 #   fleet_experiment_check.sh FLEET_EXPERIMENT
 set -uo pipefail
@@ -17,7 +18,7 @@ fail=0
 for mode in "${modes[@]}"; do
   out="$dir/${mode#--}"
   extra=()
-  [ "$mode" = --local ] && extra=(--local)
+  [ "$mode" = --local ] && extra=(--local --gui)
   timeout 240 "$fleet" --uavs 2 "${extra[@]}" --out "$out" > "$out.json" 2> "$out.err"
   rc=$?
   python3 - "$rc" "$out" "$mode" <<'PY' || fail=1
@@ -28,6 +29,8 @@ try:
 except (OSError, ValueError, IndexError):
     print(json.dumps({"mode": mode, "rc": rc, "error": "no JSON line"}))
     sys.exit(1)
+import os
+gui_ok = mode != "--local" or (os.path.getsize(out + "/gui_last.png") > 0 if os.path.exists(out + "/gui_last.png") else False)
 writers = {}
 for k in (1, 2):
     for node in ("setpoint_selector", "mission_monitor"):
@@ -39,11 +42,11 @@ for k in (1, 2):
 per = r.get("per_uav", [])
 print(json.dumps({"mode": mode, "rc": rc, "uavs": r.get("uavs"), "reached": r.get("reached"),
                   "collisions": r.get("collisions"), "per_uav_reached": [p.get("reached") for p in per],
-                  "state_writers": writers, "load": r.get("load")}))
+                  "state_writers": writers, "gui_snapshot": gui_ok, "load": r.get("load")}))
 ok = (rc == 0 and r.get("uavs") == 2 and r.get("trials") == 2 and r.get("reached") == 2 and r.get("collisions") == 0
       and len(per) == 2 and all(p.get("reached") == 1 and p.get("collisions") == 0 for p in per)
       and r.get("reached") == sum(p.get("reached", 0) for p in per)
-      and all(v == 1 for v in writers.values()))
+      and all(v == 1 for v in writers.values()) and gui_ok)
 sys.exit(0 if ok else 1)
 PY
 done

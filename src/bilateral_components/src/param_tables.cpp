@@ -62,7 +62,8 @@ std::vector<ParamTable> make_tables() {
                 dynamic(spec_from(sd::r_max)), spec_from(sd::target_tolerance), spec_from(sd::blocked_time),
                 spec_from(sd::progress_epsilon), spec_from(sd::help_repeat_period), spec_from(sd::help_clear_distance),
                 spec_from(sd::relocation_margin),
-                positive("state_timeout", "0.2", 10, "s", "without /uav/state before hovering with STATE_LOST"),
+                positive("state_timeout", "0.07", 10, "s",
+                         "without /uav/state before hovering with STATE_LOST (7 samples of the 100 Hz stream)"),
                 boolean("breach_warnings", "true", "publish SAFETY_DISTANCE_BREACHED when d_obs(x_c) < r_s")}});
   namespace cd = core::controller_decl;
   t.push_back({"position_controller",
@@ -73,7 +74,7 @@ std::vector<ParamTable> make_tables() {
                 text("trigger", "setpoint", {"setpoint", "state"},
                      "setpoint: cmd_vel on each setpoint (the thesis's order); state: on a state sample"),
                 positive("rate_hz", "50", 1000, "Hz", "trigger state: at most this often"),
-                positive("timeout", "0.2", 10, "s", "without setpoint or state before commanding hover"),
+                positive("timeout", "0.08", 10, "s", "without setpoint or state before commanding hover"),
                 positive("watchdog_hz", "50", 1000, "Hz", "rate of the hover watchdog")}});
   namespace qd = core::quadrotor_decl;
   t.push_back({"uav_sim",
@@ -81,7 +82,7 @@ std::vector<ParamTable> make_tables() {
                 positive("physics_rate_hz", "200", 10000, "Hz",
                          "model integration rate, at least state_rate_hz and 2 / (shortest model time constant): 13.3 "
                          "Hz by default"),
-                positive("cmd_timeout", "0.3", 10, "s", "without /uav/cmd_vel before the drone hovers by itself"),
+                positive("cmd_timeout", "0.1", 10, "s", "without /uav/cmd_vel before the drone hovers by itself"),
                 integer("start_readers", "0", 0, 64,
                         "the model's clock starts once /uav/state has this many readers, so a recording misses "
                         "no sample (node_replay); 0: at once"),

@@ -35,7 +35,7 @@ inline constexpr core::ParamDecl at_port =
 inline constexpr core::ParamDecl navdata_port =
     core::integer_param("navdata_port", protocols::kArdroneNavdataPort, 1, 65535, "navdata port");
 inline constexpr core::ParamDecl cmd_timeout =
-    core::positive_param("cmd_timeout", 0.3, 10, "s", "hover when cmd_vel is older");
+    core::positive_param("cmd_timeout", 0.1, 10, "s", "hover when cmd_vel is older");
 inline constexpr core::ParamDecl navdata_timeout =
     core::positive_param("navdata_timeout", 1, 60, "s", "DEVICE_LOST after this long without navdata");
 inline constexpr core::FlagDecl takeoff{"takeoff", false,

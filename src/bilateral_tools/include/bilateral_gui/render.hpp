@@ -2,7 +2,8 @@
 // so it can be tested pixel by pixel without a window: the map with the travel weight as blue
 // shading, obstacles black, the path green with a green cross at x_t, the operator's target
 // magenta, x_p a red cross, x_sp an orange cross, r_s a red circle around x_c, the velocity a
-// yellow line with a red dot, and a status line.
+// yellow line with a red dot, and a status line. For a fleet, every UAV's elements in one map,
+// each x_c labelled with its name, and a status line per UAV.
 #pragma once
 #include <optional>
 #include <string>
@@ -26,7 +27,8 @@ struct GuiState {
 
 // Colours (BGR).
 inline const cv::Scalar kPathGreen(0, 160, 0), kTargetMagenta(255, 0, 255), kXpRed(0, 0, 255), kXspOrange(0, 140, 255),
-    kRsRed(0, 0, 200), kVelocityYellow(0, 220, 255), kObstacleBlack(0, 0, 0);
+    kRsRed(0, 0, 200), kVelocityYellow(0, 220, 255), kObstacleBlack(0, 0, 0), kLabelGrey(60, 60, 60),
+    kHelpRed(0, 0, 230);
 
 /// World <-> pixel mapping of a map drawn into a width x height image (y up, metres).
 class View {
@@ -47,5 +49,20 @@ class View {
 cv::Mat render_background(const core::ObstacleMap& map, const core::WeightGrid& weights, const View& view);
 /// One frame: background + the state.
 cv::Mat render_frame(const cv::Mat& background, const View& view, const GuiState& s);
+
+/// One UAV of a fleet: its name (its namespace without the slash) and what arrived from it.
+struct FleetMember {
+  std::string name;
+  GuiState state;
+};
+/// The height of the status area for this many UAVs (one line each): View's status_px.
+int fleet_status_px(std::size_t uavs);
+/// One frame of a fleet: every UAV's elements as render_frame draws them (the selected one's
+/// last, on top), each x_c labelled with its name (red while it asks for help; the k-th label
+/// 16 k px higher, so co-located UAVs stay readable), and one status
+/// line per UAV in order, the selected one marked "> ": the view needs
+/// status_px = fleet_status_px(uavs.size()).
+cv::Mat render_fleet_frame(const cv::Mat& background, const View& view, const std::vector<FleetMember>& uavs,
+                           std::size_t selected);
 
 }  // namespace bilateral::gui
