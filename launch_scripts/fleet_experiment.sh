@@ -8,15 +8,18 @@
 # run_scenario.sh totalled over the fleet (trials, reached, collisions, help_requests, ...; the
 # least min_clearance_m and min_gap_m; as_expected counted), "uavs":N, "per_uav":[{...}, ...] with
 # each UAV's own line, and "load": the wall time, each station's CPU time per second of it (the
-# sum over its processes, from their exit statistics) and, on test hosts, each link's traffic.
+# sum over its processes, from their exit statistics), on test hosts each link's traffic, and
+# first_target_s: per UAV the seconds from its operator's first cycle to its first /uav/target
+# (the start delay, the selection, and the time discovery kept the operator's events from
+# their readers).
 # Exit 0 exactly when every UAV's run ended as expected without contact.
 #
 # What this is not yet (docs/deployment.md): one operator for the fleet. Each UAV has its own
 # simulated operator (and parameter handler, task manager, feedback generator) in its namespace,
 # all on the operator station; the UAVs fly separate copies of the room and do not see each other.
 # One GUI shows them all (--gui).
-# Discovery is the static_peers profile: measured here, two UAVs fly, from four on some do not
-# start within mission_monitor's 20 s (docs/performance.md, scale).
+# Discovery: static_peers (default) carries four UAVs on a 2-core host; --profile
+# discovery_client (a Discovery Server on the ground station) eight (docs/performance.md, scale).
 #
 # usage: launch_scripts/fleet_experiment.sh --uavs N [options]
 #   --uavs N             how many UAVs (1-16)
@@ -26,6 +29,10 @@
 #   --seed N             UAV K flies seed N + K - 1 (default 1)
 #   --out DIR            output folder (default runs/fleet-<date>); UAV K's run in DIR/uavK
 #   --record             record each UAV's topics into DIR/uavK/recording.mcap
+#   --profile NAME       on test hosts: static_peers (default: every host's address listed) or
+#                        discovery_client (a Fast DDS Discovery Server on the ground station,
+#                        10.77.0.1:11811, run as a backup server by this script; needs
+#                        fast-discovery-server)
 #   --gui                one GUI for the whole fleet on the operator station (gui --fleet): every
 #                        UAV in one map, keys 1-9 select the one supervised; a window with a
 #                        display, else headless frames in DIR/gui/ and DIR/gui_last.png
@@ -35,7 +42,7 @@
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage="" gui=0
+uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage="" gui=0 profile=static_peers
 usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }  # the header above
 die() { echo "fleet_experiment: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -48,6 +55,7 @@ while [ $# -gt 0 ]; do
     --out) out="${2:?}"; shift ;;
     --record) record=1 ;;
     --gui) gui=1 ;;
+    --profile) profile="${2:?--profile needs static_peers or discovery_client}"; shift ;;
     --link-outage) outage="${2:?--link-outage needs uavK:AT:DURATION}"; shift ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
@@ -57,6 +65,14 @@ done
 [[ "$uavs" =~ ^[1-9][0-9]*$ ]] && [ "$uavs" -le 16 ] || die "--uavs needs a number from 1 to 16"
 [[ "$trials" =~ ^[1-9][0-9]*$ ]] || die "--trials needs a positive integer"
 [[ "$seed" =~ ^[0-9]+$ ]] || die "--seed needs a non-negative integer"
+case "$profile" in
+  static_peers) ;;
+  discovery_client)
+    [ "$local_run" = 0 ] || die "--profile discovery_client runs on test hosts (not --local)"
+    server_bin="$(command -v fast-discovery-server)" || die "--profile discovery_client needs fast-discovery-server (fastdds-tools)"
+    ;;
+  *) die "--profile must be static_peers or discovery_client" ;;
+esac
 outage_uav="" outage_at="" outage_for=""
 if [ -n "$outage" ]; then
   [ "$local_run" = 0 ] || die "--link-outage needs test hosts (not --local)"
@@ -84,6 +100,7 @@ cleanup() {
   for p in "${runs[@]}"; do wait "$p" 2>/dev/null; done
   [ -n "${outage_pid:-}" ] && kill "$outage_pid" 2>/dev/null && wait "$outage_pid" 2>/dev/null
   [ -n "${gui_pid:-}" ] && kill -TERM "$gui_pid" 2>/dev/null && wait "$gui_pid" 2>/dev/null
+  [ -n "${server_pid:-}" ] && kill -TERM "$server_pid" 2>/dev/null && wait "$server_pid" 2>/dev/null
   if [ "$local_run" = 1 ]; then rm -rf "$test_hosts_dir"; else test_hosts_cleanup; fi
 }
 trap cleanup EXIT
@@ -99,6 +116,14 @@ if [ "$local_run" = 0 ]; then
   test_hosts_profiles "$root/config/dds/profiles.xml" "$out/test_hosts_profiles.xml"
   declare -A bytes0
   for k in $(seq "$((uavs + 2))"); do bytes0[$k]=$(link_bytes "$k"); done
+  if [ "$profile" = discovery_client ]; then
+    # The server of the shipped profile (id 0) on the ground station, as a backup server (its
+    # state in its own folder).
+    mkdir -p "$out/discovery_server"
+    (cd "$out/discovery_server" && exec ip netns exec "${test_host[1]}" "$server_bin" -i 0 -l 10.77.0.1 -p 11811 -b \
+      > "$out/discovery_server.log" 2>&1) &
+    server_pid=$!
+  fi
 fi
 record_arg=--no-record
 [ "$record" = 1 ] && record_arg=--record
@@ -110,7 +135,7 @@ for k in $(seq "$uavs"); do
     hosts="$out/hosts_uav$k.txt"
     printf 'ground_station %s 10.77.0.1\noperator_station %s 10.77.0.2\ndrone_link %s 10.77.0.%d\n' \
       "${test_host[1]}" "${test_host[2]}" "${test_host[$((k + 2))]}" "$((k + 2))" > "$hosts"
-    args+=(--hosts-file "$hosts" --hosts-profiles "$out/test_hosts_profiles.xml")
+    args+=(--hosts-file "$hosts" --hosts-profiles "$out/test_hosts_profiles.xml" --profile "$profile")
   fi
   "$root/launch_scripts/run_scenario.sh" "${args[@]}" > "$out/uav$k.json" 2> "$out/uav$k.log" &
   runs+=("$!")
@@ -128,7 +153,7 @@ if [ "$gui" = 1 ]; then
   if [ "$local_run" = 1 ]; then
     "$bin/gui" "${gui_args[@]}" > "$out/gui.log" 2>&1 &
   else
-    ip netns exec "${test_host[2]}" "$bin/gui" --profile static_peers --profiles-file "$out/test_hosts_profiles.xml" \
+    ip netns exec "${test_host[2]}" "$bin/gui" --profile "$profile" --profiles-file "$out/test_hosts_profiles.xml" \
       "${gui_args[@]}" > "$out/gui.log" 2>&1 &
   fi
   gui_pid=$!
@@ -173,6 +198,7 @@ for line in open(os.path.join(out, "machines.txt")):
     host, name = line.split()
     machine[name] = host
 per_uav, cpu = [], {"ground_station": 0.0, "operator_station": 0.0, "drone_link": 0.0}
+first_target = []  # per UAV: seconds from its operator's first cycle to its first /uav/target
 for k in range(1, uavs + 1):
     try:
         per_uav.append(json.loads(open(os.path.join(out, "uav%d.json" % k)).read().strip().splitlines()[-1]))
@@ -184,6 +210,8 @@ for k in range(1, uavs + 1):
         except ValueError:
             continue
         cpu[machine.get(s.get("node"), "ground_station")] += s.get("cpu_s", 0.0)
+        if s.get("node") == "operator_sim":
+            first_target.append(s.get("first_target_after_s", -1))
 ok = [r for r in per_uav if "error" not in r]
 total = {}
 for key in ("trials", "reached", "collisions", "help_requests", "operator_interventions", "redefined", "blocked",
@@ -204,7 +232,9 @@ except (OSError, ValueError):
     pass
 total["load"] = {"wall_s": round(wall, 2),
                  "cpu_per_s": {m: round(c / wall, 3) for m, c in cpu.items()},
-                 "link_kB_per_s": links}
+                 "link_kB_per_s": links,
+                 "first_target_s": {"max": max(first_target) if first_target and min(first_target) >= 0 else None,
+                                    "per_uav": first_target}}
 print(json.dumps(total, separators=(",", ":")))
 PY
 [ "$rc" = 0 ] || echo "fleet_experiment: FAILED (details in $out)" >&2

@@ -7,6 +7,7 @@ reaction_time:
 step_interval: 0.2
 start_delay: 1.5
 next_target_delay: 1.0
+confirm_timeout: 2.0
 target_input: gesture
 min_level: 0
 moved_on: 0.5

@@ -97,6 +97,8 @@ std::vector<ParamTable> make_tables() {
                {spec_from(od::reaction_time_attentive), spec_from(od::reaction_time_slow), spec_from(od::step_interval),
                 real("start_delay", "1.5", 0, 600, "s", "before the first target (discovery)"),
                 real("next_target_delay", "1.0", 0, 600, "s", "after TARGET_REACHED before the next target"),
+                positive("confirm_timeout", "2.0", 60, "s",
+                         "without /uav/target after a selection before selecting it again (a lost event)"),
                 text("target_input", "gesture", {"gesture", "click"},
                      "hand + fingers-spread, or a click on /operator/select_target"),
                 spec_from(od::min_level), spec_from(od::moved_on), spec_from(od::raise_distance),

@@ -151,6 +151,7 @@ OperatorConfig operator_config(const io::YamlDoc& doc, const Scenario& sc, const
   p.top_level = sc.levels - 1;
   p.clear_distance = sc.r_o + 0.05;
   c.start_delay = v.real("start_delay");
+  c.confirm_timeout = v.real("confirm_timeout");
   c.next_target_delay = v.real("next_target_delay");
   c.target_input = v.text("target_input");
   c.myo_rate_hz = v.real("myo_rate_hz");

@@ -2,7 +2,7 @@
 // the lockstep runner and these tests share, driven with injected time and messages. Each
 // watchdog (state-loss hover, stale input zero cmd_vel, cmd_timeout hover), target rejection,
 // the r_s bounds with the publisher named, the re-plan on r_s, haptic cue filtering and target
-// selection by gesture.
+// selection by gesture, and the simulated operator repeating a selection nothing took up.
 #include <gtest/gtest.h>
 
 #include <initializer_list>
@@ -12,6 +12,7 @@
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/params.hpp"
 #include "bilateral_nodes/feedback_generator_node.hpp"
+#include "bilateral_nodes/operator_sim_node.hpp"
 #include "bilateral_nodes/parameter_handler_node.hpp"
 #include "bilateral_nodes/path_generator_node.hpp"
 #include "bilateral_nodes/position_controller_node.hpp"
@@ -349,4 +350,32 @@ TEST(TaskManagerNode, FingersSpreadSelectsTheFreshHandPositionInTheMapFrame) {
   EXPECT_DOUBLE_EQ(targets.got[0].point().y(), 2.25);
   n.on_gesture(spread, 3.0);  // the hand is 2 s old
   EXPECT_EQ(targets.got.size(), 1u);
+}
+
+TEST(OperatorSimNode, SelectsTheTargetAgainWhenNoTargetConfirmsItWithinConfirmTimeout) {
+  const app::Scenario sc = door();
+  const app::OperatorConfig oc = app::operator_config(cfg("operator_sim"), sc, "attentive");
+  ASSERT_DOUBLE_EQ(oc.confirm_timeout, 2.0);
+  auto spreads = [](const std::vector<msg::Gesture>& gs) {
+    int n = 0;
+    for (const auto& g : gs) n += g.gesture() == static_cast<uint8_t>(core::Pose::FingersSpread) ? 1 : 0;
+    return n;
+  };
+  for (const bool confirmed : {false, true}) {
+    Sink<geometry_msgs::msg::PointStamped> click, hand;
+    Sink<msg::MyoState> myo;
+    Sink<msg::Gesture> gestures;
+    nodes::OperatorSimNode n(sc, oc, app::make_trial_plan(sc, 1, 1), false,
+                             {click.out(), hand.out(), myo.out(), gestures.out()}, nodes::stamp_from_seconds, 0.0);
+    double t = 0;
+    for (; t < oc.start_delay + 0.5; t += 0.01) n.tick(t);  // start delay, point, spread the fingers
+    ASSERT_EQ(spreads(gestures.got), 1) << "the first selection";
+    if (confirmed) n.on_target(point(2.5, 4.8), t);  // the task manager took it up
+    for (; t < oc.start_delay + 0.5 + oc.confirm_timeout + 0.5; t += 0.01) n.tick(t);
+    // Lost (its readers not yet discovered): selected once more, after confirm_timeout.
+    EXPECT_EQ(spreads(gestures.got), confirmed ? 1 : 2) << (confirmed ? "confirmed" : "lost");
+    EXPECT_EQ(n.reselections(), confirmed ? 0 : 1);
+    EXPECT_EQ(n.targets_set(), 1u);
+    EXPECT_EQ(n.first_target_after() >= 0, confirmed);
+  }
 }

@@ -71,6 +71,7 @@ struct OperatorConfig {
   core::SimulatedOperatorParams params;  // reaction_time for the chosen profile
   double start_delay{};
   double next_target_delay{};
+  double confirm_timeout{};
   std::string target_input{};
   double myo_rate_hz{};
   double hand_rate_hz{};

@@ -5,7 +5,10 @@
 // arm) and raises r_s again once the UAV is through (core::SimulatedOperator). tick() is one
 // hand sample (hand_rate_hz); the Myo state goes out at myo_rate_hz, as the real Myo streamer
 // is polled. In device mode the shell serves the emulated devices from hand(), pose() and
-// roll() instead, and a fingers-spread is held 0.35 s so a 10 Hz poll sees it.
+// roll() instead, and a fingers-spread is held 0.35 s so a 10 Hz poll sees it. A selection that
+// no /uav/target confirms within confirm_timeout is made again, as a person repeats a gesture the
+// system did not take up (an event written before its readers were discovered is lost: a slow
+// discovery, e.g. a Discovery Server with a fleet, would otherwise starve the run).
 #pragma once
 #include <memory>
 #include <optional>
@@ -32,6 +35,7 @@ class OperatorSimNode {
     b.input(topics::kSafetyDistance, &OperatorSimNode::on_safety_distance);
     b.input(topics::kHaptic, &OperatorSimNode::on_haptic);
     b.input(topics::kWarning, &OperatorSimNode::on_warning);
+    b.input(topics::kTarget, &OperatorSimNode::on_target);
     b.tick(&OperatorSimNode::tick);
   }
   struct Outputs {
@@ -50,6 +54,8 @@ class OperatorSimNode {
   void on_safety_distance(const bilateral_msgs::msg::SafetyDistance& r, double t);
   void on_haptic(const bilateral_msgs::msg::HapticCue& c, double t);
   void on_warning(const bilateral_msgs::msg::Warning& w, double t);
+  /// The task manager's target: the last selection was taken up.
+  void on_target(const geometry_msgs::msg::PointStamped& target, double t);
   void tick(double t);
   double tick_period() const { return 1.0 / cfg_.hand_rate_hz; }
 
@@ -58,6 +64,11 @@ class OperatorSimNode {
   int roll() const { return roll_; }
   int interventions() const { return sim_->interventions(); }
   std::size_t targets_set() const { return next_target_; }
+  /// Selections made again because no /uav/target confirmed them within confirm_timeout.
+  int reselections() const { return reselections_; }
+  /// Seconds from the first decision cycle to the first /uav/target (-1: none yet): the start
+  /// delay, the selection, and how long discovery kept the operator's events from their readers.
+  double first_target_after() const { return first_target_t_ < 0 ? -1.0 : first_target_t_ - first_tick_t_; }
 
  private:
   void set_pose(uint8_t new_pose, double t);
@@ -77,6 +88,9 @@ class OperatorSimNode {
   uint32_t gesture_number_ = 0;
   std::size_t next_target_ = 0;
   double next_target_t_;
+  double confirm_deadline_ = -1;  // >= 0: a selection waits for its /uav/target until then
+  int reselections_ = 0;
+  double first_tick_t_ = -1, first_target_t_ = -1;
   core::Vec2 hand_;
   double select_t_ = -1;   // fingers-spread pending at this time
   double release_t_ = -1;  // back to rest at this time

@@ -57,8 +57,22 @@ void OperatorSimNode::on_warning(const bilateral_msgs::msg::Warning& w, double /
   if (w.code() == WC::TARGET_REACHED && w.active()) reached_ = true;
 }
 
+void OperatorSimNode::on_target(const geometry_msgs::msg::PointStamped& /*target*/, double t) {
+  confirm_deadline_ = -1;
+  if (first_target_t_ < 0 && first_tick_t_ >= 0) first_target_t_ = t;
+}
+
 void OperatorSimNode::tick(double t) {
   if (next_target_t_ < -1e299) next_target_t_ = t + cfg_.start_delay;  // kStartAtFirstTick
+  if (first_tick_t_ < 0) first_tick_t_ = t;
+  if (confirm_deadline_ >= 0 && t >= confirm_deadline_ && select_t_ < 0 && next_target_ > 0) {
+    // Not taken up: select the same target again, now.
+    confirm_deadline_ = -1;
+    --next_target_;
+    next_target_t_ = t;
+    ++reselections_;
+    LOG_INFO("no /uav/target " << cfg_.confirm_timeout << " s after the selection: selecting it again");
+  }
   // Targets, one after the other: the next one once the UAV reports the last reached.
   if (reached_) {
     reached_ = false;
@@ -74,6 +88,7 @@ void OperatorSimNode::tick(double t) {
       out_.click(ps);
       ++next_target_;
       next_target_t_ = 1e300;
+      confirm_deadline_ = t + cfg_.confirm_timeout;
       LOG_INFO("clicked target (" << target.x() << ", " << target.y() << ")");
     } else {
       hand_ = target;  // point at it, then spread the fingers
@@ -94,6 +109,7 @@ void OperatorSimNode::tick(double t) {
     select_t_ = -1;
     ++next_target_;
     next_target_t_ = 1e300;
+    confirm_deadline_ = t + cfg_.confirm_timeout;
     LOG_INFO("selected target (" << hand_.x() << ", " << hand_.y() << ") with fingers-spread");
   }
   // Help: the simulated supervisor decides; its Myo inputs go out as a real Myo's would.

@@ -6,6 +6,7 @@
 // its hand goes out as an XSens MVN network stream and its Myo is served as the thesis's Myo
 // streamer (bilateral_device_emulation/operator_wearables.hpp), so xsens_driver and myo_driver
 // are in the loop exactly as with the real suit. Its ports are its node class's declaration.
+#include <cstdio>
 #include <memory>
 #include <mutex>
 
@@ -103,6 +104,13 @@ int operator_sim_main(int argc, char** argv) {
       }
       return false;
     });
+    {
+      std::lock_guard<std::mutex> lock(binder.guard().mutex());
+      node.set_exit_stat("reselections", std::to_string(n.reselections()));
+      char first[32];
+      std::snprintf(first, sizeof first, "%.3f", n.first_target_after());
+      node.set_exit_stat("first_target_after_s", first);
+    }
     return 0;
   });
 }
