@@ -14,10 +14,12 @@
 # their readers).
 # Exit 0 exactly when every UAV's run ended as expected without contact.
 #
-# What this is not yet (docs/deployment.md): one operator for the fleet. Each UAV has its own
-# simulated operator (and parameter handler, task manager, feedback generator) in its namespace,
-# all on the operator station; the UAVs fly separate copies of the room and do not see each other.
-# One GUI shows them all (--gui).
+# The operator: by default each UAV has its own simulated operator in its namespace; with
+# --one-operator one simulated supervisor serves the whole fleet (operator_sim --fleet on the
+# operator station): it sets every UAV's targets and answers their help requests one UAV at a
+# time, the others waiting in turn (each UAV keeps its parameter handler, task manager and
+# feedback generator in its namespace). The UAVs fly separate copies of the room and do not see
+# each other. One GUI shows them all (--gui).
 # Discovery: static_peers (default) carries four UAVs on a 2-core host; --profile
 # discovery_client (a Discovery Server on the ground station) eight (docs/performance.md, scale).
 #
@@ -33,6 +35,7 @@
 #                        discovery_client (a Fast DDS Discovery Server on the ground station,
 #                        10.77.0.1:11811, run as a backup server by this script; needs
 #                        fast-discovery-server)
+#   --one-operator       one simulated supervisor for the fleet, serving one UAV at a time
 #   --gui                one GUI for the whole fleet on the operator station (gui --fleet): every
 #                        UAV in one map, keys 1-9 select the one supervised; a window with a
 #                        display, else headless frames in DIR/gui/ and DIR/gui_last.png
@@ -42,7 +45,7 @@
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage="" gui=0 profile=static_peers
+uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage="" gui=0 profile=static_peers one_operator=0
 usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }  # the header above
 die() { echo "fleet_experiment: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -55,6 +58,7 @@ while [ $# -gt 0 ]; do
     --out) out="${2:?}"; shift ;;
     --record) record=1 ;;
     --gui) gui=1 ;;
+    --one-operator) one_operator=1 ;;
     --profile) profile="${2:?--profile needs static_peers or discovery_client}"; shift ;;
     --link-outage) outage="${2:?--link-outage needs uavK:AT:DURATION}"; shift ;;
     -h|--help) usage; exit 0 ;;
@@ -100,6 +104,7 @@ cleanup() {
   for p in "${runs[@]}"; do wait "$p" 2>/dev/null; done
   [ -n "${outage_pid:-}" ] && kill "$outage_pid" 2>/dev/null && wait "$outage_pid" 2>/dev/null
   [ -n "${gui_pid:-}" ] && kill -TERM "$gui_pid" 2>/dev/null && wait "$gui_pid" 2>/dev/null
+  [ -n "${operator_pid:-}" ] && kill -TERM "$operator_pid" 2>/dev/null && wait "$operator_pid" 2>/dev/null
   [ -n "${server_pid:-}" ] && kill -TERM "$server_pid" 2>/dev/null && wait "$server_pid" 2>/dev/null
   if [ "$local_run" = 1 ]; then rm -rf "$test_hosts_dir"; else test_hosts_cleanup; fi
 }
@@ -131,6 +136,7 @@ t0=$(date +%s.%N)
 for k in $(seq "$uavs"); do
   args=(--environment "$env_name" --trials "$trials" --seed "$((seed + k - 1))" --ns "/uav$k" --out "$out/uav$k"
     "$record_arg")
+  [ "$one_operator" = 1 ] && args+=(--operator human)  # no simulated operator of its own
   if [ "$local_run" = 0 ]; then
     hosts="$out/hosts_uav$k.txt"
     printf 'ground_station %s 10.77.0.1\noperator_station %s 10.77.0.2\ndrone_link %s 10.77.0.%d\n' \
@@ -140,22 +146,30 @@ for k in $(seq "$uavs"); do
   "$root/launch_scripts/run_scenario.sh" "${args[@]}" > "$out/uav$k.json" 2> "$out/uav$k.log" &
   runs+=("$!")
 done
+fleet_ns=$(seq -s, -f "/uav%g" "$uavs")
+case "$env_name" in *.yaml) scenario_file="$env_name" ;; *) scenario_file="$root/config/scenarios/$env_name.yaml" ;; esac
+on_operator_station=()
+dds_station_args=()
+if [ "$local_run" = 0 ]; then
+  on_operator_station=(ip netns exec "${test_host[2]}")
+  dds_station_args=(--profile "$profile" --profiles-file "$out/test_hosts_profiles.xml")
+fi
+operator_pid=""
+if [ "$one_operator" = 1 ]; then
+  "${on_operator_station[@]}" "$bin/operator_sim" "${dds_station_args[@]}" --config "$root/config/components/operator_sim.yaml" \
+    --scenario "$scenario_file" --fleet "$fleet_ns" --trials "$trials" --seed "$seed" --operator attentive \
+    --stats "$out/operator_sim_stats.json" > "$out/operator_sim.log" 2>&1 &
+  operator_pid=$!
+fi
 gui_pid=""
 if [ "$gui" = 1 ]; then
-  fleet_ns=$(seq -s, -f "/uav%g" "$uavs")
-  case "$env_name" in *.yaml) gui_scenario="$env_name" ;; *) gui_scenario="$root/config/scenarios/$env_name.yaml" ;; esac
-  gui_args=(--scenario "$gui_scenario" --config "$root/config/components/path_generator.yaml"
+  gui_args=(--scenario "$scenario_file" --config "$root/config/components/path_generator.yaml"
     --fleet "$fleet_ns" --snapshot "$out/gui_last.png")
   if [ -z "${DISPLAY:-}" ] && [ -z "${QT_QPA_PLATFORM:-}" ]; then
     mkdir -p "$out/gui"
     gui_args+=(--headless --rate 5 --frames-dir "$out/gui")
   fi
-  if [ "$local_run" = 1 ]; then
-    "$bin/gui" "${gui_args[@]}" > "$out/gui.log" 2>&1 &
-  else
-    ip netns exec "${test_host[2]}" "$bin/gui" --profile "$profile" --profiles-file "$out/test_hosts_profiles.xml" \
-      "${gui_args[@]}" > "$out/gui.log" 2>&1 &
-  fi
+  "${on_operator_station[@]}" "$bin/gui" "${dds_station_args[@]}" "${gui_args[@]}" > "$out/gui.log" 2>&1 &
   gui_pid=$!
 fi
 if [ -n "$outage_uav" ]; then
@@ -177,6 +191,11 @@ for k in $(seq "$uavs"); do
   wait "${runs[$((k - 1))]}" || rc=1
 done
 runs=()
+if [ -n "$operator_pid" ]; then  # its exit statistics, after the runs it served
+  kill -TERM "$operator_pid" 2>/dev/null
+  wait "$operator_pid" 2>/dev/null
+  operator_pid=""
+fi
 wall=$(python3 -c "import time; print(time.time() - $t0)")
 links="{}"
 if [ "$local_run" = 0 ]; then
@@ -190,9 +209,10 @@ if [ "$local_run" = 0 ]; then
 fi
 # Which machine each component runs on (the manifest), for the stations' CPU time.
 "$bin/bilateral_launch_plan" --hosts 2>/dev/null | cut -f1,2 > "$out/machines.txt"
-python3 - "$out" "$uavs" "$wall" "$links" <<'PY'
+python3 - "$out" "$uavs" "$wall" "$links" "$one_operator" <<'PY'
 import glob, json, os, sys
 out, uavs, wall, links = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), json.loads(sys.argv[4])
+one_operator = sys.argv[5] == "1"
 machine = {"recorder": "ground_station", "mission_monitor": "ground_station"}
 for line in open(os.path.join(out, "machines.txt")):
     host, name = line.split()
@@ -224,7 +244,16 @@ times = [(r["mean_time_to_target_s"], r.get("reached", 0)) for r in ok if r.get(
 total["mean_time_to_target_s"] = round(sum(t * n for t, n in times) / sum(n for _, n in times), 2) if times else None
 total["uav_radius_m"] = ok[0].get("uav_radius_m") if ok else None
 total["uavs"] = uavs
-total["operator_per_uav"] = True
+total["operator_per_uav"] = not one_operator
+if one_operator:
+    try:
+        s = json.load(open(os.path.join(out, "operator_sim_stats.json")))
+        cpu["operator_station"] += s.get("cpu_s", 0.0)
+        first_target = s.get("first_target_after_s_per_uav", [])
+        total["operator"] = {"services": s.get("services"), "reselections": s.get("reselections"),
+                             "first_target_s": first_target}
+    except (OSError, ValueError):
+        total["operator"] = {"error": "no statistics (see operator_sim.log)"}
 total["per_uav"] = per_uav
 try:
     total["link_outage"] = json.load(open(os.path.join(out, "link_outage.json")))

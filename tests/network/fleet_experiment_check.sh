@@ -7,16 +7,20 @@
 # which must have drawn frames and written its last one. With fast-discovery-server, four UAVs on
 # six test hosts with the discovery_client profile (one Discovery Server on the ground station)
 # must all reach too: static_peers discovery does not scale past four (docs/performance.md).
+# Then, on loopback, two UAVs with one simulated supervisor (--one-operator): both reach, and the
+# supervisor serves one UAV at a time: its gestures into each UAV's namespace (echoed here) never
+# overlap: no fist session (fist .. rest) of one UAV overlaps one of the other, and no target is
+# selected for one while a fist session of the other runs.
 # Ends with one JSON line per mode. Needs root for the test hosts;
 # without it only --local runs.
-#   fleet_experiment_check.sh FLEET_EXPERIMENT
+#   fleet_experiment_check.sh FLEET_EXPERIMENT BILATERAL_TOPIC
 set -uo pipefail
-fleet="$1"
+fleet="$1" topic="$2"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
-modes=(--local)
-test_hosts_can_create && modes=(hosts --local)
+modes=(--local one_operator)
+test_hosts_can_create && modes=(hosts --local one_operator)
 test_hosts_can_create && command -v fast-discovery-server > /dev/null && modes+=(discovery_server)
 fail=0
 for mode in "${modes[@]}"; do
@@ -24,8 +28,18 @@ for mode in "${modes[@]}"; do
   extra=(--uavs 2)
   [ "$mode" = --local ] && extra+=(--local --gui)
   [ "$mode" = discovery_server ] && extra=(--uavs 4 --profile discovery_client)
+  echoes=()
+  if [ "$mode" = one_operator ]; then
+    extra+=(--local --one-operator)
+    for k in 1 2; do
+      "$topic" echo /operator/gesture --ns "/uav$k" --json --timeout 200 \
+        > "$out.gestures$k" 2> /dev/null &
+      echoes+=($!)
+    done
+  fi
   timeout 240 "$fleet" "${extra[@]}" --out "$out" > "$out.json" 2> "$out.err"
   rc=$?
+  for p in "${echoes[@]}"; do kill -TERM "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
   python3 - "$rc" "$out" "$mode" <<'PY' || fail=1
 import json, sys
 rc, out, mode = int(sys.argv[1]), sys.argv[2], sys.argv[3]
@@ -37,6 +51,37 @@ except (OSError, ValueError, IndexError):
     sys.exit(1)
 import os
 gui_ok = mode != "--local" or (os.path.getsize(out + "/gui_last.png") > 0 if os.path.exists(out + "/gui_last.png") else False)
+def gestures(k):  # (stamp, gesture) of the operator's events into UAV k's namespace
+    events = []
+    try:
+        for line in open("%s.gestures%d" % (out, k)):
+            try:
+                g = json.loads(line)
+            except ValueError:
+                continue
+            events.append((g["header"]["stamp"]["sec"] + 1e-9 * g["header"]["stamp"]["nanosec"], g["gesture"]))
+    except OSError:
+        pass
+    return events
+def fist_sessions(events):  # [start, end] from each fist to the next rest
+    sessions, start = [], None
+    for t, g in events:
+        if g == 1 and start is None:
+            start = t
+        elif g == 0 and start is not None:
+            sessions.append((start, t))
+            start = None
+    if start is not None:
+        sessions.append((start, float("inf")))
+    return sessions
+one_at_a_time = None
+if mode == "one_operator":
+    e1, e2 = gestures(1), gestures(2)
+    s1, s2 = fist_sessions(e1), fist_sessions(e2)
+    overlap = any(a < d and c < b for a, b in s1 for c, d in s2)
+    spread_inside = any(g == 4 and any(a < t < b for a, b in other) for ev, other in ((e1, s2), (e2, s1))
+                        for t, g in ev)
+    one_at_a_time = {"fist_sessions": [len(s1), len(s2)], "overlap": overlap, "selection_during_other": spread_inside}
 writers = {}
 for k in range(1, n + 1):
     for node in ("setpoint_selector", "mission_monitor"):
@@ -48,11 +93,17 @@ for k in range(1, n + 1):
 per = r.get("per_uav", [])
 print(json.dumps({"mode": mode, "rc": rc, "uavs": r.get("uavs"), "reached": r.get("reached"),
                   "collisions": r.get("collisions"), "per_uav_reached": [p.get("reached") for p in per],
-                  "state_writers": writers, "gui_snapshot": gui_ok, "load": r.get("load")}))
+                  "state_writers": writers, "gui_snapshot": gui_ok, "one_at_a_time": one_at_a_time,
+                  "operator": r.get("operator"), "load": r.get("load")}))
 ok = (rc == 0 and r.get("uavs") == n and r.get("trials") == n and r.get("reached") == n and r.get("collisions") == 0
       and len(per) == n and all(p.get("reached") == 1 and p.get("collisions") == 0 for p in per)
       and r.get("reached") == sum(p.get("reached", 0) for p in per)
       and all(v == 1 for v in writers.values()) and gui_ok)
+if mode == "one_operator":
+    op = r.get("operator") or {}
+    ok = (ok and r.get("operator_per_uav") is False and (op.get("services") or 0) >= 4
+          and min(one_at_a_time["fist_sessions"]) >= 1 and not one_at_a_time["overlap"]
+          and not one_at_a_time["selection_during_other"])
 sys.exit(0 if ok else 1)
 PY
 done

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <initializer_list>
+#include <memory>
 
 #include <vector>
 
@@ -378,4 +379,45 @@ TEST(OperatorSimNode, SelectsTheTargetAgainWhenNoTargetConfirmsItWithinConfirmTi
     EXPECT_EQ(n.targets_set(), 1u);
     EXPECT_EQ(n.first_target_after() >= 0, confirmed);
   }
+}
+
+TEST(OperatorSimNode, OneSupervisorForTwoUavsSelectsTheirTargetsOneAfterTheOther) {
+  // operator_sim --fleet: both UAVs' targets are due at once; the supervisor serves the first to
+  // ask, and turns to the second only once the first has nothing left to do (its target taken up).
+  const app::Scenario sc = door();
+  const app::OperatorConfig oc = app::operator_config(cfg("operator_sim"), sc, "attentive");
+  auto attention = std::make_shared<nodes::Attention>();
+  struct Uav {
+    Sink<geometry_msgs::msg::PointStamped> click, hand;
+    Sink<msg::MyoState> myo;
+    Sink<msg::Gesture> gestures;
+    std::unique_ptr<nodes::OperatorSimNode> node;
+  };
+  Uav a, b;
+  for (Uav* u : {&a, &b}) {
+    u->node = std::make_unique<nodes::OperatorSimNode>(
+        sc, oc, app::make_trial_plan(sc, 1, 1), false,
+        nodes::OperatorSimNode::Outputs{u->click.out(), u->hand.out(), u->myo.out(), u->gestures.out()},
+        nodes::stamp_from_seconds, 0.0);
+    u->node->share_attention(attention, u == &a ? 0 : 1, u == &a ? "uav1" : "uav2");
+  }
+  double t = 0;
+  for (; t < oc.start_delay + 1.0; t += 0.01) {
+    a.node->tick(t);
+    b.node->tick(t);
+  }
+  EXPECT_EQ(a.gestures.got.size(), 2u) << "uav1 served: fingers-spread and rest";
+  EXPECT_TRUE(b.gestures.got.empty()) << "uav2 waits";
+  EXPECT_TRUE(b.hand.got.empty()) << "the one hand points for uav1 only";
+  EXPECT_EQ(attention->served(), 0);
+  a.node->on_target(point(2.5, 4.8), t);  // uav1's task manager took it up
+  for (const double end = t + 1.0; t < end; t += 0.01) {
+    a.node->tick(t);
+    b.node->tick(t);
+  }
+  EXPECT_EQ(b.gestures.got.size(), 2u) << "then uav2";
+  EXPECT_EQ(a.gestures.got.size(), 2u);
+  EXPECT_EQ(attention->served(), 1);
+  EXPECT_EQ(attention->handovers(), 1);
+  EXPECT_EQ(a.node->reselections() + b.node->reselections(), 0);
 }

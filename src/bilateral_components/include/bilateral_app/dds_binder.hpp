@@ -5,7 +5,9 @@
 // exists, so its latched outputs are the first samples), the tick every tick_period() by run(),
 // and the declared setters behind the parameter services. Every executable and
 // bilateral_container bind their node with it; the lockstep runner binds the same declarations
-// with LockstepBinder.
+// with LockstepBinder. A binder with a prefix binds every port under it ("/uav2" + /uav/state):
+// several binders on one participant serve one node each for several UAVs' namespaces (the
+// fleet's one supervisor, operator_sim --fleet).
 #pragma once
 #include <atomic>
 #include <functional>
@@ -27,7 +29,8 @@ namespace bilateral::app {
 
 class DdsBinder {
  public:
-  explicit DdsBinder(dds::Node& participant) : participant_(participant) {}
+  explicit DdsBinder(dds::Node& participant, std::string prefix = "")
+      : participant_(participant), prefix_(std::move(prefix)) {}
   /// A node's device fault counts go to the exit statistics ("device_faults").
   ~DdsBinder() {
     if (fault_stats_) participant_.set_exit_stat("device_faults", fault_stats_());
@@ -94,7 +97,7 @@ class DdsBinder {
   std::shared_ptr<dds::Publisher<T>> writer_for(const dds::Topic<T>& topic) {
     auto it = writers_.find(topic.name);
     if (it != writers_.end()) return std::static_pointer_cast<dds::Publisher<T>>(it->second);
-    auto pub = std::make_shared<dds::Publisher<T>>(participant_, topic);
+    auto pub = std::make_shared<dds::Publisher<T>>(participant_, prefix_ + topic.name, topic.qos);
     writers_[topic.name] = pub;
     dds::Publisher<T>* raw = pub.get();
     matched_[topic.name] = [raw] { return raw->counters().matched.load(); };
@@ -140,12 +143,13 @@ class DdsBinder {
       Node* node = &n;
       GuardedNode* guard = &b.guard_;
       auto self = std::make_shared<std::atomic<dds::Subscriber<T>*>>(nullptr);
-      auto sub = std::make_shared<dds::Subscriber<T>>(b.participant_, topic, [node, guard, handler, self](const T& m) {
-        guard->run([&] {
-          dds::Subscriber<T>* s = self->load();
-          nodes::call_input(*node, handler, m, s ? s->current_writer() : std::string(), mono_now());
-        });
-      });
+      auto sub = std::make_shared<dds::Subscriber<T>>(
+          b.participant_, b.prefix_ + topic.name, topic.qos, [node, guard, handler, self](const T& m) {
+            guard->run([&] {
+              dds::Subscriber<T>* s = self->load();
+              nodes::call_input(*node, handler, m, s ? s->current_writer() : std::string(), mono_now());
+            });
+          });
       self->store(sub.get());
       b.readers_.push_back(sub);
       b.bound_.inputs.emplace_back(topic.name);
@@ -176,6 +180,7 @@ class DdsBinder {
   // Destroyed in reverse: the parameter services and the readers (which call into the node)
   // before the node, the node before the writers its outputs publish with.
   dds::Node& participant_;
+  const std::string prefix_;
   GuardedNode guard_;
   std::set<std::string> unbound_;
   std::map<std::string, std::shared_ptr<void>> writers_;

@@ -16,6 +16,7 @@
 #include "bilateral_app/params.hpp"
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_core/simulated_operator.hpp"
+#include "bilateral_nodes/attention.hpp"
 #include "bilateral_nodes/node_io.hpp"
 #include "bilateral_nodes/ports.hpp"
 
@@ -57,6 +58,13 @@ class OperatorSimNode {
   /// The task manager's target: the last selection was taken up.
   void on_target(const geometry_msgs::msg::PointStamped& target, double t);
   void tick(double t);
+  /// One of a fleet served by one supervisor: this node acts only while `attention` serves
+  /// `uav` (operator_sim --fleet); without it, always.
+  void share_attention(std::shared_ptr<Attention> attention, int uav, std::string name) {
+    attention_ = std::move(attention);
+    uav_ = uav;
+    who_ = name + ": ";
+  }
   double tick_period() const { return 1.0 / cfg_.hand_rate_hz; }
 
   const core::Vec2& hand() const { return hand_; }
@@ -91,6 +99,9 @@ class OperatorSimNode {
   double confirm_deadline_ = -1;  // >= 0: a selection waits for its /uav/target until then
   int reselections_ = 0;
   double first_tick_t_ = -1, first_target_t_ = -1;
+  std::shared_ptr<Attention> attention_;
+  int uav_ = 0;
+  std::string who_;  // "uav2: " in the log of a fleet's supervisor
   core::Vec2 hand_;
   double select_t_ = -1;   // fingers-spread pending at this time
   double release_t_ = -1;  // back to rest at this time

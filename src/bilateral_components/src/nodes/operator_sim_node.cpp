@@ -71,12 +71,23 @@ void OperatorSimNode::tick(double t) {
     --next_target_;
     next_target_t_ = t;
     ++reselections_;
-    LOG_INFO("no /uav/target " << cfg_.confirm_timeout << " s after the selection: selecting it again");
+    LOG_INFO(who_ << "no /uav/target " << cfg_.confirm_timeout << " s after the selection: selecting it again");
   }
   // Targets, one after the other: the next one once the UAV reports the last reached.
   if (reached_) {
     reached_ = false;
     if (next_target_ < plan_.targets.size()) next_target_t_ = t + cfg_.next_target_delay;
+  }
+  if (attention_) {
+    // One supervisor for a fleet: act (and move the hands) only while this UAV is served; ask
+    // while there is something to do here, let go when there is nothing.
+    const bool wants = (next_target_ < plan_.targets.size() && t >= next_target_t_) || select_t_ >= 0 ||
+                       release_t_ >= 0 || confirm_deadline_ >= 0 || !sim_->idle();
+    if (!wants) {
+      attention_->release(uav_);
+      return;
+    }
+    if (!attention_->request(uav_)) return;
   }
   if (next_target_ < plan_.targets.size() && t >= next_target_t_ && select_t_ < 0) {
     const core::Vec2 target = plan_.targets[next_target_];
@@ -89,7 +100,7 @@ void OperatorSimNode::tick(double t) {
       ++next_target_;
       next_target_t_ = 1e300;
       confirm_deadline_ = t + cfg_.confirm_timeout;
-      LOG_INFO("clicked target (" << target.x() << ", " << target.y() << ")");
+      LOG_INFO(who_ << "clicked target (" << target.x() << ", " << target.y() << ")");
     } else {
       hand_ = target;  // point at it, then spread the fingers
       select_t_ = t + 0.3;
@@ -110,7 +121,7 @@ void OperatorSimNode::tick(double t) {
     ++next_target_;
     next_target_t_ = 1e300;
     confirm_deadline_ = t + cfg_.confirm_timeout;
-    LOG_INFO("selected target (" << hand_.x() << ", " << hand_.y() << ") with fingers-spread");
+    LOG_INFO(who_ << "selected target (" << hand_.x() << ", " << hand_.y() << ") with fingers-spread");
   }
   // Help: the simulated supervisor decides; its Myo inputs go out as a real Myo's would.
   const int before = sim_->interventions();
@@ -122,7 +133,7 @@ void OperatorSimNode::tick(double t) {
     // pose (after a fingers-spread hold, whatever it decided meanwhile).
     set_pose(static_cast<uint8_t>(in.pose), t);
   }
-  if (sim_->interventions() > before) LOG_INFO("fist: adjusting r_s from level " << level_);
+  if (sim_->interventions() > before) LOG_INFO(who_ << "fist: adjusting r_s from level " << level_);
   roll_ = in.roll;
   if (devices_) return;
   // The devices stream continuously: hand at hand_rate_hz, Myo at its rate.

@@ -6,13 +6,18 @@
 // its hand goes out as an XSens MVN network stream and its Myo is served as the thesis's Myo
 // streamer (bilateral_device_emulation/operator_wearables.hpp), so xsens_driver and myo_driver
 // are in the loop exactly as with the real suit. Its ports are its node class's declaration.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <sstream>
+#include <thread>
+#include <vector>
 #include <mutex>
 
 #include "bilateral_app/component.hpp"
 #include "bilateral_io/config_error.hpp"
 #include "bilateral_app/dds_binder.hpp"
+#include "bilateral_dds/contract.hpp"
 #include "bilateral_device_emulation/operator_wearables.hpp"
 #include "bilateral_shells/shells.hpp"
 #include "bilateral_app/convert.hpp"
@@ -30,6 +35,58 @@ namespace pr = bilateral::protocols;
 namespace N = bilateral::nodes;
 
 namespace bilateral::shells {
+namespace {
+
+// --fleet: one supervisor for several UAVs, each run under its namespace. One participant (no
+// namespace of its own), one OperatorSimNode per UAV bound under the UAV's namespace, UAV K
+// flying the plan of seed + K - 1 (as launch_scripts/fleet_experiment.sh seeds its runs), all
+// sharing one Attention: the operator serves one UAV at a time.
+int serve_fleet(const app::ComponentArgs& args, const std::vector<std::string>& fleet, const app::Scenario& sc,
+                const app::OperatorConfig& cfg, int trials, int seed) {
+  bd::Node node(args.node);
+  auto attention = std::make_shared<N::Attention>();
+  std::vector<std::unique_ptr<app::DdsBinder>> binders;
+  std::vector<N::OperatorSimNode*> nodes;
+  for (std::size_t k = 0; k < fleet.size(); ++k) {
+    binders.push_back(std::make_unique<app::DdsBinder>(node, fleet[k]));
+    const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed + static_cast<int>(k)));
+    auto& n = binders.back()->bind<N::OperatorSimNode>([&](N::OperatorSimNode::Outputs o) {
+      auto p = std::make_unique<N::OperatorSimNode>(sc, cfg, plan, false, o, app::wall_stamp,
+                                                    N::OperatorSimNode::kStartAtFirstTick);
+      p->share_attention(attention, static_cast<int>(k), fleet[k].substr(1));
+      return p;
+    });
+    nodes.push_back(&n);
+  }
+  LOG_INFO("one supervisor for " << fleet.size() << " UAV(s), " << trials << " target(s) each, input "
+                                 << cfg.target_input);
+  binders.front()->serve_parameters(args.name, args.config, args.overrides);
+  std::vector<std::thread> loops;
+  for (std::size_t k = 1; k < binders.size(); ++k) loops.emplace_back([&, k] { binders[k]->run(); });
+  binders.front()->run();
+  for (auto& l : loops) l.join();
+  int reselections = 0;
+  std::string first = "[";
+  double latest = 0;
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    std::lock_guard<std::mutex> lock(binders[k]->guard().mutex());
+    reselections += nodes[k]->reselections();
+    const double f = nodes[k]->first_target_after();
+    latest = (f < 0 || latest < 0) ? -1 : std::max(latest, f);
+    char v[32];
+    std::snprintf(v, sizeof v, "%s%.3f", k ? "," : "", f);
+    first += v;
+  }
+  char v[32];
+  std::snprintf(v, sizeof v, "%.3f", latest);
+  node.set_exit_stat("reselections", std::to_string(reselections));
+  node.set_exit_stat("first_target_after_s", v);
+  node.set_exit_stat("first_target_after_s_per_uav", first + "]");
+  node.set_exit_stat("services", std::to_string(attention->handovers()));
+  return 0;
+}
+
+}  // namespace
 
 int operator_sim_main(int argc, char** argv) {
   std::string scenario_file = app::default_scenario();
@@ -38,6 +95,7 @@ int operator_sim_main(int argc, char** argv) {
   bool devices = false;
   std::string device_host = "127.0.0.1";
   int mvn_port = pr::kMvnDefaultPort, myo_port = pr::kMyoDefaultPort;
+  std::string fleet_list;
   app::ComponentArgs args("operator_sim",
                           "Simulated supervisor: targets via /operator/right_hand + /operator/gesture (or\n"
                           "/operator/select_target), r_s via /operator/myo + /operator/gesture, in answer to\n"
@@ -55,11 +113,34 @@ int operator_sim_main(int argc, char** argv) {
                      &device_host);
   args.parser.option("--mvn-port", "PORT", "--devices: xsens_driver's UDP port (default 9763)", &mvn_port);
   args.parser.option("--myo-port", "PORT", "--devices: the Myo streamer's UDP port (default 5000)", &myo_port);
+  args.parser.option("--fleet", "NS,NS,...",
+                     "one supervisor for several UAVs, each run under its namespace (e.g. /uav1,/uav2; UAV K\n"
+                     "flies the plan of --seed + K - 1): it serves one UAV at a time, the others wait (not\n"
+                     "with --ns or --devices)",
+                     &fleet_list);
   args.parse(argc, argv);
   return app::run_component(args.name, [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
     const app::OperatorConfig cfg =
         app::operator_config(bilateral::io::YamlDoc::load(args.config), sc, profile, args.overrides);
+    if (!fleet_list.empty()) {
+      if (devices) throw bilateral::io::ConfigError("--fleet", "", "excludes --devices (one suit and Myo per run)");
+      if (!args.node.ns.empty())
+        throw bilateral::io::ConfigError("--fleet", "", "excludes --ns (it names the namespaces)");
+      std::vector<std::string> fleet;
+      std::stringstream list(fleet_list);
+      for (std::string ns; std::getline(list, ns, ',');) {
+        std::string normal;
+        try {
+          normal = bd::normalize_namespace(ns);
+        } catch (const std::exception& e) {
+          throw bilateral::io::ConfigError("--fleet", "", "'" + ns + "': " + e.what());
+        }
+        if (normal.empty()) throw bilateral::io::ConfigError("--fleet", "", "an empty namespace");
+        fleet.push_back(normal);
+      }
+      return serve_fleet(args, fleet, sc, cfg, trials, seed);
+    }
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
 
     for (int port : {mvn_port, myo_port})

@@ -60,6 +60,9 @@ class SimulatedOperator {
   OperatorInputs update(double t, const std::optional<Vec2>& x_c, const std::optional<Vec2>& x_p, double d_obs_x_c,
                         int level);
   int interventions() const { return interventions_; }  // fist sessions
+  /// Nothing to do: no help in progress and none felt that it would answer (the fleet's one
+  /// operator turns to another UAV only then).
+  bool idle() const { return phase_ == Phase::Idle && !(help_cue_ && p_.reaction_time >= 0); }
 
  private:
   enum class Phase { Idle, Reacting, Arming, Lowering, Passing, Raising };
