@@ -182,7 +182,7 @@ int run(int argc, char** argv) {
           "Planner benchmarks of docs/performance.md; Boost Graph astar_search as the baseline and, on\n"
           "uniform maps, a plain jump point search from the paper as a second peer (costs compared).\n"
           "--case runs only the cases whose name contains SUBSTRING (fig4, random, movingai_den312d,\n"
-          "door_room, ...).\n");
+          "door_room, replan, ...).\n");
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }
@@ -314,6 +314,49 @@ int run(int argc, char** argv) {
         "setpoint tick %.1f us%s\n",
         res * 100, wg.grid().nx, wg.grid().ny, build_ms, times[times.size() / 2], r.expansions, r.points.size(),
         tick_us, acc == 0 ? " " : "");
+  }
+  // 5. Re-planning while r_s changes (the influenced mode of Fig. 7: every r_s step rebuilds the
+  // weight grid and plans again) on a 1000 x 1000 node map: a 10 m room at 1 cm with the door
+  // experiment's wall (a 0.7 m opening at y = 5). r_s steps through the 12 levels from r_o down to
+  // r_i and back up, as the operator's gestures would; each step as path_generator does it.
+  if (want("replan_1000x1000_influenced")) {
+    const auto m = core::ObstacleMap::from_segments({{{0, 5}, {4.65, 5}}, {{5.35, 5}, {10, 5}}},
+                                                    core::Bounds{{0, 0}, {10, 10}}, 0.01, true);
+    const core::TravelWeightParams wp;
+    std::vector<double> levels;
+    for (int k = 11; k >= 0; --k) levels.push_back(wp.r_i + (wp.r_o - wp.r_i) * k / 11.0);
+    for (int k = 1; k <= 11; ++k) levels.push_back(wp.r_i + (wp.r_o - wp.r_i) * k / 11.0);
+    std::vector<double> total, grid_ms, ctor_ms, plan_ms;
+    std::size_t expansions = 0;
+    int reached = 0;
+    for (double r_s : levels) {
+      const auto t0 = Clock::now();
+      const core::WeightGrid wg(m, wp, core::RsMode::InfluencedByRs, r_s);
+      const auto t1 = Clock::now();
+      core::AStarPlanner p(wg);
+      const auto t2 = Clock::now();
+      const auto r = p.plan(core::Vec2(2.0, 2.0), core::Vec2(8.0, 8.0));
+      const auto t3 = Clock::now();
+      auto ms = [](Clock::time_point a, Clock::time_point b) {
+        return std::chrono::duration<double, std::milli>(b - a).count();
+      };
+      grid_ms.push_back(ms(t0, t1));
+      ctor_ms.push_back(ms(t1, t2));
+      plan_ms.push_back(ms(t2, t3));
+      total.push_back(ms(t0, t3));
+      expansions = std::max(expansions, r.expansions);
+      reached += r.status == core::PlanStatus::Reached;
+    }
+    auto pct = [](std::vector<double> v, double q) {
+      std::sort(v.begin(), v.end());
+      return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+    };
+    std::printf(
+        "replan_1000x1000_influenced  nodes 1001x1001  %zu re-plans (%d through the opening)  per re-plan p50 %.1f ms "
+        "p99 %.1f ms  (weight grid p50 %.1f ms, planner set-up %.1f ms, search %.1f ms; most expansions %zu)  goal "
+        "p99 <= 20 ms (50 Hz)\n",
+        total.size(), reached, pct(total, 0.5), pct(total, 0.99), pct(grid_ms, 0.5), pct(ctor_ms, 0.5),
+        pct(plan_ms, 0.5), expansions);
   }
   return 0;
 }
