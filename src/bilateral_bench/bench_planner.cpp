@@ -326,10 +326,17 @@ int run(int argc, char** argv) {
     std::vector<double> levels;
     for (int k = 11; k >= 0; --k) levels.push_back(wp.r_i + (wp.r_o - wp.r_i) * k / 11.0);
     for (int k = 1; k <= 11; ++k) levels.push_back(wp.r_i + (wp.r_o - wp.r_i) * k / 11.0);
-    std::vector<double> total, grid_ms, ctor_ms, plan_ms;
+    std::vector<double> total, grid_ms, ctor_ms, plan_ms, inc_total, inc_grid, inc_update, inc_plan;
     std::size_t expansions = 0;
-    int reached = 0;
+    int reached = 0, equal = 0;
+    auto ms = [](Clock::time_point a, Clock::time_point b) {
+      return std::chrono::duration<double, std::milli>(b - a).count();
+    };
+    // As path_generator re-plans: one grid and planner, updated where r_s changed traversability.
+    core::WeightGrid live(m, wp, core::RsMode::InfluencedByRs, levels.front());
+    core::AStarPlanner live_planner(live);
     for (double r_s : levels) {
+      // From scratch: a new weight grid and planner at r_s (what the node did before).
       const auto t0 = Clock::now();
       const core::WeightGrid wg(m, wp, core::RsMode::InfluencedByRs, r_s);
       const auto t1 = Clock::now();
@@ -337,15 +344,26 @@ int run(int argc, char** argv) {
       const auto t2 = Clock::now();
       const auto r = p.plan(core::Vec2(2.0, 2.0), core::Vec2(8.0, 8.0));
       const auto t3 = Clock::now();
-      auto ms = [](Clock::time_point a, Clock::time_point b) {
-        return std::chrono::duration<double, std::milli>(b - a).count();
-      };
       grid_ms.push_back(ms(t0, t1));
       ctor_ms.push_back(ms(t1, t2));
       plan_ms.push_back(ms(t2, t3));
       total.push_back(ms(t0, t3));
       expansions = std::max(expansions, r.expansions);
       reached += r.status == core::PlanStatus::Reached;
+      // Incremental: the same step on the live grid and planner.
+      const auto u0 = Clock::now();
+      const auto changed = live.set_r_s(r_s);
+      const auto u1 = Clock::now();
+      live_planner.update(changed);
+      const auto u2 = Clock::now();
+      const auto ri = live_planner.plan(core::Vec2(2.0, 2.0), core::Vec2(8.0, 8.0));
+      const auto u3 = Clock::now();
+      inc_grid.push_back(ms(u0, u1));
+      inc_update.push_back(ms(u1, u2));
+      inc_plan.push_back(ms(u2, u3));
+      inc_total.push_back(ms(u0, u3));
+      equal += ri.status == r.status && ri.cost == r.cost && ri.cells.size() == r.cells.size() &&
+               ri.expansions == r.expansions;
     }
     auto pct = [](std::vector<double> v, double q) {
       std::sort(v.begin(), v.end());
@@ -357,6 +375,11 @@ int run(int argc, char** argv) {
         "p99 <= 20 ms (50 Hz)\n",
         total.size(), reached, pct(total, 0.5), pct(total, 0.99), pct(grid_ms, 0.5), pct(ctor_ms, 0.5),
         pct(plan_ms, 0.5), expansions);
+    std::printf(
+        "replan_1000x1000_influenced  incremental (WeightGrid::set_r_s + AStarPlanner::update, as path_generator): "
+        "p50 %.1f ms p99 %.1f ms  (grid %.1f ms, update %.1f ms, search %.1f ms)  identical plans %d of %zu\n",
+        pct(inc_total, 0.5), pct(inc_total, 0.99), pct(inc_grid, 0.5), pct(inc_update, 0.5), pct(inc_plan, 0.5), equal,
+        total.size());
   }
   return 0;
 }

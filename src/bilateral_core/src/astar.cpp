@@ -77,18 +77,29 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
     if (free_[k]) lat_cost_[k] = w_[k];
   }
   for (int y = 1; y < ph_ - 1; ++y) {
-    for (int x = 1; x < pw_ - 1; ++x) {
-      const int k = y * pw_ + x;
-      for (int d = 0; d < 4; ++d) {
-        const int dx = kDx[4 + d], dy = kDy[4 + d];
-        const int to = k + dx + dy * pw_, x11 = k + dx, x22 = k + dy * pw_;
-        if (!free_[to] || !free_[x11] || !free_[x22]) continue;
-        const double wy = w_[to], side = 0.5 * (static_cast<double>(w_[x11]) + w_[x22]);
-        diag_cost_[4 * static_cast<size_t>(k) + d] = std::sqrt(wy * wy + side * side);
-      }
-    }
+    for (int x = 1; x < pw_ - 1; ++x) set_diag_costs(y * pw_ + x);
   }
   state_.assign(n, NodeState{0.0, -1, 0});
+  xy_.resize(n);
+  for (size_t k = 0; k < n; ++k) xy_[k] = {static_cast<int32_t>(k % pw_), static_cast<int32_t>(k / pw_)};
+  derive_from_traversability();
+}
+
+void AStarPlanner::set_diag_costs(int k) {
+  for (int d = 0; d < 4; ++d) {
+    const int dx = kDx[4 + d], dy = kDy[4 + d];
+    const int to = k + dx + dy * pw_, x11 = k + dx, x22 = k + dy * pw_;
+    double c = kInf;
+    if (free_[to] && free_[x11] && free_[x22]) {
+      const double wy = w_[to], side = 0.5 * (static_cast<double>(w_[x11]) + w_[x22]);
+      c = std::sqrt(wy * wy + side * side);
+    }
+    diag_cost_[4 * static_cast<size_t>(k) + d] = c;
+  }
+}
+
+void AStarPlanner::derive_from_traversability() {
+  const size_t n = free_.size();
   float w_lo = std::numeric_limits<float>::infinity(), w_hi = -w_lo;
   for (size_t k = 0; k < n; ++k) {
     if (!free_[k]) continue;
@@ -96,13 +107,14 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
     w_hi = std::max(w_hi, w_[k]);
   }
   uniform_ = !(w_hi > w_lo);
+  w0_lat_ = 1.0;
+  w0_diag_ = 1.4142135623730951;
   if (uniform_ && w_lo < std::numeric_limits<float>::infinity()) {
     w0_lat_ = w_lo;
     w0_diag_ = std::sqrt(2.0 * static_cast<double>(w_lo) * w_lo);  // eq. (1) with all three weights w0
   }
-  xy_.resize(n);
-  for (size_t k = 0; k < n; ++k) xy_[k] = {static_cast<int32_t>(k % pw_), static_cast<int32_t>(k / pw_)};
   if (uniform_) build_straight_jumps();  // jump point search's tables (the flat case)
+  cut_diag_cost_.clear();                // rebuilt on first use
 
   // Connected components by breadth-first flood fill.
   component_.assign(n, -1);
@@ -127,6 +139,24 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
     }
     ++label;
   }
+}
+
+void AStarPlanner::update(const std::vector<int32_t>& changed) {
+  const Grid& g = weights_.grid();
+  for (const int32_t k : changed) {
+    const int i = k % g.nx, j = k / g.nx;
+    const int p = padded({i, j});
+    free_[p] = weights_.traversable(k) ? 1 : 0;
+    lat_cost_[p] = free_[p] ? static_cast<double>(w_[p]) : kInf;
+  }
+  // A diagonal step's cost depends on the node entered and its two side nodes: the steps from
+  // the 3 x 3 nodes around a changed node (inside the padding) are the ones that can change.
+  for (const int32_t k : changed) {
+    const int x = k % g.nx + 1, y = k / g.nx + 1;
+    for (int yy = std::max(1, y - 1); yy <= std::min(ph_ - 2, y + 1); ++yy)
+      for (int xx = std::max(1, x - 1); xx <= std::min(pw_ - 2, x + 1); ++xx) set_diag_costs(yy * pw_ + xx);
+  }
+  derive_from_traversability();
 }
 
 double AStarPlanner::h(Cell c, Cell t, double chi) const {

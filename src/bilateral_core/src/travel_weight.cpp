@@ -67,7 +67,7 @@ Grid grid_for(const ObstacleMap& map) {
 
 WeightGrid::WeightGrid(const ObstacleMap& map, const TravelWeightParams& params, RsMode mode, double r_s, bool uniform,
                        double hard_clearance)
-    : grid_(grid_for(map)), hard_clearance_(hard_clearance) {
+    : grid_(grid_for(map)), mode_(mode), params_(params), r_s_(r_s), hard_clearance_(hard_clearance) {
   params.validate();
   require_range("hard_clearance", hard_clearance, 0.0, 100.0);
   if (mode == RsMode::InfluencedByRs) require_range("r_s", r_s, params.r_i, params.r_o);
@@ -75,6 +75,10 @@ WeightGrid::WeightGrid(const ObstacleMap& map, const TravelWeightParams& params,
   w_.resize(n);
   d_obs_.resize(n);
   traversable_.resize(n);
+  if (mode == RsMode::InfluencedByRs) {
+    free_but_r_s_.resize(n);
+    d_exact_.resize(n);
+  }
   // Half a diagonal step: an edge between two nodes farther than this from every segment
   // cannot cross one (the crossing point would be within half the edge of an endpoint).
   blocked_radius_ = map.is_raster() ? 0.0 : grid_.resolution * std::sqrt(0.5) + 1e-9;
@@ -93,12 +97,33 @@ WeightGrid::WeightGrid(const ObstacleMap& map, const TravelWeightParams& params,
         free = d > blocked_radius_;
       }
       if (d < hard_clearance_) free = false;
-      if (mode == RsMode::InfluencedByRs && d <= r_s) free = false;
+      if (mode == RsMode::InfluencedByRs) {
+        free_but_r_s_[k] = free ? 1 : 0;
+        d_exact_[k] = d;
+        if (d <= r_s) free = false;
+      }
       d_obs_[k] = static_cast<float>(d);
       traversable_[k] = free ? 1 : 0;
       w_[k] = static_cast<float>(flat ? 1.0 : travel_weight(d, params));
     }
   }
+}
+
+std::vector<int32_t> WeightGrid::set_r_s(double r_s) {
+  if (mode_ != RsMode::InfluencedByRs) throw ParameterError("r_s", "only the influenced mode's grid depends on r_s");
+  require_range("r_s", r_s, params_.r_i, params_.r_o);
+  std::vector<int32_t> changed;
+  const int n = grid_.nx * grid_.ny;
+  for (int k = 0; k < n; ++k) {
+    // The same double the constructor compared (d_obs_ holds only its float).
+    const uint8_t now = (free_but_r_s_[k] && !(d_exact_[k] <= r_s)) ? 1 : 0;
+    if (now != traversable_[k]) {
+      traversable_[k] = now;
+      changed.push_back(k);
+    }
+  }
+  r_s_ = r_s;
+  return changed;
 }
 
 WeightGrid::WeightGrid(Grid grid, const std::vector<uint8_t>& traversable, std::vector<float> weights)

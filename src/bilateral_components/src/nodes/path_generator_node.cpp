@@ -1,5 +1,7 @@
 #include "bilateral_nodes/path_generator_node.hpp"
 
+#include <algorithm>
+
 #include "bilateral_app/convert.hpp"
 #include "bilateral_core/safety_limits.hpp"
 #include "bilateral_dds/log.hpp"
@@ -100,7 +102,9 @@ void PathGeneratorNode::on_safety_distance(const bilateral_msgs::msg::SafetyDist
   if (!core::RsLimits{sc_.r_i, sc_.r_o}.accepts(r.r_s())) return;  // refused (and reported) by the executor
   if (cfg_.mode != core::RsMode::InfluencedByRs || r.r_s() == r_s_) return;
   r_s_ = r.r_s();
-  rebuild();
+  // Only traversability follows r_s: the grid and the planner's tables are updated where it
+  // changed, bit for bit a rebuild (make_weight_grid's clamp included), at a fraction of its cost.
+  planner_->update(grid_->set_r_s(std::clamp(r_s_, sc_.r_i, sc_.r_o)));
   if (target_ && state_) ++replans_on_r_s_;
   plan(t);  // Fig. 7 left: the path follows r_s
 }

@@ -68,6 +68,10 @@ struct PlanResult {
 class AStarPlanner {
  public:
   explicit AStarPlanner(const WeightGrid& weights);
+  /// The grid's traversability changed at these nodes (grid indices: WeightGrid::set_r_s, the
+  /// influenced mode's r_s step): the tables follow, bit for bit those of a planner built on the
+  /// changed grid, without rebuilding the ones that do not depend on it.
+  void update(const std::vector<int32_t>& changed);
 
   /// Plans from the node nearest `start` to the node nearest `target`. A start on a
   /// non-traversable node (e.g. pushed into the hard-clearance band) plans from the nearest
@@ -102,6 +106,8 @@ class AStarPlanner {
   int jump_straight(int x, int d, int to) const;
   int jump_diagonal(int n, int sx, int sy, int to) const;
   void build_straight_jumps();
+  void set_diag_costs(int k);         // diag_cost_ of node k's four diagonal steps
+  void derive_from_traversability();  // uniform_, the jump tables, the components
   // JPS+ style, built once per grid in the flat case: for each node and cardinal direction, k > 0
   // if the first jump point of a straight jump is k steps away, else -k: k free steps, then
   // blocked. A straight jump is a lookup, a diagonal one a lookup per diagonal step.

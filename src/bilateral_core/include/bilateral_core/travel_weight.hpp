@@ -76,12 +76,23 @@ class WeightGrid {
   /// A node at d_obs = d is traversable as far as clearance goes (not the raster occupancy).
   bool clear_enough(double d) const { return d > blocked_radius_ && d >= hard_clearance_; }
   const std::vector<float>& weights() const { return w_; }
+  /// InfluencedByRs grids: a new r_s (the operator's step). Only traversability depends on it
+  /// (d_obs and w do not), so it is updated in place, bit for bit what a grid built at r_s holds.
+  /// Returns the indices whose traversability changed (for AStarPlanner::update). Throws
+  /// ParameterError for another mode or an r_s outside [r_i, r_o].
+  std::vector<int32_t> set_r_s(double r_s);
+  double r_s() const { return r_s_; }
 
  private:
   Grid grid_;
   std::vector<float> w_;
   std::vector<float> d_obs_;
   std::vector<uint8_t> traversable_;
+  std::vector<uint8_t> free_but_r_s_;  // influenced mode: traversable by every rule but d_obs > r_s
+  std::vector<double> d_exact_;        // influenced mode: d_obs as compared with r_s (not rounded)
+  RsMode mode_ = RsMode::AwareOfLimits;
+  TravelWeightParams params_{};
+  double r_s_ = 0.0;
   double blocked_radius_ = 0.0;
   double hard_clearance_ = 0.0;
 };
