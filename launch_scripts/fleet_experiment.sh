@@ -89,6 +89,13 @@ if [ -n "$outage" ]; then
 fi
 bin="$root/install/bin"
 [ -x "$bin/mission_monitor" ] || die "components not built: run launch_scripts/setup.sh first"
+case "$env_name" in *.yaml) scenario_file="$env_name" ;; *) scenario_file="$root/config/scenarios/$env_name.yaml" ;; esac
+fleet_ns=$(seq -s, -f "/uav%g" "$uavs")
+operator_args=(--config "$root/config/components/operator_sim.yaml" --scenario "$scenario_file" --fleet "$fleet_ns"
+  --trials "$trials" --seed "$seed" --operator attentive)
+if [ "$one_operator" = 1 ]; then  # checked before anything starts (each UAV's run checks its own)
+  msg="$("$bin/operator_sim" --check "${operator_args[@]}" 2>&1 >/dev/null)" || die "the fleet's supervisor: ${msg:-invalid configuration}"
+fi
 source "$root/launch_scripts/lib/test_hosts.sh"
 if [ "$local_run" = 0 ]; then
   test_hosts_can_create || die "test hosts need root and iproute2 (network namespaces); or give --local"
@@ -146,8 +153,6 @@ for k in $(seq "$uavs"); do
   "$root/launch_scripts/run_scenario.sh" "${args[@]}" > "$out/uav$k.json" 2> "$out/uav$k.log" &
   runs+=("$!")
 done
-fleet_ns=$(seq -s, -f "/uav%g" "$uavs")
-case "$env_name" in *.yaml) scenario_file="$env_name" ;; *) scenario_file="$root/config/scenarios/$env_name.yaml" ;; esac
 on_operator_station=()
 dds_station_args=()
 if [ "$local_run" = 0 ]; then
@@ -156,8 +161,7 @@ if [ "$local_run" = 0 ]; then
 fi
 operator_pid=""
 if [ "$one_operator" = 1 ]; then
-  "${on_operator_station[@]}" "$bin/operator_sim" "${dds_station_args[@]}" --config "$root/config/components/operator_sim.yaml" \
-    --scenario "$scenario_file" --fleet "$fleet_ns" --trials "$trials" --seed "$seed" --operator attentive \
+  "${on_operator_station[@]}" "$bin/operator_sim" "${dds_station_args[@]}" "${operator_args[@]}" \
     --stats "$out/operator_sim_stats.json" > "$out/operator_sim.log" 2>&1 &
   operator_pid=$!
 fi
