@@ -35,6 +35,11 @@
 #                        discovery_client (a Fast DDS Discovery Server on the ground station,
 #                        10.77.0.1:11811, run as a backup server by this script; needs
 #                        fast-discovery-server)
+#   --secure DIR         DDS Security, one keystore per UAV (DIR/uavK, made with launch_scripts/
+#                        keystore.sh init DIR/uavK --ns /uavK where missing): each UAV's processes
+#                        authenticated, each allowed only its own namespace's topics; the UAVs'
+#                        CAs differ, so no UAV's identity is accepted by another (not with --gui
+#                        or --one-operator: they would need an identity in every UAV's keystore)
 #   --one-operator       one simulated supervisor for the fleet, serving one UAV at a time
 #   --gui                one GUI for the whole fleet on the operator station (gui --fleet): every
 #                        UAV in one map, keys 1-9 select the one supervised; a window with a
@@ -45,7 +50,7 @@
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage="" gui=0 profile=static_peers one_operator=0
+uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage="" gui=0 profile=static_peers one_operator=0 secure=""
 usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }  # the header above
 die() { echo "fleet_experiment: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -59,6 +64,7 @@ while [ $# -gt 0 ]; do
     --record) record=1 ;;
     --gui) gui=1 ;;
     --one-operator) one_operator=1 ;;
+    --secure) secure="${2:?--secure needs a keystore folder}"; shift ;;
     --profile) profile="${2:?--profile needs static_peers or discovery_client}"; shift ;;
     --link-outage) outage="${2:?--link-outage needs uavK:AT:DURATION}"; shift ;;
     -h|--help) usage; exit 0 ;;
@@ -77,6 +83,16 @@ case "$profile" in
     ;;
   *) die "--profile must be static_peers or discovery_client" ;;
 esac
+if [ -n "$secure" ]; then
+  [ "$gui" = 0 ] && [ "$one_operator" = 0 ] || die "--secure excludes --gui and --one-operator (one keystore per UAV)"
+  mkdir -p "$secure" || die "cannot create $secure"
+  secure="$(cd "$secure" && pwd)"
+  for k in $(seq "$uavs"); do
+    [ -d "$secure/uav$k/enclaves" ] && continue
+    "$root/launch_scripts/keystore.sh" init "$secure/uav$k" --ns "/uav$k" > /dev/null ||
+      die "cannot make the keystore $secure/uav$k"
+  done
+fi
 outage_uav="" outage_at="" outage_for=""
 if [ -n "$outage" ]; then
   [ "$local_run" = 0 ] || die "--link-outage needs test hosts (not --local)"
@@ -144,6 +160,7 @@ for k in $(seq "$uavs"); do
   args=(--environment "$env_name" --trials "$trials" --seed "$((seed + k - 1))" --ns "/uav$k" --out "$out/uav$k"
     "$record_arg")
   [ "$one_operator" = 1 ] && args+=(--operator human)  # no simulated operator of its own
+  [ -n "$secure" ] && args+=(--secure "$secure/uav$k")
   if [ "$local_run" = 0 ]; then
     hosts="$out/hosts_uav$k.txt"
     printf 'ground_station %s 10.77.0.1\noperator_station %s 10.77.0.2\ndrone_link %s 10.77.0.%d\n' \

@@ -2,6 +2,8 @@
 # keystore.sh: a DDS Security keystore for the system, in SROS2's layout, with openssl only.
 #
 #   launch_scripts/keystore.sh init DIR [--ns NS] [--days N] [--bench]
+#       (--ns: every permission names its topics under NS, as a run with --ns NS uses them;
+#       recorded in DIR/public/namespace)
 #       a CA (identity and permissions CA in one, as SROS2 makes it), the governance (signed;
 #       governance.p7s: authentication and access control; governance_encrypted.p7s: payloads and
 #       metadata encrypted too), and one enclave per node of the system (the components, the
@@ -201,6 +203,8 @@ case "$cmd" in
       -set_serial 1 2>/dev/null || die "cannot make the CA"
     cp "$(ca_cert)" "$ks/public/identity_ca.cert.pem"
     cp "$(ca_cert)" "$ks/public/permissions_ca.cert.pem"
+    # The namespace its permissions name (run_scenario.sh --ns checks it): one line, "" for none.
+    echo "$ns" > "$ks/public/namespace"
     governance_xml NONE > "$ks/enclaves/governance.xml"
     governance_xml ENCRYPT > "$ks/enclaves/governance_encrypted.xml"
     smime_sign "$ks/enclaves/governance.xml" "$ks/enclaves/governance.p7s"

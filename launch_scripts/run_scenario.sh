@@ -36,7 +36,8 @@
 #   --profile NAME       DDS profile (default localhost)
 #   --secure KEYSTORE    DDS Security: every process authenticated with its own identity of the
 #                        keystore (launch_scripts/keystore.sh init) and allowed only its declared
-#                        topics; --secure-encrypt also encrypts the payloads (docs/security.md)
+#                        topics; --secure-encrypt also encrypts the payloads (docs/security.md);
+#                        with --ns, a keystore made for that namespace (keystore.sh init --ns)
 #   --disturbance X      disturbance intensity of the simulated UAV (default 1.0)
 #   --param C.KEY=VALUE  override a component's parameter (repeatable; the keys, defaults and
 #                        ranges: install/bin/bilateral_params), e.g. setpoint_selector.r_max=0.5
@@ -182,7 +183,13 @@ if [ -n "$ns" ]; then
   ns_error="$("$bin/bilateral_topic" list --ns "$ns" 2>&1 >/dev/null)" || die "--ns '$ns': ${ns_error#bilateral_topic: error: }"
 fi
 # The keystore's permissions name the contract's topics as they are, without a namespace.
-[ -z "$ns" ] || [ -z "$secure" ] || die "--ns and --secure exclude each other (the keystore's permissions name un-namespaced topics)"
+if [ -n "$secure" ]; then
+  # The keystore's permissions name the topics under the namespace it was made for.
+  ks_ns="$(cat "$secure/public/namespace" 2>/dev/null || true)"
+  bare() { local x="${1#/}"; echo "${x%/}"; }
+  [ "$(bare "$ks_ns")" = "$(bare "$ns")" ] ||
+    die "--secure $secure: its permissions are for namespace '${ks_ns:-/}', not '${ns:-/}' (launch_scripts/keystore.sh init DIR${ns:+ --ns $ns})"
+fi
 if [ "$test_hosts" = 1 ]; then
   source "$root/launch_scripts/lib/test_hosts.sh"
   test_hosts_can_create || die "--test-hosts needs root and iproute2 (network namespaces)"

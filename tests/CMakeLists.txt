@@ -187,7 +187,7 @@ set_tests_properties(test_mpi_across_hosts PROPERTIES TIMEOUT 300 SKIP_RETURN_CO
 
 # Two UAVs at once (launch_scripts/fleet_experiment.sh), on test hosts (root) and on loopback:
 # both reach without contact, the namespaces keep them apart on one domain; four UAVs with a
-# Discovery Server; two with one simulated supervisor serving one UAV at a time.
+# Discovery Server; two with one simulated supervisor serving one UAV at a time; two secured.
 add_test(NAME test_fleet_experiment COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/fleet_experiment_check.sh"
   "${REPO_ROOT}/launch_scripts/fleet_experiment.sh" "$<TARGET_FILE:bilateral_dds::bilateral_topic>")
 set_tests_properties(test_fleet_experiment PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "bilateral_components")

@@ -11,6 +11,8 @@
 # supervisor serves one UAV at a time: its gestures into each UAV's namespace (echoed here) never
 # overlap: no fist session (fist .. rest) of one UAV overlaps one of the other, and no target is
 # selected for one while a fist session of the other runs.
+# And two UAVs secured (--secure: one keystore per UAV namespace): both reach; while they fly, an
+# unauthenticated reader of /uav1/uav/state gets nothing, UAV 1's own gui identity gets the state.
 # Ends with one JSON line per mode. Needs root for the test hosts;
 # without it only --local runs.
 #   fleet_experiment_check.sh FLEET_EXPERIMENT BILATERAL_TOPIC
@@ -19,8 +21,8 @@ fleet="$1" topic="$2"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
-modes=(--local one_operator)
-test_hosts_can_create && modes=(hosts --local one_operator)
+modes=(--local one_operator secure)
+test_hosts_can_create && modes=(hosts --local one_operator secure)
 test_hosts_can_create && command -v fast-discovery-server > /dev/null && modes+=(discovery_server)
 fail=0
 for mode in "${modes[@]}"; do
@@ -37,9 +39,27 @@ for mode in "${modes[@]}"; do
       echoes+=($!)
     done
   fi
+  if [ "$mode" = secure ]; then
+    extra+=(--local --secure "$dir/keys")
+    ( # once the keystores exist: a stranger and UAV 1's own GUI identity read UAV 1's state
+      for _ in $(seq 200); do [ -d "$dir/keys/uav2/enclaves" ] && break; sleep 0.1; done
+      "$topic" echo /uav/state --ns /uav1 --count 1 --timeout 15 > /dev/null 2>&1; echo "$?" > "$out.stranger"
+    ) &
+    echoes+=($!)
+    (
+      for _ in $(seq 200); do [ -d "$dir/keys/uav2/enclaves" ] && break; sleep 0.1; done
+      "$topic" echo /uav/state --ns /uav1 --secure "$dir/keys/uav1" --identity gui --count 1 --timeout 15 > /dev/null 2>&1
+      echo "$?" > "$out.own"
+    ) &
+    echoes+=($!)
+  fi
   timeout 240 "$fleet" "${extra[@]}" --out "$out" > "$out.json" 2> "$out.err"
   rc=$?
-  for p in "${echoes[@]}"; do kill -TERM "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
+  if [ "$mode" = secure ]; then
+    for p in "${echoes[@]}"; do wait "$p" 2>/dev/null; done  # both end within their 15 s
+  else
+    for p in "${echoes[@]}"; do kill -TERM "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
+  fi
   python3 - "$rc" "$out" "$mode" <<'PY' || fail=1
 import json, sys
 rc, out, mode = int(sys.argv[1]), sys.argv[2], sys.argv[3]
@@ -75,6 +95,14 @@ def fist_sessions(events):  # [start, end] from each fist to the next rest
         sessions.append((start, float("inf")))
     return sessions
 one_at_a_time = None
+secured = None
+if mode == "secure":
+    def rc_of(name):
+        try:
+            return int(open(out + "." + name).read())
+        except (OSError, ValueError):
+            return None
+    secured = {"stranger_echo_rc": rc_of("stranger"), "own_identity_echo_rc": rc_of("own")}
 if mode == "one_operator":
     e1, e2 = gestures(1), gestures(2)
     s1, s2 = fist_sessions(e1), fist_sessions(e2)
@@ -93,12 +121,14 @@ for k in range(1, n + 1):
 per = r.get("per_uav", [])
 print(json.dumps({"mode": mode, "rc": rc, "uavs": r.get("uavs"), "reached": r.get("reached"),
                   "collisions": r.get("collisions"), "per_uav_reached": [p.get("reached") for p in per],
-                  "state_writers": writers, "gui_snapshot": gui_ok, "one_at_a_time": one_at_a_time,
+                  "state_writers": writers, "gui_snapshot": gui_ok, "one_at_a_time": one_at_a_time, "secured": secured,
                   "operator": r.get("operator"), "load": r.get("load")}))
 ok = (rc == 0 and r.get("uavs") == n and r.get("trials") == n and r.get("reached") == n and r.get("collisions") == 0
       and len(per) == n and all(p.get("reached") == 1 and p.get("collisions") == 0 for p in per)
       and r.get("reached") == sum(p.get("reached", 0) for p in per)
       and all(v == 1 for v in writers.values()) and gui_ok)
+if mode == "secure":
+    ok = ok and secured["stranger_echo_rc"] not in (0, None) and secured["own_identity_echo_rc"] == 0
 if mode == "one_operator":
     op = r.get("operator") or {}
     ok = (ok and r.get("operator_per_uav") is False and (op.get("services") or 0) >= 4
