@@ -14,11 +14,11 @@
 # their readers).
 # Exit 0 exactly when every UAV's run ended as expected without contact.
 #
-# The operator: by default each UAV has its own simulated operator in its namespace; with
-# --one-operator one simulated supervisor serves the whole fleet (operator_sim --fleet on the
+# The operator: one simulated supervisor serves the whole fleet (operator_sim --fleet on the
 # operator station): it sets every UAV's targets and answers their help requests one UAV at a
 # time, the others waiting in turn (each UAV keeps its parameter handler, task manager and
-# feedback generator in its namespace). The UAVs fly separate copies of the room and do not see
+# feedback generator in its namespace); with --operator-per-uav each UAV has its own simulated
+# operator in its namespace instead (what --secure runs). The UAVs fly separate copies of the room and do not see
 # each other. One GUI shows them all (--gui).
 # Discovery: static_peers (default) carries four UAVs on a 2-core host; --profile
 # discovery_client (a Discovery Server on the ground station) eight (docs/performance.md, scale).
@@ -38,9 +38,11 @@
 #   --secure DIR         DDS Security, one keystore per UAV (DIR/uavK, made with launch_scripts/
 #                        keystore.sh init DIR/uavK --ns /uavK where missing): each UAV's processes
 #                        authenticated, each allowed only its own namespace's topics; the UAVs'
-#                        CAs differ, so no UAV's identity is accepted by another (not with --gui
-#                        or --one-operator: they would need an identity in every UAV's keystore)
-#   --one-operator       one simulated supervisor for the fleet, serving one UAV at a time
+#                        CAs differ, so no UAV's identity is accepted by another; an operator per
+#                        UAV (not with --gui or --one-operator: they would need an identity in
+#                        every UAV's keystore)
+#   --one-operator       one simulated supervisor for the fleet, serving one UAV at a time (default)
+#   --operator-per-uav   each UAV its own simulated operator
 #   --gui                one GUI for the whole fleet on the operator station (gui --fleet): every
 #                        UAV in one map, keys 1-9 select the one supervised; a window with a
 #                        display, else headless frames in DIR/gui/ and DIR/gui_last.png
@@ -50,7 +52,7 @@
 #   -h, --help
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage="" gui=0 profile=static_peers one_operator=0 secure=""
+uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage="" gui=0 profile=static_peers one_operator="" secure=""
 usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }  # the header above
 die() { echo "fleet_experiment: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -64,6 +66,7 @@ while [ $# -gt 0 ]; do
     --record) record=1 ;;
     --gui) gui=1 ;;
     --one-operator) one_operator=1 ;;
+    --operator-per-uav) one_operator=0 ;;
     --secure) secure="${2:?--secure needs a keystore folder}"; shift ;;
     --profile) profile="${2:?--profile needs static_peers or discovery_client}"; shift ;;
     --link-outage) outage="${2:?--link-outage needs uavK:AT:DURATION}"; shift ;;
@@ -84,7 +87,8 @@ case "$profile" in
   *) die "--profile must be static_peers or discovery_client" ;;
 esac
 if [ -n "$secure" ]; then
-  [ "$gui" = 0 ] && [ "$one_operator" = 0 ] || die "--secure excludes --gui and --one-operator (one keystore per UAV)"
+  [ "$gui" = 0 ] && [ "$one_operator" != 1 ] || die "--secure excludes --gui and --one-operator (one keystore per UAV)"
+  one_operator=0
   mkdir -p "$secure" || die "cannot create $secure"
   secure="$(cd "$secure" && pwd)"
   for k in $(seq "$uavs"); do
@@ -103,6 +107,7 @@ if [ -n "$outage" ]; then
   [[ "$outage_at" =~ ^[0-9]+([.][0-9]+)?$ && "$outage_for" =~ ^[0-9]+([.][0-9]+)?$ ]] ||
     die "--link-outage $outage: AT and DURATION must be seconds"
 fi
+[ -n "$one_operator" ] || one_operator=1
 bin="$root/install/bin"
 [ -x "$bin/mission_monitor" ] || die "components not built: run launch_scripts/setup.sh first"
 case "$env_name" in *.yaml) scenario_file="$env_name" ;; *) scenario_file="$root/config/scenarios/$env_name.yaml" ;; esac

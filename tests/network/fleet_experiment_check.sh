@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# launch_scripts/fleet_experiment.sh with two UAVs, on four test hosts and then on loopback
+# launch_scripts/fleet_experiment.sh (its default: one simulated supervisor for the fleet; the
+# secured run has one operator per UAV) with two UAVs, on four test hosts and then on loopback
 # (--local): every UAV reaches its target without contact, the fleet's JSON totals its UAVs'
 # lines, and the namespaces keep the UAVs apart on the one DDS domain: each UAV's setpoint
 # selector and mission monitor read /uav/state from exactly one writer, its own uav_sim (two,
