@@ -2,9 +2,11 @@
 
 #include "bilateral_app/param_table.hpp"
 
+#include <sstream>
 #include <thread>
 
 #include "bilateral_core/errors.hpp"
+#include "bilateral_dds/contract.hpp"
 #include "bilateral_io/config_error.hpp"
 
 #ifndef BILATERAL_CONFIG_DIR
@@ -12,6 +14,22 @@
 #endif
 
 namespace bilateral::app {
+
+std::vector<std::string> fleet_namespaces(const std::string& option, const std::string& list) {
+  std::vector<std::string> fleet;
+  std::stringstream in(list);
+  for (std::string ns; std::getline(in, ns, ',');) {
+    std::string normal;
+    try {
+      normal = dds::normalize_namespace(ns);
+    } catch (const std::exception& e) {
+      throw io::ConfigError(option, "", "'" + ns + "': " + e.what());
+    }
+    if (normal.empty()) throw io::ConfigError(option, "", "an empty namespace");
+    fleet.push_back(normal);
+  }
+  return fleet;
+}
 
 ComponentArgs::ComponentArgs(const std::string& component, const std::string& description)
     : name(component), parser(component, description), config(default_config(component)) {

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <memory>
 #include <mutex>
-#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -19,7 +18,6 @@
 #include "bilateral_app/convert.hpp"
 #include "bilateral_app/params.hpp"
 #include "bilateral_core/safety_limits.hpp"
-#include "bilateral_dds/contract.hpp"
 #include "bilateral_dds/pubsub.hpp"
 #include "bilateral_gui/render.hpp"
 
@@ -73,17 +71,7 @@ int main(int argc, char** argv) {
       prefixes.push_back("");
     } else {
       if (!opts.ns.empty()) throw bilateral::io::ConfigError("--fleet", "", "excludes --ns (it names the namespaces)");
-      std::stringstream list(fleet);
-      for (std::string ns; std::getline(list, ns, ',');) {
-        std::string normal;
-        try {
-          normal = bd::normalize_namespace(ns);
-        } catch (const std::exception& e) {
-          throw bilateral::io::ConfigError("--fleet", "", "'" + ns + "': " + e.what());
-        }
-        if (normal.empty()) throw bilateral::io::ConfigError("--fleet", "", "an empty namespace");
-        prefixes.push_back(normal);
-      }
+      prefixes = app::fleet_namespaces("--fleet", fleet);
       if (prefixes.size() > 9) throw bilateral::io::ConfigError("--fleet", "", "at most 9 UAVs (keys 1-9)");
       if (select < 1 || select > static_cast<int>(prefixes.size()))
         throw bilateral::io::ConfigError("--select", "", "must be in [1, " + std::to_string(prefixes.size()) + "]");

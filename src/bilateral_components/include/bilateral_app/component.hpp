@@ -17,6 +17,10 @@ namespace bilateral::app {
 std::string default_config(const std::string& component);
 /// Default scenario (config/scenarios/door.yaml, installed).
 std::string default_scenario();
+/// A fleet's namespaces given as "NS,NS,..." (--fleet of operator_sim and the gui), each
+/// normalised by the components' own rule; throws io::ConfigError naming the option for an
+/// invalid or empty one.
+std::vector<std::string> fleet_namespaces(const std::string& option, const std::string& list);
 
 /// The command line every component shares, in the order --help shows it: --config (default:
 /// the component's installed file), the component's own options (added to `parser` by its

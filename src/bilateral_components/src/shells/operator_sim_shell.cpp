@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
-#include <sstream>
 #include <thread>
 #include <vector>
 #include <mutex>
@@ -17,7 +16,6 @@
 #include "bilateral_app/component.hpp"
 #include "bilateral_io/config_error.hpp"
 #include "bilateral_app/dds_binder.hpp"
-#include "bilateral_dds/contract.hpp"
 #include "bilateral_device_emulation/operator_wearables.hpp"
 #include "bilateral_shells/shells.hpp"
 #include "bilateral_app/convert.hpp"
@@ -127,19 +125,7 @@ int operator_sim_main(int argc, char** argv) {
       if (devices) throw bilateral::io::ConfigError("--fleet", "", "excludes --devices (one suit and Myo per run)");
       if (!args.node.ns.empty())
         throw bilateral::io::ConfigError("--fleet", "", "excludes --ns (it names the namespaces)");
-      std::vector<std::string> fleet;
-      std::stringstream list(fleet_list);
-      for (std::string ns; std::getline(list, ns, ',');) {
-        std::string normal;
-        try {
-          normal = bd::normalize_namespace(ns);
-        } catch (const std::exception& e) {
-          throw bilateral::io::ConfigError("--fleet", "", "'" + ns + "': " + e.what());
-        }
-        if (normal.empty()) throw bilateral::io::ConfigError("--fleet", "", "an empty namespace");
-        fleet.push_back(normal);
-      }
-      return serve_fleet(args, fleet, sc, cfg, trials, seed);
+      return serve_fleet(args, app::fleet_namespaces("--fleet", fleet_list), sc, cfg, trials, seed);
     }
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
 
