@@ -124,7 +124,7 @@ bool agrees(const std::string& verdict) { return verdict.find("\"agree\":true") 
 TEST(Differential, EveryOutputSampleOfALiveRunIsReproducedByTheNodeObjects) {
   const std::string out = temp_path("differential_replay");
   ChildProcess live({"/bin/bash", LAUNCH_SCRIPTS "/run_scenario.sh", "--environment", "door", "--seed", "1", "--param",
-                     "uav_sim.start_readers=5", "--out", out},
+                     "uav_sim.start_readers=5", "--param", "position_controller.start_readers=2", "--out", out},
                     out + ".log");
   const int rc = live.wait(180);
   if (rc == -1) live.stop(10);

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "bilateral_app/param_table.hpp"
+#include "bilateral_dds/log.hpp"
 #include "bilateral_dds/shutdown.hpp"
 #include "rcl_interfaces/msg/ParameterType.h"
 
@@ -27,6 +28,20 @@ void DdsBinder::serve_parameters(const std::string& component, const std::string
     };
   }
   parameters_ = app::serve_parameters(participant_, component, config_file, overrides, apply);
+}
+
+uint64_t DdsBinder::wait_for_readers(const std::string& topic, uint64_t readers, std::chrono::seconds deadline) const {
+  const auto until = std::chrono::steady_clock::now() + deadline;
+  while (matched_readers(topic) < readers && std::chrono::steady_clock::now() < until &&
+         !dds::wait_for_shutdown(std::chrono::milliseconds(5))) {
+  }
+  const uint64_t matched = matched_readers(topic);
+  if (matched < readers)
+    LOG_WARN("starting with " << matched << " of " << readers << " " << prefix_ << topic << " readers after "
+                              << deadline.count() << " s");
+  else
+    LOG_INFO("starting: " << matched << " " << prefix_ << topic << " readers");
+  return matched;
 }
 
 void DdsBinder::run(const std::function<bool()>& until) {

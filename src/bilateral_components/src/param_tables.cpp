@@ -75,7 +75,10 @@ std::vector<ParamTable> make_tables() {
                      "setpoint: cmd_vel on each setpoint (the thesis's order); state: on a state sample"),
                 positive("rate_hz", "50", 1000, "Hz", "trigger state: at most this often"),
                 positive("timeout", "0.08", 10, "s", "without setpoint or state before commanding hover"),
-                positive("watchdog_hz", "50", 1000, "Hz", "rate of the hover watchdog")}});
+                positive("watchdog_hz", "50", 1000, "Hz", "rate of the hover watchdog"),
+                integer("start_readers", "0", 0, 64,
+                        "the first /uav/cmd_vel waits until it has this many readers, so a recording misses no "
+                        "command (node_replay); 0: at once")}});
   namespace qd = core::quadrotor_decl;
   t.push_back({"uav_sim",
                {positive("state_rate_hz", "100", 1000, "Hz", "/uav/state rate"),

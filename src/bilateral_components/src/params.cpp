@@ -87,6 +87,7 @@ ControllerConfig controller_config(const io::YamlDoc& doc, const Scenario& sc, c
   c.watchdog_hz = v.real("watchdog_hz");
   c.rate_hz = v.real("rate_hz");
   c.on_setpoint = v.text("trigger") == "setpoint";
+  c.start_readers = v.integer("start_readers");
   validated(v, "", [&] { p.validate(); });
   return c;
 }

@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
       "compares every output sample with the live one: the model's states within 1 mm, setpoints and\n"
       "commands to 1 um in 98 % and 95 % of the samples (none beyond 1 cm, 0.1 of a command); r_s, warnings,\n"
       "gestures and cues exactly; times within 50 ms for streams, 0.1 s for events.\n"
-      "The live run must record from uav_sim's first sample: --param uav_sim.start_readers=5.\n"
+      "The live run must record from the model's first state and command: --param uav_sim.start_readers=5\n"
+      "--param position_controller.start_readers=2.\n"
       "Exit 0: every topic agrees; 1: one disagrees (or the recording is incomplete); 2: bad input.");
   p.positional("RECORDING", "the run's recording.mcap", &recording);
   p.option("--scenario", "FILE", "the live run's scenario (default " + scenario + ")", &scenario);

@@ -397,7 +397,9 @@ std::string missing(const Recorded& rec, const std::string& topic) {
     if (r.seq != expect) {
       return topic + ": sample " + std::to_string(expect) + " is missing (the next recorded is " +
              std::to_string(r.seq) + ")" +
-             (expect == 1 ? "; start uav_sim with start_readers so that it waits for the recorder" : "");
+             (expect == 1 ? "; start uav_sim and position_controller with start_readers so that they wait for the "
+                            "recorder"
+                          : "");
     }
     ++expect;
   }

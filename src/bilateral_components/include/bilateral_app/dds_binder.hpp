@@ -10,6 +10,7 @@
 // fleet's one supervisor, operator_sim --fleet).
 #pragma once
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
@@ -86,6 +87,13 @@ class DdsBinder {
     const auto it = matched_.find(topic);
     return it == matched_.end() ? 0 : it->second();
   }
+
+  /// Waits until the writer of the declared output `topic` has matched `readers` readers, at
+  /// most `deadline` (or until shutdown is requested): a shell whose first samples must reach
+  /// every reader (a recording from the first sample) calls it before run(). Logs the outcome
+  /// and returns the readers matched.
+  uint64_t wait_for_readers(const std::string& topic, uint64_t readers,
+                            std::chrono::seconds deadline = std::chrono::seconds(30)) const;
 
   GuardedNode& guard() { return guard_; }
   /// What was bound (the binder test compares it with the declaration).

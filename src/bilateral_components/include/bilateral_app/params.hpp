@@ -52,6 +52,7 @@ struct ControllerConfig {
   bool on_setpoint{};   // trigger "setpoint" (default) or "state" (compute on state samples)
   double uav_radius{};  // the scenario's: the contact margin of the clearance-aware gains
   double r_i{};  // the scenario's r_i (or its hard_clearance, if smaller): the overshoot prevention stops before it
+  int start_readers{};  // the shell waits for this many /uav/cmd_vel readers before the first command
 };
 ControllerConfig controller_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides& overrides = {});
 

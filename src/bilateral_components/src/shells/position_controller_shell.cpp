@@ -35,6 +35,10 @@ int position_controller_main(int argc, char** argv) {
       return std::make_unique<N::PositionControllerNode>(cfg, &sc.map, o);
     });
     binder.serve_parameters(args.name, args.config, args.overrides);  // the gains: the next command uses them
+    // The first command waits for its readers (start_readers), so that a recording has every
+    // command from the first (node_replay replays the model on them).
+    if (cfg.start_readers > 0)
+      binder.wait_for_readers(bilateral::dds::topics::kCmdVel.name, static_cast<uint64_t>(cfg.start_readers));
     binder.run();
     return 0;
   });

@@ -3,7 +3,6 @@
 // 200 Hz in real time); hovers when cmd_vel stops arriving, as the AR.Drone does. A contact is a
 // crash: one reliable COLLISION warning, the crashed state published until restart.
 // Its ports are its node class's declaration, bound by DdsBinder.
-#include <chrono>
 #include <memory>
 
 #include "bilateral_app/component.hpp"
@@ -43,19 +42,8 @@ int uav_sim_main(int argc, char** argv) {
     binder.serve_parameters(args.name, args.config, args.overrides);
     // The model's clock starts when its readers are there (start_readers), so that everyone,
     // a recorder too, has every state sample from the first.
-    if (cfg.start_readers > 0) {
-      namespace T = bilateral::dds::topics;
-      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-      while (binder.matched_readers(T::kState.name) < static_cast<uint64_t>(cfg.start_readers) &&
-             std::chrono::steady_clock::now() < deadline &&
-             !bilateral::dds::wait_for_shutdown(std::chrono::milliseconds(5))) {
-      }
-      const uint64_t readers = binder.matched_readers(T::kState.name);
-      if (readers < static_cast<uint64_t>(cfg.start_readers))
-        LOG_WARN("starting with " << readers << " of " << cfg.start_readers << " /uav/state readers after 30 s");
-      else
-        LOG_INFO("starting: " << readers << " /uav/state readers");
-    }
+    if (cfg.start_readers > 0)
+      binder.wait_for_readers(bilateral::dds::topics::kState.name, static_cast<uint64_t>(cfg.start_readers));
     binder.run();
     return 0;
   });
