@@ -150,6 +150,13 @@ bilateral_add_test(test_myo bilateral_drivers SOURCES drivers/test_myo.cpp LIBS 
 add_test(NAME test_link_outage COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/link_outage.sh"
   "$<TARGET_FILE:bilateral_dds::bilateral_topic>" "${bilateral_config_SHARE_DIR}/dds/profiles.xml")
 set_tests_properties(test_link_outage PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE LABELS "bilateral_dds")
+# The same with a 2.3 s outage: a length at which the kernel's 1 s address-resolution retry
+# (TEST_HOSTS_ARP_RETRANS_MS=1000) held the events 0.86 s (a 3 s outage hides it: the third
+# retry falls just after the link's return).
+add_test(NAME test_link_outage_2_3s COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/link_outage.sh"
+  "$<TARGET_FILE:bilateral_dds::bilateral_topic>" "${bilateral_config_SHARE_DIR}/dds/profiles.xml" 0.2 0.05 2.3)
+set_tests_properties(test_link_outage_2_3s PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+  LABELS "bilateral_dds")
 # 10 % packet loss on one link (nftables in a test host): every reliable event delivered, p95
 # delay below 0.2 s. Skipped without root or nft.
 add_test(NAME test_packet_loss COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/packet_loss.sh"

@@ -16,6 +16,7 @@
 test_pids=()
 test_host=()
 test_hosts_tag=$$
+test_hosts_arp_retrans_ms="${TEST_HOSTS_ARP_RETRANS_MS:-50}"  # 1000: the kernel's default
 test_hosts_dir="$(mktemp -d)"
 
 test_hosts_can_create() {
@@ -53,6 +54,9 @@ test_hosts_create() {
     ip -n "$br" link set "port$k$test_hosts_tag" master br0 && ip -n "$br" link set "port$k$test_hosts_tag" up
     ip -n "${test_host[$k]}" addr add "10.77.0.$k/24" dev "veth$k$test_hosts_tag"
     ip -n "${test_host[$k]}" link set "veth$k$test_hosts_tag" up && ip -n "${test_host[$k]}" link set lo up
+    # The address resolution retried every 50 ms, not the kernel's 1 s (docs/deployment.md,
+    # "After a link outage"): else a returning link waits up to 1 s for the next ARP try.
+    ip netns exec "${test_host[$k]}" sysctl -qw "net.ipv4.neigh.veth$k$test_hosts_tag.retrans_time_ms=$test_hosts_arp_retrans_ms"
   done
 }
 

@@ -7,9 +7,9 @@
 # publisher's longest write() (a write must not block a control loop: without the profile's
 # non_blocking_send one write per outage blocked 0.84-0.97 s). Ends with one JSON line.
 # Needs root (network namespaces); exit 77 (skipped) without.
-#   link_outage.sh BILATERAL_TOPIC PROFILES_XML [MAX_RECOVERY_S] [MAX_WRITE_S]
+#   link_outage.sh BILATERAL_TOPIC PROFILES_XML [MAX_RECOVERY_S] [MAX_WRITE_S] [OUTAGE_S]
 set -uo pipefail
-topic="$1" profiles="$2" max_recovery="${3:-0.2}" max_write="${4:-0.05}"
+topic="$1" profiles="$2" max_recovery="${3:-0.2}" max_write="${4:-0.05}" outage="${5:-3}"
 source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
 test_hosts_require_root
 test_hosts_trap
@@ -32,7 +32,7 @@ for _ in $(seq 100); do [ "$(arrived)" -ge 5 ] && break; sleep 0.1; done
 [ "$(arrived)" -ge 5 ] || { echo "no events across the bridge:"; cat "$dir/echo.err" "$dir/pub.err"; exit 1; }
 # The outage: host 1's link down for 3 s (the stimulus), then back.
 test_hosts_set_link 1 down
-sleep 3
+sleep "$outage"
 up=$(now)
 test_hosts_set_link 1 up
 before=$(awk -v t="$up" '$1 <= t' "$dir/arrivals" | wc -l)
@@ -41,7 +41,7 @@ first=$(awk -v t="$up" '$1 > t {print $1; exit}' "$dir/arrivals")
 wait "$pub" 2>/dev/null
 for _ in $(seq 100); do [ "$(arrived)" -ge 60 ] && break; sleep 0.1; done
 received=$(arrived)
-python3 - "$received" "${first:-inf}" "$up" "$before" "$max_recovery" "$max_write" "$dir/pub.json" <<'PY'
+python3 - "$received" "${first:-inf}" "$up" "$before" "$max_recovery" "$max_write" "$dir/pub.json" "$outage" <<'PY'
 import json, sys
 received, first, up, before, max_recovery, max_write = int(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4]), float(sys.argv[5]), float(sys.argv[6])
 def summary(path):
@@ -51,7 +51,7 @@ def summary(path):
         return {"write_max_s": float("inf"), "failed": -1}
 events = summary(sys.argv[7])
 recovery = first - up
-print(json.dumps({"published": 60, "received": received, "before_return": before, "recovery_s": round(recovery, 3),
+print(json.dumps({"outage_s": float(sys.argv[8]), "published": 60, "received": received, "before_return": before, "recovery_s": round(recovery, 3),
                   "max_recovery_s": max_recovery, "write_max_s": events["write_max_s"],
                   "failed_writes": events.get("failed"), "max_write_s": max_write}))
 ok = received == 60 and recovery < max_recovery and events["write_max_s"] < max_write and events.get("failed") == 0
