@@ -11,3 +11,6 @@ help_clear_distance: 0.3
 relocation_margin: 0.005
 state_timeout: 0.07
 breach_warnings: true
+# A fleet: the other UAVs (/fleet/position) as obstacles of the line of sight and the relocation.
+keep_apart: true
+fleet_timeout: 0.5

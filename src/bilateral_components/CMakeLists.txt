@@ -70,6 +70,8 @@ if(BUILD_TESTING)
     ENVIRONMENT "BILATERAL_LOG_LEVEL=warn")
   bilateral_add_gtest(test_nodes SOURCES test/test_nodes.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}"
     ENVIRONMENT "BILATERAL_LOG_LEVEL=warn")
+  bilateral_add_gtest(test_fleet_nodes SOURCES test/test_fleet_nodes.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}"
+    ENVIRONMENT "BILATERAL_LOG_LEVEL=warn")
   get_filename_component(docs "${CMAKE_CURRENT_SOURCE_DIR}/../../docs" ABSOLUTE)
   bilateral_add_gtest(test_param_tables SOURCES test/test_param_tables.cpp LIBS bilateral_app
     DEFINES CONFIG_DIR="${cfg}" DOCS_DIR="${docs}")

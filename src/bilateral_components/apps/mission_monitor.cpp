@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     mo.trial_timeout = timeout;
     mo.start_timeout = start_timeout;
     bd::Node node(opts);
+    mo.uav = node.ros_namespace();
     app::DdsBinder binder(node);
     using Status = bilateral::nodes::MissionMonitorNode::Status;
     auto& n = binder.bind<bilateral::nodes::MissionMonitorNode>([&](bilateral::nodes::MissionMonitorNode::Outputs) {

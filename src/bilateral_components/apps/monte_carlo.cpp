@@ -4,8 +4,12 @@
 // interval, passages and help requests per trial; --sweep repeats it over disturbance
 // intensities. Runs on every core (--threads) and, started by mpirun, shards the trials over
 // the ranks and prints one merged table. Every trial is seeded by (seed, trial index) only, so
-// the table is the same for any number of threads or ranks.
+// the table is the same for any number of threads or ranks. --uavs N flies a fleet sharing the
+// room in every trial (each UAV an obstacle of the others' planners; their separation judged
+// by each UAV's mission_monitor), one row per UAV and trial.
 #include <atomic>
+#include <cmath>
+#include <limits>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -31,7 +35,7 @@ namespace app = bilateral::app;
 namespace {
 // A verdict as numbers, so ranks can merge theirs with one reduction (each trial has one owner;
 // the others contribute zeros).
-constexpr int kFields = 20;
+constexpr int kFields = 22;
 void pack(const app::TrialVerdict& v, double* f) {
   const double vals[kFields] = {1.0,
                                 static_cast<double>(v.outcome),
@@ -52,7 +56,9 @@ void pack(const app::TrialVerdict& v, double* f) {
                                 v.impact_speed,
                                 v.min_clearance,
                                 v.max_incursion,
-                                0.0};
+                                std::isfinite(v.min_separation) ? v.min_separation : 0.0,
+                                v.uav_contact ? 1.0 : 0.0,
+                                std::isfinite(v.min_separation) ? 1.0 : 0.0};
   std::copy(vals, vals + kFields, f);
 }
 app::TrialVerdict unpack(const double* f) {
@@ -71,13 +77,16 @@ app::TrialVerdict unpack(const double* f) {
   v.impact_speed = f[16];
   v.min_clearance = f[17];
   v.max_incursion = f[18];
+  v.min_separation = f[21] != 0 ? f[19] : std::numeric_limits<double>::infinity();  // none seen: infinity
+  v.uav_contact = f[20] != 0;
   return v;
 }
 
-// Trials k = rank, rank + ranks, ... of this process, on `threads` threads; verdicts by index.
+// Trials k = rank, rank + ranks, ... of this process, on `threads` threads; verdicts by index
+// (a fleet: UAV u of trial k at k * uavs + u).
 std::vector<double> run_shard(const app::Scenario& sc, const app::LockstepConfig& cfg, int trials, uint64_t seed,
-                              int rank, int ranks, int threads, bool plan) {
-  std::vector<double> packed(static_cast<std::size_t>(trials) * kFields, 0.0);
+                              int rank, int ranks, int threads, bool plan, int uavs) {
+  std::vector<double> packed(static_cast<std::size_t>(trials) * uavs * kFields, 0.0);
   std::atomic<int> next{rank};
   std::vector<std::thread> pool;
   std::exception_ptr failure;
@@ -94,7 +103,13 @@ std::vector<double> run_shard(const app::Scenario& sc, const app::LockstepConfig
           return;
         }
         for (int k = next.fetch_add(ranks); k < trials; k = next.fetch_add(ranks)) {
-          pack(runner.run_trial(k, seed), &packed[static_cast<std::size_t>(k) * kFields]);
+          if (uavs == 1) {
+            pack(runner.run_trial(k, seed), &packed[static_cast<std::size_t>(k) * kFields]);
+            continue;
+          }
+          const auto verdicts = runner.run_fleet_trial(k, seed, uavs);
+          for (int u = 0; u < uavs; ++u)
+            pack(verdicts[static_cast<std::size_t>(u)], &packed[(static_cast<std::size_t>(k) * uavs + u) * kFields]);
         }
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_m);
@@ -116,7 +131,7 @@ int env_int(const char* name, int fallback) {
 int main(int argc, char** argv) {
   std::string scenario_file = app::default_scenario(), config_dir, profile = "attentive", sweep, csv_path;
   std::string intensity;
-  int trials = 1000, seed = 1, threads = 0;
+  int trials = 1000, seed = 1, threads = 0, uavs = 1;
   double timeout = -1;
   bd::ArgParser p("monte_carlo",
                   "Lockstep Monte Carlo runner (no DDS): N random trials of a scenario with the node classes,\n"
@@ -135,6 +150,10 @@ int main(int argc, char** argv) {
   p.option("--threads", "N", "worker threads per process (default 0: every core, shared by the ranks of a host)",
            &threads);
   p.option("--csv", "FILE", "per-trial table", &csv_path);
+  p.option("--uavs", "N",
+           "a fleet of N UAVs sharing the room in every trial (default 1): each a start and a target of its own,\n"
+           "the same crossing direction, each an obstacle of the others' planners; one row per UAV (1-16)",
+           &uavs);
   std::vector<std::string> overrides;
   p.option("--param", "COMPONENT.KEY=VALUE",
            "override a component's parameter (repeatable), as the components and launch scripts take it", &overrides);
@@ -166,6 +185,9 @@ int main(int argc, char** argv) {
 #endif
   const int rc = app::run_component("monte_carlo", [&] {
     if (trials < 1) throw bilateral::io::ConfigError("--trials", "", "must be at least 1");
+    if (uavs < 1 || uavs > 16) throw bilateral::io::ConfigError("--uavs", "", "must be in 1..16");
+    if (uavs > 1 && plan)
+      throw bilateral::io::ConfigError("--uavs", "", "a fleet flies independent trials, not --plan");
     if (threads < 0 || threads > 1024) throw bilateral::io::ConfigError("--threads", "", "must be in 0..1024");
     if (threads == 0) {
       const int local = env_int("OMPI_COMM_WORLD_LOCAL_SIZE", 1);
@@ -193,16 +215,19 @@ int main(int argc, char** argv) {
     if (!csv_path.empty() && rank == 0) {
       csv.open(csv_path);
       if (!csv) throw bilateral::io::ConfigError("--csv", "", "cannot write '" + csv_path + "'");
-      csv << "intensity,";
+      csv << (uavs > 1 ? "intensity,uav," : "intensity,");
       std::ostringstream header;
       app::write_trials_csv(header, {}, sc.uav_radius);
-      csv << header.str();
+      std::string h = header.str();
+      if (uavs > 1) h = h.substr(0, h.size() - 1) + ",min_separation_m,uav_contact\n";
+      csv << h;
     }
     int result = 0;
     for (double x : intensities) {
       cfg.sim.model.disturbance_intensity = x;
       const auto t0 = std::chrono::steady_clock::now();
-      std::vector<double> packed = run_shard(sc, cfg, trials, static_cast<uint64_t>(seed), rank, ranks, threads, plan);
+      std::vector<double> packed =
+          run_shard(sc, cfg, trials, static_cast<uint64_t>(seed), rank, ranks, threads, plan, uavs);
 #ifdef BILATERAL_WITH_MPI
       if (ranks > 1) {
         std::vector<double> merged(packed.size(), 0.0);
@@ -215,9 +240,9 @@ int main(int argc, char** argv) {
       if (rank != 0) continue;
       std::vector<app::TrialVerdict> verdicts;
       int passages = 0;
-      for (int k = 0; k < trials; ++k) {
+      for (int k = 0; k < trials * uavs; ++k) {
         const double* f = &packed[static_cast<std::size_t>(k) * kFields];
-        if (f[0] != 1.0) throw std::runtime_error("trial " + std::to_string(k) + " was run by no rank");
+        if (f[0] != 1.0) throw std::runtime_error("trial " + std::to_string(k / uavs) + " was run by no rank");
         verdicts.push_back(unpack(f));
         passages += app::passed(sc, verdicts.back());
       }
@@ -228,10 +253,10 @@ int main(int argc, char** argv) {
                     ",\"intensity\":%.2f,\"collision_free_trials\":%d,\"collision_rate\":%.4f,"
                     "\"collision_rate_ci95\":[%.4f,%.4f],\"timed_out\":%d,\"passages\":%d,"
                     "\"help_requests_per_trial\":%.2f,\"max_incursion_m\":%.3f,\"operator\":\"%s\","
-                    "\"trials_per_s\":%.1f,\"threads\":%d,\"ranks\":%d",
+                    "\"trials_per_s\":%.1f,\"threads\":%d,\"ranks\":%d,\"uavs\":%d",
                     x, s.trials - s.collisions, static_cast<double>(s.collisions) / s.trials, ci.lo, ci.hi, s.timed_out,
                     passages, static_cast<double>(s.help_requests) / s.trials, s.max_incursion, profile.c_str(),
-                    s.trials / wall, threads, ranks);
+                    s.trials / wall, threads, ranks, uavs);
       std::printf("%s\n", app::summary_json(s, sc.uav_radius, extra).c_str());
       std::fflush(stdout);
       if (csv.is_open()) {
@@ -240,9 +265,21 @@ int main(int argc, char** argv) {
         std::string line;
         std::istringstream in(rows.str());
         std::getline(in, line);  // header
-        char lead[32];
-        std::snprintf(lead, sizeof lead, "%.2f,", x);
-        while (std::getline(in, line)) csv << lead << line << "\n";
+        char lead[48];
+        for (int row = 0; std::getline(in, line); ++row) {
+          if (uavs == 1) {
+            std::snprintf(lead, sizeof lead, "%.2f,", x);
+            csv << lead << line << "\n";
+            continue;
+          }
+          // A fleet: the trial column counts trials, the uav column names the UAV.
+          const auto& v = verdicts[static_cast<std::size_t>(row)];
+          std::snprintf(lead, sizeof lead, "%.2f,%d,%d", x, row % uavs + 1, row / uavs + 1);
+          char tail[48];
+          std::snprintf(tail, sizeof tail, ",%.3f,%d", std::isfinite(v.min_separation) ? v.min_separation : 99.0,
+                        v.uav_contact ? 1 : 0);
+          csv << lead << line.substr(line.find(',')) << tail << "\n";
+        }
       }
       if (!s.success()) result = 1;
     }

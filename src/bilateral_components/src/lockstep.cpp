@@ -124,6 +124,70 @@ std::vector<TrialVerdict> LockstepRunner::run_series(const TrialPlan& plan, uint
   return out;
 }
 
+std::vector<TrialVerdict> LockstepRunner::run_fleet_trial(int k, uint64_t seed, int uavs) {
+  const uint64_t trial_seed = seed * 1000003ull + static_cast<uint64_t>(k);
+  return run_fleet(fleet_trial_plans(sc_, uavs, trial_seed, k % 2 == 0), seed * 7919ull + static_cast<uint64_t>(k));
+}
+
+std::vector<TrialVerdict> LockstepRunner::run_fleet(const std::vector<TrialPlan>& plans, uint64_t seed) {
+  namespace N = bilateral::nodes;
+  const LockstepConfig& cfg = cfg_;
+  N::LockstepBus bus(cfg.hop_latency);
+  struct Uav {
+    std::unique_ptr<N::LockstepBinder> binder;
+    N::UavSimNode* sim = nullptr;
+    N::MissionMonitorNode* monitor = nullptr;
+  };
+  std::vector<Uav> fleet(plans.size());
+  for (std::size_t u = 0; u < plans.size(); ++u) {
+    const std::string ns = "/uav" + std::to_string(u + 1);
+    // Each UAV's processes tick at phases of their own, as separate processes do.
+    const double shift = 0.00013 * static_cast<double>(u);
+    Uav& f = fleet[u];
+    f.binder = std::make_unique<N::LockstepBinder>(bus, ns);
+    N::LockstepBinder& b = *f.binder;
+    TrialNodes make{sc_, cfg, plans[u], seed * 31ull + u, -1, 0.0, N::stamp_from_seconds, ns};
+    f.sim = &b.bind<N::UavSimNode>([&](N::UavSimNode::Outputs o) { return make.uav_sim(o); }, shift);
+    b.bind<N::PathGeneratorNode>([&](N::PathGeneratorNode::Outputs o) { return make.path_generator(o); });
+    b.bind<N::SetpointSelectorNode>([&](N::SetpointSelectorNode::Outputs o) { return make.setpoint_selector(o); },
+                                    0.0011 + shift);
+    b.bind<N::PositionControllerNode>([&](N::PositionControllerNode::Outputs o) { return make.position_controller(o); },
+                                      0.0023 + shift);
+    b.bind<N::ParameterHandlerNode>([&](N::ParameterHandlerNode::Outputs o) { return make.parameter_handler(o); });
+    b.bind<N::FeedbackGeneratorNode>([&](N::FeedbackGeneratorNode::Outputs o) { return make.feedback_generator(o); },
+                                     0.0031 + shift);
+    b.bind<N::TaskManagerNode>([&](N::TaskManagerNode::Outputs o) { return make.task_manager(o); });
+    b.bind<N::OperatorSimNode>([&](N::OperatorSimNode::Outputs o) { return make.operator_sim(o); }, 0.0043 + shift);
+    N::MissionMonitorNode::Options mo;
+    mo.scenario_targets = false;
+    mo.absent = cfg.operator_absent;
+    mo.trial_timeout = cfg.timeout;
+    mo.run_to_timeout = cfg.run_to_timeout;
+    mo.progress = false;
+    mo.uav = ns;
+    const TrialPlan& plan = plans[u];
+    f.monitor = &b.bind<N::MissionMonitorNode>(
+        [&](N::MissionMonitorNode::Outputs) { return std::make_unique<N::MissionMonitorNode>(sc_, plan, mo, 0.0); },
+        0.0057 + shift);
+  }
+  for (auto& f : fleet) f.binder->start();
+  using Status = N::MissionMonitorNode::Status;
+  auto running = [&] {
+    for (const auto& f : fleet)
+      if (f.monitor->status() == Status::Running) return true;
+    return false;
+  };
+  bus.run_until(cfg.op.start_delay + 1.0 + cfg.timeout + 10.0, [&] { return !running(); });
+  std::vector<TrialVerdict> out;
+  for (auto& f : fleet) {
+    if (f.monitor->status() == Status::Running) f.monitor->abort(bus.now());
+    TrialVerdict v = f.monitor->verdicts().front();
+    if (v.collided() && !v.uav_contact) v.impact_speed = f.sim->model().impact_speed();
+    out.push_back(v);
+  }
+  return out;
+}
+
 bool passed(const Scenario& sc, const TrialVerdict& v) {
   if (v.outcome == Outcome::Reached) return true;
   for (const auto& reg : sc.regions) {

@@ -54,7 +54,18 @@ std::vector<ParamTable> make_tables() {
         text("rs_mode", core::to_string(core::RsMode::AwareOfLimits), {"aware", "influenced", "ignoring"},
              "Fig. 7: planning aware of r_i, r_o; influenced by r_s (re-plans on r_s); ignoring r_s"),
         spec_from(core::astar_decl::allow_corner_cutting),
-        positive("flight_height", "1.0", 10, "m", "z of the published path")}});
+        positive("flight_height", "1.0", 10, "m", "z of the published path"),
+        positive("fleet_rate_hz", "50", 1000, "Hz", "this UAV's position on /fleet/position at most this often"),
+        boolean("keep_apart", "true",
+                "plan around the fleet's other UAVs (/fleet/position: a disc of their radius at their position); "
+                "hold where the way is blocked by one"),
+        positive("fleet_timeout", "0.5", 10, "s", "an other UAV not heard of for this long is no obstacle"),
+        positive("fleet_replan_distance", "0.1", 10, "m",
+                 "an other UAV moved this far since the last plan: plan again"),
+        positive("fleet_replan_hz", "10", 100, "Hz", "plans for the fleet's moves at most this often"),
+        real("fleet_lookahead", "1.0", 0, 10, "s",
+             "a UAV with the right of way (the lower namespace number) is kept apart from along where it goes "
+             "within this time (its velocity); 0: only where it is")}});
   namespace sd = core::selector_decl;
   t.push_back({"setpoint_selector",
                {positive("rate_hz", "50", 1000, "Hz",
@@ -64,7 +75,11 @@ std::vector<ParamTable> make_tables() {
                 spec_from(sd::relocation_margin),
                 positive("state_timeout", "0.07", 10, "s",
                          "without /uav/state before hovering with STATE_LOST (7 samples of the 100 Hz stream)"),
-                boolean("breach_warnings", "true", "publish SAFETY_DISTANCE_BREACHED when d_obs(x_c) < r_s")}});
+                boolean("breach_warnings", "true", "publish SAFETY_DISTANCE_BREACHED when d_obs(x_c) < r_s"),
+                boolean("keep_apart", "true",
+                        "the fleet's other UAVs (/fleet/position, a disc of their radius) are obstacles of the line "
+                        "of sight and the relocation"),
+                positive("fleet_timeout", "0.5", 10, "s", "an other UAV not heard of for this long is no obstacle")}});
   namespace cd = core::controller_decl;
   t.push_back({"position_controller",
                {dynamic(spec_from(cd::kp)), dynamic(spec_from(cd::kd)), spec_from(cd::euler_angle_max),

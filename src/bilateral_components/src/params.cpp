@@ -33,6 +33,12 @@ PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc, const O
   c.flight_height = v.real("flight_height");
   c.hard_clearance = sc.hard_clearance;
   c.astar.redefined_clearance = sc.hold_clearance;
+  c.fleet_rate_hz = v.real("fleet_rate_hz");
+  c.keep_apart = v.boolean("keep_apart");
+  c.fleet_timeout = v.real("fleet_timeout");
+  c.fleet_replan_distance = v.real("fleet_replan_distance");
+  c.fleet_replan_hz = v.real("fleet_replan_hz");
+  c.fleet_lookahead = v.real("fleet_lookahead");
   validated(v, "", [&] {
     c.mode = core::rs_mode_from_string(v.text("rs_mode"));
     c.weights.validate();
@@ -41,9 +47,15 @@ PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc, const O
   return c;
 }
 
-core::WeightGrid make_weight_grid(const Scenario& sc, const PlannerConfig& c, double r_s) {
+bool fleet_priority(const std::string& a, const std::string& b) {
+  // Shorter first, then in order: the numbers of equal prefixes compare as numbers.
+  return a.size() != b.size() ? a.size() < b.size() : a < b;
+}
+
+core::WeightGrid make_weight_grid(const Scenario& sc, const PlannerConfig& c, double r_s,
+                                  const core::ObstacleMap* map) {
   const double rs = c.mode == core::RsMode::InfluencedByRs ? std::clamp(r_s, sc.r_i, sc.r_o) : 0.0;
-  return core::WeightGrid(sc.map, c.weights, c.mode, rs, false, c.hard_clearance);
+  return core::WeightGrid(map ? *map : sc.map, c.weights, c.mode, rs, false, c.hard_clearance);
 }
 
 SelectorConfig selector_config(const io::YamlDoc& doc, const Overrides& overrides) {
@@ -60,6 +72,8 @@ SelectorConfig selector_config(const io::YamlDoc& doc, const Overrides& override
   c.rate_hz = v.real("rate_hz");
   c.state_timeout = v.real("state_timeout");
   c.breach_warnings = v.boolean("breach_warnings");
+  c.keep_apart = v.boolean("keep_apart");
+  c.fleet_timeout = v.real("fleet_timeout");
   validated(v, "", [&] { p.validate(); });
   return c;
 }

@@ -9,6 +9,7 @@ namespace bilateral::app {
 RunSummary summarise(const std::vector<TrialVerdict>& verdicts) {
   RunSummary s;
   double min_clear = std::numeric_limits<double>::infinity();
+  double min_sep = std::numeric_limits<double>::infinity();
   for (const auto& v : verdicts) {
     ++s.trials;
     switch (v.outcome) {
@@ -39,12 +40,16 @@ RunSummary summarise(const std::vector<TrialVerdict>& verdicts) {
     s.help_requests += v.help_requests;
     s.interventions += v.interventions;
     min_clear = std::min(min_clear, v.min_clearance);
+    min_sep = std::min(min_sep, v.min_separation);
+    s.uav_contacts += v.uav_contact && v.collided();
     s.max_incursion = std::max(s.max_incursion, v.max_incursion);
     const std::string o = to_string(v.outcome), e = to_string(v.expected);
     s.outcome = s.trials == 1 ? o : (s.outcome == o ? o : "mixed");
     s.expected = s.trials == 1 ? e : (s.expected == e ? e : "mixed");
   }
   s.min_clearance = std::isfinite(min_clear) ? min_clear : -1.0;
+  s.fleet = std::isfinite(min_sep);
+  s.min_separation = s.fleet ? min_sep : 0.0;
   return s;
 }
 
@@ -59,7 +64,13 @@ std::string summary_json(const RunSummary& s, double uav_radius, const std::stri
                 s.reached ? s.time_sum / s.reached : 0.0, s.redefined, s.blocked,
                 s.min_clearance >= 0 ? s.min_clearance - uav_radius : -1.0, s.outcome.c_str(), s.expected.c_str(),
                 s.as_expected);
-  return std::string(buf) + extra + "}";
+  std::string fleet;  // only where another UAV was seen: a single UAV's line is as it always was
+  if (s.fleet) {
+    char f[96];
+    std::snprintf(f, sizeof f, ",\"uav_contacts\":%d,\"min_separation_m\":%.3f", s.uav_contacts, s.min_separation);
+    fleet = f;
+  }
+  return std::string(buf) + fleet + extra + "}";
 }
 
 void write_trials_csv(std::ostream& out, const std::vector<TrialVerdict>& verdicts, double uav_radius) {

@@ -160,4 +160,35 @@ TrialPlan make_trial_plan(const Scenario& s, int trials, uint64_t seed) {
   return plan;
 }
 
+std::vector<TrialPlan> fleet_trial_plans(const Scenario& s, int uavs, uint64_t seed, bool upward) {
+  if (s.regions.size() != 2) throw io::ConfigError(s.file, "trial_regions", "needed for a fleet's trials");
+  std::mt19937_64 rng(seed);
+  const double clearance = s.trial_point_clearance(), spacing = fleet_spacing(s);
+  auto draw = [&](const TrialRegion& r, const std::vector<core::Vec2>& taken) {
+    std::uniform_real_distribution<double> ux(r.min.x(), r.max.x()), uy(r.min.y(), r.max.y());
+    for (int attempt = 0; attempt < 10000; ++attempt) {
+      const core::Vec2 p(ux(rng), uy(rng));
+      if (s.map.d_obs(p) < clearance) continue;
+      bool apart = true;
+      for (const auto& q : taken) apart = apart && (p - q).norm() >= spacing;
+      if (apart) return p;
+    }
+    throw io::ConfigError(s.file, "trial_regions",
+                          "cannot hold " + std::to_string(uavs) + " UAVs " + std::to_string(spacing) +
+                              " m apart (2 uav_radius + hard_clearance) with clearance " + std::to_string(clearance) +
+                              " m");
+  };
+  const TrialRegion& from = s.regions[upward ? 0 : 1];
+  const TrialRegion& to = s.regions[upward ? 1 : 0];
+  std::vector<core::Vec2> starts, targets;
+  std::vector<TrialPlan> plans(static_cast<std::size_t>(uavs));
+  for (auto& plan : plans) {
+    starts.push_back(draw(from, starts));
+    targets.push_back(draw(to, targets));
+    plan.start = Eigen::Vector3d(starts.back().x(), starts.back().y(), s.start.z());
+    plan.targets = {targets.back()};
+  }
+  return plans;
+}
+
 }  // namespace bilateral::app

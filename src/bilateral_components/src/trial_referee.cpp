@@ -20,8 +20,12 @@ void TrialReferee::begin(double t, const core::Vec2& start, const core::Vec2& ta
                          Outcome expected) {
   const bool contact = contact_pending_;
   const double min_clear = v_.min_clearance;  // samples before the first trial count for it
+  const double min_sep = v_.min_separation;
+  const bool uav_contact = v_.uav_contact && contact;
   v_ = TrialVerdict{};
   v_.min_clearance = active_ || finished_ ? std::numeric_limits<double>::infinity() : min_clear;
+  v_.min_separation = active_ || finished_ ? std::numeric_limits<double>::infinity() : min_sep;
+  v_.uav_contact = uav_contact;
   v_.start = start;
   v_.target = target;
   v_.goal = analysis.goal;
@@ -82,6 +86,23 @@ void TrialReferee::on_collision_report(double t, const core::Vec2&, double impac
     finish(t, Outcome::Collided);
   } else {
     contact_pending_ = true;
+  }
+}
+
+void TrialReferee::on_separation(double t, double gap) {
+  const bool contact = gap < core::kContactTolerance;
+  if (!active_) {
+    if (!finished_) v_.min_separation = std::min(v_.min_separation, gap);  // before the first trial
+    if (contact) {
+      v_.uav_contact = true;
+      contact_pending_ = true;
+    }
+    return;
+  }
+  v_.min_separation = std::min(v_.min_separation, gap);
+  if (contact) {
+    v_.uav_contact = true;
+    finish(t, Outcome::Collided);
   }
 }
 

@@ -207,8 +207,9 @@ TEST(PathGeneratorNode, TargetsInAWallOrOutsideTheMapAreRejectedAndThePreviousPa
   Sink<nav_msgs::msg::OccupancyGrid> map;
   Sink<nav_msgs::msg::Path> path;
   Sink<msg::Warning> warn;
-  nodes::PathGeneratorNode n(sc, app::planner_config(cfg("path_generator"), sc), {map.out(), path.out(), warn.out()},
-                             nodes::stamp_from_seconds);
+  Sink<msg::FleetPosition> fleet1;
+  nodes::PathGeneratorNode n(sc, app::planner_config(cfg("path_generator"), sc),
+                             {map.out(), path.out(), warn.out(), fleet1.out()}, nodes::stamp_from_seconds);
   n.start(0);
   EXPECT_EQ(map.got.size(), 1u);
   n.on_target(point(2.5, 4.8), 0.1);
@@ -232,7 +233,8 @@ TEST(PathGeneratorNode, InTheInfluencedModeEveryAcceptedChangeOfRsReplansAndAnUn
   Sink<nav_msgs::msg::OccupancyGrid> map;
   Sink<nav_msgs::msg::Path> path;
   Sink<msg::Warning> warn;
-  nodes::PathGeneratorNode n(sc, pc, {map.out(), path.out(), warn.out()}, nodes::stamp_from_seconds);
+  Sink<msg::FleetPosition> fleet2;
+  nodes::PathGeneratorNode n(sc, pc, {map.out(), path.out(), warn.out(), fleet2.out()}, nodes::stamp_from_seconds);
   n.on_state(odom(2.5, 1.2), 0.0);
   n.on_target(point(2.5, 4.8), 0.0);
   ASSERT_EQ(path.got.size(), 1u);
@@ -258,7 +260,8 @@ TEST(PathGeneratorNode, InfluencedModeAsksForALowerRsWhenOnlyThatOpensThePassage
   Sink<nav_msgs::msg::OccupancyGrid> map;
   Sink<nav_msgs::msg::Path> path;
   Sink<msg::Warning> warn;
-  nodes::PathGeneratorNode n(sc, pc, {map.out(), path.out(), warn.out()}, nodes::stamp_from_seconds);
+  Sink<msg::FleetPosition> fleet3;
+  nodes::PathGeneratorNode n(sc, pc, {map.out(), path.out(), warn.out(), fleet3.out()}, nodes::stamp_from_seconds);
   n.on_state(odom(2.5, 1.2), 0.0);
   n.on_target(point(2.5, 4.8), 0.0);
   ASSERT_EQ(path.got.size(), 1u);
@@ -279,7 +282,8 @@ TEST(PathGeneratorNode, InfluencedModeAsksForALowerRsWhenOnlyThatOpensThePassage
   bpc.mode = core::RsMode::InfluencedByRs;
   Sink<msg::Warning> bwarn;
   Sink<nav_msgs::msg::Path> bpath;
-  nodes::PathGeneratorNode b(box, bpc, {map.out(), bpath.out(), bwarn.out()}, nodes::stamp_from_seconds);
+  Sink<msg::FleetPosition> fleet4;
+  nodes::PathGeneratorNode b(box, bpc, {map.out(), bpath.out(), bwarn.out(), fleet4.out()}, nodes::stamp_from_seconds);
   b.on_state(odom(box.start.x(), box.start.y()), 0.0);
   b.on_target(point(box.targets.at(0).x(), box.targets.at(0).y()), 0.0);
   EXPECT_EQ(count_code(bwarn.got, WC::TARGET_UNREACHABLE_REDEFINED, true), 1);

@@ -120,6 +120,38 @@ ObstacleMap ObstacleMap::from_raster(Raster raster) {
   return m;
 }
 
+ObstacleMap ObstacleMap::with_discs(const std::vector<std::pair<Vec2, double>>& discs) const {
+  if (raster_) {
+    Raster r = *raster_;
+    const double reach = 0.5 * std::sqrt(2.0) * r.resolution;  // a cell the disc enters, not only its centre
+    for (const auto& [c, radius] : discs) {
+      const int i0 = std::max(0, static_cast<int>(std::floor((c.x() - radius - r.origin.x()) / r.resolution)));
+      const int i1 =
+          std::min(r.width - 1, static_cast<int>(std::floor((c.x() + radius - r.origin.x()) / r.resolution)));
+      const int j0 = std::max(0, static_cast<int>(std::floor((c.y() - radius - r.origin.y()) / r.resolution)));
+      const int j1 =
+          std::min(r.height - 1, static_cast<int>(std::floor((c.y() + radius - r.origin.y()) / r.resolution)));
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          const Vec2 centre = r.origin + Vec2(i + 0.5, j + 0.5) * r.resolution;
+          if ((centre - c).norm() <= radius + reach) r.occupied[static_cast<size_t>(j) * r.width + i] = 1;
+        }
+    }
+    return from_raster(std::move(r));
+  }
+  std::vector<Segment> segs = segments_;
+  constexpr double kPi = 3.14159265358979323846;
+  for (const auto& [c, radius] : discs) {
+    // The octagon's edges are tangent to the disc: its vertices at r / cos(pi / 8).
+    const double rv = radius / std::cos(kPi / 8);
+    Vec2 v[8];
+    for (int k = 0; k < 8; ++k) v[k] = c + rv * Vec2(std::cos(k * kPi / 4 + kPi / 8), std::sin(k * kPi / 4 + kPi / 8));
+    for (int k = 0; k < 8; ++k) segs.push_back({v[k], v[(k + 1) % 8]});
+    for (int k = 0; k < 4; ++k) segs.push_back({v[k], v[k + 4]});
+  }
+  return from_segments(std::move(segs), bounds_, resolution_, false);
+}
+
 double ObstacleMap::d_obs(const Vec2& p) const {
   if (raster_) {
     const Raster& r = *raster_;

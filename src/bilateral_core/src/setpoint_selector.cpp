@@ -19,7 +19,7 @@ void SetpointSelectorParams::validate() const {
 }
 
 SetpointSelector::SetpointSelector(const ObstacleMap& map, SetpointSelectorParams params, double r_s, RsLimits limits)
-    : map_(map), p_(params), limits_(limits), r_s_(r_s) {
+    : map_(&map), p_(params), limits_(limits), r_s_(r_s) {
   p_.validate();
   require(experiment_decl::r_i, limits_.r_i);
   if (!(limits_.r_o > limits_.r_i)) throw ParameterError("r_o", "must be greater than r_i");
@@ -65,14 +65,14 @@ std::pair<Vec2, int> SetpointSelector::relocate(const Vec2& x_c) const {
   Vec2 x = x_c;
   int steps = 0;
   for (int k = 0; k < p_.max_relocations; ++k) {
-    const auto [q, idx] = map_.nearest_obstacle(x);
+    const auto [q, idx] = map_->nearest_obstacle(x);
     Vec2 away = x - q;
     const double d = away.norm();
     if (d >= r_s_) break;
     if (d < 1e-9) {
       // On the obstacle itself: leave along the segment's normal, towards the previous x.
       if (idx >= 0) {
-        const Segment& s = map_.segments()[idx];
+        const Segment& s = map_->segments()[idx];
         const Vec2 t = (s.b - s.a).normalized();
         away = Vec2(-t.y(), t.x());
         if (away.dot(x_c - q) < 0) away = -away;
@@ -88,9 +88,9 @@ std::pair<Vec2, int> SetpointSelector::relocate(const Vec2& x_c) const {
   // In a space narrower than 2 r_s no point is r_s from every wall: the pushes only move x_c
   // from one wall towards the opposite one. Then x_c goes to the point of most clearance near
   // it instead (the middle of a corridor or a door), never closer to a wall than it was.
-  if (steps > 0 && map_.d_obs(x) < r_s_) {
+  if (steps > 0 && map_->d_obs(x) < r_s_) {
     const Vec2 climbed = most_clearance_near(x_c, r_s_);
-    if (map_.d_obs(climbed) >= map_.d_obs(x)) x = climbed;  // never worse than the pushes
+    if (map_->d_obs(climbed) >= map_->d_obs(x)) x = climbed;  // never worse than the pushes
   }
   return {x, steps};
 }
@@ -102,15 +102,15 @@ Vec2 SetpointSelector::most_clearance_near(const Vec2& from, double reach) const
   // (d_obs is 1-Lipschitz: it cannot cross a wall), none leaves the map or `reach` from `from`,
   // and the climb is bounded (200 steps).
   Vec2 x = from;
-  double d = map_.d_obs(x);
+  double d = map_->d_obs(x);
   double step = 0.5 * reach;
   for (int k = 0; k < 200 && step > 1e-3; ++k) {
-    const auto [q, idx] = map_.nearest_obstacle(x);
+    const auto [q, idx] = map_->nearest_obstacle(x);
     Vec2 away = x - q;
     if (away.norm() < 1e-9) break;
     away.normalize();
     if (idx >= 0) {
-      const auto [q2, idx2] = map_.nearest_obstacle(x, idx);
+      const auto [q2, idx2] = map_->nearest_obstacle(x, idx);
       const Vec2 away2 = x - q2;
       if (idx2 >= 0 && away2.norm() > 1e-9 && away2.norm() < d + step) {
         const Vec2 both = away + away2.normalized();
@@ -118,8 +118,8 @@ Vec2 SetpointSelector::most_clearance_near(const Vec2& from, double reach) const
       }
     }
     const Vec2 next = x + away * std::min(step, std::max(d, 1e-3));
-    const double dn = map_.d_obs(next);
-    if (dn > d + 1e-6 && (next - from).norm() <= reach && map_.bounds().contains(next)) {
+    const double dn = map_->d_obs(next);
+    if (dn > d + 1e-6 && (next - from).norm() <= reach && map_->bounds().contains(next)) {
       x = next;
       d = dn;
     } else {
@@ -133,7 +133,7 @@ std::optional<std::size_t> SetpointSelector::line_of_sight(const Vec2& x_c) cons
   // Algorithm 1: from the end of the path backwards, the first x_{p,i} whose segment from
   // x_c keeps d_obs > r_s.
   for (std::size_t i = path_.size(); i-- > 0;) {
-    if (map_.d_obs(x_c, path_[i]) > r_s_) return i;
+    if (map_->d_obs(x_c, path_[i]) > r_s_) return i;
   }
   return std::nullopt;
 }
@@ -150,7 +150,7 @@ SetpointOutput SetpointSelector::update(const Vec2& x_c, double t) {
   SetpointOutput out;
   out.x_c_measured = x_c;
   out.r_s = r_s_;
-  out.d_obs = map_.d_obs(x_c);
+  out.d_obs = map_->d_obs(x_c);
   out.breach = out.d_obs < r_s_;
   if (out.breach != breach_) {
     events_.push_back({out.breach ? SelectorEventType::BreachStarted : SelectorEventType::BreachEnded, t, x_c, 0});
@@ -224,8 +224,8 @@ double SetpointSelector::constriction_ahead(std::size_t from) const {
   // The first path point ahead closer to an obstacle than r_s, then on to the narrowest point
   // of that stretch (where d_obs stops falling): the passage the UAV waits in front of.
   std::size_t k = from;
-  while (k + 1 < path_.size() && map_.d_obs(path_[k]) >= r_s_) ++k;
-  while (k + 1 < path_.size() && map_.d_obs(path_[k + 1]) <= map_.d_obs(path_[k])) ++k;
+  while (k + 1 < path_.size() && map_->d_obs(path_[k]) >= r_s_) ++k;
+  while (k + 1 < path_.size() && map_->d_obs(path_[k + 1]) <= map_->d_obs(path_[k])) ++k;
   return remaining_.empty() ? 0.0 : remaining_[std::min(k, remaining_.size() - 1)];
 }
 

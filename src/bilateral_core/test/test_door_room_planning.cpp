@@ -276,3 +276,33 @@ TEST(HardClearance, ATargetOutsideAClosedBoxIsRedefinedToTheBoxsPointOfMostClear
   ASSERT_EQ(r.status, core::PlanStatus::TargetRedefined);
   EXPECT_GE(m.d_obs(r.points.back()), 0.62);
 }
+
+// Another UAV as an obstacle (ObstacleMap::with_discs): outside the circumscribed octagon d_obs
+// is at most the distance to the disc and at least that to the octagon (8 % wider); inside the
+// disc no point is farther than 0.28 r from an obstacle, so none is traversable. Checked on a
+// grid of points around a disc of the UAV's radius in the door room.
+TEST(WithDiscs, AnotherUavIsADiscNoPointInsideOfWhichIsTraversable) {
+  using namespace bilateral::core;
+  const ObstacleMap room = ObstacleMap::from_segments({{{0.0, 3.0}, {2.15, 3.0}}, {{2.85, 3.0}, {5.0, 3.0}}},
+                                                      Bounds{{0, 0}, {5, 6}}, 0.05, true);
+  const Vec2 c(2.0, 1.5);
+  const double r = 0.26, r_octagon = r / std::cos(3.14159265358979 / 8);
+  const ObstacleMap with = room.with_discs({{c, r}});
+  int inside = 0, outside = 0;
+  for (double x = 1.0; x <= 3.0; x += 0.013)
+    for (double y = 0.5; y <= 2.5; y += 0.013) {
+      const Vec2 p(x, y);
+      const double d = with.d_obs(p);
+      if ((p - c).norm() < r) {
+        ++inside;
+        EXPECT_LE(d, 0.28 * r) << "inside at (" << x << ", " << y << ")";
+      } else if ((p - c).norm() > r_octagon) {
+        ++outside;
+        EXPECT_LE(d, std::min(room.d_obs(p), (p - c).norm() - r) + 1e-9);
+        EXPECT_GE(d, std::min(room.d_obs(p), (p - c).norm() - r_octagon) - 1e-9);
+      }
+    }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(outside, 10000);
+  EXPECT_DOUBLE_EQ(room.with_discs({}).d_obs({2.0, 1.5}), room.d_obs({2.0, 1.5}));
+}

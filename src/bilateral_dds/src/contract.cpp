@@ -14,7 +14,7 @@ const std::vector<ContractTopic>& contract_topics() {
     std::vector<ContractTopic> v;
     topics::for_each([&](const auto& t) {
       using T = typename std::decay_t<decltype(t)>::Type;
-      v.push_back({t.name, bilateral_msgs_reflection::Reflect<T>::ros_name, t.qos, t.rate, t.publisher});
+      v.push_back({t.name, bilateral_msgs_reflection::Reflect<T>::ros_name, t.qos, t.rate, t.publisher, t.fleet_wide});
     });
     return v;
   }();
@@ -42,8 +42,14 @@ std::string normalize_namespace(const std::string& ns) {
   return out;
 }
 
+bool fleet_wide_topic(const std::string& ros_name) {
+  const ContractTopic* t = find_contract_topic(ros_name);
+  return t != nullptr && t->fleet_wide;
+}
+
 std::string dds_topic_name(const std::string& ns, const std::string& ros_name) {
   const std::string name = (!ros_name.empty() && ros_name[0] != '/') ? "/" + ros_name : ros_name;
+  if (fleet_wide_topic(name)) return "rt" + name;
   return "rt" + normalize_namespace(ns) + name;
 }
 

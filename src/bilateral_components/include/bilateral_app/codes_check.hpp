@@ -21,6 +21,7 @@ static_assert(code(W::Collision) == WC::COLLISION);
 static_assert(code(W::TargetReached) == WC::TARGET_REACHED);
 static_assert(code(W::UnsafeValueRefused) == WC::UNSAFE_VALUE_REFUSED);
 static_assert(code(W::DeviceFault) == WC::DEVICE_FAULT);
+static_assert(code(W::WayBlockedByUav) == WC::WAY_BLOCKED_BY_UAV);
 static_assert(code(core::HapticPattern::Stop) == HC::PATTERN_STOP);
 static_assert(code(core::HapticPattern::Pulse) == HC::PATTERN_PULSE);
 static_assert(code(core::HapticPattern::Wave) == HC::PATTERN_WAVE);

@@ -105,7 +105,7 @@ class DdsBinder {
   std::shared_ptr<dds::Publisher<T>> writer_for(const dds::Topic<T>& topic) {
     auto it = writers_.find(topic.name);
     if (it != writers_.end()) return std::static_pointer_cast<dds::Publisher<T>>(it->second);
-    auto pub = std::make_shared<dds::Publisher<T>>(participant_, prefix_ + topic.name, topic.qos);
+    auto pub = std::make_shared<dds::Publisher<T>>(participant_, prefixed(topic), topic.qos);
     writers_[topic.name] = pub;
     dds::Publisher<T>* raw = pub.get();
     matched_[topic.name] = [raw] { return raw->counters().matched.load(); };
@@ -152,7 +152,7 @@ class DdsBinder {
       GuardedNode* guard = &b.guard_;
       auto self = std::make_shared<std::atomic<dds::Subscriber<T>*>>(nullptr);
       auto sub = std::make_shared<dds::Subscriber<T>>(
-          b.participant_, b.prefix_ + topic.name, topic.qos, [node, guard, handler, self](const T& m) {
+          b.participant_, b.prefixed(topic), topic.qos, [node, guard, handler, self](const T& m) {
             guard->run([&] {
               dds::Subscriber<T>* s = self->load();
               nodes::call_input(*node, handler, m, s ? s->current_writer() : std::string(), mono_now());
@@ -189,6 +189,11 @@ class DdsBinder {
   // before the node, the node before the writers its outputs publish with.
   dds::Node& participant_;
   const std::string prefix_;
+  /// The DDS binding of a declared port: under the prefix, but a fleet-wide topic as it is.
+  template <class TopicT>
+  std::string prefixed(const TopicT& topic) const {
+    return topic.fleet_wide ? std::string(topic.name) : prefix_ + topic.name;
+  }
   GuardedNode guard_;
   std::set<std::string> unbound_;
   std::map<std::string, std::shared_ptr<void>> writers_;

@@ -66,6 +66,14 @@ class LockstepRunner {
   /// (blocked, timed out: the operator sets the next target only after an arrival), ends the series (the remaining
   /// trials are NotRun), as it ends a live run.
   std::vector<TrialVerdict> run_plan(int trials, uint64_t seed);
+  /// A fleet sharing the room: one set of nodes per plan on one bus, UAV u's bound under the
+  /// namespace "/uav<u+1>" (as fleet_experiment.sh runs them; /fleet/position shared), each with
+  /// its own simulated operator and judged by its own mission_monitor, which also measures its
+  /// separation from the others. Ends when every monitor is done; one verdict per UAV.
+  std::vector<TrialVerdict> run_fleet(const std::vector<TrialPlan>& plans, uint64_t seed);
+  /// Trial k of a fleet sweep: fleet_trial_plans seeded by (seed, k), upward on even k; any
+  /// order or sharding of the trials gives the same verdicts.
+  std::vector<TrialVerdict> run_fleet_trial(int k, uint64_t seed, int uavs);
   LockstepConfig& config() { return cfg_; }
 
  private:

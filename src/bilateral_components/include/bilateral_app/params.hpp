@@ -30,17 +30,31 @@ struct PlannerConfig {
   core::RsMode mode{};
   double flight_height{};
   double hard_clearance{};  // the scenario's
+  // A fleet (/fleet/position): where this UAV is, for the others, and the others kept apart from.
+  double fleet_rate_hz{};          // this UAV's position published at most this often
+  bool keep_apart{};               // the other UAVs are obstacles of this planner
+  double fleet_timeout{};          // an other UAV not heard of for this long is gone
+  double fleet_replan_distance{};  // an other UAV moved this far since the last plan: plan again
+  double fleet_replan_hz{};        // ... at most this often
+  double fleet_lookahead{};        // s: a UAV with the right of way is kept apart from along its next this long
 };
+/// The fleet's right of way: true when UAV a goes before UAV b (their names, the namespaces: the
+/// lower number first, "/uav2" before "/uav10"). Every UAV's planner agrees on it.
+bool fleet_priority(const std::string& a, const std::string& b);
 PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc, const Overrides& overrides = {});
 /// The planning grid of the path generator (and of everything that must plan as it does):
 /// eq. (2) weights, the hard clearance, and r_s where the mode uses it.
-core::WeightGrid make_weight_grid(const Scenario& sc, const PlannerConfig& c, double r_s);
+/// map: another map to plan on (the scenario's with the fleet's other UAVs), else the scenario's.
+core::WeightGrid make_weight_grid(const Scenario& sc, const PlannerConfig& c, double r_s,
+                                  const core::ObstacleMap* map = nullptr);
 
 struct SelectorConfig {
   core::SetpointSelectorParams params;
   double rate_hz{};
   double state_timeout{};
   bool breach_warnings{};
+  bool keep_apart{};       // the fleet's other UAVs are obstacles of the line of sight and relocation
+  double fleet_timeout{};  // an other UAV not heard of for this long is gone
 };
 SelectorConfig selector_config(const io::YamlDoc& doc, const Overrides& overrides = {});
 

@@ -18,9 +18,12 @@ struct RunSummary {
   int help_requests = 0, interventions = 0;
   double min_clearance = -1;  // closest centre distance to an obstacle over every trial (-1: no state)
   double max_incursion = 0;
-  double time_sum = 0;   // over reached trials
-  std::string outcome;   // the outcome shared by every trial, or "mixed"
-  std::string expected;  // likewise for the expectations
+  int uav_contacts = 0;       // a fleet: trials that ended touching another UAV (among collisions)
+  bool fleet = false;         // another UAV was seen (the two keys below are reported)
+  double min_separation = 0;  // a fleet: least gap to another UAV's disc over every trial
+  double time_sum = 0;        // over reached trials
+  std::string outcome;        // the outcome shared by every trial, or "mixed"
+  std::string expected;       // likewise for the expectations
   /// Every trial ended as expected and none touched an obstacle.
   bool success() const { return trials > 0 && as_expected == trials && collisions == 0; }
 };
@@ -28,7 +31,8 @@ struct RunSummary {
 RunSummary summarise(const std::vector<TrialVerdict>& verdicts);
 /// {"trials":..,"reached":..,"collisions":..,"min_clearance_m":..,"uav_radius_m":..,
 ///  "help_requests":..,"operator_interventions":..,"mean_time_to_target_s":..,"redefined":..,
-///  "blocked":..,"min_gap_m":..,"outcome":"..","expected":"..","as_expected":..}
+///  "blocked":..,"min_gap_m":..,"outcome":"..","expected":"..","as_expected":..} and, where
+///  another UAV of a fleet was seen, "uav_contacts":..,"min_separation_m":.. (disc to disc).
 /// `extra` (already formatted `,"key":value` pairs) is appended before the closing brace.
 std::string summary_json(const RunSummary& s, double uav_radius, const std::string& extra = "");
 void write_trials_csv(std::ostream& out, const std::vector<TrialVerdict>& verdicts, double uav_radius);

@@ -84,4 +84,13 @@ struct TrialPlan {
 };
 TrialPlan make_trial_plan(const Scenario& s, int trials, uint64_t seed);
 
+/// A fleet sharing the room, one trial: each UAV a start in one trial region and a target in the
+/// other (region 0 to 1 when `upward`, else 1 to 0: the fleet crosses the way one UAV does), every
+/// start and every target fleet_spacing() from the others' and trial_point_clearance() from the
+/// obstacles; deterministic in the seed. ConfigError when the regions cannot hold them.
+std::vector<TrialPlan> fleet_trial_plans(const Scenario& s, int uavs, uint64_t seed, bool upward);
+/// How far apart the fleet's starts and targets are drawn: two radii and the hard clearance, so
+/// a UAV hovering at one leaves the planner a traversable node at the next.
+inline double fleet_spacing(const Scenario& s) { return 2 * s.uav_radius + s.hard_clearance; }
+
 }  // namespace bilateral::app

@@ -5,6 +5,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "bilateral_app/lockstep.hpp"
 #include "bilateral_app/scenario.hpp"
@@ -28,15 +29,16 @@ struct TrialNodes {
   int initial_level = -1;     // the parameter handler's first r_s level (-1: its configured one)
   double operator_start = 0;  // when the simulated operator starts (its start delay runs from here)
   nodes::Stamper stamp = nodes::stamp_from_seconds;
+  std::string uav = "/";  // its name on /fleet/position (a fleet: its namespace)
 
   std::unique_ptr<nodes::UavSimNode> uav_sim(nodes::UavSimNode::Outputs o) const {
     return std::make_unique<nodes::UavSimNode>(sc, cfg.sim, sim_seed, plan.start, std::move(o), stamp);
   }
   std::unique_ptr<nodes::PathGeneratorNode> path_generator(nodes::PathGeneratorNode::Outputs o) const {
-    return std::make_unique<nodes::PathGeneratorNode>(sc, cfg.planner, std::move(o), stamp);
+    return std::make_unique<nodes::PathGeneratorNode>(sc, cfg.planner, std::move(o), stamp, uav);
   }
   std::unique_ptr<nodes::SetpointSelectorNode> setpoint_selector(nodes::SetpointSelectorNode::Outputs o) const {
-    return std::make_unique<nodes::SetpointSelectorNode>(sc, cfg.selector, std::move(o), stamp);
+    return std::make_unique<nodes::SetpointSelectorNode>(sc, cfg.selector, std::move(o), stamp, uav);
   }
   std::unique_ptr<nodes::PositionControllerNode> position_controller(nodes::PositionControllerNode::Outputs o) const {
     return std::make_unique<nodes::PositionControllerNode>(cfg.controller, &sc.map, std::move(o));

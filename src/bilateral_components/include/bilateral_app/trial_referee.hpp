@@ -2,8 +2,9 @@
 // the lockstep Monte Carlo runner: the verdict is measured from the state against the map,
 // never taken from a component's claim.
 //   collided  : the UAV's disc touched an obstacle (core::touches: the model's definition,
-//               in any state sample, also before the trial began), or the simulator
-//               reported a crash (its impact speed recorded, also when the state came first);
+//               in any state sample, also before the trial began), or it touched another
+//               UAV's disc (a fleet: the separation measured from both states), or the
+//               simulator reported a crash (its impact speed recorded, also when the state came first);
 //   reached   : within reach_tolerance of the original target, without contact;
 //   redefined : the map says the target is unreachable, and the UAV came to rest within
 //               reach_tolerance of the redefined target;
@@ -47,6 +48,10 @@ struct TrialVerdict {
   double impact_speed = 0;                                         // m/s, from the simulator's report (0 if none)
   double min_clearance = std::numeric_limits<double>::infinity();  // min d_obs(x_c)
   double max_incursion = 0;  // max (r_s - d_obs(x_c)): the deepest breach of the r_s band
+  // A fleet: the least gap between this UAV's disc and another's (infinity: none seen), and
+  // whether they touched.
+  double min_separation = std::numeric_limits<double>::infinity();
+  bool uav_contact = false;
   bool as_expected() const { return outcome == expected; }
   bool collided() const { return outcome == Outcome::Collided; }
   double time_to_goal() const { return t_end - t_start; }
@@ -63,6 +68,9 @@ class TrialReferee {
   /// Every state sample, also between trials (contacts then count for the next trial).
   void on_state(double t, const core::Vec2& x_c, double speed);
   void on_collision_report(double t, const core::Vec2& where, double impact_speed);
+  /// The gap between this UAV's disc and another UAV's (centre distance minus both radii), from
+  /// the two states: below the contact tolerance, they touched (a crash, as a wall's).
+  void on_separation(double t, double gap);
   void on_help(double t, bool active);
   void on_intervention() { ++v_.interventions; }
   void on_r_s(double r_s) { r_s_ = r_s; }

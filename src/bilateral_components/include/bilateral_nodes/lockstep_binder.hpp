@@ -3,6 +3,8 @@
 // a bus subscription, its start-up and its tick scheduled by start(). The Monte Carlo runner
 // binds every node with it, so it runs the nodes with exactly the ports the DDS binder gives the
 // executables. Binding order is subscription order (events of one instant run in that order).
+// A binder with a prefix binds every port under it ("/uav2" + /uav/state), a fleet-wide topic
+// (/fleet/position) as it is: several binders on one bus fly a fleet, as the DDS binder's do.
 #pragma once
 #include <functional>
 #include <memory>
@@ -18,7 +20,7 @@ namespace bilateral::nodes {
 
 class LockstepBinder {
  public:
-  explicit LockstepBinder(LockstepBus& bus) : bus_(bus) {}
+  explicit LockstepBinder(LockstepBus& bus, std::string prefix = "") : bus_(bus), prefix_(std::move(prefix)) {}
 
   /// Builds the node with make(Outputs) (its declared outputs on the bus) and subscribes its
   /// declared inputs. Its tick runs at phase, phase + tick_period(), ... once start() is called.
@@ -56,12 +58,13 @@ class LockstepBinder {
     PortList& record;
     template <class TopicT, class Member>
     void output(const TopicT& topic, Member member) {
-      out.*member = b.bus_.publisher(topic);
+      out.*member = b.bus_.template publisher<typename TopicT::Type>(b.prefixed(topic));
       record.add_output(topic.name);
     }
     template <class TopicT, class Member>
     void faults(const TopicT& topic, Member member) {
-      b.nodes_.push_back(attach_fault_reports(b.bus_.publisher(topic), Node::kName, out.*member));
+      b.nodes_.push_back(attach_fault_reports(b.bus_.template publisher<typename TopicT::Type>(b.prefixed(topic)),
+                                              Node::kName, out.*member));
       record.add_output(topic.name);
     }
   };
@@ -75,7 +78,7 @@ class LockstepBinder {
     void input(const TopicT& topic, H handler) {
       using T = typename TopicT::Type;
       Node* node = &n;
-      b.bus_.subscribe(topic, [node, handler](const T& m, double t) {
+      b.bus_.template subscribe<T>(b.prefixed(topic), [node, handler](const T& m, double t) {
         call_input(*node, handler, m, std::string(), t);  // no DDS writer to name
       });
       record.inputs.emplace_back(topic.name);
@@ -98,7 +101,12 @@ class LockstepBinder {
     }
   };
 
+  template <class TopicT>
+  std::string prefixed(const TopicT& topic) const {
+    return topic.fleet_wide ? std::string(topic.name) : prefix_ + topic.name;
+  }
   LockstepBus& bus_;
+  const std::string prefix_;
   std::vector<std::shared_ptr<void>> nodes_;
   std::vector<std::function<void(double)>> startups_;
   std::vector<Tick> ticks_;

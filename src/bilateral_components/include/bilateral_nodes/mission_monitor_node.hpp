@@ -4,8 +4,10 @@
 // Warning.value), against what it should end as (the scenario's `expect`, or derived from the
 // map; an absent operator implies `blocked` where the target needs help). After the last
 // arrival the run still waits (at most 3 s) for the executor's own TARGET_REACHED, so a
-// recording holds it. A crash ends the run.
+// recording holds it. A crash ends the run. A fleet: the other UAVs' positions (/fleet/position)
+// against this UAV's state, in both orders of arrival: their discs touching is a crash.
 #pragma once
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +31,7 @@ class MissionMonitorNode {
     b.input(topics::kWarning, &MissionMonitorNode::on_warning);
     b.input(topics::kGesture, &MissionMonitorNode::on_gesture);
     b.input(topics::kSafetyDistance, &MissionMonitorNode::on_safety_distance);
+    b.input(topics::kFleetPosition, &MissionMonitorNode::on_fleet_position);
     b.tick(&MissionMonitorNode::tick);
   }
   enum class Status { Running, Done, NoStart };
@@ -39,7 +42,8 @@ class MissionMonitorNode {
     double trial_timeout = -1;     // < 0: the scenario's
     double start_timeout = 20;     // for the first target
     bool run_to_timeout = false;
-    bool progress = true;  // progress lines on stderr
+    bool progress = true;   // progress lines on stderr
+    std::string uav = "/";  // this UAV's name on /fleet/position (its namespace)
   };
   MissionMonitorNode(const app::Scenario& sc, app::TrialPlan plan, Options o, double start_t);
 
@@ -48,6 +52,7 @@ class MissionMonitorNode {
   void on_warning(const bilateral_msgs::msg::Warning& w, double t);
   void on_gesture(const bilateral_msgs::msg::Gesture& g, double t);
   void on_safety_distance(const bilateral_msgs::msg::SafetyDistance& s, double t);
+  void on_fleet_position(const bilateral_msgs::msg::FleetPosition& p, double t);
   /// Judges; Done once every trial has its verdict (or a crash ended the run). Once it is not
   /// Running, the status stays.
   Status tick(double t) {
@@ -77,6 +82,13 @@ class MissionMonitorNode {
   int current_ = -1, judged_ = -1;
   int selector_reached_ = 0, settle_from_ = 0;  // the executor's TARGET_REACHED warnings
   std::optional<core::Vec2> x_c_;
+  double x_c_t_ = -1e9;
+  struct OtherUav {
+    core::Vec2 at;
+    double radius, t;
+  };
+  std::map<std::string, OtherUav> others_;
+  void judge_separation(const OtherUav& o, double t);
   double r_s_;
   double t0_, last_progress_ = 0, settle_until_ = -1, report_wait_until_ = -1;
 };

@@ -4,7 +4,12 @@
 // requests, breaches, target reached, refused r_s naming its writer, state loss). On state loss
 // (no sample for state_timeout) it holds the last position: hover setpoints at rate_hz from
 // tick() and one STATE_LOST warning; the core is not stepped on stale state.
+// A fleet (keep_apart): the other UAVs' discs (/fleet/position) are obstacles of its line of
+// sight and its relocation too, so a setpoint never cuts through another UAV the path goes
+// around, and one coming too close is a breach of r_s.
 #pragma once
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -28,6 +33,7 @@ class SetpointSelectorNode {
     b.input(topics::kPath, &SetpointSelectorNode::on_path);
     b.input(topics::kSafetyDistance, &SetpointSelectorNode::on_safety_distance);
     b.input(topics::kState, &SetpointSelectorNode::on_state);
+    b.input(topics::kFleetPosition, &SetpointSelectorNode::on_fleet_position);
     b.tick(&SetpointSelectorNode::tick);
     b.parameter("r_max", &SetpointSelectorNode::set_r_max);
   }
@@ -35,12 +41,17 @@ class SetpointSelectorNode {
     Output<bilateral_msgs::msg::Setpoint> setpoint;
     Output<bilateral_msgs::msg::Warning> warning;
   };
-  SetpointSelectorNode(const app::Scenario& sc, const app::SelectorConfig& cfg, Outputs out, Stamper stamp);
+  /// uav: this UAV's name on /fleet/position (its namespace, "/" without one).
+  SetpointSelectorNode(const app::Scenario& sc, const app::SelectorConfig& cfg, Outputs out, Stamper stamp,
+                       std::string uav = "/");
 
   void on_state(const nav_msgs::msg::Odometry& o, double t);
   void on_path(const nav_msgs::msg::Path& p, double t);
   /// writer: who sent it (the DDS writer's GUID live), named in a refusal.
   void on_safety_distance(const bilateral_msgs::msg::SafetyDistance& r, const std::string& writer, double t);
+  void on_fleet_position(const bilateral_msgs::msg::FleetPosition& p, double t);
+  /// The other UAVs in its map now.
+  std::size_t uavs_in_map() const { return in_map_.size(); }
   /// The state watchdog, every tick_period().
   void tick(double t);
   double tick_period() const { return period_; }
@@ -52,6 +63,8 @@ class SetpointSelectorNode {
 
  private:
   void select(double t);
+  /// The map again when the fleet moved (someone came, went, or moved 2 cm).
+  void update_fleet_map(double t);
   void warn(uint8_t code, uint8_t severity, bool active, const core::Vec2& where, const std::string& text, double t);
   const app::SelectorConfig cfg_;
   Outputs out_;
@@ -64,6 +77,16 @@ class SetpointSelectorNode {
   // selects in between without moving it.
   double last_selected_pace_ = -1e18;
   double period_;
+  // The fleet.
+  const app::Scenario& sc_;
+  const std::string uav_;
+  struct OtherUav {
+    core::Vec2 at;
+    double radius, t;
+  };
+  std::map<std::string, OtherUav> others_;
+  std::map<std::string, core::Vec2> in_map_;
+  std::unique_ptr<core::ObstacleMap> fleet_map_;
 };
 
 }  // namespace bilateral::nodes

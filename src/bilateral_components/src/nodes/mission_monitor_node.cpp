@@ -56,8 +56,29 @@ void MissionMonitorNode::on_target(const geometry_msgs::msg::PointStamped& tp, d
 
 void MissionMonitorNode::on_state(const nav_msgs::msg::Odometry& o, double t) {
   x_c_ = app::vec2(o.pose().pose().position());
+  x_c_t_ = t;
   const auto& v = o.twist().twist().linear();
   referee_.on_state(t, *x_c_, std::hypot(v.x(), v.y()));
+  for (const auto& [name, other] : others_) judge_separation(other, t);
+}
+
+namespace {
+// Both positions at most this old when their gap is judged: the other's at 50 Hz
+// (path_generator.fleet_rate_hz), this one's at 100 Hz, both one hop late; older pairs (a lower
+// fleet rate, a stalled stream) are not judged rather than judged wrong.
+constexpr double kFresh = 0.05;
+}  // namespace
+
+void MissionMonitorNode::judge_separation(const OtherUav& o, double t) {
+  if (!x_c_ || t - o.t > kFresh || t - x_c_t_ > kFresh) return;
+  referee_.on_separation(t, (*x_c_ - o.at).norm() - o.radius - sc_.uav_radius);
+}
+
+void MissionMonitorNode::on_fleet_position(const bilateral_msgs::msg::FleetPosition& p, double t) {
+  if (p.uav() == o_.uav) return;  // its own
+  OtherUav& o = others_[p.uav()];
+  o = OtherUav{app::vec2(p.position()), p.radius(), t};
+  judge_separation(o, t);
 }
 
 void MissionMonitorNode::on_warning(const bilateral_msgs::msg::Warning& w, double t) {
@@ -92,7 +113,7 @@ MissionMonitorNode::Status MissionMonitorNode::judge(double t) {
     // speed) may be a few milliseconds behind the best-effort state. Wait for it, at most 0.5 s
     // (a real drone sends none).
     const auto& pending = referee_.verdict();
-    if (pending.collided() && !pending.crash_reported) {
+    if (pending.collided() && !pending.crash_reported && !pending.uav_contact) {  // no simulator models UAVs meeting
       if (report_wait_until_ < 0) report_wait_until_ = t + 0.5;
       if (t < report_wait_until_) return Status::Running;
     }

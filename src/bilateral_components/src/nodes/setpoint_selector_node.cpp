@@ -8,14 +8,47 @@ namespace WC = bilateral_msgs::msg::Warning_Constants;
 using core::SelectorEventType;
 
 SetpointSelectorNode::SetpointSelectorNode(const app::Scenario& sc, const app::SelectorConfig& cfg, Outputs out,
-                                           Stamper stamp)
+                                           Stamper stamp, std::string uav)
     : cfg_(cfg),
       out_(std::move(out)),
       stamp_(std::move(stamp)),
       // Conservative until /uav/safety_distance arrives; only values within [r_i, r_o] accepted.
       sel_(sc.map, cfg.params, sc.r_o, core::RsLimits{sc.r_i, sc.r_o}),
       watchdog_(cfg.state_timeout),
-      period_(1.0 / cfg.rate_hz) {}
+      period_(1.0 / cfg.rate_hz),
+      sc_(sc),
+      uav_(std::move(uav)) {}
+
+void SetpointSelectorNode::on_fleet_position(const bilateral_msgs::msg::FleetPosition& p, double t) {
+  if (!cfg_.keep_apart || p.uav() == uav_) return;
+  others_[p.uav()] = OtherUav{app::vec2(p.position()), p.radius(), t};
+  update_fleet_map(t);
+}
+
+void SetpointSelectorNode::update_fleet_map(double t) {
+  for (auto it = others_.begin(); it != others_.end();)
+    it = t - it->second.t > cfg_.fleet_timeout ? others_.erase(it) : std::next(it);
+  bool changed = others_.size() != in_map_.size();
+  for (const auto& [name, o] : others_) {
+    const auto it = in_map_.find(name);
+    changed = changed || it == in_map_.end() || (it->second - o.at).norm() >= 0.02;
+  }
+  if (!changed) return;
+  in_map_.clear();
+  std::vector<std::pair<core::Vec2, double>> discs;
+  for (const auto& [name, o] : others_) {
+    in_map_[name] = o.at;
+    discs.emplace_back(o.at, o.radius);
+  }
+  if (discs.empty()) {
+    sel_.set_map(sc_.map);
+    fleet_map_.reset();
+    return;
+  }
+  auto next = std::make_unique<core::ObstacleMap>(sc_.map.with_discs(discs));
+  sel_.set_map(*next);
+  fleet_map_ = std::move(next);
+}
 
 void SetpointSelectorNode::warn(uint8_t code, uint8_t severity, bool active, const core::Vec2& where,
                                 const std::string& text, double t) {
@@ -72,6 +105,7 @@ void SetpointSelectorNode::select(double t) {
 }
 
 void SetpointSelectorNode::on_state(const nav_msgs::msg::Odometry& o, double t) {
+  if (!others_.empty()) update_fleet_map(t);  // one gone quiet is no obstacle
   x_c_ = app::vec2(o.pose().pose().position());
   z_ = o.pose().pose().position().z();
   if (watchdog_.feed(t) == core::StreamWatchdog::Edge::Back) {

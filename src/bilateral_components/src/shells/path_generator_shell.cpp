@@ -27,7 +27,7 @@ int path_generator_main(int argc, char** argv) {
     bilateral::dds::Node node(args.node);
     app::DdsBinder binder(node);
     binder.bind<N::PathGeneratorNode>([&](N::PathGeneratorNode::Outputs o) {
-      return std::make_unique<N::PathGeneratorNode>(sc, pc, o, app::wall_stamp);
+      return std::make_unique<N::PathGeneratorNode>(sc, pc, o, app::wall_stamp, node.ros_namespace());
     });
     binder.serve_parameters(args.name, args.config, args.overrides);
     binder.run();

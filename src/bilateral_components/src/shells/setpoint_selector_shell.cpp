@@ -26,7 +26,7 @@ int setpoint_selector_main(int argc, char** argv) {
     bilateral::dds::Node node(args.node);
     app::DdsBinder binder(node);
     binder.bind<N::SetpointSelectorNode>([&](N::SetpointSelectorNode::Outputs o) {
-      return std::make_unique<N::SetpointSelectorNode>(sc, cfg, o, app::wall_stamp);
+      return std::make_unique<N::SetpointSelectorNode>(sc, cfg, o, app::wall_stamp, node.ros_namespace());
     });
     binder.serve_parameters(args.name, args.config, args.overrides);  // R_max: the next setpoint uses it
     binder.run();

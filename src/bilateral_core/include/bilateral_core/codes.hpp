@@ -18,6 +18,7 @@ enum class WarningCode : uint8_t {
   TargetReached = 8,
   UnsafeValueRefused = 9,
   DeviceFault = 10,
+  WayBlockedByUav = 11,
 };
 
 enum class HapticPattern : uint8_t {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bilateral_core/geometry.hpp"
@@ -49,6 +50,11 @@ class ObstacleMap {
   double d_obs(const Vec2& p) const;
   /// d_obs of the segment p->q (line of sight, thesis IV-A).
   double d_obs(const Vec2& p, const Vec2& q) const;
+  /// This map with a disc obstacle of radius r at each c (another UAV of a fleet: its disc at
+  /// its position). Segment maps: each disc a regular octagon around it (the disc inside, at
+  /// most 8 % wider) with its four diagonals, so no point inside is farther than 0.28 r from
+  /// an obstacle and none of them is ever traversable; raster maps: every cell the disc reaches.
+  ObstacleMap with_discs(const std::vector<std::pair<Vec2, double>>& discs) const;
   /// Nearest obstacle point to p (segment maps: exact; raster maps: nearest occupied cell point).
   Vec2 nearest_obstacle_point(const Vec2& p) const;
   /// Nearest obstacle point ignoring obstacle `skip` (index into segments()), for double

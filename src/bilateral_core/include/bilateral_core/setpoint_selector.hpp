@@ -87,6 +87,10 @@ class SetpointSelector {
   /// if the initial r_s is outside them).
   SetpointSelector(const ObstacleMap& map, SetpointSelectorParams params, double r_s, RsLimits limits);
 
+  /// The map from the next update on (a fleet: the room with the other UAVs' discs); the caller
+  /// keeps it alive while it is in use.
+  void set_map(const ObstacleMap& map) { map_ = &map; }
+  const ObstacleMap& map() const { return *map_; }
   /// A new path p(x_s, x_t) (world points, start first); an empty path means hover.
   void set_path(std::vector<Vec2> path, double t);
   /// Refuses (returns false, r_s unchanged) any value outside the limits: a foreign
@@ -125,7 +129,7 @@ class SetpointSelector {
   /// closer to an obstacle than r_s.
   double constriction_ahead(std::size_t from) const;
 
-  const ObstacleMap& map_;
+  const ObstacleMap* map_;
   SetpointSelectorParams p_;
   RsLimits limits_;
   double r_s_;

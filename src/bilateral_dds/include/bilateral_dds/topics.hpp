@@ -16,6 +16,9 @@ struct Topic {
   QosClass qos;
   const char* rate;       // for humans ("100 Hz", "event")
   const char* publisher;  // who owns it
+  // Shared by every UAV of the domain: no namespace (--ns, a binder's prefix) prefixes it, as
+  // ROS 2 leaves an absolute name alone. dds_topic_name() asks the contract.
+  bool fleet_wide = false;
 };
 
 namespace topics {
@@ -46,6 +49,10 @@ inline constexpr Topic<Gesture> kGesture{"/operator/gesture", QosClass::EventKee
 inline constexpr Topic<HapticCue> kHaptic{"/operator/haptic", QosClass::Event, "event", "feedback_generator"};
 inline constexpr Topic<geometry_msgs::msg::PointStamped> kSelectTarget{"/operator/select_target", QosClass::Event,
                                                                        "event", "gui / operator_sim"};
+// The fleet's shared topic: each UAV's planner publishes where its UAV is (its state, at
+// path_generator.fleet_rate_hz) and keeps apart from the others.
+inline constexpr Topic<FleetPosition> kFleetPosition{"/fleet/position", QosClass::StateStream, "50 Hz",
+                                                     "path_generator", true};
 // ROS 2's own: every node's parameter changes (rcl_interfaces), as `ros2 bag record -a` keeps it.
 inline constexpr Topic<rcl_interfaces::msg::ParameterEvent> kParameterEvents{"/parameter_events", QosClass::Event,
                                                                              "on change", "every node with parameters"};
@@ -69,6 +76,7 @@ void for_each(F&& f) {
   f(kGesture);
   f(kHaptic);
   f(kSelectTarget);
+  f(kFleetPosition);
   f(kParameterEvents);
 }
 }  // namespace topics
