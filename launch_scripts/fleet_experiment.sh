@@ -18,8 +18,10 @@
 # operator station): it sets every UAV's targets and answers their help requests one UAV at a
 # time, the others waiting in turn (each UAV keeps its parameter handler, task manager and
 # feedback generator in its namespace); with --operator-per-uav each UAV has its own simulated
-# operator in its namespace instead (what --secure runs). The UAVs fly separate copies of the room and do not see
-# each other. One GUI shows them all (--gui).
+# operator in its namespace instead (what --secure runs). Without --shared-room the UAVs fly
+# separate copies of the room and do not see each other; with it they share one room (each its
+# own start and target, fleet_scenarios), each planner keeping apart from the others and each
+# referee measuring the separation (uav_contacts, min_separation_m). One GUI shows them all (--gui).
 # Discovery: static_peers (default) carries four UAVs on a 2-core host; --profile
 # discovery_client (a Discovery Server on the ground station) eight (docs/performance.md, scale).
 #
@@ -30,6 +32,12 @@
 #   --trials N           trials per UAV (default 1)
 #   --seed N             UAV K flies seed N + K - 1 (default 1)
 #   --out DIR            output folder (default runs/fleet-<date>); UAV K's run in DIR/uavK
+#   --shared-room        the UAVs share one room: UAV K starts and flies where fleet trial 1 of
+#                        `monte_carlo --uavs N --seed S` puts it (DIR/scenarios/uavK.yaml, written by
+#                        fleet_scenarios), the same crossing direction for all, each an obstacle of
+#                        the others' planners (/fleet/position); an operator per UAV (each UAV's
+#                        targets are its own); one trial; not with --secure (each UAV's keystore
+#                        allows only its own namespace, not the shared topic)
 #   --record             record each UAV's topics into DIR/uavK/recording.mcap
 #   --profile NAME       on test hosts: static_peers (default: every host's address listed) or
 #                        discovery_client (a Fast DDS Discovery Server on the ground station,
@@ -53,6 +61,7 @@
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage="" gui=0 profile=static_peers one_operator="" secure=""
+shared_room=0
 usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }  # the header above
 die() { echo "fleet_experiment: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -64,6 +73,7 @@ while [ $# -gt 0 ]; do
     --seed) seed="${2:?}"; shift ;;
     --out) out="${2:?}"; shift ;;
     --record) record=1 ;;
+    --shared-room) shared_room=1 ;;
     --gui) gui=1 ;;
     --one-operator) one_operator=1 ;;
     --operator-per-uav) one_operator=0 ;;
@@ -86,6 +96,13 @@ case "$profile" in
     ;;
   *) die "--profile must be static_peers or discovery_client" ;;
 esac
+if [ "$shared_room" = 1 ]; then
+  [ "$uavs" -ge 2 ] || die "--shared-room needs at least 2 UAVs"
+  [ -z "$secure" ] || die "--shared-room excludes --secure (each UAV's keystore allows only its own namespace)"
+  [ "$one_operator" != 1 ] || die "--shared-room excludes --one-operator (each UAV's targets are its own)"
+  [ "$trials" = 1 ] || die "--shared-room flies one trial"
+  one_operator=0
+fi
 if [ -n "$secure" ]; then
   [ "$gui" = 0 ] && [ "$one_operator" != 1 ] || die "--secure excludes --gui and --one-operator (one keystore per UAV)"
   one_operator=0
@@ -123,6 +140,10 @@ if [ "$local_run" = 0 ]; then
 fi
 [ -n "$out" ] || out="$root/runs/fleet-$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$out" || die "cannot create $out"
+if [ "$shared_room" = 1 ]; then  # one room: each UAV its own start and target in it
+  "$bin/fleet_scenarios" --scenario "$scenario_file" --uavs "$uavs" --seed "$seed" --out "$out/scenarios" \
+    > "$out/scenarios.json" 2> "$out/scenarios.log" || die "cannot place the fleet: $(tail -1 "$out/scenarios.log")"
+fi
 
 runs=()
 cleanup() {
@@ -162,7 +183,9 @@ record_arg=--no-record
 [ "$record" = 1 ] && record_arg=--record
 t0=$(date +%s.%N)
 for k in $(seq "$uavs"); do
-  args=(--environment "$env_name" --trials "$trials" --seed "$((seed + k - 1))" --ns "/uav$k" --out "$out/uav$k"
+  uav_env="$env_name"
+  [ "$shared_room" = 1 ] && uav_env="$out/scenarios/uav$k.yaml"
+  args=(--environment "$uav_env" --trials "$trials" --seed "$((seed + k - 1))" --ns "/uav$k" --out "$out/uav$k"
     "$record_arg")
   [ "$one_operator" = 1 ] && args+=(--operator human)  # no simulated operator of its own
   [ -n "$secure" ] && args+=(--secure "$secure/uav$k")
@@ -235,10 +258,10 @@ if [ "$local_run" = 0 ]; then
 fi
 # Which machine each component runs on (the manifest), for the stations' CPU time.
 "$bin/bilateral_launch_plan" --hosts 2>/dev/null | cut -f1,2 > "$out/machines.txt"
-python3 - "$out" "$uavs" "$wall" "$links" "$one_operator" <<'PY'
+python3 - "$out" "$uavs" "$wall" "$links" "$one_operator" "$shared_room" <<'PY'
 import glob, json, os, sys
 out, uavs, wall, links = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), json.loads(sys.argv[4])
-one_operator = sys.argv[5] == "1"
+one_operator, shared_room = sys.argv[5] == "1", sys.argv[6] == "1"
 machine = {"recorder": "ground_station", "mission_monitor": "ground_station"}
 for line in open(os.path.join(out, "machines.txt")):
     host, name = line.split()
@@ -266,11 +289,15 @@ for key in ("trials", "reached", "collisions", "help_requests", "operator_interv
 for key in ("min_clearance_m", "min_gap_m"):
     values = [r[key] for r in ok if isinstance(r.get(key), (int, float)) and r[key] >= 0]  # -1: never flew
     total[key] = min(values) if values else None
+if any("min_separation_m" in r for r in ok):  # a shared room: the UAVs saw each other
+    total["uav_contacts"] = sum(r.get("uav_contacts", 0) for r in ok)
+    total["min_separation_m"] = min(r["min_separation_m"] for r in ok if "min_separation_m" in r)
 times = [(r["mean_time_to_target_s"], r.get("reached", 0)) for r in ok if r.get("reached")]
 total["mean_time_to_target_s"] = round(sum(t * n for t, n in times) / sum(n for _, n in times), 2) if times else None
 total["uav_radius_m"] = ok[0].get("uav_radius_m") if ok else None
 total["uavs"] = uavs
 total["operator_per_uav"] = not one_operator
+total["shared_room"] = shared_room
 if one_operator:
     try:
         s = json.load(open(os.path.join(out, "operator_sim_stats.json")))

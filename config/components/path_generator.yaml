@@ -14,3 +14,4 @@ fleet_timeout: 0.5
 fleet_replan_distance: 0.1
 fleet_replan_hz: 10
 fleet_lookahead: 1.0
+fleet_retreat: 1.0

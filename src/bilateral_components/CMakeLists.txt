@@ -42,7 +42,8 @@ add_library(bilateral_shells SHARED ${SHELL_SOURCES})
 target_link_libraries(bilateral_shells PUBLIC bilateral_app PRIVATE bilateral_protocols::bilateral_protocols
   bilateral_device_emulation::bilateral_device_emulation)
 
-set(COMPONENTS ${SHELLS} mission_monitor monte_carlo bilateral_params bilateral_launch_plan bilateral_container)
+set(COMPONENTS ${SHELLS} mission_monitor monte_carlo bilateral_params bilateral_launch_plan bilateral_container
+  fleet_scenarios)
 foreach(c ${COMPONENTS})
   add_executable(${c} apps/${c}.cpp)
   target_link_libraries(${c} PRIVATE bilateral_app bilateral_shells)

@@ -14,6 +14,11 @@
 # selected for one while a fist session of the other runs.
 # And two UAVs secured (--secure: one keystore per UAV namespace): both reach; while they fly, an
 # unauthenticated reader of /uav1/uav/state gets nothing, UAV 1's own gui identity gets the state.
+# And two UAVs sharing one room on loopback (--shared-room, seed 2: the plan that ends in contact
+# in the door when the UAVs do not keep apart, monte_carlo --uavs 2 --seed 2 --trials 1 --param
+# path_generator.keep_apart=false --param setpoint_selector.keep_apart=false): both reach, no
+# contact between them, each UAV's planner heard both UAVs on the one /fleet/position topic
+# (two writers across the namespaces), and they came within 1 m of each other.
 # Ends with one JSON line per mode. Needs root for the test hosts;
 # without it only --local runs.
 #   fleet_experiment_check.sh FLEET_EXPERIMENT BILATERAL_TOPIC
@@ -22,8 +27,8 @@ fleet="$1" topic="$2"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
-modes=(--local one_operator secure)
-test_hosts_can_create && modes=(hosts --local one_operator secure)
+modes=(--local one_operator secure shared_room)
+test_hosts_can_create && modes=(hosts --local one_operator secure shared_room)
 test_hosts_can_create && command -v fast-discovery-server > /dev/null && modes+=(discovery_server)
 fail=0
 for mode in "${modes[@]}"; do
@@ -31,6 +36,7 @@ for mode in "${modes[@]}"; do
   extra=(--uavs 2)
   [ "$mode" = --local ] && extra+=(--local --gui)
   [ "$mode" = discovery_server ] && extra=(--uavs 4 --profile discovery_client)
+  [ "$mode" = shared_room ] && extra+=(--local --shared-room --seed 2)
   echoes=()
   if [ "$mode" = one_operator ]; then
     extra+=(--local --one-operator)
@@ -120,7 +126,18 @@ for k in range(1, n + 1):
         except (OSError, ValueError, KeyError):
             writers["uav%d/%s" % (k, node)] = None
 per = r.get("per_uav", [])
-print(json.dumps({"mode": mode, "rc": rc, "uavs": r.get("uavs"), "reached": r.get("reached"),
+shared = None
+if mode == "shared_room":
+    heard = {}
+    for k in range(1, n + 1):
+        try:
+            s = json.load(open("%s/uav%d/stats/path_generator.json" % (out, k)))
+            heard["uav%d" % k] = s["received"]["/fleet/position"]["writers"]
+        except (OSError, ValueError, KeyError):
+            heard["uav%d" % k] = None
+    shared = {"uav_contacts": r.get("uav_contacts"), "min_separation_m": r.get("min_separation_m"),
+              "fleet_position_writers": heard}
+print(json.dumps({"mode": mode, "shared_room": shared, "rc": rc, "uavs": r.get("uavs"), "reached": r.get("reached"),
                   "collisions": r.get("collisions"), "per_uav_reached": [p.get("reached") for p in per],
                   "state_writers": writers, "gui_snapshot": gui_ok, "one_at_a_time": one_at_a_time, "secured": secured,
                   "operator": r.get("operator"), "load": r.get("load")}))
@@ -130,6 +147,10 @@ ok = (rc == 0 and r.get("uavs") == n and r.get("trials") == n and r.get("reached
       and all(v == 1 for v in writers.values()) and gui_ok)
 if mode == "secure":
     ok = ok and secured["stranger_echo_rc"] not in (0, None) and secured["own_identity_echo_rc"] == 0
+if mode == "shared_room":
+    sep = shared["min_separation_m"]
+    ok = (ok and r.get("shared_room") is True and shared["uav_contacts"] == 0 and isinstance(sep, (int, float))
+          and 0 < sep < 1.0 and all(v == 2 for v in shared["fleet_position_writers"].values()))
 if mode == "one_operator":
     op = r.get("operator") or {}
     ok = (ok and r.get("operator_per_uav") is False and (op.get("services") or 0) >= 4

@@ -133,6 +133,8 @@ std::vector<TrialVerdict> LockstepRunner::run_fleet(const std::vector<TrialPlan>
   namespace N = bilateral::nodes;
   const LockstepConfig& cfg = cfg_;
   N::LockstepBus bus(cfg.hop_latency);
+  Scenario room = sc_;  // every UAV in the one room
+  if (room.room.empty()) room.room = sc_.name;
   struct Uav {
     std::unique_ptr<N::LockstepBinder> binder;
     N::UavSimNode* sim = nullptr;
@@ -146,7 +148,7 @@ std::vector<TrialVerdict> LockstepRunner::run_fleet(const std::vector<TrialPlan>
     Uav& f = fleet[u];
     f.binder = std::make_unique<N::LockstepBinder>(bus, ns);
     N::LockstepBinder& b = *f.binder;
-    TrialNodes make{sc_, cfg, plans[u], seed * 31ull + u, -1, 0.0, N::stamp_from_seconds, ns};
+    TrialNodes make{room, cfg, plans[u], seed * 31ull + u, -1, 0.0, N::stamp_from_seconds, ns};
     f.sim = &b.bind<N::UavSimNode>([&](N::UavSimNode::Outputs o) { return make.uav_sim(o); }, shift);
     b.bind<N::PathGeneratorNode>([&](N::PathGeneratorNode::Outputs o) { return make.path_generator(o); });
     b.bind<N::SetpointSelectorNode>([&](N::SetpointSelectorNode::Outputs o) { return make.setpoint_selector(o); },
@@ -167,7 +169,7 @@ std::vector<TrialVerdict> LockstepRunner::run_fleet(const std::vector<TrialPlan>
     mo.uav = ns;
     const TrialPlan& plan = plans[u];
     f.monitor = &b.bind<N::MissionMonitorNode>(
-        [&](N::MissionMonitorNode::Outputs) { return std::make_unique<N::MissionMonitorNode>(sc_, plan, mo, 0.0); },
+        [&](N::MissionMonitorNode::Outputs) { return std::make_unique<N::MissionMonitorNode>(room, plan, mo, 0.0); },
         0.0057 + shift);
   }
   for (auto& f : fleet) f.binder->start();

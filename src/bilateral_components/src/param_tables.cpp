@@ -65,7 +65,10 @@ std::vector<ParamTable> make_tables() {
         positive("fleet_replan_hz", "10", 100, "Hz", "plans for the fleet's moves at most this often"),
         real("fleet_lookahead", "1.0", 0, 10, "s",
              "a UAV with the right of way (the lower namespace number) is kept apart from along where it goes "
-             "within this time (its velocity); 0: only where it is")}});
+             "within this time (its velocity); 0: only where it is"),
+        positive("fleet_retreat", "1.0", 4, "m",
+                 "holding in the way of a higher UAV that holds too (for 1 s), back off this far along the way it "
+                 "came")}});
   namespace sd = core::selector_decl;
   t.push_back({"setpoint_selector",
                {positive("rate_hz", "50", 1000, "Hz",

@@ -39,6 +39,7 @@ PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc, const O
   c.fleet_replan_distance = v.real("fleet_replan_distance");
   c.fleet_replan_hz = v.real("fleet_replan_hz");
   c.fleet_lookahead = v.real("fleet_lookahead");
+  c.fleet_retreat = v.real("fleet_retreat");
   validated(v, "", [&] {
     c.mode = core::rs_mode_from_string(v.text("rs_mode"));
     c.weights.validate();

@@ -39,10 +39,11 @@ Outcome expectable_outcome_from_string(const std::string& s) {
 Scenario load_scenario(const std::string& path) {
   const io::YamlDoc doc = io::YamlDoc::load(path);
   doc.reject_unknown("", {"name", "map", "start", "targets", "safety_distance", "uav_radius", "trial_timeout_s",
-                          "trial_regions", "reach_tolerance", "expect"});
+                          "trial_regions", "reach_tolerance", "expect", "room"});
   Scenario s;
   s.file = path;
   s.name = doc.get_string("name", "unnamed");
+  s.room = doc.get_string("room", "");
   if (!doc.has("map")) doc.fail("map", "missing (required)");
   s.map = io::map_from_yaml(doc, "map");
   const YAML::Node start = doc.at("start");

@@ -25,7 +25,12 @@ namespace msg = bilateral_msgs::msg;
 namespace WC = bilateral_msgs::msg::Warning_Constants;
 
 namespace {
-app::Scenario door() { return app::load_scenario(std::string(CONFIG_DIR) + "/scenarios/door.yaml"); }
+// The door room as a shared room (the `room` key fleet_scenarios writes).
+app::Scenario door() {
+  app::Scenario sc = app::load_scenario(std::string(CONFIG_DIR) + "/scenarios/door.yaml");
+  sc.room = "door";
+  return sc;
+}
 app::PlannerConfig planner(const app::Scenario& sc) {
   return app::planner_config(bilateral::io::YamlDoc::load(std::string(CONFIG_DIR) + "/components/path_generator.yaml"),
                              sc);
@@ -40,8 +45,11 @@ geometry_msgs::msg::PointStamped point(double x, double y) {
   p.point(app::point({x, y}));
   return p;
 }
-msg::FleetPosition other(const std::string& uav, double x, double y, double vx = 0, double vy = 0) {
+msg::FleetPosition other(const std::string& uav, double x, double y, double vx = 0, double vy = 0,
+                         bool holding = false) {
   msg::FleetPosition p;
+  p.holding(holding);
+  p.room("door");
   p.uav(uav);
   p.position(app::point({x, y}, 1.0));
   p.velocity().x(vx);
@@ -97,9 +105,19 @@ TEST(FleetPlanner, PublishesItsPositionAtTheFleetRateAndIgnoresItsOwn) {
   EXPECT_EQ(p.fleet.got.size(), 50u) << "fleet_rate_hz 50";
   EXPECT_EQ(p.fleet.got.back().uav(), "/uav1");
   EXPECT_DOUBLE_EQ(p.fleet.got.back().radius(), p.sc.uav_radius);
+  EXPECT_EQ(p.fleet.got.back().room(), "door");
   p.node->on_fleet_position(other("/uav1", 2.5, 2.0), 1.0);  // its own, back from the topic
   p.node->on_state(odom(2.5, 1.2), 1.5);
   EXPECT_EQ(p.node->uavs_kept_apart(), 0u);
+  p.node->on_target(point(2.5, 4.8), 1.5);
+  auto elsewhere = other("/uav2", 2.5, 2.0);  // in a copy of the room of its own
+  elsewhere.room("door/uav2");
+  p.node->on_fleet_position(elsewhere, 1.6);
+  p.node->on_state(odom(2.5, 1.2), 1.7);
+  EXPECT_EQ(p.node->uavs_kept_apart(), 0u) << "another room's UAV is no obstacle";
+  // Without a room key every UAV flies a copy of its own.
+  app::Scenario alone = app::load_scenario(std::string(CONFIG_DIR) + "/scenarios/door.yaml");
+  EXPECT_EQ(app::fleet_room(alone, "/uav2"), "door/uav2");
 }
 
 TEST(FleetPlanner, PlansAroundAnotherUavInItsWay) {
@@ -185,6 +203,38 @@ TEST(FleetPlanner, TheLowerUavYieldsWhereTheHigherOneIsGoing) {
   EXPECT_TRUE(app::fleet_priority("/uav2", "/uav10"));
   EXPECT_FALSE(app::fleet_priority("/uav10", "/uav2"));
   EXPECT_FALSE(app::fleet_priority("/uav1", "/uav1"));
+}
+
+// Each waiting for the other: UAV 2 holds in front of the door that UAV 1 stands in, and UAV 1
+// says it holds too (for UAV 2, say, on the other side). After a second UAV 2 backs off
+// fleet_retreat (1 m) along the way it came; with UAV 1 not holding it keeps holding. Without the
+// back-off, 2 of the 12 fleet trials of Lockstep.AFleetSharingTheRoom... (seed 5: two UAVs
+// crossing downwards side by side) ended with both UAVs blocked at the door.
+TEST(FleetPlanner, ALowerUavInTheWayOfAHigherOneThatHoldsBacksOff) {
+  for (bool higher_holds : {true, false}) {
+    Planner p(true, "/uav2");
+    double t = 0;
+    for (double y = 1.2; y <= 2.41; y += 0.1, t += 0.1) p.node->on_state(odom(2.5, y), t);  // flew up to 2.4
+    p.node->on_fleet_position(other("/uav1", 2.5, 3.0, 0, 0, higher_holds), t);
+    p.node->on_state(odom(2.5, 2.4), t + 0.01);
+    p.node->on_target(point(2.5, 4.8), t + 0.02);
+    ASSERT_TRUE(p.node->waiting_for_uav());
+    const std::size_t paths = p.path.got.size();
+    for (int k = 1; k <= 15; ++k) {  // 1.5 s of UAV 1 standing there
+      p.node->on_fleet_position(other("/uav1", 2.5, 3.0, 0, 0, higher_holds), t + 0.02 + 0.1 * k);
+      p.node->on_state(odom(2.5, 2.4), t + 0.03 + 0.1 * k);
+    }
+    if (!higher_holds) {
+      EXPECT_FALSE(p.node->backing_off());
+      EXPECT_EQ(p.path.got.size(), paths) << "holds";
+      continue;
+    }
+    EXPECT_TRUE(p.node->backing_off());
+    ASSERT_EQ(p.path.got.size(), paths + 1);
+    const auto& end = p.path.got.back().poses().back().pose().position();
+    EXPECT_NEAR(end.x(), 2.5, 0.06);
+    EXPECT_NEAR(end.y(), 1.4, 0.06) << "1 m back along its track";
+  }
 }
 
 TEST(FleetPlanner, AnUavNotHeardOfForTheTimeoutIsNoObstacle) {

@@ -121,3 +121,42 @@ TEST(Lockstep, WaitingIsSafeFiveHundredMinutesInFrontOfAHalfMetreGap) {
     EXPECT_GT(worst, 0.26 + 0.2) << profile << ": it holds well away from the gap's edges";
   }
 }
+
+// The fleet sweep (monte_carlo --uavs): two UAVs sharing the door room, each its own start and
+// target, both crossing the same way at the same time, every node bound under its namespace on
+// one bus. With keep_apart (the default) no trial ends in contact and every UAV arrives; the
+// same trials with the other UAVs invisible to the planner and the executor (keep_apart false)
+// end in contact (the mutation the test must tell apart). Deterministic: a trial run twice
+// gives the same verdicts.
+TEST(Lockstep, AFleetSharingTheRoomKeepsApartAndWithoutKeepingApartItCollides) {
+  Fixture f("attentive");
+  int contacts = 0, reached = 0;
+  double closest = 1e9;
+  for (int k = 0; k < 12; ++k) {
+    const auto v = f.runner->run_fleet_trial(k, 5, 2);
+    ASSERT_EQ(v.size(), 2u);
+    for (const auto& u : v) {
+      contacts += u.uav_contact;
+      reached += u.outcome == app::Outcome::Reached;
+      closest = std::min(closest, u.min_separation);
+      EXPECT_FALSE(u.collided()) << "trial " << k;
+    }
+    EXPECT_NE(v[0].start, v[1].start);
+  }
+  EXPECT_EQ(contacts, 0);
+  EXPECT_EQ(reached, 24);
+  EXPECT_GT(closest, 0.0);
+  EXPECT_LT(closest, 1.0) << "they met: the trials test keeping apart";
+  const auto again = f.runner->run_fleet_trial(3, 5, 2);
+  const auto first = f.runner->run_fleet_trial(3, 5, 2);
+  EXPECT_EQ(again[1].t_end, first[1].t_end);
+  EXPECT_EQ(again[1].min_separation, first[1].min_separation);
+
+  Fixture blind("attentive");
+  blind.cfg.planner.keep_apart = false;
+  blind.cfg.selector.keep_apart = false;
+  int blind_contacts = 0;
+  for (int k = 0; k < 12; ++k)
+    for (const auto& u : blind.runner->run_fleet_trial(k, 5, 2)) blind_contacts += u.uav_contact;
+  EXPECT_GE(blind_contacts, 12) << "without keeping apart, they meet in the door";
+}

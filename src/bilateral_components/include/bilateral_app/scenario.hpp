@@ -42,6 +42,9 @@ Outcome expectable_outcome_from_string(const std::string& s);
 
 struct Scenario {
   std::string name;
+  // The room a fleet's UAVs share (the `room` key): UAVs flying scenarios of the same room see
+  // each other on /fleet/position; without it each UAV flies a copy of its own (fleet_room()).
+  std::string room;
   std::string file;
   core::ObstacleMap map;
   Eigen::Vector3d start{0, 0, 1};
@@ -89,6 +92,10 @@ TrialPlan make_trial_plan(const Scenario& s, int trials, uint64_t seed);
 /// start and every target fleet_spacing() from the others' and trial_point_clearance() from the
 /// obstacles; deterministic in the seed. ConfigError when the regions cannot hold them.
 std::vector<TrialPlan> fleet_trial_plans(const Scenario& s, int uavs, uint64_t seed, bool upward);
+/// The room UAV `uav` (its namespace) is in: the scenario's `room`, or a copy of its own.
+inline std::string fleet_room(const Scenario& s, const std::string& uav) {
+  return s.room.empty() ? s.name + uav : s.room;
+}
 /// How far apart the fleet's starts and targets are drawn: two radii and the hard clearance, so
 /// a UAV hovering at one leaves the planner a traversable node at the next.
 inline double fleet_spacing(const Scenario& s) { return 2 * s.uav_radius + s.hard_clearance; }

@@ -9,7 +9,8 @@
 // and, with keep_apart, plans around the others (each a disc of its radius at its last
 // position, re-planned when one moved fleet_replan_distance, at most fleet_replan_hz; a UAV
 // with the right of way, app::fleet_priority, also along where it goes within fleet_lookahead,
-// so the lower UAV yields to the higher one: prioritised planning). When only
+// so the lower UAV yields to the higher one: prioritised planning; a lower UAV holding in the way
+// of a higher one that holds too backs off fleet_retreat metres along where it came from). When only
 // another UAV blocks the way (the map alone has a path), it holds where it is (an empty path), says so
 // (WAY_BLOCKED_BY_UAV) and goes on once the way clears; a UAV it has not heard of for
 // fleet_timeout is no obstacle.
@@ -64,6 +65,7 @@ class PathGeneratorNode {
   /// The other UAVs it plans around now.
   std::size_t uavs_kept_apart() const { return planned_around_.size(); }
   bool waiting_for_uav() const { return waiting_for_uav_; }
+  bool backing_off() const { return backing_off_; }
   int replans_on_r_s() const { return replans_on_r_s_; }
   int rejected_targets() const { return rejected_; }
   double r_s() const { return r_s_; }
@@ -78,6 +80,9 @@ class PathGeneratorNode {
   std::map<std::string, core::Vec2> uavs_near_way() const;
   void plan_around_fleet();
   void publish_path(const std::vector<core::Vec2>& points, double t);
+  /// Holding in the way of a higher UAV that holds too (each waiting for the other): back off
+  /// along the way it came, so the higher one can pass.
+  void back_off_if_deadlocked(double t);
   void warn(uint8_t code, bool active, const core::Vec2& where, const std::string& text, double t);
   /// The current target reachable from the current state at r_s = r_i (influenced mode).
   bool reachable_at_r_i();
@@ -98,8 +103,9 @@ class PathGeneratorNode {
   struct OtherUav {
     core::Vec2 at, v;  // position, velocity
     double radius, t;
+    bool holding;
   };
-  const std::string uav_;
+  const std::string uav_, room_;
   std::map<std::string, OtherUav> others_;            // as last heard
   std::map<std::string, core::Vec2> planned_around_;  // as the traffic grid holds them
   std::unique_ptr<core::ObstacleMap> traffic_map_;    // the map with them (their discs)
@@ -108,7 +114,9 @@ class PathGeneratorNode {
   std::vector<core::Vec2> last_path_;    // as published
   std::vector<core::Vec2> static_path_;  // of the last plan on the map alone
   double last_fleet_publish_ = -1e9, last_fleet_plan_ = -1e9;
-  bool waiting_for_uav_ = false;
+  bool waiting_for_uav_ = false, backing_off_ = false;
+  double waiting_since_ = 0;
+  std::vector<core::Vec2> track_;  // where it flew, a point every 0.1 m, the last 4 m
 };
 
 }  // namespace bilateral::nodes

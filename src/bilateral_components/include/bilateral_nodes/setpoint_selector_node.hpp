@@ -79,7 +79,7 @@ class SetpointSelectorNode {
   double period_;
   // The fleet.
   const app::Scenario& sc_;
-  const std::string uav_;
+  const std::string uav_, room_;
   struct OtherUav {
     core::Vec2 at;
     double radius, t;

@@ -75,7 +75,7 @@ void MissionMonitorNode::judge_separation(const OtherUav& o, double t) {
 }
 
 void MissionMonitorNode::on_fleet_position(const bilateral_msgs::msg::FleetPosition& p, double t) {
-  if (p.uav() == o_.uav) return;  // its own
+  if (p.uav() == o_.uav || p.room() != app::fleet_room(sc_, o_.uav)) return;  // its own, or another room's
   OtherUav& o = others_[p.uav()];
   o = OtherUav{app::vec2(p.position()), p.radius(), t};
   judge_separation(o, t);

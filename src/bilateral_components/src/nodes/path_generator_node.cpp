@@ -12,7 +12,13 @@ namespace WC = bilateral_msgs::msg::Warning_Constants;
 
 PathGeneratorNode::PathGeneratorNode(const app::Scenario& sc, const app::PlannerConfig& cfg, Outputs out, Stamper stamp,
                                      std::string uav)
-    : sc_(sc), cfg_(cfg), out_(std::move(out)), stamp_(std::move(stamp)), r_s_(sc.r_o), uav_(std::move(uav)) {
+    : sc_(sc),
+      cfg_(cfg),
+      out_(std::move(out)),
+      stamp_(std::move(stamp)),
+      r_s_(sc.r_o),
+      uav_(std::move(uav)),
+      room_(app::fleet_room(sc, uav_)) {
   rebuild();
 }
 
@@ -66,10 +72,12 @@ void PathGeneratorNode::plan(double t) {
       warn(WC::WAY_BLOCKED_BY_UAV, true, *state_, "another UAV blocks the way: holding, re-planning as it moves", t);
       LOG_WARN("another UAV blocks the way to (" << target_->x() << ", " << target_->y() << "): holding");
       publish_path({}, t);
+      waiting_since_ = t;
     }
     waiting_for_uav_ = true;
     return;
   }
+  backing_off_ = false;
   if (waiting_for_uav_) {
     waiting_for_uav_ = false;
     warn(WC::WAY_BLOCKED_BY_UAV, false, *state_, "the way is clear again", t);
@@ -116,13 +124,20 @@ void PathGeneratorNode::on_state(const nav_msgs::msg::Odometry& o, double t) {
     p.header().stamp(o.header().stamp());
     p.header().frame_id("map");
     p.uav(uav_);
+    p.room(room_);
     p.position(o.pose().pose().position());
     p.velocity().x(x.velocity.x());
     p.velocity().y(x.velocity.y());
     p.velocity().z(x.velocity.z());
     p.radius(sc_.uav_radius);
+    p.holding(waiting_for_uav_);
     out_.fleet_position(p);
   }
+  if (track_.empty() || (*state_ - track_.back()).norm() >= 0.1) {
+    track_.push_back(*state_);
+    if (track_.size() > 40) track_.erase(track_.begin());
+  }
+  if (waiting_for_uav_ && !backing_off_) back_off_if_deadlocked(t);
   if (cfg_.keep_apart && t - last_fleet_plan_ >= 1.0 / cfg_.fleet_replan_hz && fleet_changed(t)) {
     last_fleet_plan_ = t;
     plan_around_fleet();
@@ -133,8 +148,9 @@ void PathGeneratorNode::on_state(const nav_msgs::msg::Odometry& o, double t) {
 }
 
 void PathGeneratorNode::on_fleet_position(const bilateral_msgs::msg::FleetPosition& p, double t) {
-  if (p.uav() == uav_) return;  // its own, back from the shared topic
-  others_[p.uav()] = OtherUav{app::vec2(p.position()), core::Vec2(p.velocity().x(), p.velocity().y()), p.radius(), t};
+  if (p.uav() == uav_ || p.room() != room_) return;  // its own, back from the shared topic, or another room's
+  others_[p.uav()] =
+      OtherUav{app::vec2(p.position()), core::Vec2(p.velocity().x(), p.velocity().y()), p.radius(), t, p.holding()};
 }
 
 std::map<std::string, core::Vec2> PathGeneratorNode::uavs_near_way() const {
@@ -150,6 +166,31 @@ std::map<std::string, core::Vec2> PathGeneratorNode::uavs_near_way() const {
     if (is_near) near[name] = o.at;
   }
   return near;
+}
+
+void PathGeneratorNode::back_off_if_deadlocked(double t) {
+  // Each waiting for the other: it holds for a higher UAV that holds too, near its way, for a
+  // second. Then it gives way: back along its own track by fleet_retreat, if a plan around the
+  // fleet reaches that point; it holds there until its way is clear.
+  if (!traffic_planner_ || t - waiting_since_ < 1.0 || track_.size() < 2) return;
+  bool deadlocked = false;
+  for (const auto& [name, at] : planned_around_) {
+    const auto it = others_.find(name);
+    deadlocked = deadlocked || (it != others_.end() && it->second.holding && app::fleet_priority(name, uav_));
+  }
+  if (!deadlocked) return;
+  // Walk the track back from here until fleet_retreat is covered (or it ends).
+  core::Vec2 to = *state_;
+  double covered = 0;
+  for (std::size_t k = track_.size(); k-- > 0 && covered < cfg_.fleet_retreat;) {
+    covered += (track_[k] - to).norm();
+    to = track_[k];
+  }
+  const auto r = traffic_planner_->plan(*state_, to, cfg_.astar);
+  if (r.status != core::PlanStatus::Reached) return;
+  backing_off_ = true;
+  LOG_WARN("holding in the way of a higher UAV that holds too: backing off to (" << to.x() << ", " << to.y() << ")");
+  publish_path(r.points, t);
 }
 
 bool PathGeneratorNode::fleet_changed(double t) {

@@ -17,10 +17,11 @@ SetpointSelectorNode::SetpointSelectorNode(const app::Scenario& sc, const app::S
       watchdog_(cfg.state_timeout),
       period_(1.0 / cfg.rate_hz),
       sc_(sc),
-      uav_(std::move(uav)) {}
+      uav_(std::move(uav)),
+      room_(app::fleet_room(sc, uav_)) {}
 
 void SetpointSelectorNode::on_fleet_position(const bilateral_msgs::msg::FleetPosition& p, double t) {
-  if (!cfg_.keep_apart || p.uav() == uav_) return;
+  if (!cfg_.keep_apart || p.uav() == uav_ || p.room() != room_) return;
   others_[p.uav()] = OtherUav{app::vec2(p.position()), p.radius(), t};
   update_fleet_map(t);
 }
