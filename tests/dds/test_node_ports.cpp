@@ -157,10 +157,12 @@ TEST(NodePorts, TheDocsTableIsTheOneGeneratedFromTheDeclarations) {
 }
 
 // The declaration itself, against the paper (IV-A): the selector reads the state, the path and
-// r_s, and writes setpoints and warnings; R_max is its one run-time parameter.
+// r_s, and writes setpoints and warnings; R_max is its one run-time parameter. Beyond the paper:
+// a fleet's other UAVs, /fleet/position, the one fleet-wide topic.
 TEST(NodePorts, TheSetpointSelectorDeclaresThePortsOfThePaper) {
   const N::PortList declared = N::port_list<N::SetpointSelectorNode>();
-  EXPECT_EQ(declared.inputs, (std::vector<std::string>{"/uav/path", "/uav/safety_distance", "/uav/state"}));
+  EXPECT_EQ(declared.inputs,
+            (std::vector<std::string>{"/uav/path", "/uav/safety_distance", "/uav/state", "/fleet/position"}));
   EXPECT_EQ(declared.outputs, (std::vector<std::string>{"/uav/setpoint", "/uav/warning"}));
   EXPECT_EQ(declared.parameters, (std::vector<std::string>{"r_max"}));
   EXPECT_TRUE(declared.has_tick);

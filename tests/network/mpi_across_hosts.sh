@@ -5,6 +5,7 @@
 # TCP across the bridge only (btl self,tcp and the launcher's own traffic on 10.77.0.0/24), and
 # the table must equal, byte for byte, the one a single process computes (its CSV, and its JSON
 # line but for trials_per_s and ranks). First checked: the ranks really ran on both hosts (each rank names its namespace).
+# The same for the fleet sweep: two UAVs sharing the room in every trial (monte_carlo --uavs 2).
 # Ends with one JSON line. Needs root, mpirun; exit 77 (skipped) without.
 #   mpi_across_hosts.sh MONTE_CARLO [TRIALS]
 set -uo pipefail
@@ -35,5 +36,15 @@ cmp -s "$dir/ranks.csv" "$dir/single.csv" && same_csv=1
 table() { tail -n 1 "$1" | sed -E 's/"trials_per_s":[0-9.e+-]+,?//; s/"ranks":[0-9]+,?//'; }
 [ "$(table "$dir/ranks.json")" = "$(table "$dir/single.json")" ] && same_json=1
 rows=$(($(wc -l < "$dir/single.csv") - 1))
-echo "{\"hosts\":$hosts_used,\"ranks\":4,\"trials\":$trials,\"csv_rows\":$rows,\"same_csv\":$same_csv,\"same_json\":$same_json}"
-[ "$same_csv" = 1 ] && [ "$same_json" = 1 ] && [ "$rows" -gt 0 ]
+# The fleet sweep, 24 trials of two UAVs.
+on_host 1 timeout 300 "${mpi[@]}" "$monte_carlo" --uavs 2 --trials 24 --threads 1 --csv "$dir/fleet_ranks.csv" \
+  > "$dir/fleet_ranks.json" 2> "$dir/fleet_ranks.err" || { echo "mpirun (fleet) failed:"; tail -5 "$dir/fleet_ranks.err"; exit 1; }
+"$monte_carlo" --uavs 2 --trials 24 --threads 1 --csv "$dir/fleet_single.csv" > "$dir/fleet_single.json" \
+  2> "$dir/fleet_single.err" || { echo "monte_carlo (fleet) failed:"; tail -5 "$dir/fleet_single.err"; exit 1; }
+fleet_csv=0 fleet_json=0
+cmp -s "$dir/fleet_ranks.csv" "$dir/fleet_single.csv" && fleet_csv=1
+[ "$(table "$dir/fleet_ranks.json")" = "$(table "$dir/fleet_single.json")" ] && fleet_json=1
+fleet_rows=$(($(wc -l < "$dir/fleet_single.csv") - 1))
+echo "{\"hosts\":$hosts_used,\"ranks\":4,\"trials\":$trials,\"csv_rows\":$rows,\"same_csv\":$same_csv,\"same_json\":$same_json,\"fleet\":{\"uavs\":2,\"trials\":24,\"csv_rows\":$fleet_rows,\"same_csv\":$fleet_csv,\"same_json\":$fleet_json}}"
+[ "$same_csv" = 1 ] && [ "$same_json" = 1 ] && [ "$rows" -gt 0 ] && [ "$fleet_csv" = 1 ] && [ "$fleet_json" = 1 ] &&
+  [ "$fleet_rows" = 48 ]

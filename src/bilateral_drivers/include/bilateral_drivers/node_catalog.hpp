@@ -16,6 +16,7 @@
 #include "bilateral_nodes/operator_sim_node.hpp"
 #include "bilateral_nodes/parameter_handler_node.hpp"
 #include "bilateral_nodes/path_generator_node.hpp"
+#include "bilateral_dds/contract.hpp"
 #include "bilateral_nodes/ports.hpp"
 #include "bilateral_nodes/position_controller_node.hpp"
 #include "bilateral_nodes/setpoint_selector_node.hpp"
@@ -55,7 +56,8 @@ inline std::vector<nodes::PortList> all_port_lists() {
   return all;
 }
 
-/// The DDS topics a node writes and reads: "rt<ns><topic>" for each declared port, the ROS 2
+/// The DDS topics a node writes and reads: "rt<ns><topic>" for each declared port ("rt<topic>"
+/// for a fleet-wide one), the ROS 2
 /// graph's ros_discovery_info (every participant announces itself), and for a node with a
 /// parameter table its six parameter services ("rq<ns>/<node>/*" read, "rr<ns>/<node>/*"
 /// written) and its parameter events. Empty lists for an unknown node. What a least-privilege
@@ -69,8 +71,9 @@ inline DdsTopics dds_topics(const std::string& node, std::string ns) {
   DdsTopics t;
   for (const auto& l : all_port_lists()) {
     if (l.node != node) continue;
-    for (const auto& o : l.outputs) t.publish.push_back("rt" + ns + o);
-    for (const auto& i : l.inputs) t.subscribe.push_back("rt" + ns + i);
+    // dds_topic_name: the one mapping, which leaves a fleet-wide topic (/fleet/position) unprefixed.
+    for (const auto& o : l.outputs) t.publish.push_back(dds::dds_topic_name(ns, o));
+    for (const auto& i : l.inputs) t.subscribe.push_back(dds::dds_topic_name(ns, i));
     t.publish.push_back("ros_discovery_info");
     bool serves = false;
     driver_names();  // registers the drivers' tables
