@@ -117,8 +117,13 @@ bool PathGeneratorNode::reachable_at_r_i() {
 
 void PathGeneratorNode::on_state(const nav_msgs::msg::Odometry& o, double t) {
   state_ = app::vec2(o.pose().pose().position());
-  if (t - last_fleet_publish_ >= 1.0 / cfg_.fleet_rate_hz - 0.002) {  // 2 ms: jitter of the 100 Hz stream
-    last_fleet_publish_ = t;
+  // Paced on the state's own stamps (the arrival time for an unstamped stream), as the
+  // selector's rate: which samples go out is a function of the stream, so a replay of a
+  // recording repeats it. 2 ms: the 100 Hz stream's jitter; a clock gone back starts anew.
+  const double stamp = app::stamp_seconds(o.header().stamp());
+  const double pace = stamp > 0 ? stamp : t;
+  if (pace - last_fleet_publish_ >= 1.0 / cfg_.fleet_rate_hz - 0.002 || pace < last_fleet_publish_) {
+    last_fleet_publish_ = pace;
     const core::UavState x = app::from_odometry(o);  // its velocity in the map frame
     bilateral_msgs::msg::FleetPosition p;
     p.header().stamp(o.header().stamp());
