@@ -38,6 +38,21 @@ LockstepConfig load_lockstep_config(const Scenario& sc, const std::string& confi
   return cfg;
 }
 
+namespace {
+// mission_monitor's options in lockstep, for one UAV or one of a fleet.
+nodes::MissionMonitorNode::Options monitor_options(const LockstepConfig& cfg, bool scenario_targets,
+                                                   const std::string& uav) {
+  nodes::MissionMonitorNode::Options mo;
+  mo.scenario_targets = scenario_targets;
+  mo.absent = cfg.operator_absent;
+  mo.trial_timeout = cfg.timeout;
+  mo.run_to_timeout = cfg.run_to_timeout;
+  mo.progress = false;
+  mo.uav = uav;
+  return mo;
+}
+}  // namespace
+
 LockstepRunner::LockstepRunner(const Scenario& sc, LockstepConfig cfg) : sc_(sc), cfg_(std::move(cfg)) {}
 
 TrialVerdict LockstepRunner::run_trial(int k, uint64_t seed) {
@@ -89,12 +104,7 @@ std::vector<TrialVerdict> LockstepRunner::run_series(const TrialPlan& plan, uint
                                         0.0031);
   binder.bind<N::TaskManagerNode>([&](N::TaskManagerNode::Outputs o) { return make.task_manager(o); });
   binder.bind<N::OperatorSimNode>([&](N::OperatorSimNode::Outputs o) { return make.operator_sim(o); }, 0.0043);
-  N::MissionMonitorNode::Options mo;
-  mo.scenario_targets = scenario_targets;
-  mo.absent = cfg.operator_absent;
-  mo.trial_timeout = cfg.timeout;
-  mo.run_to_timeout = cfg.run_to_timeout;
-  mo.progress = false;
+  const N::MissionMonitorNode::Options mo = monitor_options(cfg, scenario_targets, "/");
   auto& monitor = binder.bind<N::MissionMonitorNode>(
       [&](N::MissionMonitorNode::Outputs) { return std::make_unique<N::MissionMonitorNode>(sc_, plan, mo, 0.0); },
       0.0057);
@@ -160,13 +170,7 @@ std::vector<TrialVerdict> LockstepRunner::run_fleet(const std::vector<TrialPlan>
                                      0.0031 + shift);
     b.bind<N::TaskManagerNode>([&](N::TaskManagerNode::Outputs o) { return make.task_manager(o); });
     b.bind<N::OperatorSimNode>([&](N::OperatorSimNode::Outputs o) { return make.operator_sim(o); }, 0.0043 + shift);
-    N::MissionMonitorNode::Options mo;
-    mo.scenario_targets = false;
-    mo.absent = cfg.operator_absent;
-    mo.trial_timeout = cfg.timeout;
-    mo.run_to_timeout = cfg.run_to_timeout;
-    mo.progress = false;
-    mo.uav = ns;
+    const N::MissionMonitorNode::Options mo = monitor_options(cfg, false, ns);
     const TrialPlan& plan = plans[u];
     f.monitor = &b.bind<N::MissionMonitorNode>(
         [&](N::MissionMonitorNode::Outputs) { return std::make_unique<N::MissionMonitorNode>(room, plan, mo, 0.0); },

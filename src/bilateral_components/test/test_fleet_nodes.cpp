@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bilateral_app/convert.hpp"
+#include "node_test_support.hpp"
 #include "bilateral_app/params.hpp"
 #include "bilateral_app/scenario.hpp"
 #include "bilateral_app/trial_referee.hpp"
@@ -58,18 +59,8 @@ msg::FleetPosition other(const std::string& uav, double x, double y, double vx =
   p.radius(radius);
   return p;
 }
-template <class T>
-struct Sink {
-  std::vector<T> got;
-  nodes::Output<T> out() {
-    return [this](const T& m) { got.push_back(m); };
-  }
-};
-int count_code(const std::vector<msg::Warning>& ws, uint8_t code, bool active) {
-  int n = 0;
-  for (const auto& w : ws) n += w.code() == code && w.active() == active;
-  return n;
-}
+using bilateral::test::count_code;
+using bilateral::test::Sink;
 // The least distance from c to the polyline of a path.
 double distance_to(const nav_msgs::msg::Path& path, const core::Vec2& c) {
   double d = 1e9;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bilateral_app/convert.hpp"
+#include "node_test_support.hpp"
 #include "bilateral_app/params.hpp"
 #include "bilateral_nodes/feedback_generator_node.hpp"
 #include "bilateral_nodes/operator_sim_node.hpp"
@@ -60,18 +61,8 @@ msg::SafetyDistance r_s(double v, const std::string& by) {
   s.set_by(by);
   return s;
 }
-template <class T>
-struct Sink {
-  std::vector<T> got;
-  nodes::Output<T> out() {
-    return [this](const T& m) { got.push_back(m); };
-  }
-};
-int count_code(const std::vector<msg::Warning>& ws, uint8_t code, bool active) {
-  int n = 0;
-  for (const auto& w : ws) n += (w.code() == code && w.active() == active) ? 1 : 0;
-  return n;
-}
+using bilateral::test::count_code;
+using bilateral::test::Sink;
 }  // namespace
 
 TEST(SetpointSelectorNode, StateLossHoversAtTheLastPositionWithOneWarningAndRecovers) {
