@@ -65,37 +65,18 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
   w_.assign(n, 100.0f);
   free_.assign(n, 0);
   for (int j = 0; j < g.ny; ++j) {
+    const size_t row = static_cast<size_t>(j + 1) * pw_ + 1;
     for (int i = 0; i < g.nx; ++i) {
       const int k = g.index(i, j);
-      w_[padded({i, j})] = weights.w(k);
-      free_[padded({i, j})] = weights.traversable(k) ? 1 : 0;
+      w_[row + i] = weights.w(k);
+      free_[row + i] = weights.traversable(k) ? 1 : 0;
     }
-  }
-  lat_cost_.assign(n, kInf);
-  diag_cost_.assign(4 * n, kInf);
-  for (size_t k = 0; k < n; ++k) {
-    if (free_[k]) lat_cost_[k] = w_[k];
-  }
-  for (int y = 1; y < ph_ - 1; ++y) {
-    for (int x = 1; x < pw_ - 1; ++x) set_diag_costs(y * pw_ + x);
   }
   state_.assign(n, NodeState{0.0, -1, 0});
   xy_.resize(n);
-  for (size_t k = 0; k < n; ++k) xy_[k] = {static_cast<int32_t>(k % pw_), static_cast<int32_t>(k / pw_)};
+  for (int y = 0; y < ph_; ++y)
+    for (int x = 0; x < pw_; ++x) xy_[static_cast<size_t>(y) * pw_ + x] = {x, y};
   derive_from_traversability();
-}
-
-void AStarPlanner::set_diag_costs(int k) {
-  for (int d = 0; d < 4; ++d) {
-    const int dx = kDx[4 + d], dy = kDy[4 + d];
-    const int to = k + dx + dy * pw_, x11 = k + dx, x22 = k + dy * pw_;
-    double c = kInf;
-    if (free_[to] && free_[x11] && free_[x22]) {
-      const double wy = w_[to], side = 0.5 * (static_cast<double>(w_[x11]) + w_[x22]);
-      c = std::sqrt(wy * wy + side * side);
-    }
-    diag_cost_[4 * static_cast<size_t>(k) + d] = c;
-  }
 }
 
 void AStarPlanner::derive_from_traversability() {
@@ -114,47 +95,78 @@ void AStarPlanner::derive_from_traversability() {
     w0_diag_ = std::sqrt(2.0 * static_cast<double>(w_lo) * w_lo);  // eq. (1) with all three weights w0
   }
   if (uniform_) build_straight_jumps();  // jump point search's tables (the flat case)
-  cut_diag_cost_.clear();                // rebuilt on first use
-
-  // Connected components by breadth-first flood fill.
-  component_.assign(n, -1);
-  std::vector<int32_t> queue;
-  queue.reserve(n);
-  int32_t label = 0;
-  const int lat[4] = {1, -1, pw_, -pw_};
-  for (size_t k0 = 0; k0 < n; ++k0) {
-    if (!free_[k0] || component_[k0] != -1) continue;
-    queue.clear();
-    queue.push_back(static_cast<int32_t>(k0));
-    component_[k0] = label;
-    for (size_t q = 0; q < queue.size(); ++q) {
-      const int32_t k = queue[q];
-      for (int d : lat) {
-        const int32_t y = k + d;
-        if (free_[y] && component_[y] == -1) {
-          component_[y] = label;
-          queue.push_back(y);
-        }
+  // The least traversable weight per row and column, for axis_premium.
+  row_min_.assign(static_cast<size_t>(ph_), std::numeric_limits<float>::infinity());
+  col_min_.assign(static_cast<size_t>(pw_), std::numeric_limits<float>::infinity());
+  if (!uniform_) {
+    for (int y = 0; y < ph_; ++y) {
+      float* const col = col_min_.data();
+      float m = row_min_[y];
+      const size_t row = static_cast<size_t>(y) * pw_;
+      for (int x = 0; x < pw_; ++x) {
+        const float w = free_[row + x] ? w_[row + x] : std::numeric_limits<float>::infinity();
+        m = std::min(m, w);
+        col[x] = std::min(col[x], w);
       }
+      row_min_[y] = m;
     }
-    ++label;
   }
+  label_components();
+}
+
+// Connected components of the traversable nodes by two-pass labelling in memory order (the
+// node's west and south neighbours are labelled before it; labels that meet are merged with a
+// union-find and renumbered in the second pass): sequential reads and writes only, 4-6x faster
+// than a breadth-first flood on a million nodes, and re-run on every r_s step.
+void AStarPlanner::label_components() {
+  const size_t n = free_.size();
+  component_.assign(n, -1);
+  std::vector<int32_t>& parent = label_parent_;
+  parent.clear();
+  auto find = [&](int32_t a) {
+    while (parent[a] != a) {
+      parent[a] = parent[parent[a]];  // path halving
+      a = parent[a];
+    }
+    return a;
+  };
+  int32_t* const label = component_.data();
+  const uint8_t* const free = free_.data();
+  // The padded border is blocked: the interior's west and south neighbours always exist.
+  for (size_t k = static_cast<size_t>(pw_); k + static_cast<size_t>(pw_) < n; ++k) {
+    if (!free[k]) continue;
+    const int32_t west = label[k - 1], south = label[k - pw_];
+    if (west < 0 && south < 0) {
+      label[k] = static_cast<int32_t>(parent.size());
+      parent.push_back(label[k]);
+    } else if (south < 0) {
+      label[k] = west;
+    } else if (west < 0 || west == south) {
+      label[k] = south;
+    } else {
+      const int32_t a = find(west), b = find(south);
+      label[k] = std::min(a, b);
+      parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  // Renumber the roots densely; every label to its root's number.
+  std::vector<int32_t>& number = label_number_;
+  number.assign(parent.size(), -1);
+  int32_t next = 0;
+  for (size_t a = 0; a < parent.size(); ++a) {
+    const int32_t r = find(static_cast<int32_t>(a));
+    if (number[r] < 0) number[r] = next++;
+    number[a] = number[r];
+  }
+  for (size_t k = 0; k < n; ++k)
+    if (label[k] >= 0) label[k] = number[label[k]];
 }
 
 void AStarPlanner::update(const std::vector<int32_t>& changed) {
   const Grid& g = weights_.grid();
   for (const int32_t k : changed) {
     const int i = k % g.nx, j = k / g.nx;
-    const int p = padded({i, j});
-    free_[p] = weights_.traversable(k) ? 1 : 0;
-    lat_cost_[p] = free_[p] ? static_cast<double>(w_[p]) : kInf;
-  }
-  // A diagonal step's cost depends on the node entered and its two side nodes: the steps from
-  // the 3 x 3 nodes around a changed node (inside the padding) are the ones that can change.
-  for (const int32_t k : changed) {
-    const int x = k % g.nx + 1, y = k / g.nx + 1;
-    for (int yy = std::max(1, y - 1); yy <= std::min(ph_ - 2, y + 1); ++yy)
-      for (int xx = std::max(1, x - 1); xx <= std::min(pw_ - 2, x + 1); ++xx) set_diag_costs(yy * pw_ + xx);
+    free_[padded({i, j})] = weights_.traversable(k) ? 1 : 0;
   }
   derive_from_traversability();
 }
@@ -243,24 +255,47 @@ int AStarPlanner::ring_premium(int to, int d_start) {
   return static_cast<int>(premium_.size()) - 1;
 }
 
-// Diagonal costs with corner cutting (the thesis's worked example): allowed whenever the node
-// entered is free, the side nodes count with their weights whatever they are. Built on first use.
-const std::vector<double>& AStarPlanner::corner_cut_diag_cost() {
-  if (!cut_diag_cost_.empty()) return cut_diag_cost_;
-  cut_diag_cost_.assign(diag_cost_.size(), kInf);
-  for (int y = 1; y < ph_ - 1; ++y) {
-    for (int x = 1; x < pw_ - 1; ++x) {
-      const int k = y * pw_ + x;
-      for (int d = 0; d < 4; ++d) {
-        const int dx = kDx[4 + d], dy = kDy[4 + d];
-        const int to = k + dx + dy * pw_;
-        if (!free_[to]) continue;
-        const double wy = w_[to], side = 0.5 * (static_cast<double>(w_[k + dx]) + w_[k + dy * pw_]);
-        cut_diag_cost_[4 * static_cast<size_t>(k) + d] = std::sqrt(wy * wy + side * side);
-      }
-    }
-  }
-  return cut_diag_cost_;
+namespace {
+// The least excess over its unit length (1 or sqrt 2) of a step that enters a line of nodes
+// (a row or a column) of least weight m from the neighbouring line of least weight m_from:
+// laterally w >= m (eq. (1)), an excess of m - 1; diagonally sqrt(w^2 + side^2) with one side
+// node on each of the two lines, so side >= (m + m_from) / 2, an excess of
+// sqrt(m^2 + side^2) - sqrt 2. A line with no traversable node (m_from infinite) cannot be
+// left: any value is a bound there, the entered line's own m is taken.
+double line_entry_excess(double m, double m_from) {
+  if (std::isinf(m)) return 0.0;  // cannot be entered: no path crosses it (components say so)
+  const double side = std::max(1.0, std::isinf(m_from) ? m : 0.5 * (m + m_from));
+  return std::max(0.0, std::min(m - 1.0, std::sqrt(m * m + side * side) - std::sqrt(2.0)));
+}
+
+// premium[k] for every line k: the sum of the entry excesses of the lines a path from line k
+// must enter, one after the other, to reach line `to` (a step changes a node's row and column
+// by at most one, so every line between is entered at least once, from its neighbour farther
+// from `to`).
+void line_premium(const std::vector<float>& line_min, int to, std::vector<double>& premium) {
+  const int n = static_cast<int>(line_min.size());
+  premium.assign(static_cast<size_t>(n), 0.0);
+  for (int k = to + 1; k < n; ++k) premium[k] = premium[k - 1] + line_entry_excess(line_min[k - 1], line_min[k]);
+  for (int k = to - 1; k >= 0; --k) premium[k] = premium[k + 1] + line_entry_excess(line_min[k + 1], line_min[k]);
+}
+}  // namespace
+
+// The rows and columns between a node and the target, as ring_premium's rings: a path from
+// row y to the target's row enters every row between, each at an excess of at least its
+// line_entry_excess, whatever columns it takes (and the same for columns). A wall with a door
+// puts a band of weights across the whole room on every row near it except at the door, where
+// the least weight of each row is the door's: h then carries the door's premium, which the
+// octile distance and the rings (squares around the target, whose sides pass through cheap
+// nodes) miss, and A* no longer floods the room with g + h below it (the 1 cm door room: 153k
+// expansions without). h(x) + max(ring, row, column premium) is admissible and consistent, as
+// each of the three is (the maximum of consistent heuristics is consistent); they are not added:
+// one diagonal step can enter a ring, a row and a column at once.
+void AStarPlanner::axis_premium(int to) {
+  row_premium_.assign(static_cast<size_t>(ph_), 0.0);
+  col_premium_.assign(static_cast<size_t>(pw_), 0.0);
+  if (uniform_) return;
+  line_premium(row_min_, xy_[to].y, row_premium_);
+  line_premium(col_min_, xy_[to].x, col_premium_);
 }
 
 // One A* run from `from` to `to` over the eq. (1) edges; returns whether `to` was closed.
@@ -280,17 +315,24 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
   // chi * octile + premium stays admissible and consistent for any chi in (0, 1].
   int d_max = 0;
   premium_.assign(1, 0.0);
-  if (!options.allow_corner_cutting)
+  row_premium_.assign(static_cast<size_t>(ph_), 0.0);
+  col_premium_.assign(static_cast<size_t>(pw_), 0.0);
+  if (!options.allow_corner_cutting) {
     d_max = ring_premium(to, std::max(std::abs(xy_[from].x - tx), std::abs(xy_[from].y - ty)));
+    axis_premium(to);
+  }
   const double* const premium = premium_.data();
+  const double* const row_premium = row_premium_.data();
+  const double* const col_premium = col_premium_.data();
   auto h_search = [&](int x, int y) {
     const int dx = std::abs(x - tx), dy = std::abs(y - ty);
     const int d = std::min(std::max(dx, dy), d_max);
-    return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy)) + premium[d];
+    const double p = std::max(premium[d], std::max(row_premium[y], col_premium[x]));
+    return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy)) + p;
   };
   const int offset[8] = {1, -1, pw_, -pw_, 1 + pw_, 1 - pw_, -1 + pw_, -1 - pw_};
   const uint32_t open_stamp = gen_, closed_stamp = gen_ + 1;
-  const double* const diag = options.allow_corner_cutting ? corner_cut_diag_cost().data() : diag_cost_.data();
+  const bool cut = options.allow_corner_cutting;
 
   state_[from] = {0.0, -1, open_stamp};
   const double hs = h_search(xy_[from].x, xy_[from].y);
@@ -337,12 +379,19 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
         if (d >= 4 && !(free_[x + kDx[d]] && free_[x + kDy[d] * pw_])) continue;
         c = d < 4 ? w0_lat_ : w0_diag_;
       } else if (d < 4) {
-        c = lat_cost_[y];  // eq. (1), lateral: w of the node entered; +inf if blocked
+        if (!free_[y]) continue;
+        c = w_[y];  // eq. (1), lateral: w of the node entered
       } else {
-        // eq. (1), diagonal: precomputed, with or without corner cutting
-        c = diag[4 * static_cast<size_t>(x) + (d - 4)];
+        // eq. (1), diagonal: from the weights of the node entered and the two side nodes, which
+        // without corner cutting must be traversable (with it, they count with their weights
+        // whatever they are: the thesis's worked example). Computed here rather than read
+        // from a table: three floats next to the node are in cache, a table of four doubles
+        // per node is not, and building it cost more than most searches.
+        const int x11 = x + kDx[d], x22 = x + kDy[d] * pw_;
+        if (!free_[y] || (!cut && !(free_[x11] && free_[x22]))) continue;
+        const double wy = w_[y], side = 0.5 * (static_cast<double>(w_[x11]) + w_[x22]);
+        c = std::sqrt(wy * wy + side * side);
       }
-      if (c == kInf) continue;
       NodeState& sy = state_[y];
       const double gy = gx + c;
       if (sy.stamp < open_stamp) {

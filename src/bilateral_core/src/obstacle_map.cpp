@@ -180,6 +180,31 @@ double ObstacleMap::d_obs(const Vec2& p) const {
   return std::sqrt(best2);
 }
 
+void ObstacleMap::d_obs_row(double x0, double step, double y, int n, double* out) const {
+  if (raster_ || segments_.empty()) {
+    for (int i = 0; i < n; ++i) out[i] = d_obs(Vec2(x0 + i * step, y));
+    return;
+  }
+  // The arithmetic of d_obs(p), operation for operation, with the segments outside: the least
+  // squared distance per point, then one square root (min does not depend on the order).
+  for (int i = 0; i < n; ++i) out[i] = kInf;
+  for (const auto& s : segments_) {
+    const double ax = s.a.x(), ay = s.a.y(), dx = s.b.x() - ax, dy = s.b.y() - ay;
+    const double len2 = dx * dx + dy * dy;
+    const bool point = !(len2 > 0.0);
+    const double ry = y - ay;
+    for (int i = 0; i < n; ++i) {
+      const double px = x0 + i * step;
+      const double num = (px - ax) * dx + ry * dy;
+      const double q = num / len2;  // used only where it does not clamp, as in d_obs(p)
+      const double t = point || num <= 0.0 ? 0.0 : num >= len2 ? 1.0 : q;
+      const double ex = (ax + t * dx) - px, ey = (ay + t * dy) - y;
+      out[i] = std::min(out[i], ex * ex + ey * ey);
+    }
+  }
+  for (int i = 0; i < n; ++i) out[i] = std::sqrt(out[i]);
+}
+
 double ObstacleMap::d_obs(const Vec2& p, const Vec2& q) const {
   if (raster_) {
     // Sample at a quarter cell: conservative to within that step.

@@ -83,19 +83,15 @@ WeightGrid::WeightGrid(const ObstacleMap& map, const TravelWeightParams& params,
   // cannot cross one (the crossing point would be within half the edge of an endpoint).
   blocked_radius_ = map.is_raster() ? 0.0 : grid_.resolution * std::sqrt(0.5) + 1e-9;
   const bool flat = uniform || mode == RsMode::IgnoringRs;
+  std::vector<double> row(static_cast<size_t>(grid_.nx));
   for (int j = 0; j < grid_.ny; ++j) {
+    // grid_.point(i, j), coordinate by coordinate: origin + (i, j) * resolution.
+    const double y = grid_.origin.y() + j * grid_.resolution;
+    map.d_obs_row(grid_.origin.x(), grid_.resolution, y, grid_.nx, row.data());
     for (int i = 0; i < grid_.nx; ++i) {
       const int k = grid_.index(i, j);
-      const Vec2 p = grid_.point(i, j);
-      double d;
-      bool free;
-      if (map.is_raster()) {
-        free = !map.raster()->is_occupied(i, j);
-        d = map.d_obs(p);
-      } else {
-        d = map.d_obs(p);
-        free = d > blocked_radius_;
-      }
+      const double d = row[i];
+      bool free = map.is_raster() ? !map.raster()->is_occupied(i, j) : d > blocked_radius_;
       if (d < hard_clearance_) free = false;
       if (mode == RsMode::InfluencedByRs) {
         free_but_r_s_[k] = free ? 1 : 0;

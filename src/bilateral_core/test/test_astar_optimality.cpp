@@ -82,6 +82,50 @@ core::WeightGrid banded_grid(int n, uint64_t seed) {
   return core::WeightGrid(g, free, w);
 }
 
+// Walls across the whole grid, horizontal and vertical, each with one to three doors of one to
+// six nodes, and the same eq. (2)-like band around them: the rows' and columns' premium
+// (axis_premium) is what bounds h here (every row near a horizontal wall has its least weight
+// in a door). Also a few free-standing blocks.
+core::WeightGrid walled_grid(int n, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  core::Grid g;
+  g.nx = g.ny = n;
+  g.resolution = 0.1;
+  std::vector<uint8_t> free(static_cast<size_t>(n) * n, 1);
+  std::uniform_int_distribution<int> u(2, n - 3);
+  for (int wall = 0; wall < 4; ++wall) {
+    const bool horizontal = wall % 2 == 0;
+    const int at = u(rng);
+    for (int k = 0; k < n; ++k)
+      free[horizontal ? static_cast<size_t>(at) * n + k : static_cast<size_t>(k) * n + at] = 0;
+    const int doors = 1 + static_cast<int>(rng() % 3);
+    for (int d = 0; d < doors; ++d) {
+      const int from = u(rng), width = 1 + static_cast<int>(rng() % 6);
+      for (int k = from; k < std::min(n, from + width); ++k)
+        free[horizontal ? static_cast<size_t>(at) * n + k : static_cast<size_t>(k) * n + at] = 1;
+    }
+  }
+  for (int b = 0; b < n / 20; ++b) {
+    const int ci = u(rng), cj = u(rng);
+    free[static_cast<size_t>(cj) * n + ci] = 0;
+  }
+  std::vector<float> w(free.size(), 1.0f);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      int d = 4;
+      for (int dj = -3; dj <= 3; ++dj)
+        for (int di = -3; di <= 3; ++di) {
+          const int a = i + di, b = j + dj;
+          if (a >= 0 && b >= 0 && a < n && b < n && !free[static_cast<size_t>(b) * n + a])
+            d = std::min(d, std::max(std::abs(di), std::abs(dj)));
+        }
+      const float table[5] = {100.0f, 90.0f, 60.0f, 20.0f, 1.0f};
+      w[static_cast<size_t>(j) * n + i] = table[d];
+    }
+  }
+  return core::WeightGrid(g, free, w);
+}
+
 void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, double chi = 1.0, bool jump_points = true) {
   core::AStarPlanner planner(wg);
   core::AStarOptions opt;
@@ -143,6 +187,19 @@ TEST(AStarOptimality, ThesisChiKeepsCostsOptimal) {
 TEST(AStarOptimality, WeightedBandsLargeGridEqualsDijkstra) {
   const auto wg = banded_grid(300, 5);  // above the radix heap threshold (2^16 nodes)
   expect_optimal(wg, 25, 12);
+}
+
+// Mutation checked: the diagonal's side weight taken as the larger of the two lines' least
+// weights instead of their mean (an overestimate) gives costs above Dijkstra's here.
+TEST(AStarOptimality, WalledGridsWithDoorsEqualDijkstra) {
+  for (uint64_t seed : {21, 22, 23}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto small = walled_grid(50, seed);
+    expect_optimal(small, 120, seed, 1.0);
+    expect_optimal(small, 60, seed + 100, 0.99);
+  }
+  const auto large = walled_grid(280, 24);  // radix heap
+  expect_optimal(large, 25, 25, 1.0);
 }
 
 TEST(AStarOptimality, UniformRandomGridsEqualDijkstra) {

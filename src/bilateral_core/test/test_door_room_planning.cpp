@@ -56,6 +56,51 @@ TEST(ObstacleMap, SegmentDistanceEqualsTheLeastSegmentDistanceBitForBit) {
   EXPECT_EQ(differ, 0);
 }
 
+// The weight grid computes d_obs a row at a time (ObstacleMap::d_obs_row, segment by segment):
+// every node's value must be d_obs at its point, bit for bit, or the grids and everything
+// computed from them would move. Mutation checked: the row's points as x0 + i * step computed
+// by accumulation (x += step) differ on 90 % of the random map's nodes and 1099 of the door's.
+TEST(ObstacleMap, RowDistancesEqualThePointDistancesBitForBit) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 7);
+  std::vector<core::Segment> segs;
+  for (int k = 0; k < 25; ++k) segs.push_back({{u(rng), u(rng)}, {u(rng), u(rng)}});
+  segs.push_back({{1, 1}, {1, 1}});    // degenerate
+  segs.push_back({{2, 0.5}, {2, 5}});  // vertical
+  segs.push_back({{0.5, 4}, {6, 4}});  // horizontal
+  const auto random_map = core::ObstacleMap::from_segments(segs, core::Bounds{{-1, -1}, {7, 7}}, 0.05, false);
+  const core::Grid g = core::grid_for(random_map);
+  std::vector<double> row(static_cast<size_t>(g.nx));
+  int row_differ = 0;
+  for (int j = 0; j < g.ny; ++j) {
+    random_map.d_obs_row(g.origin.x(), g.resolution, g.origin.y() + j * g.resolution, g.nx, row.data());
+    for (int i = 0; i < g.nx; ++i) row_differ += row[i] != random_map.d_obs(g.point(i, j));
+  }
+  EXPECT_EQ(row_differ, 0);
+  const auto door = door_room(0.01);
+  const core::WeightGrid wg(door, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
+  int differ = 0;
+  for (int j = 0; j < wg.grid().ny; ++j)
+    for (int i = 0; i < wg.grid().nx; ++i)
+      differ += wg.d_obs(wg.grid().index(i, j)) != static_cast<float>(door.d_obs(wg.grid().point(i, j)));
+  EXPECT_EQ(differ, 0);
+}
+
+// The door's weight band lies across every row near the wall but the door's own: the rows'
+// premium (axis_premium) pays for it in h, so A* no longer floods the start's half of the room
+// with g + h below the door's premium (before: 153k of the 301k nodes at 1 cm). Mutation
+// checked: without the row and column premium, 153k expansions.
+TEST(DoorRoom, TheDoorsPremiumIsInTheHeuristicNotInTheSearch) {
+  const auto m = door_room(0.01);
+  const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
+  core::AStarPlanner planner(wg);
+  const auto r = planner.plan(Vec2(1.0, 1.0), Vec2(4.0, 5.0));
+  ASSERT_EQ(r.status, core::PlanStatus::Reached);
+  EXPECT_TRUE(passes_door(r));
+  const std::size_t nodes = static_cast<std::size_t>(wg.grid().nx) * wg.grid().ny;
+  EXPECT_LT(r.expansions, nodes / 10) << r.expansions << " of " << nodes;
+}
+
 TEST(DoorRoom, GridMatchesFigure4) {
   const auto m = core::ObstacleMap::from_segments({}, core::Bounds{{0, 0}, {5, 5}}, 0.1, true);
   const core::Grid g = core::grid_for(m);

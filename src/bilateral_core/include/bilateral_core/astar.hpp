@@ -5,8 +5,10 @@
 // The search state is the thesis's lookup table M(X, n) (section 3.3.1) as flat arrays over a
 // grid padded with one blocked border node (no bounds checks in the inner loop); generation
 // stamps make a new query O(1) to reset; the open list is a 4-ary heap with lazy deletion.
-// On weighted grids the search adds an admissible lower bound of the weight premium around the
-// target to h (ring_premium), so a target inside a high-weight band is not a worst case.
+// On weighted grids the search adds an admissible lower bound of the weight premium to h: the
+// rings around the target (ring_premium: a target inside a high-weight band is not a worst
+// case) and the rows and columns between node and target (axis_premium: a door through a wall,
+// whose weight band every path must cross, is paid for in h, not by flooding the room).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -95,7 +97,7 @@ class AStarPlanner {
   int padded(Cell c) const { return (c.j + 1) * pw_ + (c.i + 1); }
   Cell unpadded(int k) const { return {k % pw_ - 1, k / pw_ - 1}; }
   int ring_premium(int to, int d_start);
-  const std::vector<double>& corner_cut_diag_cost();
+  void axis_premium(int to);
   template <bool kUniform, class Open>
   bool search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions, int* best_h_node);
   // Jump point search for the flat case (jump_point_search.cpp): uniform weight, no corner cutting.
@@ -106,8 +108,8 @@ class AStarPlanner {
   int jump_straight(int x, int d, int to) const;
   int jump_diagonal(int n, int sx, int sy, int to) const;
   void build_straight_jumps();
-  void set_diag_costs(int k);         // diag_cost_ of node k's four diagonal steps
-  void derive_from_traversability();  // uniform_, the jump tables, the components
+  void derive_from_traversability();  // uniform_, the jump tables, the line minima, the components
+  void label_components();
   // JPS+ style, built once per grid in the flat case: for each node and cardinal direction, k > 0
   // if the first jump point of a straight jump is k steps away, else -k: k free steps, then
   // blocked. A straight jump is a lookup, a diagonal one a lookup per diagonal step.
@@ -117,13 +119,8 @@ class AStarPlanner {
   const WeightGrid& weights_;
   int pw_ = 0;  // padded width
   int ph_ = 0;
-  std::vector<float> w_;          // padded weights
-  std::vector<uint8_t> free_;     // padded traversability
-  std::vector<double> lat_cost_;  // cost of entering node k laterally: w(k), or +inf if blocked
-  // Cost of the diagonal step from node k in direction d (eq. (1)), +inf where not allowed
-  // without corner cutting; precomputed so the inner loop does no sqrt and no extra checks.
-  std::vector<double> diag_cost_;
-  std::vector<double> cut_diag_cost_;  // the same with corner cutting, built on first use
+  std::vector<float> w_;       // padded weights
+  std::vector<uint8_t> free_;  // padded traversability
   std::vector<NodeState> state_;
   struct XY {
     int32_t x, y;
@@ -133,12 +130,18 @@ class AStarPlanner {
   double w0_lat_ = 1.0, w0_diag_ = 1.4142135623730951;  // ... and these are its step costs
   std::vector<double> premium_;   // per query: lower bound of the weight premium by ring (ring_premium)
   std::vector<double> ring_min_;  // per query: least traversable weight of each ring
+  // Per grid: least traversable weight of each padded row and column (+inf: none traversable).
+  std::vector<float> row_min_, col_min_;
+  // Per query: lower bound of the weight premium of reaching the target's row from each row,
+  // and its column from each column (axis_premium).
+  std::vector<double> row_premium_, col_premium_;
   // Connected components of the traversable nodes (4-connectivity: without corner cutting a
   // diagonal step needs both lateral neighbours free, so it never joins two components).
   // An unreachable target is known before searching, and x_{h,min} is found by scanning rings
   // of nodes around the target instead of exhausting the component with A* (the thesis's
   // worst case, Fig. 4).
-  std::vector<int32_t> component_;  // per padded node, -1 if blocked
+  std::vector<int32_t> component_;                    // per padded node, -1 if blocked
+  std::vector<int32_t> label_parent_, label_number_;  // label_components' union-find, kept for reuse
   QuaternaryHeap quaternary_;
   RadixHeap radix_;
   // Successors whose f equals the f being expanded are the heap's minimum anyway (the heuristic
