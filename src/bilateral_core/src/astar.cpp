@@ -88,13 +88,28 @@ void AStarPlanner::derive_from_traversability() {
     w_hi = std::max(w_hi, w_[k]);
   }
   uniform_ = !(w_hi > w_lo);
+  w0_ = 1.0f;
   w0_lat_ = 1.0;
   w0_diag_ = 1.4142135623730951;
-  if (uniform_ && w_lo < std::numeric_limits<float>::infinity()) {
+  if (w_lo < std::numeric_limits<float>::infinity()) {
+    w0_ = w_lo;
     w0_lat_ = w_lo;
     w0_diag_ = std::sqrt(2.0 * static_cast<double>(w_lo) * w_lo);  // eq. (1) with all three weights w0
   }
-  if (uniform_) build_straight_jumps();  // jump point search's tables (the flat case)
+  count_w0_ = 0;
+  for (size_t k = 0; k < n; ++k) count_w0_ += free_[k] && w_[k] == w0_;
+  classify_plain();
+  // JPS+ tables for the grids that never change and are uniform (the Moving AI maps, the
+  // ignoring mode's grid, the referee's reachability grid): many queries share them. A weighted
+  // grid's jumps are short (they end at its bands) and an r_s step would have to rebuild them
+  // (on the 1001 x 1001 re-planning benchmark the tables were 43 % of an update): jumps there
+  // scan 64 nodes a step (block-based jumps on bits of the traversability, which an r_s step
+  // updates node by node).
+  jump_tables_ = false;
+  if (uniform_ && !updated_)
+    build_straight_jumps();
+  else
+    build_jump_bits();
   // The least traversable weight per row and column, for axis_premium.
   row_min_.assign(static_cast<size_t>(ph_), std::numeric_limits<float>::infinity());
   col_min_.assign(static_cast<size_t>(pw_), std::numeric_limits<float>::infinity());
@@ -163,12 +178,70 @@ void AStarPlanner::label_components() {
 }
 
 void AStarPlanner::update(const std::vector<int32_t>& changed) {
+  if (changed.empty()) return;
+  const bool had_tables = jump_tables_;
+  updated_ = true;
   const Grid& g = weights_.grid();
+  // Only traversability changes (the weights do not). While the least traversable weight w0 and
+  // whether any heavier node is traversable stay as they were, what depends on traversability
+  // changes near the changed nodes only: plain_ and the jump bits within one node of them, and
+  // the line minima of their rows and columns; the components are labelled again (two passes).
+  bool global = had_tables || uniform_;
   for (const int32_t k : changed) {
-    const int i = k % g.nx, j = k / g.nx;
-    free_[padded({i, j})] = weights_.traversable(k) ? 1 : 0;
+    const int p = padded({k % g.nx, k / g.nx});
+    const bool now = weights_.traversable(k);
+    if (now == (free_[p] != 0)) continue;
+    free_[p] = now ? 1 : 0;
+    const float w = w_[p];
+    if (now && w < w0_) global = true;  // a new least weight
+    if (w == w0_) {
+      count_w0_ += now ? 1 : -1;
+      if (count_w0_ == 0) global = true;  // no node of the least weight is left
+    }
   }
-  derive_from_traversability();
+  if (global) {
+    derive_from_traversability();
+    return;
+  }
+  const int around[9] = {0, 1, -1, pw_, -pw_, 1 + pw_, 1 - pw_, -1 + pw_, -1 - pw_};
+  const float kNone = std::numeric_limits<float>::infinity();
+  std::vector<uint8_t>& redo_row = line_redo_rows_;
+  std::vector<uint8_t>& redo_col = line_redo_cols_;
+  redo_row.assign(static_cast<size_t>(ph_), 0);
+  redo_col.assign(static_cast<size_t>(pw_), 0);
+  for (const int32_t k : changed) {
+    const int x = k % g.nx + 1, y = k / g.nx + 1, p = y * pw_ + x;
+    for (const int o : around) {
+      const int q = p + o;
+      if (xy_[q].x < 1 || xy_[q].y < 1 || xy_[q].x > pw_ - 2 || xy_[q].y > ph_ - 2) continue;
+      plain_[q] = plain_class(q);
+      set_jump_bits(q, xy_[q].x, xy_[q].y);
+    }
+    // A node freed can only lower its lines' minima; one blocked at a line's minimum may raise it.
+    const float w = w_[p];
+    if (free_[p]) {
+      row_min_[y] = std::min(row_min_[y], w);
+      col_min_[x] = std::min(col_min_[x], w);
+    } else {
+      if (w == row_min_[y]) redo_row[y] = 1;
+      if (w == col_min_[x]) redo_col[x] = 1;
+    }
+  }
+  for (int y = 0; y < ph_; ++y) {
+    if (!redo_row[y]) continue;
+    float m = kNone;
+    for (int x = 0; x < pw_; ++x)
+      if (free_[y * pw_ + x]) m = std::min(m, w_[y * pw_ + x]);
+    row_min_[y] = m;
+  }
+  for (int x = 0; x < pw_; ++x) {
+    if (!redo_col[x]) continue;
+    float m = kNone;
+    for (int y = 0; y < ph_; ++y)
+      if (free_[y * pw_ + x]) m = std::min(m, w_[y * pw_ + x]);
+    col_min_[x] = m;
+  }
+  label_components();
 }
 
 double AStarPlanner::h(Cell c, Cell t, double chi) const {
@@ -298,6 +371,24 @@ void AStarPlanner::axis_premium(int to) {
   line_premium(col_min_, xy_[to].x, col_premium_);
 }
 
+// The search's h adds a lower bound of the weight premium still to pay near `to` (see
+// ring_premium() and axis_premium()); on uniform grids it is 0, and with corner cutting (the
+// thesis's worked example, whose search order the tests reproduce) it is not used: the thesis's
+// h alone. chi scales the thesis's distance term only: the premium is a lower bound on its own,
+// and chi * octile + premium stays admissible and consistent for any chi in (0, 1].
+AStarPlanner::SearchHeuristic AStarPlanner::search_heuristic(int from, int to, const AStarOptions& options) {
+  const int tx = xy_[to].x, ty = xy_[to].y;
+  int d_max = 0;
+  premium_.assign(1, 0.0);
+  row_premium_.assign(static_cast<size_t>(ph_), 0.0);
+  col_premium_.assign(static_cast<size_t>(pw_), 0.0);
+  if (!options.allow_corner_cutting) {
+    d_max = ring_premium(to, std::max(std::abs(xy_[from].x - tx), std::abs(xy_[from].y - ty)));
+    axis_premium(to);
+  }
+  return SearchHeuristic{options.chi, tx, ty, d_max, premium_.data(), row_premium_.data(), col_premium_.data()};
+}
+
 // One A* run from `from` to `to` over the eq. (1) edges; returns whether `to` was closed.
 template <bool kUniform, class Open>
 bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions,
@@ -308,28 +399,7 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
     const double dx = std::abs(x - tx), dy = std::abs(y - ty);
     return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
   };
-  // The search's h adds a lower bound of the weight premium still to pay near `to` (see
-  // ring_premium()); on uniform grids it is 0, and with corner cutting (the thesis's worked
-  // example, whose search order the tests reproduce) it is not used: the thesis's h alone.
-  // chi scales the thesis's distance term only: the premium is a lower bound on its own, and
-  // chi * octile + premium stays admissible and consistent for any chi in (0, 1].
-  int d_max = 0;
-  premium_.assign(1, 0.0);
-  row_premium_.assign(static_cast<size_t>(ph_), 0.0);
-  col_premium_.assign(static_cast<size_t>(pw_), 0.0);
-  if (!options.allow_corner_cutting) {
-    d_max = ring_premium(to, std::max(std::abs(xy_[from].x - tx), std::abs(xy_[from].y - ty)));
-    axis_premium(to);
-  }
-  const double* const premium = premium_.data();
-  const double* const row_premium = row_premium_.data();
-  const double* const col_premium = col_premium_.data();
-  auto h_search = [&](int x, int y) {
-    const int dx = std::abs(x - tx), dy = std::abs(y - ty);
-    const int d = std::min(std::max(dx, dy), d_max);
-    const double p = std::max(premium[d], std::max(row_premium[y], col_premium[x]));
-    return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy)) + p;
-  };
+  const SearchHeuristic h_search = search_heuristic(from, to, options);
   const int offset[8] = {1, -1, pw_, -pw_, 1 + pw_, 1 - pw_, -1 + pw_, -1 - pw_};
   const uint32_t open_stamp = gen_, closed_stamp = gen_ + 1;
   const bool cut = options.allow_corner_cutting;
@@ -500,10 +570,14 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
   const bool large = state_.size() >= kRadixHeapMinNodes;
   const bool flat = uniform_ && !options.allow_corner_cutting;
   bool reached;
-  const bool jumped = flat && options.jump_points;
+  const bool jumped = !options.allow_corner_cutting && options.jump_points;
   if (jumped) {
-    reached = large ? jump_search(radix_, s, t_eff, options, &result.expansions)
-                    : jump_search(quaternary_, s, t_eff, options, &result.expansions);
+    if (uniform_)
+      reached = large ? jump_search<false>(radix_, s, t_eff, options, &result.expansions)
+                      : jump_search<false>(quaternary_, s, t_eff, options, &result.expansions);
+    else
+      reached = large ? jump_search<true>(radix_, s, t_eff, options, &result.expansions)
+                      : jump_search<true>(quaternary_, s, t_eff, options, &result.expansions);
   } else if (flat) {
     reached = large ? search<true>(radix_, s, t_eff, options, &result.expansions, &best_h_node)
                     : search<true>(quaternary_, s, t_eff, options, &result.expansions, &best_h_node);

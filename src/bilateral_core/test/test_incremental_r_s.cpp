@@ -1,8 +1,10 @@
 // The influenced mode's r_s step done in place (WeightGrid::set_r_s, AStarPlanner::update) is a
 // rebuild bit for bit: after every step of random r_s walks, the grid's traversability equals a
 // grid built at that r_s, and the updated planner's plans (status, cost, path, expansions, x_t)
-// equal a planner built from scratch, on maps with walls, openings and pillars. A mutation that
-// updates only the changed nodes' own diagonal steps (not their neighbours') fails it.
+// equal a planner built from scratch, on maps with walls, openings and pillars. Mutations that
+// fail it: refreshing the plain nodes and jump bits of the changed nodes only (not of their
+// neighbours: 5 failures), and not lowering a row's or column's least weight when a node is
+// freed (an inadmissible premium: 109 failures).
 #include <gtest/gtest.h>
 
 #include <random>

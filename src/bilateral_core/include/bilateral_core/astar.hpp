@@ -10,7 +10,9 @@
 // case) and the rows and columns between node and target (axis_premium: a door through a wall,
 // whose weight band every path must cross, is paid for in h, not by flooding the room).
 #pragma once
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include "bilateral_core/open_list.hpp"
@@ -33,8 +35,8 @@ inline constexpr ParamDecl redefined_clearance =
 struct AStarOptions {
   double chi = astar_decl::chi.default_value;
   bool allow_corner_cutting = astar_decl::allow_corner_cutting.default_value;
-  // Jump point search where it is exact and applies (one weight everywhere, no corner
-  // cutting); false: plain A* there too (the benchmarks' comparison).
+  // Jump point search without corner cutting (jumps across the nodes of least weight, A*
+  // steps elsewhere); false: plain A* (the benchmarks' comparison).
   bool jump_points = true;
   double redefined_clearance = astar_decl::redefined_clearance.default_value;
   void validate() const;
@@ -96,24 +98,60 @@ class AStarPlanner {
   };
   int padded(Cell c) const { return (c.j + 1) * pw_ + (c.i + 1); }
   Cell unpadded(int k) const { return {k % pw_ - 1, k / pw_ - 1}; }
+  // h of the search: chi times the octile distance plus the largest of the ring, row and
+  // column premiums (search_heuristic() fills them for one query).
+  struct SearchHeuristic {
+    double chi;
+    int tx, ty, d_max;
+    const double *ring, *row, *col;
+    double operator()(int x, int y) const {
+      const int dx = std::abs(x - tx), dy = std::abs(y - ty);
+      const int d = std::min(std::max(dx, dy), d_max);
+      const double p = std::max(ring[d], std::max(row[y], col[x]));
+      return chi * (0.41421356237309504880 * std::min(dx, dy) + std::max(dx, dy)) + p;
+    }
+  };
+  SearchHeuristic search_heuristic(int from, int to, const AStarOptions& options);
   int ring_premium(int to, int d_start);
   void axis_premium(int to);
   template <bool kUniform, class Open>
   bool search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions, int* best_h_node);
-  // Jump point search for the flat case (jump_point_search.cpp): uniform weight, no corner cutting.
-  template <class Open>
+  // Jump point search (jump_point_search.cpp) without corner cutting: jumps across the nodes of
+  // the grid's least weight, A* steps elsewhere.
+  template <bool kWeighted, class Open>
   bool jump_search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions);
   // The jump point of a straight jump from x in cardinal direction d (0 east, 1 west, 2 north,
   // 3 south: steps +1, -1, +pw_, -pw_), or the target if it lies on the way, or -1.
   int jump_straight(int x, int d, int to) const;
+  template <bool kWeighted>
   int jump_diagonal(int n, int sx, int sy, int to) const;
   void build_straight_jumps();
+  // Without the tables: straight jumps on bits, 64 nodes a step (jump_point_search.cpp).
+  int jump_straight_bits(int x, int d, int to) const;
+  void build_jump_bits();
+  void set_jump_bits(int k, int x, int y);
   void derive_from_traversability();  // uniform_, the jump tables, the line minima, the components
+  void classify_plain();              // plain_: the nodes jumps may pass
+  uint8_t plain_class(int k) const;   // plain_ of one node
   void label_components();
-  // JPS+ style, built once per grid in the flat case: for each node and cardinal direction, k > 0
-  // if the first jump point of a straight jump is k steps away, else -k: k free steps, then
-  // blocked. A straight jump is a lookup, a diagonal one a lookup per diagonal step.
+  // JPS+ style, built once for a uniform grid that no update changed (jump_tables_): for each
+  // plain node and cardinal direction, k > 0 if the first jump point of a straight jump is k
+  // steps away, else -k: k plain steps, then blocked. A straight jump is a lookup, a diagonal
+  // one a lookup per diagonal step.
   std::vector<int32_t> straight_jump_[4];
+  bool jump_tables_ = false;
+  // Otherwise bits per row and per column (the transpose) of the free and the plain nodes, one
+  // word more per line than its nodes need.
+  std::vector<uint64_t> row_free_bits_, row_plain_bits_, col_free_bits_, col_plain_bits_;
+  int row_words_ = 0, col_words_ = 0;
+  bool updated_ = false;  // update() has changed the grid: it may change again (no tables)
+  // 1: a traversable node of the grid's least weight w0 whose eight neighbours are blocked or of
+  // weight w0 too ("plain": eq. (1) costs w0 and sqrt 2 w0 around it, the flat case's rules hold
+  // there); 2: of weight w0 but next to a heavier traversable node (a jump ends here, the node
+  // is expanded as A* does); 0: heavier, or blocked.
+  std::vector<uint8_t> plain_;
+  int64_t count_w0_ = 0;  // traversable nodes of weight w0 (update() sees when none is left)
+  std::vector<uint8_t> line_redo_rows_, line_redo_cols_;       // update(): lines whose minimum may rise
   static constexpr std::size_t kRadixHeapMinNodes = 1u << 16;  // measured: bench_planner
 
   const WeightGrid& weights_;
@@ -126,8 +164,9 @@ class AStarPlanner {
     int32_t x, y;
   };
   std::vector<XY> xy_;   // padded coordinates of each node: no division in the inner loop
-  bool uniform_ = true;  // every traversable node has the same weight ...
-  double w0_lat_ = 1.0, w0_diag_ = 1.4142135623730951;  // ... and these are its step costs
+  bool uniform_ = true;  // every traversable node has the same weight
+  float w0_ = 1.0f;      // the least traversable weight
+  double w0_lat_ = 1.0, w0_diag_ = 1.4142135623730951;  // eq. (1) between nodes of weight w0
   std::vector<double> premium_;   // per query: lower bound of the weight premium by ring (ring_premium)
   std::vector<double> ring_min_;  // per query: least traversable weight of each ring
   // Per grid: least traversable weight of each padded row and column (+inf: none traversable).
