@@ -287,12 +287,18 @@ int run(int argc, char** argv) {
     if (!want(res == 0.05 ? "door_room_5cm" : "door_room_1cm")) continue;
     const auto m = core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}},
                                                     core::Bounds{{0, 0}, {5, 6}}, res, true);
+    // From the map to the first path (what a new map costs: the weight grid, the planner's
+    // set-up and its first, cold plan), then the plan again (warm) for its p50.
     const auto tb = Clock::now();
     const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
     const double build_ms = us_since(tb) / 1e3;
+    const auto tp = Clock::now();
     core::AStarPlanner p(wg);
+    const double setup_ms = us_since(tp) / 1e3;
+    const auto tf = Clock::now();
+    core::PlanResult r = p.plan(core::Vec2(1.0, 1.0), core::Vec2(4.0, 5.0));
+    const double first_ms = us_since(tf) / 1e3;
     std::vector<double> times;
-    core::PlanResult r;
     for (int k = 0; k < 20; ++k) {
       const auto t0 = Clock::now();
       r = p.plan(core::Vec2(1.0, 1.0), core::Vec2(4.0, 5.0));
@@ -310,10 +316,10 @@ int run(int argc, char** argv) {
     }
     const double tick_us = us_since(ts) / ticks;
     std::printf(
-        "door_room_%gcm  nodes %dx%d  weight grid %.1f ms  plan p50 %.1f us (%zu expansions, %zu points)  "
-        "setpoint tick %.1f us%s\n",
-        res * 100, wg.grid().nx, wg.grid().ny, build_ms, times[times.size() / 2], r.expansions, r.points.size(),
-        tick_us, acc == 0 ? " " : "");
+        "door_room_%gcm  nodes %dx%d  map to first path %.1f ms (weight grid %.1f ms, planner set-up %.1f ms, first "
+        "plan %.2f ms)  plan p50 %.1f us (%zu expansions, %zu points)  setpoint tick %.1f us%s\n",
+        res * 100, wg.grid().nx, wg.grid().ny, build_ms + setup_ms + first_ms, build_ms, setup_ms, first_ms,
+        times[times.size() / 2], r.expansions, r.points.size(), tick_us, acc == 0 ? " " : "");
   }
   // 5. Re-planning while r_s changes (the influenced mode of Fig. 7: every r_s step rebuilds the
   // weight grid and plans again) on a 1000 x 1000 node map: a 10 m room at 1 cm with the door

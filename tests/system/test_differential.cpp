@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -121,17 +122,31 @@ bool agrees(const std::string& verdict) { return verdict.find("\"agree\":true") 
 // replayed with each of seven wrong models, parameters or operators, each of which the earlier
 // trial-level comparison could not tell from the right one: each must make the node it belongs to
 // disagree, on the output it changes.
+//
+// The recording must hold every command from the first: position_controller waits until its
+// writer has matched both readers (start_readers), but a best-effort reader takes samples only
+// from a writer it has matched itself, which the writer cannot see: now and then (seen twice,
+// in a fresh-clone CI run and in a local one) the recorder matched it just after the first
+// command. Such a recording is incomplete, not a disagreement (node_replay says which), and the
+// live run is made again, up to three times in all.
 TEST(Differential, EveryOutputSampleOfALiveRunIsReproducedByTheNodeObjects) {
-  const std::string out = temp_path("differential_replay");
-  ChildProcess live({"/bin/bash", LAUNCH_SCRIPTS "/run_scenario.sh", "--environment", "door", "--seed", "1", "--param",
-                     "uav_sim.start_readers=5", "--param", "position_controller.start_readers=2", "--out", out},
-                    out + ".log");
-  const int rc = live.wait(180);
-  if (rc == -1) live.stop(10);
-  ASSERT_EQ(rc, 0) << last_json_line(live.log()) << "\n" << live.log();
-  const std::string recording = out + "/recording.mcap";
-
-  const Replay right = node_replay(recording, {"uav_sim.start_readers=5"}, "replay_right.log");
+  std::string recording;
+  Replay right{-1, ""};
+  for (int attempt = 1; attempt <= 3; ++attempt) {
+    const std::string out = temp_path("differential_replay_" + std::to_string(attempt));
+    ChildProcess live(
+        {"/bin/bash", LAUNCH_SCRIPTS "/run_scenario.sh", "--environment", "door", "--seed", "1", "--param",
+         "uav_sim.start_readers=5", "--param", "position_controller.start_readers=2", "--out", out},
+        out + ".log");
+    const int rc = live.wait(180);
+    if (rc == -1) live.stop(10);
+    ASSERT_EQ(rc, 0) << last_json_line(live.log()) << "\n" << live.log();
+    recording = out + "/recording.mcap";
+    right = node_replay(recording, {"uav_sim.start_readers=5"}, "replay_right_" + std::to_string(attempt) + ".log");
+    if (right.json.find("\"complete\":true") != std::string::npos) break;
+    std::fprintf(stderr, "test_differential: recording %d incomplete, recording again: %s\n", attempt,
+                 right.json.c_str());
+  }
   ASSERT_NE(right.json.find("\"complete\":true"), std::string::npos) << right.json;
   for (const auto& [node, topic] :
        std::vector<std::pair<std::string, std::string>>{{"uav_sim", "/uav/state"},

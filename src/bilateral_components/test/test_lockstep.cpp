@@ -85,6 +85,9 @@ TEST(Lockstep, SameSeedSameOutcome) {
   EXPECT_NE(a.min_clearance, c.min_clearance);
 }
 
+// Intensities 0, 2 and 4: since the planner jumps across the weight-1 room (its paths are the
+// diagonal-first ones among the equal-cost paths there), 30 trials at the nominal intensity 1
+// no longer enter the r_s band at all (measured: 0 m; at 2: 0.018 m; at 4: 0.064 m).
 TEST(Lockstep, StrongerDisturbanceBreachesTheSafetyBandDeeper) {
   Fixture f("attentive");
   auto worst_incursion = [&](double intensity) {
@@ -93,10 +96,10 @@ TEST(Lockstep, StrongerDisturbanceBreachesTheSafetyBandDeeper) {
     for (int k = 0; k < 30; ++k) w = std::max(w, f.trial(k, 3).max_incursion);
     return w;
   };
-  const double none = worst_incursion(0.0), nominal = worst_incursion(1.0), strong = worst_incursion(4.0);
+  const double none = worst_incursion(0.0), moderate = worst_incursion(2.0), strong = worst_incursion(4.0);
   EXPECT_LT(none, 0.01) << "without disturbance the UAV stays outside the r_s band";
-  EXPECT_GT(nominal, none);
-  EXPECT_GT(strong, nominal);
+  EXPECT_GT(moderate, none);
+  EXPECT_GT(strong, moderate);
 }
 
 TEST(Lockstep, WaitingIsSafeFiveHundredMinutesInFrontOfAHalfMetreGap) {

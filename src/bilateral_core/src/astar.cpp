@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <limits>
 
 #include "bilateral_core/errors.hpp"
@@ -72,7 +74,12 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
       free_[row + i] = weights.traversable(k) ? 1 : 0;
     }
   }
-  state_.assign(n, NodeState{0.0, -1, 0});
+  // Zeroed pages from the allocator, not written here: a stamp of 0 is "not reached" (every
+  // query's stamps are 2 and more), and a search touches the pages of the nodes it reaches only
+  // (the 1 cm door room's 1.3k expansions touch a fraction of its 4.8 MB).
+  state_.reset(static_cast<NodeState*>(std::calloc(n, sizeof(NodeState))));
+  if (!state_) throw std::bad_alloc();
+  nodes_ = n;
   xy_.resize(n);
   for (int y = 0; y < ph_; ++y)
     for (int x = 0; x < pw_; ++x) xy_[static_cast<size_t>(y) * pw_ + x] = {x, y};
@@ -498,7 +505,7 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
   PlanResult result;
   gen_ += 2;       // stamps: gen_ = opened, gen_ + 1 = closed; older values are stale
   if (gen_ < 2) {  // wrapped around after 2^31 queries: clear once
-    for (auto& st : state_) st.stamp = 0;
+    for (size_t k = 0; k < nodes_; ++k) state_[k].stamp = 0;
     gen_ = 2;
   }
   const int s = padded(start);
@@ -567,7 +574,7 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
   }
   int best_h_node = s;
   // Large searches get the radix heap; small ones are faster on the 4-ary heap.
-  const bool large = state_.size() >= kRadixHeapMinNodes;
+  const bool large = nodes_ >= kRadixHeapMinNodes;
   const bool flat = uniform_ && !options.allow_corner_cutting;
   bool reached;
   const bool jumped = !options.allow_corner_cutting && options.jump_points;

@@ -152,8 +152,20 @@ void AStarPlanner::build_jump_bits() {
   col_free_bits_.assign(static_cast<std::size_t>(col_words_) * pw_, 0);
   col_plain_bits_.assign(col_free_bits_.size(), 0);
   for (int y = 0; y < ph_; ++y) {
-    const std::size_t row = static_cast<std::size_t>(y) * pw_;
-    for (int x = 0; x < pw_; ++x) set_jump_bits(static_cast<int>(row) + x, x, y);
+    const uint8_t* const f = free_.data() + static_cast<std::size_t>(y) * pw_;
+    const uint8_t* const p = plain_.data() + static_cast<std::size_t>(y) * pw_;
+    uint64_t* const rf = row_free_bits_.data() + static_cast<std::size_t>(y) * row_words_;
+    uint64_t* const rp = row_plain_bits_.data() + static_cast<std::size_t>(y) * row_words_;
+    const uint64_t ybit = uint64_t{1} << (y & 63);
+    const std::size_t yword = static_cast<std::size_t>(y >> 6);
+    for (int x = 0; x < pw_; ++x) {
+      const uint64_t on = f[x] != 0, plain = p[x] == 1;
+      rf[x >> 6] |= on << (x & 63);
+      rp[x >> 6] |= plain << (x & 63);
+      const std::size_t cw = static_cast<std::size_t>(x) * col_words_ + yword;
+      col_free_bits_[cw] |= on ? ybit : 0;
+      col_plain_bits_[cw] |= plain ? ybit : 0;
+    }
   }
 }
 

@@ -186,23 +186,48 @@ void ObstacleMap::d_obs_row(double x0, double step, double y, int n, double* out
     return;
   }
   // The arithmetic of d_obs(p), operation for operation, with the segments outside: the least
-  // squared distance per point, then one square root (min does not depend on the order).
-  for (int i = 0; i < n; ++i) out[i] = kInf;
-  for (const auto& s : segments_) {
-    const double ax = s.a.x(), ay = s.a.y(), dx = s.b.x() - ax, dy = s.b.y() - ay;
-    const double len2 = dx * dx + dy * dy;
-    const bool point = !(len2 > 0.0);
-    const double ry = y - ay;
-    for (int i = 0; i < n; ++i) {
-      const double px = x0 + i * step;
-      const double num = (px - ax) * dx + ry * dy;
-      const double q = num / len2;  // used only where it does not clamp, as in d_obs(p)
-      const double t = point || num <= 0.0 ? 0.0 : num >= len2 ? 1.0 : q;
-      const double ex = (ax + t * dx) - px, ey = (ay + t * dy) - y;
-      out[i] = std::min(out[i], ex * ex + ey * ey);
+  // squared distance per point, then one square root (min does not depend on the order). In
+  // chunks of 64 points, the segments nearest the chunk's span first; a segment whose bounding
+  // box is farther from the span than every point's least distance so far cannot be any point's
+  // nearest and is skipped, with it every farther one (the margin covers the rounding of the
+  // squared distances, which is far below it): 2-3x fewer segment distances in a room.
+  constexpr int kChunk = 64;
+  std::vector<std::pair<double, std::size_t>> order;  // per call: maps are shared across threads
+  order.reserve(segments_.size());
+  for (int c0 = 0; c0 < n; c0 += kChunk) {
+    const int c1 = std::min(n, c0 + kChunk);
+    const double xa = std::min(x0 + c0 * step, x0 + (c1 - 1) * step);
+    const double xb = std::max(x0 + c0 * step, x0 + (c1 - 1) * step);
+    order.clear();
+    for (std::size_t k = 0; k < segments_.size(); ++k) {
+      const Segment& s = segments_[k];
+      const double gx = std::max({0.0, std::min(s.a.x(), s.b.x()) - xb, xa - std::max(s.a.x(), s.b.x())});
+      const double gy = std::max({0.0, std::min(s.a.y(), s.b.y()) - y, y - std::max(s.a.y(), s.b.y())});
+      order.emplace_back(gx * gx + gy * gy, k);
     }
+    std::sort(order.begin(), order.end());
+    for (int i = c0; i < c1; ++i) out[i] = kInf;
+    double chunk_max = kInf;
+    for (const auto& [gap2, k] : order) {
+      if (gap2 > chunk_max * (1.0 + 1e-6) + 1e-12) break;
+      const Segment& s = segments_[k];
+      const double ax = s.a.x(), ay = s.a.y(), dx = s.b.x() - ax, dy = s.b.y() - ay;
+      const double len2 = dx * dx + dy * dy;
+      const bool point = !(len2 > 0.0);
+      const double ry = y - ay;
+      chunk_max = 0.0;
+      for (int i = c0; i < c1; ++i) {
+        const double px = x0 + i * step;
+        const double num = (px - ax) * dx + ry * dy;
+        const double q = num / len2;  // used only where it does not clamp, as in d_obs(p)
+        const double t = point || num <= 0.0 ? 0.0 : num >= len2 ? 1.0 : q;
+        const double ex = (ax + t * dx) - px, ey = (ay + t * dy) - y;
+        out[i] = std::min(out[i], ex * ex + ey * ey);
+        chunk_max = std::max(chunk_max, out[i]);
+      }
+    }
+    for (int i = c0; i < c1; ++i) out[i] = std::sqrt(out[i]);
   }
-  for (int i = 0; i < n; ++i) out[i] = std::sqrt(out[i]);
 }
 
 double ObstacleMap::d_obs(const Vec2& p, const Vec2& q) const {

@@ -84,6 +84,12 @@ double diff(const bilateral_msgs::msg::HapticCue& a, const bilateral_msgs::msg::
 double diff(const geometry_msgs::msg::PointStamped& a, const geometry_msgs::msg::PointStamped& b) {
   return d3(a.point(), b.point());
 }
+double diff(const bilateral_msgs::msg::FleetPosition& a, const bilateral_msgs::msg::FleetPosition& b) {
+  // It repeats a state sample the planner received (position, velocity) with the UAV's disc and
+  // whether it holds for another UAV: replayed from the same states it is the same.
+  if (a.uav() != b.uav() || a.room() != b.room() || a.holding() != b.holding()) return kInf;
+  return std::max({d3(a.position(), b.position()), d3(a.velocity(), b.velocity()), std::fabs(a.radius() - b.radius())});
+}
 template <class M>
 double diff(const M&, const M&) {
   return std::numeric_limits<double>::quiet_NaN();  // no comparison defined: the topic is not judged

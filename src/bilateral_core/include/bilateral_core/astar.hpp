@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include "bilateral_core/open_list.hpp"
@@ -159,7 +160,11 @@ class AStarPlanner {
   int ph_ = 0;
   std::vector<float> w_;       // padded weights
   std::vector<uint8_t> free_;  // padded traversability
-  std::vector<NodeState> state_;
+  struct FreeState {
+    void operator()(NodeState* p) const { std::free(p); }
+  };
+  std::unique_ptr<NodeState[], FreeState> state_;  // calloc'ed: see the constructor
+  size_t nodes_ = 0;
   struct XY {
     int32_t x, y;
   };
