@@ -11,6 +11,7 @@ flight_height: 1.0
 fleet_rate_hz: 50
 keep_apart: true
 fleet_timeout: 0.5
+fleet_margin: 0.0
 fleet_replan_distance: 0.1
 fleet_replan_hz: 10
 fleet_lookahead: 1.0

@@ -60,6 +60,8 @@ std::vector<ParamTable> make_tables() {
                 "plan around the fleet's other UAVs (/fleet/position: a disc of their radius at their position); "
                 "hold where the way is blocked by one"),
         positive("fleet_timeout", "0.5", 10, "s", "an other UAV not heard of for this long is no obstacle"),
+        real("fleet_margin", "0", 0, 1, "m",
+             "the other UAVs' discs are planned around this much wider than their radius (room for the disturbance)"),
         positive("fleet_replan_distance", "0.1", 10, "m",
                  "an other UAV moved this far since the last plan: plan again"),
         positive("fleet_replan_hz", "10", 100, "Hz", "plans for the fleet's moves at most this often"),

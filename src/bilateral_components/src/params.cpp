@@ -40,6 +40,7 @@ PlannerConfig planner_config(const io::YamlDoc& doc, const Scenario& sc, const O
   c.fleet_replan_hz = v.real("fleet_replan_hz");
   c.fleet_lookahead = v.real("fleet_lookahead");
   c.fleet_retreat = v.real("fleet_retreat");
+  c.fleet_margin = v.real("fleet_margin");
   validated(v, "", [&] {
     c.mode = core::rs_mode_from_string(v.text("rs_mode"));
     c.weights.validate();

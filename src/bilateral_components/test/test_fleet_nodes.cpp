@@ -143,6 +143,29 @@ TEST(FleetPlanner, PlansAroundAnotherUavInItsWay) {
   }
 }
 
+// fleet_margin widens the disc the planner keeps its clearance from: the path passes the other
+// UAV that much further away. Mutation checked: the margin left out of the planned disc fails
+// both bounds.
+TEST(FleetPlanner, AMarginWidensTheDiscPlannedAround) {
+  const core::Vec2 c(2.5, 2.0);
+  double gap[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    Planner p;
+    p.pc.fleet_margin = k == 0 ? 0.0 : 0.2;
+    p.node = std::make_unique<nodes::PathGeneratorNode>(
+        p.sc, p.pc, nodes::PathGeneratorNode::Outputs{p.map.out(), p.path.out(), p.warn.out(), p.fleet.out()},
+        nodes::stamp_from_seconds, "/uav1");
+    p.node->on_state(odom(2.5, 1.2), 0.0);
+    p.node->on_target(point(2.5, 4.8), 0.0);
+    p.node->on_fleet_position(other("/uav2", c.x(), c.y()), 0.3);
+    p.node->on_state(odom(2.5, 1.2), 0.31);
+    ASSERT_EQ(p.path.got.size(), 2u) << "re-planned around UAV 2";
+    gap[k] = distance_to(p.path.got.back(), c);
+    EXPECT_GE(gap[k], 0.26 + p.pc.fleet_margin + p.sc.hard_clearance - 0.01);
+  }
+  EXPECT_GT(gap[1], gap[0] + 0.15) << gap[1] << " vs " << gap[0];
+}
+
 TEST(FleetPlanner, HoldsWhileAnotherUavStandsInTheDoorAndGoesOnWhenItLeaves) {
   Planner p;
   p.node->on_state(odom(2.5, 1.2), 0.0);

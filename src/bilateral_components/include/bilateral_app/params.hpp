@@ -38,6 +38,7 @@ struct PlannerConfig {
   double fleet_replan_hz{};        // ... at most this often
   double fleet_lookahead{};        // s: a UAV with the right of way is kept apart from along its next this long
   double fleet_retreat{};          // m: how far a lower UAV backs off out of a higher one's way
+  double fleet_margin{};           // m: the others' discs are planned around this much wider
 };
 /// The fleet's right of way: true when UAV a goes before UAV b (their names, the namespaces: the
 /// lower number first, "/uav2" before "/uav10"). Every UAV's planner agrees on it.

@@ -164,7 +164,7 @@ std::map<std::string, core::Vec2> PathGeneratorNode::uavs_near_way() const {
   const std::vector<core::Vec2>& way = static_path_.empty() ? last_path_ : static_path_;
   std::map<std::string, core::Vec2> near;
   for (const auto& [name, o] : others_) {
-    const double reach = o.radius + sc_.uav_radius + sc_.r_o + 0.5;
+    const double reach = o.radius + cfg_.fleet_margin + sc_.uav_radius + sc_.r_o + 0.5;
     bool is_near = way.empty() || (way.front() - o.at).norm() < reach;
     for (std::size_t k = 1; !is_near && k < way.size(); ++k)
       is_near = (core::closest_point(core::Segment{way[k - 1], way[k]}, o.at) - o.at).norm() < reach;
@@ -221,14 +221,18 @@ void PathGeneratorNode::plan_around_fleet() {
   std::vector<std::pair<core::Vec2, double>> discs;
   for (const auto& [name, at] : planned_around_) {
     const OtherUav& o = others_.at(name);
-    discs.emplace_back(at, o.radius);
+    // Planned around a disc fleet_margin wider than the UAV: the planner keeps hard_clearance
+    // from it, so two UAVs' centres stay 2 uav_radius + margin + (hard_clearance - uav_radius)
+    // apart on their paths, and the disturbance has that margin to push them before they touch.
+    const double radius = o.radius + cfg_.fleet_margin;
+    discs.emplace_back(at, radius);
     if (!app::fleet_priority(name, uav_)) continue;
     // A UAV with the right of way: also where it goes within fleet_lookahead, so this one keeps
     // out of its way (prioritised planning: the lower one yields, the higher one's way stays
     // free, and two UAVs never both wait for each other at a passage).
     const double reach = o.v.norm() * cfg_.fleet_lookahead;
     const int steps = static_cast<int>(std::ceil(reach / 0.1));
-    for (int k = 1; k <= steps; ++k) discs.emplace_back(at + o.v * (cfg_.fleet_lookahead * k / steps), o.radius);
+    for (int k = 1; k <= steps; ++k) discs.emplace_back(at + o.v * (cfg_.fleet_lookahead * k / steps), radius);
   }
   traffic_map_ = std::make_unique<core::ObstacleMap>(sc_.map.with_discs(discs));
   traffic_grid_ = std::make_unique<core::WeightGrid>(app::make_weight_grid(sc_, cfg_, r_s_, traffic_map_.get()));
