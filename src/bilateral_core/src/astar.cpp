@@ -103,8 +103,11 @@ void AStarPlanner::derive_from_traversability() {
     w0_lat_ = w_lo;
     w0_diag_ = std::sqrt(2.0 * static_cast<double>(w_lo) * w_lo);  // eq. (1) with all three weights w0
   }
-  count_w0_ = 0;
-  for (size_t k = 0; k < n; ++k) count_w0_ += free_[k] && w_[k] == w0_;
+  count_w0_ = count_heavy_ = 0;
+  for (size_t k = 0; k < n; ++k) {
+    count_w0_ += free_[k] && w_[k] == w0_;
+    count_heavy_ += free_[k] && w_[k] != w0_;
+  }
   classify_plain();
   // JPS+ tables for the grids that never change and are uniform (the Moving AI maps, the
   // ignoring mode's grid, the referee's reachability grid): many queries share them. A weighted
@@ -204,6 +207,9 @@ void AStarPlanner::update(const std::vector<int32_t>& changed) {
     if (w == w0_) {
       count_w0_ += now ? 1 : -1;
       if (count_w0_ == 0) global = true;  // no node of the least weight is left
+    } else {
+      count_heavy_ += now ? 1 : -1;
+      if (count_heavy_ == 0) global = true;  // the grid has become uniform
     }
   }
   if (global) {

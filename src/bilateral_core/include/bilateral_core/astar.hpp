@@ -151,7 +151,9 @@ class AStarPlanner {
   // there); 2: of weight w0 but next to a heavier traversable node (a jump ends here, the node
   // is expanded as A* does); 0: heavier, or blocked.
   std::vector<uint8_t> plain_;
-  int64_t count_w0_ = 0;  // traversable nodes of weight w0 (update() sees when none is left)
+  // Traversable nodes of weight w0 and heavier: update() sees when either count reaches 0 (the
+  // least weight or the uniformity changes: everything is derived again).
+  int64_t count_w0_ = 0, count_heavy_ = 0;
   std::vector<uint8_t> line_redo_rows_, line_redo_cols_;       // update(): lines whose minimum may rise
   static constexpr std::size_t kRadixHeapMinNodes = 1u << 16;  // measured: bench_planner
 

@@ -49,8 +49,9 @@ class ObstacleMap {
   /// the bounds of a raster map are inside an obstacle.
   double d_obs(const Vec2& p) const;
   /// d_obs at the n points (x0 + i * step, y), i = 0 .. n - 1, into out: bit for bit
-  /// d_obs(Vec2(x0 + i * step, y)), computed segment by segment over the row (the weight grid's
-  /// loop: vectorised, 3-4x faster than point by point on the door room at 1 cm).
+  /// d_obs(Vec2(x0 + i * step, y)), computed segment by segment over chunks of the row, the
+  /// segments that cannot be nearest skipped (the weight grid's loop: the 1 cm door room's grid
+  /// 11.5 -> 4.7 ms).
   void d_obs_row(double x0, double step, double y, int n, double* out) const;
   /// d_obs of the segment p->q (line of sight, thesis IV-A).
   double d_obs(const Vec2& p, const Vec2& q) const;
