@@ -305,6 +305,21 @@ int run(int argc, char** argv) {
       times.push_back(us_since(t0));
     }
     std::sort(times.begin(), times.end());
+    // Boost on the same weighted graph and query (eq. (1) costs, octile heuristic): the peer on
+    // the thesis's own kind of map, and the cost checked by a search nobody here wrote.
+    const Graph graph = build_boost_graph(wg);
+    std::vector<double> dist(boost::num_vertices(graph)), cost(dist.size());
+    std::vector<Vertex> pred(dist.size());
+    const int s = wg.grid().index(r.cells.front().i, r.cells.front().j), t = wg.grid().index(r.target.i, r.target.j);
+    std::vector<double> btimes;
+    double bcost = 0;
+    for (int k = 0; k < (res == 0.05 ? 50 : 5); ++k) {
+      const auto t0 = Clock::now();
+      bcost = boost_query(graph, wg.grid().nx, s, t, dist, cost, pred);
+      btimes.push_back(us_since(t0));
+    }
+    std::sort(btimes.begin(), btimes.end());
+    const double boost_us = btimes[btimes.size() / 2];
     core::SetpointSelector sel(m, {}, 0.338, core::RsLimits{});  // the experiment's r_i, r_o
     sel.set_path(r.points, 0.0);
     const int ticks = 2000;
@@ -317,9 +332,12 @@ int run(int argc, char** argv) {
     const double tick_us = us_since(ts) / ticks;
     std::printf(
         "door_room_%gcm  nodes %dx%d  map to first path %.1f ms (weight grid %.1f ms, planner set-up %.1f ms, first "
-        "plan %.2f ms)  plan p50 %.1f us (%zu expansions, %zu points)  setpoint tick %.1f us%s\n",
+        "plan %.2f ms)  plan p50 %.1f us (%zu expansions, %zu points)  boost p50 %.1f us (cost %s)  speed-up "
+        "%.1fx  setpoint tick %.1f us%s\n",
         res * 100, wg.grid().nx, wg.grid().ny, build_ms + setup_ms + first_ms, build_ms, setup_ms, first_ms,
-        times[times.size() / 2], r.expansions, r.points.size(), tick_us, acc == 0 ? " " : "");
+        times[times.size() / 2], r.expansions, r.points.size(), boost_us,
+        std::abs(bcost - r.cost) < 1e-6 * r.cost ? "equal" : "DIFFERENT", boost_us / times[times.size() / 2], tick_us,
+        acc == 0 ? " " : "");
   }
   // 5. Re-planning while r_s changes (the influenced mode of Fig. 7: every r_s step rebuilds the
   // weight grid and plans again) on a 1000 x 1000 node map: a 10 m room at 1 cm with the door

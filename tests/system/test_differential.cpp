@@ -128,7 +128,9 @@ bool agrees(const std::string& verdict) { return verdict.find("\"agree\":true") 
 // from a writer it has matched itself, which the writer cannot see: now and then (seen twice,
 // in a fresh-clone CI run and in a local one) the recorder matched it just after the first
 // command. Such a recording is incomplete, not a disagreement (node_replay says which), and the
-// live run is made again, up to three times in all.
+// live run is made again, up to three times in all; so is a run in which the live selector
+// published fewer setpoints than the recorded states call for (a loaded host starved it of
+// inputs the recorder got). A node that computes wrongly fails all three.
 TEST(Differential, EveryOutputSampleOfALiveRunIsReproducedByTheNodeObjects) {
   std::string recording;
   Replay right{-1, ""};
@@ -143,9 +145,15 @@ TEST(Differential, EveryOutputSampleOfALiveRunIsReproducedByTheNodeObjects) {
     ASSERT_EQ(rc, 0) << last_json_line(live.log()) << "\n" << live.log();
     recording = out + "/recording.mcap";
     right = node_replay(recording, {"uav_sim.start_readers=5"}, "replay_right_" + std::to_string(attempt) + ".log");
-    if (right.json.find("\"complete\":true") != std::string::npos) break;
-    std::fprintf(stderr, "test_differential: recording %d incomplete, recording again: %s\n", attempt,
-                 right.json.c_str());
+    const bool complete = right.json.find("\"complete\":true") != std::string::npos;
+    // The live selector computing fewer setpoints than its recorded inputs give (it lost states
+    // the recorder received: seen once, in a fresh-clone CI run, 695 live against 731 replayed,
+    // while every run on an idle host has them equal): its inputs are not the recording's.
+    const std::string sp = topic_verdict(right.json, "setpoint_selector", "/uav/setpoint");
+    const bool lost_inputs = !sp.empty() && json_number(sp, "replayed") > json_number(sp, "recorded") + 5;
+    if (complete && !(right.rc != 0 && lost_inputs)) break;
+    std::fprintf(stderr, "test_differential: recording %d %s, recording again: %s\n", attempt,
+                 complete ? "made while the live selector lost inputs" : "incomplete", right.json.c_str());
   }
   ASSERT_NE(right.json.find("\"complete\":true"), std::string::npos) << right.json;
   for (const auto& [node, topic] :
