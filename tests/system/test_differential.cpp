@@ -146,9 +146,10 @@ TEST(Differential, EveryOutputSampleOfALiveRunIsReproducedByTheNodeObjects) {
     recording = out + "/recording.mcap";
     right = node_replay(recording, {"uav_sim.start_readers=5"}, "replay_right_" + std::to_string(attempt) + ".log");
     const bool complete = right.json.find("\"complete\":true") != std::string::npos;
-    // The live selector computing fewer setpoints than its recorded inputs give (it lost states
-    // the recorder received: seen once, in a fresh-clone CI run, 695 live against 731 replayed,
-    // while every run on an idle host has them equal): its inputs are not the recording's.
+    // The live selector computing fewer setpoints than its recorded inputs give (seen once, in a
+    // fresh-clone CI run, 695 live against 731 replayed, while the runs on an idle host have them
+    // equal; most likely it lost states the recorder received): its inputs were not the
+    // recording's, so the recording cannot judge it.
     const std::string sp = topic_verdict(right.json, "setpoint_selector", "/uav/setpoint");
     const bool lost_inputs = !sp.empty() && json_number(sp, "replayed") > json_number(sp, "recorded") + 5;
     if (complete && !(right.rc != 0 && lost_inputs)) break;
