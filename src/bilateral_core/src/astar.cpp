@@ -240,20 +240,17 @@ void AStarPlanner::update(const std::vector<int32_t>& changed) {
       if (w == col_min_[x]) redo_col[x] = 1;
     }
   }
-  for (int y = 0; y < ph_; ++y) {
-    if (!redo_row[y]) continue;
+  // The least traversable weight of the count nodes first, first + step, ...
+  auto least = [&](int first, int step, int count) {
     float m = kNone;
-    for (int x = 0; x < pw_; ++x)
-      if (free_[y * pw_ + x]) m = std::min(m, w_[y * pw_ + x]);
-    row_min_[y] = m;
-  }
-  for (int x = 0; x < pw_; ++x) {
-    if (!redo_col[x]) continue;
-    float m = kNone;
-    for (int y = 0; y < ph_; ++y)
-      if (free_[y * pw_ + x]) m = std::min(m, w_[y * pw_ + x]);
-    col_min_[x] = m;
-  }
+    for (int k = 0, n = first; k < count; ++k, n += step)
+      if (free_[n]) m = std::min(m, w_[n]);
+    return m;
+  };
+  for (int y = 0; y < ph_; ++y)
+    if (redo_row[y]) row_min_[y] = least(y * pw_, 1, pw_);
+  for (int x = 0; x < pw_; ++x)
+    if (redo_col[x]) col_min_[x] = least(x, pw_, ph_);
   label_components();
 }
 

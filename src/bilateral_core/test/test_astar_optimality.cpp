@@ -3,6 +3,7 @@
 // radix heap, every cost equals a plain Dijkstra over the same eq. (1) edges.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <queue>
 #include <random>
@@ -50,6 +51,25 @@ double dijkstra(const core::WeightGrid& wg, core::Cell s, core::Cell t, std::vec
   return t.i >= 0 ? dist[g.index(t.i, t.j)] : 0.0;
 }
 
+// The weight of each node of an n x n grid by its Chebyshev distance to the nearest blocked
+// node (table[0..3]; 4 and more: table[4]), like eq. (2)'s band next to an obstacle.
+std::vector<float> band_weights(const std::vector<uint8_t>& free, int n, const std::array<float, 5>& table) {
+  std::vector<float> w(free.size(), 1.0f);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      int d = 4;  // Chebyshev distance to the nearest blocked cell, capped
+      for (int dj = -3; dj <= 3; ++dj)
+        for (int di = -3; di <= 3; ++di) {
+          const int a = i + di, b = j + dj;
+          if (a >= 0 && b >= 0 && a < n && b < n && !free[static_cast<size_t>(b) * n + a])
+            d = std::min(d, std::max(std::abs(di), std::abs(dj)));
+        }
+      w[static_cast<size_t>(j) * n + i] = table[d];
+    }
+  }
+  return w;
+}
+
 // Random blocks with a band of decreasing weight around them (like eq. (2): 100 next to an
 // obstacle, down to 1 three cells away).
 core::WeightGrid banded_grid(int n, uint64_t seed) {
@@ -65,21 +85,7 @@ core::WeightGrid banded_grid(int n, uint64_t seed) {
       for (int i = ci - r; i <= ci + r; ++i)
         if (i >= 0 && j >= 0 && i < n && j < n) free[static_cast<size_t>(j) * n + i] = 0;
   }
-  std::vector<float> w(free.size(), 1.0f);
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      int d = 4;  // Chebyshev distance to the nearest blocked cell, capped
-      for (int dj = -3; dj <= 3; ++dj)
-        for (int di = -3; di <= 3; ++di) {
-          const int a = i + di, b = j + dj;
-          if (a >= 0 && b >= 0 && a < n && b < n && !free[static_cast<size_t>(b) * n + a])
-            d = std::min(d, std::max(std::abs(di), std::abs(dj)));
-        }
-      const float table[5] = {100.0f, 100.0f, 70.0f, 35.0f, 1.0f};
-      w[static_cast<size_t>(j) * n + i] = table[d];
-    }
-  }
-  return core::WeightGrid(g, free, w);
+  return core::WeightGrid(g, free, band_weights(free, n, {100.0f, 100.0f, 70.0f, 35.0f, 1.0f}));
 }
 
 // Walls across the whole grid, horizontal and vertical, each with one to three doors of one to
@@ -109,21 +115,7 @@ core::WeightGrid walled_grid(int n, uint64_t seed) {
     const int ci = u(rng), cj = u(rng);
     free[static_cast<size_t>(cj) * n + ci] = 0;
   }
-  std::vector<float> w(free.size(), 1.0f);
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      int d = 4;
-      for (int dj = -3; dj <= 3; ++dj)
-        for (int di = -3; di <= 3; ++di) {
-          const int a = i + di, b = j + dj;
-          if (a >= 0 && b >= 0 && a < n && b < n && !free[static_cast<size_t>(b) * n + a])
-            d = std::min(d, std::max(std::abs(di), std::abs(dj)));
-        }
-      const float table[5] = {100.0f, 90.0f, 60.0f, 20.0f, 1.0f};
-      w[static_cast<size_t>(j) * n + i] = table[d];
-    }
-  }
-  return core::WeightGrid(g, free, w);
+  return core::WeightGrid(g, free, band_weights(free, n, {100.0f, 90.0f, 60.0f, 20.0f, 1.0f}));
 }
 
 void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, double chi = 1.0, bool jump_points = true) {
