@@ -38,6 +38,10 @@ constexpr int kStepX[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kStepY[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 }  // namespace
 
+bool AStarPlanner::has_forced_neighbour(int m, int s, int o) const {
+  return (free_[m + o] && !free_[m - s + o]) || (free_[m - o] && !free_[m - s - o]);
+}
+
 uint8_t AStarPlanner::plain_class(int k) const {
   if (!free_[k] || w_[k] != w0_) return 0;
   const int around[8] = {1, -1, pw_, -pw_, 1 + pw_, 1 - pw_, -1 + pw_, -1 - pw_};
@@ -72,7 +76,7 @@ void AStarPlanner::build_straight_jumps() {
     // A node m entered moving by s is a jump point when a free side node's predecessor column
     // (side node - s) is blocked: that side node is a forced neighbour. Around a plain node the
     // free nodes are plain.
-    auto forced = [&](int m) { return (free_[m + o] && !free_[m - s + o]) || (free_[m - o] && !free_[m - s - o]); };
+    auto forced = [&](int m) { return has_forced_neighbour(m, s, o); };
     // Sweep against the direction, so that node + s is done before node (the padded border is
     // blocked, so every ray ends inside the array). Only plain nodes have entries (jumps start
     // there); a node next to a heavier one ends the jump that enters it.
@@ -237,12 +241,6 @@ bool AStarPlanner::jump_search(Open& open, int from, int to, const AStarOptions&
   auto steps_between = [&](int a, int b) {
     return std::max(std::abs(xy_[b].x - xy_[a].x), std::abs(xy_[b].y - xy_[a].y));
   };
-  // Moving by s (a cardinal step) into the plain node m from a node that is not plain: m is a
-  // jump point when it has a forced neighbour (the table holds this only for plain predecessors).
-  auto forced_at = [&](int m, int s) {
-    const int o = (s == 1 || s == -1) ? pw_ : 1;
-    return (free_[m + o] && !free_[m - s + o]) || (free_[m - o] && !free_[m - s - o]);
-  };
   // A jump from x in direction (dx, dy) (each -1, 0 or 1): relax the jump point it finds. From a
   // plain node every step of the jump costs w0 or sqrt 2 w0; from any other node the first step
   // has its eq. (1) cost and the jump goes on only if it entered a plain node.
@@ -276,7 +274,9 @@ bool AStarPlanner::jump_search(Open& open, int from, int to, const AStarOptions&
         if (!free_[n]) return;
         const double c1 = w_[n];  // eq. (1), lateral
         y = n;
-        if (plain_[n] == 1 && n != to && !forced_at(n, sx + sy)) {
+        // Entering the plain node n from a node that is not plain: n is a jump point when it has
+        // a forced neighbour (the tables and bits hold this only for plain predecessors).
+        if (plain_[n] == 1 && n != to && !has_forced_neighbour(n, sx + sy, sy == 0 ? pw_ : 1)) {
           y = jump_straight(n, d, to);
           if (y < 0) return;
         }

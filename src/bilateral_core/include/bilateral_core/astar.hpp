@@ -134,6 +134,9 @@ class AStarPlanner {
   void derive_from_traversability();  // uniform_, the jump tables, the line minima, the components
   void classify_plain();              // plain_: the nodes jumps may pass
   uint8_t plain_class(int k) const;   // plain_ of one node
+  // Node m entered moving by step s (sides +-o) is a jump point: a free side node whose
+  // predecessor on its line (side - s) is blocked can only be reached optimally through m.
+  bool has_forced_neighbour(int m, int s, int o) const;
   void label_components();
   // JPS+ style, built once for a uniform grid that no update changed (jump_tables_): for each
   // plain node and cardinal direction, k > 0 if the first jump point of a straight jump is k
