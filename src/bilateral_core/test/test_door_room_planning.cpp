@@ -89,7 +89,7 @@ TEST(ObstacleMap, RowDistancesEqualThePointDistancesBitForBit) {
 // The door's weight band lies across every row near the wall but the door's own: the rows'
 // premium (axis_premium) pays for it in h, so A* no longer floods the start's half of the room
 // with g + h below the door's premium (before: 153k of the 301k nodes at 1 cm). Mutation
-// checked: without the row and column premium, 153k expansions.
+// checked: without the row and column premium, 140k expansions (with the jumps; 153k without).
 TEST(DoorRoom, TheDoorsPremiumIsInTheHeuristicNotInTheSearch) {
   const auto m = door_room(0.01);
   const core::WeightGrid wg(m, core::TravelWeightParams{}, core::RsMode::AwareOfLimits);
