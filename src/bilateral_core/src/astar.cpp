@@ -74,15 +74,13 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
       free_[row + i] = weights.traversable(k) ? 1 : 0;
     }
   }
-  // Zeroed pages from the allocator, not written here: a stamp of 0 is "not reached" (every
-  // query's stamps are 2 and more), and a search touches the pages of the nodes it reaches only
-  // (the 1 cm door room's 1.3k expansions touch a fraction of its 4.8 MB).
-  state_.reset(static_cast<NodeState*>(std::calloc(n, sizeof(NodeState))));
-  if (!state_) throw std::bad_alloc();
+  // Zero-filled pages, not written here: a stamp of 0 is "not reached" (every query's stamps
+  // are 2 and more), and a search touches the pages of the nodes it reaches only (the 1 cm door
+  // room's 1.3k expansions touch a fraction of its 4.8 MB).
+  state_ = std::unique_ptr<NodeState[], FreeState>(static_cast<NodeState*>(allocate_node_array(n * sizeof(NodeState))),
+                                                   FreeState{n * sizeof(NodeState)});
   nodes_ = n;
-  xy_.resize(n);
-  for (int y = 0; y < ph_; ++y)
-    for (int x = 0; x < pw_; ++x) xy_[static_cast<size_t>(y) * pw_ + x] = {x, y};
+  row_magic_ = ~uint64_t{0} / static_cast<uint64_t>(pw_) + 1;
   derive_from_traversability();
 }
 
@@ -226,9 +224,9 @@ void AStarPlanner::update(const std::vector<int32_t>& changed) {
     const int x = k % g.nx + 1, y = k / g.nx + 1, p = y * pw_ + x;
     for (const int o : around) {
       const int q = p + o;
-      if (xy_[q].x < 1 || xy_[q].y < 1 || xy_[q].x > pw_ - 2 || xy_[q].y > ph_ - 2) continue;
+      if (xy(q).x < 1 || xy(q).y < 1 || xy(q).x > pw_ - 2 || xy(q).y > ph_ - 2) continue;
       plain_[q] = plain_class(q);
-      set_jump_bits(q, xy_[q].x, xy_[q].y);
+      set_jump_bits(q, xy(q).x, xy(q).y);
     }
     // A node freed can only lower its lines' minima; one blocked at a line's minimum may raise it.
     const float w = w_[p];
@@ -312,7 +310,7 @@ PlanResult AStarPlanner::plan(const Vec2& start, const Vec2& target, const AStar
 int AStarPlanner::ring_premium(int to, int d_start) {
   premium_.assign(1, 0.0);
   if (uniform_) return 0;
-  const int cx = xy_[to].x, cy = xy_[to].y;
+  const int cx = xy(to).x, cy = xy(to).y;
   ring_min_.clear();
   for (int k = 0; k <= d_start; ++k) {
     float m = std::numeric_limits<float>::infinity();
@@ -377,8 +375,8 @@ void AStarPlanner::axis_premium(int to) {
   row_premium_.assign(static_cast<size_t>(ph_), 0.0);
   col_premium_.assign(static_cast<size_t>(pw_), 0.0);
   if (uniform_) return;
-  line_premium(row_min_, xy_[to].y, row_premium_);
-  line_premium(col_min_, xy_[to].x, col_premium_);
+  line_premium(row_min_, xy(to).y, row_premium_);
+  line_premium(col_min_, xy(to).x, col_premium_);
 }
 
 // The search's h adds a lower bound of the weight premium still to pay near `to` (see
@@ -387,13 +385,13 @@ void AStarPlanner::axis_premium(int to) {
 // h alone. chi scales the thesis's distance term only: the premium is a lower bound on its own,
 // and chi * octile + premium stays admissible and consistent for any chi in (0, 1].
 AStarPlanner::SearchHeuristic AStarPlanner::search_heuristic(int from, int to, const AStarOptions& options) {
-  const int tx = xy_[to].x, ty = xy_[to].y;
+  const int tx = xy(to).x, ty = xy(to).y;
   int d_max = 0;
   premium_.assign(1, 0.0);
   row_premium_.assign(static_cast<size_t>(ph_), 0.0);
   col_premium_.assign(static_cast<size_t>(pw_), 0.0);
   if (!options.allow_corner_cutting) {
-    d_max = ring_premium(to, std::max(std::abs(xy_[from].x - tx), std::abs(xy_[from].y - ty)));
+    d_max = ring_premium(to, std::max(std::abs(xy(from).x - tx), std::abs(xy(from).y - ty)));
     axis_premium(to);
   }
   return SearchHeuristic{options.chi, tx, ty, d_max, premium_.data(), row_premium_.data(), col_premium_.data()};
@@ -404,7 +402,7 @@ template <bool kUniform, class Open>
 bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& options, std::size_t* expansions,
                           int* best_h_node) {
   const double chi = options.chi;
-  const int tx = xy_[to].x, ty = xy_[to].y;
+  const int tx = xy(to).x, ty = xy(to).y;
   auto heuristic = [&](int x, int y) {  // the thesis's h (paper III-B), which defines x_{h,min}
     const double dx = std::abs(x - tx), dy = std::abs(y - ty);
     return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
@@ -415,11 +413,11 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
   const bool cut = options.allow_corner_cutting;
 
   state_[from] = {0.0, -1, open_stamp};
-  const double hs = h_search(xy_[from].x, xy_[from].y);
+  const double hs = h_search(xy(from).x, xy(from).y);
   open.clear();
   ties_.clear();
   open.push(hs, from);
-  double best_h = heuristic(xy_[from].x, xy_[from].y), best_h_g = 0.0;
+  double best_h = heuristic(xy(from).x, xy(from).y), best_h_g = 0.0;
   *best_h_node = from;
 
   while (!ties_.empty() || !open.empty()) {
@@ -438,9 +436,10 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
     if (sx.stamp == closed_stamp) continue;  // stale entry (lazy deletion)
     sx.stamp = closed_stamp;
     ++*expansions;
-    const int xx = xy_[x].x, xy = xy_[x].y;
+    const XY at = xy(x);
+    const int xx = at.x, yx = at.y;
     if (options.allow_corner_cutting) {  // x_{h,min} of the thesis's exhaustive search
-      const double hx = heuristic(xx, xy);
+      const double hx = heuristic(xx, yx);
       if (hx < best_h || (hx == best_h && sx.g < best_h_g)) {
         best_h = hx;
         best_h_g = sx.g;
@@ -482,7 +481,7 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
       } else {
         continue;  // closed, or no better
       }
-      const double hy = h_search(xx + kDx[d], xy + kDy[d]);
+      const double hy = h_search(xx + kDx[d], yx + kDy[d]);
       const double fy = gy + hy;
       // Equal up to rounding (g sums steps, h is computed directly): a relative 1e-12 slack
       // changes the order among ties only, never the cost beyond 1e-12 per step.
@@ -605,7 +604,7 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
   std::size_t length = 1;  // the number of nodes of the path, to allocate it once
   for (int k = end; state_[k].parent != -1; k = state_[k].parent) {
     const int p = state_[k].parent;
-    length += static_cast<std::size_t>(std::max(std::abs(xy_[p].x - xy_[k].x), std::abs(xy_[p].y - xy_[k].y)));
+    length += static_cast<std::size_t>(std::max(std::abs(xy(p).x - xy(k).x), std::abs(xy(p).y - xy(k).y)));
   }
   result.cells.reserve(length);
   for (int k = end; k != -1; k = state_[k].parent) {
@@ -613,7 +612,7 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
     const int p = state_[k].parent;
     if (!jumped || p < 0) continue;
     // The nodes between two jump points: a straight or diagonal run from k back to p.
-    const int dx = (xy_[p].x > xy_[k].x) - (xy_[p].x < xy_[k].x), dy = (xy_[p].y > xy_[k].y) - (xy_[p].y < xy_[k].y);
+    const int dx = (xy(p).x > xy(k).x) - (xy(p).x < xy(k).x), dy = (xy(p).y > xy(k).y) - (xy(p).y < xy(k).y);
     for (int n = k + dx + dy * pw_; n != p; n += dx + dy * pw_) result.cells.push_back(unpadded(n));
   }
   std::reverse(result.cells.begin(), result.cells.end());

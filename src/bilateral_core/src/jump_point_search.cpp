@@ -70,7 +70,7 @@ void AStarPlanner::build_straight_jumps() {
   jump_tables_ = true;
   const int step[4] = {1, -1, pw_, -pw_}, side[4] = {pw_, pw_, 1, 1};
   for (int d = 0; d < 4; ++d) {
-    std::vector<int32_t>& jd = straight_jump_[d];
+    NodeVector<int32_t>& jd = straight_jump_[d];
     jd.resize(static_cast<std::size_t>(n));
     const int s = step[d], o = side[d];
     // A node m entered moving by s is a jump point when a free side node's predecessor column
@@ -103,8 +103,8 @@ int AStarPlanner::jump_straight(int x, int d, int to) const {
   // The target on the way: on the ray from x, no further than the jump point (or the last free
   // node). Checked first only when the target shares x's row (east, west) or column.
   const bool horizontal = d < 2;
-  if (horizontal ? xy_[to].y == xy_[x].y : xy_[to].x == xy_[x].x) {
-    const int delta = horizontal ? xy_[to].x - xy_[x].x : xy_[to].y - xy_[x].y;
+  if (horizontal ? xy(to).y == xy(x).y : xy(to).x == xy(x).x) {
+    const int delta = horizontal ? xy(to).x - xy(x).x : xy(to).y - xy(x).y;
     const int along = (d & 1) ? -delta : delta;
     if (along >= 1 && along <= (jd > 0 ? jd : -jd)) return to;
   }
@@ -187,19 +187,19 @@ void AStarPlanner::set_jump_bits(int k, int x, int y) {
 }
 
 int AStarPlanner::jump_straight_bits(int x, int d, int to) const {
-  const int cx = xy_[x].x, cy = xy_[x].y, dir = (d & 1) ? -1 : 1;
+  const int cx = xy(x).x, cy = xy(x).y, dir = (d & 1) ? -1 : 1;
   int n;
   if (d < 2) {  // along the row, the rows above and below beside it
     const uint64_t* const row = row_plain_bits_.data() + static_cast<std::size_t>(cy) * row_words_;
     const uint64_t* const above = row_free_bits_.data() + static_cast<std::size_t>(cy + 1) * row_words_;
     const uint64_t* const below = row_free_bits_.data() + static_cast<std::size_t>(cy - 1) * row_words_;
-    const int c = scan_line(row, above, below, cx, dir, xy_[to].y == cy ? xy_[to].x : -1);
+    const int c = scan_line(row, above, below, cx, dir, xy(to).y == cy ? xy(to).x : -1);
     n = cy * pw_ + c;
   } else {  // along the column, the columns right and left beside it
     const uint64_t* const col = col_plain_bits_.data() + static_cast<std::size_t>(cx) * col_words_;
     const uint64_t* const right = col_free_bits_.data() + static_cast<std::size_t>(cx + 1) * col_words_;
     const uint64_t* const left = col_free_bits_.data() + static_cast<std::size_t>(cx - 1) * col_words_;
-    const int c = scan_line(col, right, left, cy, dir, xy_[to].x == cx ? xy_[to].y : -1);
+    const int c = scan_line(col, right, left, cy, dir, xy(to).x == cx ? xy(to).y : -1);
     n = c * pw_ + cx;
   }
   return free_[n] ? n : -1;
@@ -225,10 +225,10 @@ bool AStarPlanner::jump_search(Open& open, int from, int to, const AStarOptions&
   const SearchHeuristic h_search =
       kWeighted ? search_heuristic(from, to, options) : SearchHeuristic{0.0, 0, 0, 0, nullptr, nullptr, nullptr};
   const double chi = options.chi;
-  const int tx = xy_[to].x, ty = xy_[to].y;
+  const int tx = xy(to).x, ty = xy(to).y;
   auto h = [&](int n) {
-    if (kWeighted) return h_search(xy_[n].x, xy_[n].y);
-    const double dx = std::abs(xy_[n].x - tx), dy = std::abs(xy_[n].y - ty);
+    if (kWeighted) return h_search(xy(n).x, xy(n).y);
+    const double dx = std::abs(xy(n).x - tx), dy = std::abs(xy(n).y - ty);
     return chi * (0.41421356237309504880 * std::min(dx, dy) + std::max(dx, dy));
   };
   auto plain = [&](int k) { return kWeighted ? plain_[k] == 1 : true; };
@@ -238,9 +238,7 @@ bool AStarPlanner::jump_search(Open& open, int from, int to, const AStarOptions&
   ties_.clear();
   open.push(h(from), from);
   double fx = 0;  // f of the node being expanded: successors that tie with it skip the heap (as in A*)
-  auto steps_between = [&](int a, int b) {
-    return std::max(std::abs(xy_[b].x - xy_[a].x), std::abs(xy_[b].y - xy_[a].y));
-  };
+  auto steps_between = [&](int a, int b) { return std::max(std::abs(xy(b).x - xy(a).x), std::abs(xy(b).y - xy(a).y)); };
   // A jump from x in direction (dx, dy) (each -1, 0 or 1): relax the jump point it finds. From a
   // plain node every step of the jump costs w0 or sqrt 2 w0; from any other node the first step
   // has its eq. (1) cost and the jump goes on only if it entered a plain node.
@@ -322,8 +320,8 @@ bool AStarPlanner::jump_search(Open& open, int from, int to, const AStarOptions&
       for (int d = 0; d < 8; ++d) relax(x, gx, kStepX[d], kStepY[d]);
       continue;
     }
-    const int px = xy_[sx.parent].x, py = xy_[sx.parent].y;
-    const int dx = (xy_[x].x > px) - (xy_[x].x < px), dy = (xy_[x].y > py) - (xy_[x].y < py);
+    const int px = xy(sx.parent).x, py = xy(sx.parent).y;
+    const int dx = (xy(x).x > px) - (xy(x).x < px), dy = (xy(x).y > py) - (xy(x).y < py);
     const int sxo = dx, syo = dy * pw_;
     if (dx != 0 && dy != 0) {  // diagonal: its two straight components and itself
       relax(x, gx, dx, 0);

@@ -123,7 +123,7 @@ std::vector<int32_t> WeightGrid::set_r_s(double r_s) {
 }
 
 WeightGrid::WeightGrid(Grid grid, const std::vector<uint8_t>& traversable, std::vector<float> weights)
-    : grid_(grid), w_(std::move(weights)), traversable_(traversable) {
+    : grid_(grid), w_(weights.begin(), weights.end()), traversable_(traversable.begin(), traversable.end()) {
   const size_t n = static_cast<size_t>(grid_.nx) * grid_.ny;
   if (traversable_.size() != n) throw ParameterError("traversable", "size must be nx * ny");
   if (w_.empty()) w_.assign(n, 1.0f);

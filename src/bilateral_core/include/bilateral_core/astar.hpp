@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "bilateral_core/node_array.hpp"
 #include "bilateral_core/open_list.hpp"
 #include "bilateral_core/travel_weight.hpp"
 
@@ -142,7 +143,7 @@ class AStarPlanner {
   // plain node and cardinal direction, k > 0 if the first jump point of a straight jump is k
   // steps away, else -k: k plain steps, then blocked. A straight jump is a lookup, a diagonal
   // one a lookup per diagonal step.
-  std::vector<int32_t> straight_jump_[4];
+  NodeVector<int32_t> straight_jump_[4];
   bool jump_tables_ = false;
   // Otherwise bits per row and per column (the transpose) of the free and the plain nodes, one
   // word more per line than its nodes need.
@@ -153,7 +154,7 @@ class AStarPlanner {
   // weight w0 too ("plain": eq. (1) costs w0 and sqrt 2 w0 around it, the flat case's rules hold
   // there); 2: of weight w0 but next to a heavier traversable node (a jump ends here, the node
   // is expanded as A* does); 0: heavier, or blocked.
-  std::vector<uint8_t> plain_;
+  NodeVector<uint8_t> plain_;
   // Traversable nodes of weight w0 and heavier: update() sees when either count reaches 0 (the
   // least weight or the uniformity changes: everything is derived again).
   int64_t count_w0_ = 0, count_heavy_ = 0;
@@ -163,19 +164,30 @@ class AStarPlanner {
   const WeightGrid& weights_;
   int pw_ = 0;  // padded width
   int ph_ = 0;
-  std::vector<float> w_;       // padded weights
-  std::vector<uint8_t> free_;  // padded traversability
+  // Per padded node (node_array.hpp): memory a new map writes once.
+  NodeVector<float> w_;       // padded weights
+  NodeVector<uint8_t> free_;  // padded traversability
   struct FreeState {
-    void operator()(NodeState* p) const { std::free(p); }
+    size_t bytes;
+    void operator()(NodeState* p) const { free_node_array(p, bytes); }
   };
-  std::unique_ptr<NodeState[], FreeState> state_;  // calloc'ed: see the constructor
+  std::unique_ptr<NodeState[], FreeState> state_{nullptr, FreeState{0}};  // zero-filled: see the constructor
   size_t nodes_ = 0;
   struct XY {
     int32_t x, y;
   };
-  std::vector<XY> xy_;   // padded coordinates of each node: no division in the inner loop
-  bool uniform_ = true;  // every traversable node has the same weight
-  float w0_ = 1.0f;      // the least traversable weight
+  // Padded coordinates of node k: k / pw_ by a multiplication (Lemire, Kaser and Kurz, "Faster
+  // remainder by direct computation", 2019: exact for every 32-bit k), not a division in the
+  // inner loop, nor a table of 8 bytes per node (what it replaced: 2.4 MB of the 1 cm door
+  // room's set-up).
+  XY xy(int k) const {
+    __extension__ using Wide = unsigned __int128;
+    const int y = static_cast<int>((static_cast<Wide>(row_magic_) * static_cast<uint32_t>(k)) >> 64);
+    return {k - y * pw_, y};
+  }
+  uint64_t row_magic_ = 0;
+  bool uniform_ = true;                                 // every traversable node has the same weight
+  float w0_ = 1.0f;                                     // the least traversable weight
   double w0_lat_ = 1.0, w0_diag_ = 1.4142135623730951;  // eq. (1) between nodes of weight w0
   std::vector<double> premium_;   // per query: lower bound of the weight premium by ring (ring_premium)
   std::vector<double> ring_min_;  // per query: least traversable weight of each ring
@@ -189,7 +201,7 @@ class AStarPlanner {
   // An unreachable target is known before searching, and x_{h,min} is found by scanning rings
   // of nodes around the target instead of exhausting the component with A* (the thesis's
   // worst case, Fig. 4).
-  std::vector<int32_t> component_;                    // per padded node, -1 if blocked
+  NodeVector<int32_t> component_;                     // per padded node, -1 if blocked
   std::vector<int32_t> label_parent_, label_number_;  // label_components' union-find, kept for reuse
   QuaternaryHeap quaternary_;
   RadixHeap radix_;

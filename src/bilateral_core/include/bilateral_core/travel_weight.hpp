@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bilateral_core/node_array.hpp"
 #include "bilateral_core/obstacle_map.hpp"
 #include "bilateral_core/param_decl.hpp"
 #include "bilateral_core/safety_limits.hpp"
@@ -75,7 +76,7 @@ class WeightGrid {
   double hard_clearance() const { return hard_clearance_; }
   /// A node at d_obs = d is traversable as far as clearance goes (not the raster occupancy).
   bool clear_enough(double d) const { return d > blocked_radius_ && d >= hard_clearance_; }
-  const std::vector<float>& weights() const { return w_; }
+  const NodeVector<float>& weights() const { return w_; }
   /// InfluencedByRs grids: a new r_s (the operator's step). Only traversability depends on it
   /// (d_obs and w do not), so it is updated in place, bit for bit what a grid built at r_s holds.
   /// Returns the indices whose traversability changed (for AStarPlanner::update). Throws
@@ -85,11 +86,12 @@ class WeightGrid {
 
  private:
   Grid grid_;
-  std::vector<float> w_;
-  std::vector<float> d_obs_;
-  std::vector<uint8_t> traversable_;
-  std::vector<uint8_t> free_but_r_s_;  // influenced mode: traversable by every rule but d_obs > r_s
-  std::vector<double> d_exact_;        // influenced mode: d_obs as compared with r_s (not rounded)
+  // Per node (node_array.hpp: the memory of a new map's arrays is most of its set-up cost).
+  NodeVector<float> w_;
+  NodeVector<float> d_obs_;
+  NodeVector<uint8_t> traversable_;
+  NodeVector<uint8_t> free_but_r_s_;  // influenced mode: traversable by every rule but d_obs > r_s
+  NodeVector<double> d_exact_;        // influenced mode: d_obs as compared with r_s (not rounded)
   RsMode mode_ = RsMode::AwareOfLimits;
   TravelWeightParams params_{};
   double r_s_ = 0.0;
