@@ -96,6 +96,7 @@ struct Compare {
   std::size_t ours_expansions = 0, astar_expansions = 0, jps_expansions = 0;
   int queries = 0, equal = 0, jps_equal = 0;
   bool uniform = false;
+  double landmarks_ms = 0, landmarks_mb = 0;  // the differential heuristic's preprocessing
 };
 
 bool is_uniform(const core::WeightGrid& wg) {
@@ -103,45 +104,76 @@ bool is_uniform(const core::WeightGrid& wg) {
   return std::all_of(w.begin(), w.end(), [](float x) { return x == 1.0f; });
 }
 
+// The landmarks of the planner's differential heuristic on the benchmark maps (build_landmarks).
+constexpr int kLandmarks = 16;
+
+// Each method runs the whole query set as one batch (as the Grid-Based Path Planning Competition
+// runs its entries), each batch in the same run: caches hold one method's data at a time, not
+// four methods' interleaved. Costs are compared query by query afterwards.
 Compare compare(const core::WeightGrid& wg, const std::vector<std::pair<core::Cell, core::Cell>>& queries) {
   const Graph graph = build_boost_graph(wg);
   const int nx = wg.grid().nx;
   std::vector<double> dist(boost::num_vertices(graph)), cost(dist.size());
   std::vector<Vertex> pred(dist.size());
   core::AStarPlanner planner(wg);
+  Compare c;
+  const auto tl = Clock::now();
+  planner.build_landmarks(kLandmarks);
+  c.landmarks_ms = us_since(tl) / 1e3;
+  c.landmarks_mb = 4.0 * kLandmarks * (nx + 2.0) * (wg.grid().ny + 2.0) / 1e6;
   core::AStarOptions opt;
   opt.chi = 1.0;  // the same (exact, admissible) heuristic as the Boost run
-  Compare c;
   c.uniform = is_uniform(wg);
   std::vector<uint8_t> free(dist.size());
   for (std::size_t k = 0; k < free.size(); ++k) free[k] = wg.traversable(static_cast<int>(k)) ? 1 : 0;
   bilateral::bench::ReferenceJps jps(nx, wg.grid().ny, std::move(free));
   core::AStarOptions plain = opt;
-  plain.jump_points = false;  // the same planner without jump points: what they buy
-  for (const auto& [s, t] : queries) {
-    auto t0 = Clock::now();
-    const auto r = planner.plan(s, t, opt);
-    c.ours_us += us_since(t0);
+  plain.jump_points = false;  // the same planner without jump points nor landmarks: what they buy
+  plain.landmarks = false;
+  const std::size_t n = queries.size();
+  std::vector<core::PlanStatus> ours_status(n), astar_status(n);
+  std::vector<double> ours_cost(n), astar_cost(n), boost_cost(n), jps_cost(n);
+  auto t0 = Clock::now();
+  for (std::size_t q = 0; q < n; ++q) {
+    const auto r = planner.plan(queries[q].first, queries[q].second, opt);
+    ours_status[q] = r.status;
+    ours_cost[q] = r.cost;
     c.ours_expansions += r.expansions;
-    t0 = Clock::now();
-    const auto a = planner.plan(s, t, plain);
-    c.astar_us += us_since(t0);
+  }
+  c.ours_us = us_since(t0);
+  t0 = Clock::now();
+  for (std::size_t q = 0; q < n; ++q) {
+    const auto a = planner.plan(queries[q].first, queries[q].second, plain);
+    astar_status[q] = a.status;
+    astar_cost[q] = a.cost;
     c.astar_expansions += a.expansions;
-    const bool same = (a.status == r.status) && std::abs(a.cost - r.cost) < 1e-6 * std::max(1.0, a.cost);
+  }
+  c.astar_us = us_since(t0);
+  auto index = [&](core::Cell x) { return wg.grid().index(x.i, x.j); };
+  t0 = Clock::now();
+  for (std::size_t q = 0; q < n; ++q)
+    boost_cost[q] = boost_query(graph, nx, index(queries[q].first), index(queries[q].second), dist, cost, pred);
+  c.boost_us = us_since(t0);
+  if (c.uniform) {
     t0 = Clock::now();
-    const double b = boost_query(graph, nx, wg.grid().index(s.i, s.j), wg.grid().index(t.i, t.j), dist, cost, pred);
-    c.boost_us += us_since(t0);
-    if (c.uniform) {
-      t0 = Clock::now();
-      const auto j = jps.search(wg.grid().index(s.i, s.j), wg.grid().index(t.i, t.j));
-      c.jps_us += us_since(t0);
+    for (std::size_t q = 0; q < n; ++q) {
+      const auto j = jps.search(index(queries[q].first), index(queries[q].second));
+      jps_cost[q] = j.cost;
       c.jps_expansions += j.expansions;
-      c.jps_equal += (j.cost < 0 && std::isinf(b)) || (j.cost >= 0 && std::abs(j.cost - b) < 1e-6 * std::max(1.0, b));
     }
+    c.jps_us = us_since(t0);
+  }
+  for (std::size_t q = 0; q < n; ++q) {
+    const double b = boost_cost[q];
+    auto equal_to_boost = [&](double x) { return std::abs(x - b) < 1e-6 * std::max(1.0, b); };
     ++c.queries;
-    const bool both_unreachable = r.status != core::PlanStatus::Reached && std::isinf(b);
-    c.equal += same && (both_unreachable ||
-                        (r.status == core::PlanStatus::Reached && std::abs(r.cost - b) < 1e-6 * std::max(1.0, b)));
+    const bool same = (astar_status[q] == ours_status[q]) &&
+                      std::abs(astar_cost[q] - ours_cost[q]) < 1e-6 * std::max(1.0, astar_cost[q]);
+    const bool both_unreachable = ours_status[q] != core::PlanStatus::Reached && std::isinf(b);
+    c.equal +=
+        same && (both_unreachable || (ours_status[q] == core::PlanStatus::Reached && equal_to_boost(ours_cost[q])));
+    if (c.uniform)
+      c.jps_equal += (jps_cost[q] < 0 && std::isinf(b)) || (jps_cost[q] >= 0 && equal_to_boost(jps_cost[q]));
   }
   return c;
 }
@@ -153,6 +185,7 @@ void print_compare(const char* name, const Compare& c) {
       name, c.queries, c.equal, c.ours_us / c.queries, static_cast<double>(c.ours_expansions) / c.queries,
       c.astar_us / c.queries, static_cast<double>(c.astar_expansions) / c.queries, c.boost_us / c.queries,
       c.boost_us / c.ours_us, c.boost_us / c.astar_us);
+  std::printf("%-28s landmarks %d built in %.1f ms (%.1f MB)\n", "", kLandmarks, c.landmarks_ms, c.landmarks_mb);
   if (c.uniform)
     std::printf("%-28s plain JPS peer %10.1f us/query (%8.0f expansions)  equal costs %4d  ours / JPS %.2fx\n", "",
                 c.jps_us / c.queries, static_cast<double>(c.jps_expansions) / c.queries, c.jps_equal,

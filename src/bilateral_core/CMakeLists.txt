@@ -11,7 +11,8 @@ find_package(yaml-cpp REQUIRED)
 add_library(bilateral_core SHARED
   src/geometry.cpp src/obstacle_map.cpp src/travel_weight.cpp src/astar.cpp src/jump_point_search.cpp
   src/setpoint_selector.cpp src/position_controller.cpp src/quadrotor_model.cpp src/contact.cpp src/disc_connectivity.cpp src/operator_logic.cpp
-  src/simulated_operator.cpp src/safety_limits.cpp src/stream_watchdog.cpp src/param_decl.cpp src/node_array.cpp)
+  src/simulated_operator.cpp src/safety_limits.cpp src/stream_watchdog.cpp src/param_decl.cpp src/node_array.cpp
+  src/landmarks.cpp)
 target_include_directories(bilateral_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(bilateral_core PUBLIC Eigen3::Eigen)

@@ -187,6 +187,7 @@ void AStarPlanner::label_components() {
 
 void AStarPlanner::update(const std::vector<int32_t>& changed) {
   if (changed.empty()) return;
+  if (lm_count_ > 0) build_landmarks(0);  // the landmarks' distances no longer hold
   const bool had_tables = jump_tables_;
   updated_ = true;
   const Grid& g = weights_.grid();
@@ -407,13 +408,21 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
     const double dx = std::abs(x - tx), dy = std::abs(y - ty);
     return chi * (kSqrt2m1 * std::min(dx, dy) + std::max(dx, dy));
   };
-  const SearchHeuristic h_search = search_heuristic(from, to, options);
+  // to < 0: every node of from's component, h = 0 (Dijkstra: build_landmarks).
+  const SearchHeuristic h_search =
+      to >= 0 ? search_heuristic(from, to, options) : SearchHeuristic{0.0, 0, 0, 0, nullptr, nullptr, nullptr};
+  const bool zero_h = to < 0;
+  auto h_of = [&](int n, int x, int y) {
+    if (zero_h) return 0.0;
+    const double hb = h_search(x, y);
+    return lm_active_ > 0 ? std::max(hb, landmark_h(n)) : hb;
+  };
   const int offset[8] = {1, -1, pw_, -pw_, 1 + pw_, 1 - pw_, -1 + pw_, -1 - pw_};
   const uint32_t open_stamp = gen_, closed_stamp = gen_ + 1;
   const bool cut = options.allow_corner_cutting;
 
   state_[from] = {0.0, -1, open_stamp};
-  const double hs = h_search(xy(from).x, xy(from).y);
+  const double hs = h_of(from, xy(from).x, xy(from).y);
   open.clear();
   ties_.clear();
   open.push(hs, from);
@@ -481,7 +490,7 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
       } else {
         continue;  // closed, or no better
       }
-      const double hy = h_search(xx + kDx[d], yx + kDy[d]);
+      const double hy = h_of(y, xx + kDx[d], yx + kDy[d]);
       const double fy = gy + hy;
       // Equal up to rounding (g sums steps, h is computed directly): a relative 1e-12 slack
       // changes the order among ties only, never the cost beyond 1e-12 per step.
@@ -497,6 +506,14 @@ bool AStarPlanner::search(Open& open, int from, int to, const AStarOptions& opti
   return false;
 }
 
+void AStarPlanner::begin_query() {
+  gen_ += 2;       // stamps: gen_ = opened, gen_ + 1 = closed; older values are stale
+  if (gen_ < 2) {  // wrapped around after 2^31 queries: clear once
+    for (size_t k = 0; k < nodes_; ++k) state_[k].stamp = 0;
+    gen_ = 2;
+  }
+}
+
 PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& options) {
   options.validate();
   const Grid& grid = weights_.grid();
@@ -505,11 +522,7 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
     throw ParameterError("start/target", "cell outside the grid");
   }
   PlanResult result;
-  gen_ += 2;       // stamps: gen_ = opened, gen_ + 1 = closed; older values are stale
-  if (gen_ < 2) {  // wrapped around after 2^31 queries: clear once
-    for (size_t k = 0; k < nodes_; ++k) state_[k].stamp = 0;
-    gen_ = 2;
-  }
+  begin_query();
   const int s = padded(start);
   const int t = padded(target);
   if (!free_[s]) return result;
@@ -575,6 +588,7 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
     t_eff = best_node;
   }
   int best_h_node = s;
+  landmark_query(s, t_eff, options);
   // Large searches get the radix heap; small ones are faster on the 4-ary heap.
   const bool large = nodes_ >= kRadixHeapMinNodes;
   const bool flat = uniform_ && !options.allow_corner_cutting;
@@ -621,5 +635,13 @@ PlanResult AStarPlanner::plan(Cell start, Cell target, const AStarOptions& optio
   for (size_t k = 1; k < result.points.size(); ++k) result.length_m += (result.points[k] - result.points[k - 1]).norm();
   return result;
 }
+
+// landmarks.cpp runs Dijkstra with it (to < 0).
+template bool AStarPlanner::search<true, QuaternaryHeap>(QuaternaryHeap&, int, int, const AStarOptions&, std::size_t*,
+                                                         int*);
+template bool AStarPlanner::search<true, RadixHeap>(RadixHeap&, int, int, const AStarOptions&, std::size_t*, int*);
+template bool AStarPlanner::search<false, QuaternaryHeap>(QuaternaryHeap&, int, int, const AStarOptions&, std::size_t*,
+                                                          int*);
+template bool AStarPlanner::search<false, RadixHeap>(RadixHeap&, int, int, const AStarOptions&, std::size_t*, int*);
 
 }  // namespace bilateral::core

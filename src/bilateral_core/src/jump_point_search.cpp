@@ -226,11 +226,12 @@ bool AStarPlanner::jump_search(Open& open, int from, int to, const AStarOptions&
       kWeighted ? search_heuristic(from, to, options) : SearchHeuristic{0.0, 0, 0, 0, nullptr, nullptr, nullptr};
   const double chi = options.chi;
   const int tx = xy(to).x, ty = xy(to).y;
-  auto h = [&](int n) {
+  auto h_grid = [&](int n) {
     if (kWeighted) return h_search(xy(n).x, xy(n).y);
     const double dx = std::abs(xy(n).x - tx), dy = std::abs(xy(n).y - ty);
     return chi * (0.41421356237309504880 * std::min(dx, dy) + std::max(dx, dy));
   };
+  auto h = [&](int n) { return lm_active_ > 0 ? std::max(h_grid(n), landmark_h(n)) : h_grid(n); };
   auto plain = [&](int k) { return kWeighted ? plain_[k] == 1 : true; };
   const uint32_t open_stamp = gen_, closed_stamp = gen_ + 1;
   state_[from] = {0.0, -1, open_stamp};

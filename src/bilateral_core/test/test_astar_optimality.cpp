@@ -118,8 +118,11 @@ core::WeightGrid walled_grid(int n, uint64_t seed) {
   return core::WeightGrid(g, free, band_weights(free, n, {100.0f, 90.0f, 60.0f, 20.0f, 1.0f}));
 }
 
-void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, double chi = 1.0, bool jump_points = true) {
+// *expansions (if given): the expansions of all queries.
+void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, double chi = 1.0, bool jump_points = true,
+                    int landmarks = 0, std::size_t* expansions = nullptr) {
   core::AStarPlanner planner(wg);
+  planner.build_landmarks(landmarks);
   core::AStarOptions opt;
   opt.chi = chi;
   opt.jump_points = jump_points;
@@ -132,6 +135,7 @@ void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, doub
     if (!wg.traversable(g.index(s.i, s.j)) || !wg.traversable(g.index(t.i, t.j))) continue;
     const double ref = dijkstra(wg, s, t);
     const auto r = planner.plan(s, t, opt);
+    if (expansions) *expansions += r.expansions;
     if (std::isinf(ref)) {
       EXPECT_EQ(r.status, core::PlanStatus::TargetRedefined);
     } else {
@@ -162,6 +166,17 @@ void expect_optimal(const core::WeightGrid& wg, int queries, uint64_t seed, doub
     }
     ++checked;
   }
+}
+
+core::WeightGrid uniform_random_grid(int n, double density, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  core::Grid g;
+  g.nx = g.ny = n;
+  g.resolution = 1.0;
+  std::vector<uint8_t> free(static_cast<size_t>(n) * n);
+  std::bernoulli_distribution obstacle(density);
+  for (auto& f : free) f = obstacle(rng) ? 0 : 1;
+  return core::WeightGrid(g, free);
 }
 }  // namespace
 
@@ -281,4 +296,59 @@ TEST(AStarOptimality, PremiumCutsTheFigure4WorstCase) {
   }
   ASSERT_GT(plain, 500u) << "the query must be a hard one for plain A*";
   EXPECT_LT(r.expansions, plain / 2) << "the premium halves the work at least: " << r.expansions << " vs " << plain;
+}
+
+// The differential heuristic (build_landmarks) against Dijkstra: uniform random grids from
+// sparse to dense (at 35 % many components: landmarks outside the target's are skipped), the
+// weighted banded and walled grids, chi 1 and the thesis's 0.99, jump points and plain A*; on
+// every query set fewer expansions in all than without. Mutation checked (it was the first
+// version): the symmetric bound |d(l, t) - d(l, n)| on the weighted grids, whose eq. (1) edges
+// cost differently each way, gives costs up to 35 above Dijkstra's on the walled grids.
+TEST(AStarOptimality, LandmarksKeepCostsOptimalWithFewerExpansions) {
+  for (const double density : {0.05, 0.2, 0.35}) {
+    for (const int n : {40, 280}) {
+      SCOPED_TRACE("density " + std::to_string(density) + ", n " + std::to_string(n));
+      const auto wg = uniform_random_grid(n, density, static_cast<uint64_t>(100 * density) + n);
+      const int q = n == 40 ? 150 : 20;
+      expect_optimal(wg, q, 31, 1.0, true, 8);
+      expect_optimal(wg, q, 37, 0.99, true, 8);
+      std::size_t with = 0, without = 0;
+      expect_optimal(wg, q, 41, 1.0, false, 8, &with);
+      expect_optimal(wg, q, 41, 1.0, false, 0, &without);
+      EXPECT_LT(with, without) << "plain A*: " << with << " expansions with landmarks, " << without << " without";
+    }
+  }
+  for (uint64_t seed : {21, 22}) {
+    SCOPED_TRACE("walled grid, seed " + std::to_string(seed));
+    const auto walled = walled_grid(50, seed);
+    expect_optimal(walled, 100, seed, 1.0, true, 8);
+    expect_optimal(walled, 60, seed + 100, 0.99, true, 8);
+    std::size_t with = 0, without = 0;
+    expect_optimal(walled, 100, seed, 1.0, true, 8, &with);
+    expect_optimal(walled, 100, seed, 1.0, true, 0, &without);
+    EXPECT_LT(with, without) << with << " expansions with landmarks, " << without << " without";
+  }
+  const auto banded = banded_grid(280, 6);  // radix heap
+  expect_optimal(banded, 20, 43, 1.0, true, 8);
+}
+
+// Landmarks hold for the grid they were built on: an r_s step (update) drops them, and the
+// plans stay those of a planner built on the changed grid.
+TEST(AStarOptimality, AnUpdateDropsTheLandmarks) {
+  const auto m = core::ObstacleMap::from_segments({{{0, 3}, {2.15, 3}}, {{2.85, 3}, {5, 3}}},
+                                                  core::Bounds{{0, 0}, {5, 6}}, 0.05, true);
+  core::TravelWeightParams p;
+  core::WeightGrid wg(m, p, core::RsMode::InfluencedByRs, p.r_i);
+  core::AStarPlanner planner(wg);
+  planner.build_landmarks(8);
+  ASSERT_EQ(planner.landmark_count(), 8);
+  const auto changed = wg.set_r_s(p.r_o);
+  ASSERT_FALSE(changed.empty());
+  planner.update(changed);
+  EXPECT_EQ(planner.landmark_count(), 0);
+  core::AStarPlanner rebuilt(wg);
+  const auto a = planner.plan(core::Vec2(1.0, 1.0), core::Vec2(4.0, 5.0));
+  const auto b = rebuilt.plan(core::Vec2(1.0, 1.0), core::Vec2(4.0, 5.0));
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_NEAR(a.cost, b.cost, 1e-9 * b.cost);
 }

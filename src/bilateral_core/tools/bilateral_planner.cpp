@@ -39,6 +39,9 @@ const char* kUsage =
     "  --chi C           admissibility factor (default %g; 1 for --scen)\n"
     "  --uniform         uniform weights (w = 1)\n"
     "  --corner-cutting  allow diagonal steps past blocked cells (the thesis's worked example)\n"
+    "  --landmarks N     differential heuristic from N landmarks (0-64, default 0): one Dijkstra\n"
+    "                    each before the first query, 4 bytes per node each; fewer expansions on\n"
+    "                    rooms, mazes and random obstacles (docs/performance.md)\n"
     "  --quiet           no per-query lines\n"
     "  -h, --help        this help\n";
 
@@ -65,6 +68,7 @@ int main(int argc, char** argv) {
   core::TravelWeightParams twp;
   core::AStarOptions opt;
   bool chi_given = false;
+  int landmarks = 0;
   double r_s = -1;             // -1: r_o
   double hard_clearance = -1;  // -1: the default for the map's kind
   for (int i = 1; i < argc; ++i) {
@@ -119,7 +123,11 @@ int main(int argc, char** argv) {
       uniform = true;
     else if (a == "--corner-cutting")
       opt.allow_corner_cutting = true;
-    else if (a == "--quiet")
+    else if (a == "--landmarks") {
+      const double n = number();
+      if (n < 0 || n > 64 || n != std::floor(n)) usage_error("--landmarks must be a whole number in [0, 64]");
+      landmarks = static_cast<int>(n);
+    } else if (a == "--quiet")
       quiet = true;
     else
       usage_error("unknown option '" + a + "'");
@@ -135,6 +143,7 @@ int main(int argc, char** argv) {
       const core::ObstacleMap map = io::load_movingai_map(map_file);
       const core::WeightGrid wg(map, twp, core::RsMode::IgnoringRs, 0.0, true);
       core::AStarPlanner planner(wg);
+      planner.build_landmarks(landmarks);
       if (!chi_given) opt.chi = 1.0;
       const int h = map.raster()->height;
       std::size_t matched = 0, expansions = 0;
@@ -175,6 +184,7 @@ int main(int argc, char** argv) {
     const double clearance = hard_clearance >= 0 ? hard_clearance : movingai ? 0.0 : twp.r_i;
     const core::WeightGrid wg(map, twp, m, r_s < 0 ? twp.r_o : r_s, uniform, clearance);
     core::AStarPlanner planner(wg);
+    planner.build_landmarks(opt.allow_corner_cutting ? 0 : landmarks);
     const auto t0 = Clock::now();
     const auto r = planner.plan(from, to, opt);
     const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();

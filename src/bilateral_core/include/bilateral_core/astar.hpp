@@ -41,6 +41,9 @@ struct AStarOptions {
   // steps elsewhere); false: plain A* (the benchmarks' comparison).
   bool jump_points = true;
   double redefined_clearance = astar_decl::redefined_clearance.default_value;
+  // The differential heuristic of AStarPlanner::build_landmarks, where built; false: without it
+  // (the benchmarks' comparison).
+  bool landmarks = true;
   void validate() const;
 };
 
@@ -79,6 +82,17 @@ class AStarPlanner {
   /// changed grid, without rebuilding the ones that do not depend on it.
   void update(const std::vector<int32_t>& changed);
 
+  /// A differential heuristic for a grid that does not change (Goldberg and Harrelson, ALT,
+  /// SODA 2005; Sturtevant et al., IJCAI 2009): the exact eq. (1) distance from each of `count`
+  /// landmarks to every node (one Dijkstra each; landmarks placed apart, each the node farthest
+  /// from those before it), so that h = max(the search's h, chi |d(l, target) - d(l, n)|) over the
+  /// landmarks l (on weighted grids d(l, target) - d(l, n): eq. (1) is not symmetric), which the triangle inequality
+  /// makes admissible and consistent: an exact search expands fewer nodes where the octile distance is far below the
+  /// real one (rooms, mazes, random obstacles). 4 bytes per node and landmark. update() drops them (the distances no
+  /// longer hold); count 0 drops them too. Without corner cutting only.
+  void build_landmarks(int count);
+  int landmark_count() const { return lm_count_; }
+
   /// Plans from the node nearest `start` to the node nearest `target`. A start on a
   /// non-traversable node (e.g. pushed into the hard-clearance band) plans from the nearest
   /// traversable node within 0.5 m instead, so the UAV is led back out.
@@ -114,6 +128,20 @@ class AStarPlanner {
     }
   };
   SearchHeuristic search_heuristic(int from, int to, const AStarOptions& options);
+  // The differential heuristic's term for node n (0 without landmarks): lm_scale_ times the
+  // largest |d(l, to) - d(l, n)| over the landmarks usable for this query's target.
+  void landmark_query(int from, int to, const AStarOptions& options);
+  double landmark_h(int n) const {
+    const float* const d = lm_dist_.data() + static_cast<size_t>(n) * lm_count_;
+    double m = 0.0;  // the difference of two floats is exact in double: no rounding beyond the stored values
+    for (int a = 0; a < lm_active_; ++a) {
+      const double diff = static_cast<double>(lm_to_[a]) - d[lm_index_[a]];
+      const double e = lm_symmetric_ ? std::abs(diff) : diff;
+      m = e > m ? e : m;
+    }
+    return lm_scale_ * m;
+  }
+  void begin_query();  // a new generation of stamps
   int ring_premium(int to, int d_start);
   void axis_premium(int to);
   template <bool kUniform, class Open>
@@ -210,6 +238,20 @@ class AStarPlanner {
   // next, depth-first. On grids most successors tie, so most heap traffic disappears.
   std::vector<OpenEntry> ties_;
   uint32_t gen_ = 0;
+  // build_landmarks: node-major distances (lm_dist_[n * lm_count_ + l], +inf outside the
+  // landmark's component) and, per query, the usable landmarks' distances to the target.
+  NodeVector<float> lm_dist_;
+  int lm_count_ = 0;
+  int lm_active_ = 0;          // 0: no differential heuristic in this query
+  std::vector<float> lm_to_;   // d(l, to) of the usable landmarks
+  std::vector<int> lm_index_;  // their indices
+  double lm_scale_ = 0.0;      // chi times the rounding margin (landmarks.cpp)
+  double lm_margin_ = 1.0;     // the rounding margin of the stored distances
+  // Uniform grids' edges cost the same both ways, so d(n, l) = d(l, n) and both bounds
+  // d(l, t) - d(l, n) and d(n, l) - d(t, l) hold; eq. (1) on a weighted grid charges the
+  // weight of the node entered (d(n, l) != d(l, n)), so only the first, from the distances
+  // out of the landmark, is a bound there.
+  bool lm_symmetric_ = true;
 };
 
 }  // namespace bilateral::core
