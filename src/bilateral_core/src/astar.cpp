@@ -74,11 +74,11 @@ AStarPlanner::AStarPlanner(const WeightGrid& weights) : weights_(weights) {
       free_[row + i] = weights.traversable(k) ? 1 : 0;
     }
   }
-  // Zero-filled pages, not written here: a stamp of 0 is "not reached" (every query's stamps
-  // are 2 and more), and a search touches the pages of the nodes it reaches only (the 1 cm door
-  // room's 1.3k expansions touch a fraction of its 4.8 MB).
-  state_ = std::unique_ptr<NodeState[], FreeState>(static_cast<NodeState*>(allocate_node_array(n * sizeof(NodeState))),
-                                                   FreeState{n * sizeof(NodeState)});
+  // Zero-filled pages: a stamp of 0 is "not reached" (every query's stamps are 2 and more).
+  // Faulted in here, not by the searches (node_array.hpp: a search must not wait for the kernel).
+  state_ = std::unique_ptr<NodeState[], FreeState>(
+      static_cast<NodeState*>(allocate_node_array(n * sizeof(NodeState), /*prefault=*/true)),
+      FreeState{n * sizeof(NodeState)});
   nodes_ = n;
   row_magic_ = ~uint64_t{0} / static_cast<uint64_t>(pw_) + 1;
   derive_from_traversability();

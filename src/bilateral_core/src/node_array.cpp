@@ -14,7 +14,7 @@ constexpr std::size_t kHugePage = std::size_t{2} << 20;
 std::size_t mapped_size(std::size_t bytes) { return (bytes + kHugePage - 1) / kHugePage * kHugePage; }
 }  // namespace
 
-void* allocate_node_array(std::size_t bytes) {
+void* allocate_node_array(std::size_t bytes, bool prefault) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   if (bytes >= kNodeArrayHugeBytes) {
     // Map one huge page more than needed, keep the 2 MiB-aligned part (a huge page must be
@@ -29,6 +29,10 @@ void* allocate_node_array(std::size_t bytes) {
     if (raw_end > end) munmap(reinterpret_cast<void*>(end), raw_end - end);
     void* p = reinterpret_cast<void*>(aligned);
     madvise(p, size, MADV_HUGEPAGE);  // advice only: without huge pages the mapping works as is
+    if (prefault) {
+      volatile char* const c = static_cast<char*>(p);
+      for (std::size_t at = 0; at < size; at += 4096) c[at] = 0;
+    }
     return p;
   }
 #endif

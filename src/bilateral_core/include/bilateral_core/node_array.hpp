@@ -13,8 +13,11 @@
 namespace bilateral::core {
 
 // Zero-filled memory of at least `bytes`: from the allocator below kNodeArrayHugeBytes, else
-// mapped (the kernel's zero pages: untouched parts cost nothing) with the huge-page advice.
-void* allocate_node_array(std::size_t bytes);
+// mapped with the huge-page advice. prefault: every page is touched here, once, so that later
+// writes never fault (the search state: a search at control rate must not wait for the kernel
+// to find and clear a huge page; measured, bench_planner's re-plan p99 rose from 9 to 20 ms
+// without it). Otherwise the pages are the kernel's on first touch.
+void* allocate_node_array(std::size_t bytes, bool prefault = false);
 void free_node_array(void* p, std::size_t bytes) noexcept;
 inline constexpr std::size_t kNodeArrayHugeBytes = std::size_t{1} << 20;
 
