@@ -35,9 +35,11 @@
 #   --shared-room        the UAVs share one room: UAV K starts and flies where fleet trial 1 of
 #                        `monte_carlo --uavs N --seed S` puts it (DIR/scenarios/uavK.yaml, written by
 #                        fleet_scenarios), the same crossing direction for all, each an obstacle of
-#                        the others' planners (/fleet/position); an operator per UAV (each UAV's
-#                        targets are its own); one trial; not with --secure (each UAV's keystore
-#                        allows only its own namespace, not the shared topic)
+#                        the others' planners (/fleet/position); an operator per UAV unless
+#                        --one-operator is given (then the one supervisor gives each UAV the
+#                        targets of its own scenario, one UAV at a time); one trial; with
+#                        --secure the UAVs' keystores share one CA (DIR/ca), so that they
+#                        authenticate each other on the fleet topic
 #   --record             record each UAV's topics into DIR/uavK/recording.mcap
 #   --profile NAME       on test hosts: static_peers (default: every host's address listed) or
 #                        discovery_client (a Fast DDS Discovery Server on the ground station,
@@ -45,11 +47,13 @@
 #                        fast-discovery-server)
 #   --secure DIR         DDS Security, one keystore per UAV (DIR/uavK, made with launch_scripts/
 #                        keystore.sh init DIR/uavK --ns /uavK where missing): each UAV's processes
-#                        authenticated, each allowed only its own namespace's topics; the UAVs'
-#                        CAs differ, so no UAV's identity is accepted by another; an operator per
+#                        authenticated, each allowed only its own namespace's topics (and the
+#                        fleet's); the UAVs' CAs differ (except in a shared room: one CA, DIR/ca),
+#                        so no UAV's identity is accepted by another; an operator per
 #                        UAV (not with --gui or --one-operator: they would need an identity in
 #                        every UAV's keystore)
-#   --one-operator       one simulated supervisor for the fleet, serving one UAV at a time (default)
+#   --one-operator       one simulated supervisor for the fleet, serving one UAV at a time (default,
+#                        except with --shared-room)
 #   --operator-per-uav   each UAV its own simulated operator
 #   --gui                one GUI for the whole fleet on the operator station (gui --fleet): every
 #                        UAV in one map, keys 1-9 select the one supervised; a window with a
@@ -98,19 +102,31 @@ case "$profile" in
 esac
 if [ "$shared_room" = 1 ]; then
   [ "$uavs" -ge 2 ] || die "--shared-room needs at least 2 UAVs"
-  [ -z "$secure" ] || die "--shared-room excludes --secure (each UAV's keystore allows only its own namespace)"
-  [ "$one_operator" != 1 ] || die "--shared-room excludes --one-operator (each UAV's targets are its own)"
   [ "$trials" = 1 ] || die "--shared-room flies one trial"
-  one_operator=0
+  [ -n "$one_operator" ] || one_operator=0  # an operator per UAV unless --one-operator is given
 fi
 if [ -n "$secure" ]; then
   [ "$gui" = 0 ] && [ "$one_operator" != 1 ] || die "--secure excludes --gui and --one-operator (one keystore per UAV)"
   one_operator=0
   mkdir -p "$secure" || die "cannot create $secure"
   secure="$(cd "$secure" && pwd)"
+  # Separate rooms: a CA per UAV (no UAV's identity is accepted by another). A shared room: one
+  # CA for the fleet ($secure/ca), so that the UAVs authenticate each other on /fleet/position;
+  # each UAV's permissions still name only its own namespace's topics and the fleet's.
+  ca_args=()
+  [ "$shared_room" = 1 ] && ca_args=(--ca "$secure/ca")
   for k in $(seq "$uavs"); do
-    [ -d "$secure/uav$k/enclaves" ] && continue
-    "$root/launch_scripts/keystore.sh" init "$secure/uav$k" --ns "/uav$k" > /dev/null ||
+    if [ -d "$secure/uav$k/enclaves" ]; then
+      if [ "$shared_room" = 1 ]; then
+        cmp -s "$secure/uav$k/public/ca.cert.pem" "$secure/ca/public/ca.cert.pem" ||
+          die "--shared-room --secure: $secure/uav$k has a CA of its own (made for separate rooms); give a new folder"
+      else
+        [ ! -f "$secure/uav$k/private/ca_dir" ] ||
+          die "--secure: $secure/uav$k shares the fleet's CA (made for a shared room); give a new folder"
+      fi
+      continue
+    fi
+    "$root/launch_scripts/keystore.sh" init "$secure/uav$k" --ns "/uav$k" "${ca_args[@]}" > /dev/null ||
       die "cannot make the keystore $secure/uav$k"
   done
 fi
@@ -131,9 +147,6 @@ case "$env_name" in *.yaml) scenario_file="$env_name" ;; *) scenario_file="$root
 fleet_ns=$(seq -s, -f "/uav%g" "$uavs")
 operator_args=(--config "$root/config/components/operator_sim.yaml" --scenario "$scenario_file" --fleet "$fleet_ns"
   --trials "$trials" --seed "$seed" --operator attentive)
-if [ "$one_operator" = 1 ]; then  # checked before anything starts (each UAV's run checks its own)
-  msg="$("$bin/operator_sim" --check "${operator_args[@]}" 2>&1 >/dev/null)" || die "the fleet's supervisor: ${msg:-invalid configuration}"
-fi
 source "$root/launch_scripts/lib/test_hosts.sh"
 if [ "$local_run" = 0 ]; then
   test_hosts_can_create || die "test hosts need root and iproute2 (network namespaces); or give --local"
@@ -143,6 +156,11 @@ mkdir -p "$out" || die "cannot create $out"
 if [ "$shared_room" = 1 ]; then  # one room: each UAV its own start and target in it
   "$bin/fleet_scenarios" --scenario "$scenario_file" --uavs "$uavs" --seed "$seed" --out "$out/scenarios" \
     > "$out/scenarios.json" 2> "$out/scenarios.log" || die "cannot place the fleet: $(tail -1 "$out/scenarios.log")"
+  # The one supervisor gives each UAV the targets of its own scenario.
+  operator_args+=(--fleet-scenarios "$(seq -s, -f "$out/scenarios/uav%g.yaml" "$uavs")")
+fi
+if [ "$one_operator" = 1 ]; then  # checked before any process starts (each UAV's run checks its own)
+  msg="$("$bin/operator_sim" --check "${operator_args[@]}" 2>&1 >/dev/null)" || die "the fleet's supervisor: ${msg:-invalid configuration}"
 fi
 
 runs=()

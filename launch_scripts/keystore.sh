@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # keystore.sh: a DDS Security keystore for the system, in SROS2's layout, with openssl only.
 #
-#   launch_scripts/keystore.sh init DIR [--ns NS] [--days N] [--bench]
+#   launch_scripts/keystore.sh init DIR [--ns NS] [--ca CADIR] [--days N] [--bench]
 #       (--ns: every permission names its topics under NS, as a run with --ns NS uses them;
-#       recorded in DIR/public/namespace)
+#       recorded in DIR/public/namespace; --ca: the CA of CADIR instead of one of DIR's own,
+#       made there if CADIR has none: keystores sharing it authenticate each other, each still
+#       permitted only its own namespace's topics and the fleet's shared ones, as the UAVs of a
+#       shared room need; the path is recorded in DIR/private/ca_dir, add and rotate use it)
 #       a CA (identity and permissions CA in one, as SROS2 makes it), the governance (signed;
 #       governance.p7s: authentication and access control; governance_encrypted.p7s: payloads and
 #       metadata encrypted too), and one enclave per node of the system (the components, the
@@ -40,12 +43,13 @@ case "$cmd" in -h|--help|help) usage; exit 0 ;; esac
 [ $# -ge 1 ] || die "$cmd needs a keystore directory"
 ks="$1"; shift
 
-ns="" days=3650 publish="" subscribe="" names=() bench=0
+ns="" days=3650 publish="" subscribe="" names=() bench=0 ca_dir=""
 parse_opts() {
   while [ $# -gt 0 ]; do
     case "$1" in
       --ns) ns="${2:?--ns needs a namespace}"; shift ;;
       --days) days="${2:?--days needs a number}"; shift ;;
+      --ca) ca_dir="${2:?--ca needs a folder}"; shift ;;
       --publish) publish="${2?--publish needs topics}"; shift ;;
       --subscribe) subscribe="${2?--subscribe needs topics}"; shift ;;
       --bench) bench=1 ;;
@@ -61,12 +65,23 @@ start_date="20000101000000Z"
 not_before="2000-01-01T00:00:00"
 not_after() { date -d "+$days days" +%Y-%m-%dT%H:%M:%S; }
 
-ca_key() { echo "$ks/private/ca.key.pem"; }
-ca_cert() { echo "$ks/public/ca.cert.pem"; }
+# The CA's folder: the keystore's own, or the one init --ca recorded.
+ca_home() { if [ -f "$ks/private/ca_dir" ]; then cat "$ks/private/ca_dir"; else echo "$ks"; fi; }
+ca_key() { echo "$(ca_home)/private/ca.key.pem"; }
+ca_cert() { echo "$(ca_home)/public/ca.cert.pem"; }
+make_ca() {  # make_ca DIR: a new CA key and self-signed certificate in DIR/private, DIR/public
+  mkdir -p "$1/public" "$1/private"
+  chmod 700 "$1/private"
+  openssl ecparam -name prime256v1 -genkey -noout -out "$1/private/ca.key.pem" 2>/dev/null
+  chmod 600 "$1/private/ca.key.pem"
+  openssl req -new -x509 -key "$1/private/ca.key.pem" -subj "/CN=bilateral keystore CA" -days "$days" \
+    -out "$1/public/ca.cert.pem" -set_serial 1 2>/dev/null || die "cannot make the CA"
+}
 
 # openssl ca with a throw-away configuration: certificates dated from $start_date.
 sign_cert() {  # sign_cert CSR OUT SUBJECT
-  local csr="$1" out="$2" subj="$3" db="$ks/private/ca_db"
+  local csr="$1" out="$2" subj="$3" db
+  db="$(ca_home)/private/ca_db"  # with the CA: keystores sharing a CA share its serial numbers
   mkdir -p "$db"
   [ -f "$db/index.txt" ] || : > "$db/index.txt"
   [ -f "$db/serial" ] || echo 1000 > "$db/serial"
@@ -197,10 +212,16 @@ case "$cmd" in
     [ -x "$bin/bilateral_ports" ] || die "$bin/bilateral_ports not found: build first (launch_scripts/setup.sh)"
     mkdir -p "$ks/public" "$ks/private" "$ks/enclaves"
     chmod 700 "$ks/private"
-    openssl ecparam -name prime256v1 -genkey -noout -out "$(ca_key)" 2>/dev/null
-    chmod 600 "$(ca_key)"
-    openssl req -new -x509 -key "$(ca_key)" -subj "/CN=bilateral keystore CA" -days "$days" -out "$(ca_cert)" \
-      -set_serial 1 2>/dev/null || die "cannot make the CA"
+    if [ -n "$ca_dir" ]; then
+      mkdir -p "$ca_dir" || die "cannot create $ca_dir"
+      ca_dir="$(cd "$ca_dir" && pwd)"
+      [ -f "$ca_dir/private/ca.key.pem" ] || make_ca "$ca_dir"
+      [ -f "$ca_dir/public/ca.cert.pem" ] || die "$ca_dir has a CA key but no public/ca.cert.pem"
+      echo "$ca_dir" > "$ks/private/ca_dir"
+      cp "$(ca_cert)" "$ks/public/ca.cert.pem"
+    else
+      make_ca "$ks"
+    fi
     cp "$(ca_cert)" "$ks/public/identity_ca.cert.pem"
     cp "$(ca_cert)" "$ks/public/permissions_ca.cert.pem"
     # The namespace its permissions name (run_scenario.sh --ns checks it): one line, "" for none.
@@ -236,6 +257,7 @@ case "$cmd" in
     ;;
   add)
     parse_opts "$@"
+    [ -z "$ca_dir" ] || die "--ca is an option of init (a keystore's CA is chosen when it is made)"
     [ "${#names[@]}" -eq 1 ] || die "add needs one NAME"
     name="${names[0]#/}"
     [[ "$name" =~ ^[A-Za-z_][A-Za-z0-9_]*$ ]] || die "'$name' is not a node name (letters, digits, _)"
@@ -252,6 +274,7 @@ case "$cmd" in
     ;;
   verify)
     parse_opts "$@"
+    [ -z "$ca_dir" ] || die "--ca is an option of init (a keystore's CA is chosen when it is made)"
     [ -d "$ks/enclaves" ] || die "$ks is not a keystore (no enclaves/)"
     bad=0 count=0
     for dir in "$ks"/enclaves/*/; do
@@ -280,6 +303,7 @@ case "$cmd" in
     ;;
   rotate)
     parse_opts "$@"
+    [ -z "$ca_dir" ] || die "--ca is an option of init (a keystore's CA is chosen when it is made)"
     [ -f "$(ca_key)" ] || die "$ks has no CA"
     [ "${#names[@]}" -gt 0 ] || for dir in "$ks"/enclaves/*/; do names+=("$(basename "$dir")"); done
     for name in "${names[@]}"; do

@@ -16,9 +16,12 @@
 # unauthenticated reader of /uav1/uav/state gets nothing, UAV 1's own gui identity gets the state.
 # And two UAVs sharing one room on loopback (--shared-room, seed 2: the plan that ends in contact
 # in the door when the UAVs do not keep apart, monte_carlo --uavs 2 --seed 2 --trials 1 --param
-# path_generator.keep_apart=false --param setpoint_selector.keep_apart=false): both reach, no
-# contact between them, each UAV's planner heard both UAVs on the one /fleet/position topic
-# (two writers across the namespaces), and they came within 1 m of each other.
+# path_generator.keep_apart=false --param setpoint_selector.keep_apart=false), twice: with the
+# one simulated supervisor giving each UAV its own scenario's targets (--one-operator: it served
+# both, four services), and secured (--secure: the UAVs' keystores share one CA); each time both
+# reach, no contact between them, each UAV's planner heard both UAVs on the one /fleet/position
+# topic (two writers across the namespaces; mutation checked: keystores with a CA each, as for
+# separate rooms, leave each planner one writer, its own), and they came within 1 m of each other.
 # Ends with one JSON line per mode. Needs root for the test hosts;
 # without it only --local runs.
 #   fleet_experiment_check.sh FLEET_EXPERIMENT BILATERAL_TOPIC
@@ -27,8 +30,8 @@ fleet="$1" topic="$2"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
-modes=(--local one_operator secure shared_room)
-test_hosts_can_create && modes=(hosts --local one_operator secure shared_room)
+modes=(--local one_operator secure shared_room shared_room_secure)
+test_hosts_can_create && modes=(hosts --local one_operator secure shared_room shared_room_secure)
 test_hosts_can_create && command -v fast-discovery-server > /dev/null && modes+=(discovery_server)
 fail=0
 for mode in "${modes[@]}"; do
@@ -36,7 +39,8 @@ for mode in "${modes[@]}"; do
   extra=(--uavs 2)
   [ "$mode" = --local ] && extra+=(--local --gui)
   [ "$mode" = discovery_server ] && extra=(--uavs 4 --profile discovery_client)
-  [ "$mode" = shared_room ] && extra+=(--local --shared-room --seed 2)
+  [ "$mode" = shared_room ] && extra+=(--local --shared-room --seed 2 --one-operator)
+  [ "$mode" = shared_room_secure ] && extra+=(--local --shared-room --seed 2 --secure "$dir/keys_shared")
   echoes=()
   if [ "$mode" = one_operator ]; then
     extra+=(--local --one-operator)
@@ -127,7 +131,7 @@ for k in range(1, n + 1):
             writers["uav%d/%s" % (k, node)] = None
 per = r.get("per_uav", [])
 shared = None
-if mode == "shared_room":
+if mode.startswith("shared_room"):
     heard = {}
     for k in range(1, n + 1):
         try:
@@ -147,10 +151,13 @@ ok = (rc == 0 and r.get("uavs") == n and r.get("trials") == n and r.get("reached
       and all(v == 1 for v in writers.values()) and gui_ok)
 if mode == "secure":
     ok = ok and secured["stranger_echo_rc"] not in (0, None) and secured["own_identity_echo_rc"] == 0
-if mode == "shared_room":
+if mode.startswith("shared_room"):
     sep = shared["min_separation_m"]
     ok = (ok and r.get("shared_room") is True and shared["uav_contacts"] == 0 and isinstance(sep, (int, float))
           and 0 < sep < 1.0 and all(v == 2 for v in shared["fleet_position_writers"].values()))
+if mode == "shared_room":
+    op = r.get("operator") or {}
+    ok = ok and r.get("operator_per_uav") is False and (op.get("services") or 0) >= 4
 if mode == "one_operator":
     op = r.get("operator") or {}
     ok = (ok and r.get("operator_per_uav") is False and (op.get("services") or 0) >= 4

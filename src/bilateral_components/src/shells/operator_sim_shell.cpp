@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <sstream>
+#include <string>
 #include <thread>
 #include <vector>
 #include <mutex>
@@ -37,19 +39,23 @@ namespace {
 
 // --fleet: one supervisor for several UAVs, each run under its namespace. One participant (no
 // namespace of its own), one OperatorSimNode per UAV bound under the UAV's namespace, UAV K
-// flying the plan of seed + K - 1 (as launch_scripts/fleet_experiment.sh seeds its runs), all
-// sharing one Attention: the operator serves one UAV at a time.
-int serve_fleet(const app::ComponentArgs& args, const std::vector<std::string>& fleet, const app::Scenario& sc,
-                const app::OperatorConfig& cfg, int trials, int seed) {
+// flying the plan of seed + K - 1 of its scenario (as launch_scripts/fleet_experiment.sh seeds
+// its runs; in a shared room each UAV's scenario has its own start and target), all sharing one
+// Attention: the operator serves one UAV at a time. The nodes keep references to their scenario
+// and configuration: both vectors are complete before the first node is made.
+int serve_fleet(const app::ComponentArgs& args, const std::vector<std::string>& fleet,
+                const std::vector<app::Scenario>& scenarios, const std::vector<app::OperatorConfig>& configs,
+                int trials, int seed) {
   bd::Node node(args.node);
   auto attention = std::make_shared<N::Attention>();
   std::vector<std::unique_ptr<app::DdsBinder>> binders;
   std::vector<N::OperatorSimNode*> nodes;
   for (std::size_t k = 0; k < fleet.size(); ++k) {
     binders.push_back(std::make_unique<app::DdsBinder>(node, fleet[k]));
+    const app::Scenario& sc = scenarios[k];
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed + static_cast<int>(k)));
     auto& n = binders.back()->bind<N::OperatorSimNode>([&](N::OperatorSimNode::Outputs o) {
-      auto p = std::make_unique<N::OperatorSimNode>(sc, cfg, plan, false, o, app::wall_stamp,
+      auto p = std::make_unique<N::OperatorSimNode>(sc, configs[k], plan, false, o, app::wall_stamp,
                                                     N::OperatorSimNode::kStartAtFirstTick);
       p->share_attention(attention, static_cast<int>(k), fleet[k].substr(1));
       return p;
@@ -57,7 +63,7 @@ int serve_fleet(const app::ComponentArgs& args, const std::vector<std::string>& 
     nodes.push_back(&n);
   }
   LOG_INFO("one supervisor for " << fleet.size() << " UAV(s), " << trials << " target(s) each, input "
-                                 << cfg.target_input);
+                                 << configs.front().target_input);
   binders.front()->serve_parameters(args.name, args.config, args.overrides);
   std::vector<std::thread> loops;
   for (std::size_t k = 1; k < binders.size(); ++k) loops.emplace_back([&, k] { binders[k]->run(); });
@@ -93,7 +99,7 @@ int operator_sim_main(int argc, char** argv) {
   bool devices = false;
   std::string device_host = "127.0.0.1";
   int mvn_port = pr::kMvnDefaultPort, myo_port = pr::kMyoDefaultPort;
-  std::string fleet_list;
+  std::string fleet_list, fleet_scenarios;
   app::ComponentArgs args("operator_sim",
                           "Simulated supervisor: targets via /operator/right_hand + /operator/gesture (or\n"
                           "/operator/select_target), r_s via /operator/myo + /operator/gesture, in answer to\n"
@@ -116,6 +122,11 @@ int operator_sim_main(int argc, char** argv) {
                      "flies the plan of --seed + K - 1): it serves one UAV at a time, the others wait (not\n"
                      "with --ns or --devices)",
                      &fleet_list);
+  args.parser.option("--fleet-scenarios", "FILE,FILE,...",
+                     "with --fleet: each UAV's own scenario, one per namespace in --fleet's order (a room the\n"
+                     "UAVs share: each its own start and target, as fleet_scenarios writes them; default:\n"
+                     "--scenario for every UAV)",
+                     &fleet_scenarios);
   args.parse(argc, argv);
   return app::run_component(args.name, [&] {
     const app::Scenario sc = app::load_scenario(scenario_file);
@@ -125,8 +136,28 @@ int operator_sim_main(int argc, char** argv) {
       if (devices) throw bilateral::io::ConfigError("--fleet", "", "excludes --devices (one suit and Myo per run)");
       if (!args.node.ns.empty())
         throw bilateral::io::ConfigError("--fleet", "", "excludes --ns (it names the namespaces)");
-      return serve_fleet(args, app::fleet_namespaces("--fleet", fleet_list), sc, cfg, trials, seed);
+      const std::vector<std::string> fleet = app::fleet_namespaces("--fleet", fleet_list);
+      std::vector<app::Scenario> scenarios;
+      if (fleet_scenarios.empty()) {
+        scenarios.assign(fleet.size(), sc);
+      } else {
+        std::stringstream in(fleet_scenarios);
+        for (std::string file; std::getline(in, file, ',');) {
+          if (file.empty()) throw bilateral::io::ConfigError("--fleet-scenarios", "", "an empty file name");
+          scenarios.push_back(app::load_scenario(file));
+        }
+        if (scenarios.size() != fleet.size())
+          throw bilateral::io::ConfigError("--fleet-scenarios", "",
+                                           std::to_string(scenarios.size()) + " scenario(s) for " +
+                                               std::to_string(fleet.size()) + " namespace(s) of --fleet");
+      }
+      std::vector<app::OperatorConfig> configs;
+      for (const app::Scenario& s : scenarios)
+        configs.push_back(app::operator_config(bilateral::io::YamlDoc::load(args.config), s, profile, args.overrides));
+      return serve_fleet(args, fleet, scenarios, configs, trials, seed);
     }
+    if (!fleet_scenarios.empty())
+      throw bilateral::io::ConfigError("--fleet-scenarios", "", "needs --fleet (the namespaces it belongs to)");
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
 
     for (int port : {mvn_port, myo_port})
