@@ -133,11 +133,18 @@ class AStarPlanner {
   void landmark_query(int from, int to, const AStarOptions& options);
   double landmark_h(int n) const {
     const float* const d = lm_dist_.data() + static_cast<size_t>(n) * lm_count_;
-    double m = 0.0;  // the difference of two floats is exact in double: no rounding beyond the stored values
-    for (int a = 0; a < lm_active_; ++a) {
-      const double diff = static_cast<double>(lm_to_[a]) - d[lm_index_[a]];
-      const double e = lm_symmetric_ ? std::abs(diff) : diff;
-      m = e > m ? e : m;
+    // The difference of two floats is exact in double: no rounding beyond the stored values.
+    double m = 0.0;
+    if (lm_symmetric_) {
+      for (int a = 0; a < lm_active_; ++a) {
+        const double e = std::abs(static_cast<double>(lm_to_[a]) - d[lm_index_[a]]);
+        m = e > m ? e : m;
+      }
+    } else {
+      for (int a = 0; a < lm_active_; ++a) {
+        const double e = static_cast<double>(lm_to_[a]) - d[lm_index_[a]];
+        m = e > m ? e : m;
+      }
     }
     return lm_scale_ * m;
   }
