@@ -150,8 +150,20 @@ dds_name() {
   esac
 }
 
+# The identity's subject, SROS2's enclave path: /NAME, or /NS/NAME in a keystore made for
+# namespace NS. Distinct per namespace so that, where keystores share a CA (init --ca), one
+# UAV's identity cannot present another UAV's permissions document as its own (a document is
+# matched to an identity by its subject, and it travels in the clear in the handshake).
+subject_path() {  # subject_path NAME
+  local kns
+  kns="$(cat "$ks/public/namespace" 2>/dev/null || true)"
+  echo "${kns%/}/$1"
+}
+
 permissions_xml() {  # permissions_xml NAME PUBLISH_LINES SUBSCRIBE_LINES
-  local name="$1" t
+  local name t
+  name="$(subject_path "$1")"
+  name="${name#/}"
   echo '<?xml version="1.0" encoding="UTF-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"'
   echo '     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">'
@@ -178,13 +190,14 @@ permissions_xml() {  # permissions_xml NAME PUBLISH_LINES SUBSCRIBE_LINES
   echo '</dds>'
 }
 
-issue_identity() {  # issue_identity NAME: key and certificate CN=/NAME
-  local name="$1" dir="$ks/enclaves/$1"
+issue_identity() {  # issue_identity NAME: key and certificate CN=/NAME (CN=/NS/NAME: subject_path)
+  local name="$1" dir="$ks/enclaves/$1" cn
+  cn="$(subject_path "$1" | sed 's|/|\\/|g')"
   mkdir -p "$dir"
   openssl ecparam -name prime256v1 -genkey -noout -out "$dir/key.pem" 2>/dev/null || die "cannot make a key for $name"
   chmod 600 "$dir/key.pem"
-  openssl req -new -key "$dir/key.pem" -subj "/CN=\\/$name" -out "$dir/req.csr" 2>/dev/null || die "cannot make a CSR"
-  sign_cert "$dir/req.csr" "$dir/cert.pem" "/CN=\\/$name"
+  openssl req -new -key "$dir/key.pem" -subj "/CN=$cn" -out "$dir/req.csr" 2>/dev/null || die "cannot make a CSR"
+  sign_cert "$dir/req.csr" "$dir/cert.pem" "/CN=$cn"
   rm -f "$dir/req.csr"
   cp "$(ca_cert)" "$dir/identity_ca.cert.pem"
   cp "$(ca_cert)" "$dir/permissions_ca.cert.pem"
