@@ -48,12 +48,13 @@
 #   --secure DIR         DDS Security, one keystore per UAV (DIR/uavK, made with launch_scripts/
 #                        keystore.sh init DIR/uavK --ns /uavK where missing): each UAV's processes
 #                        authenticated, each allowed only its own namespace's topics (and the
-#                        fleet's); the UAVs' CAs differ (except in a shared room: one CA, DIR/ca),
-#                        so no UAV's identity is accepted by another; an operator per
-#                        UAV (not with --gui or --one-operator: they would need an identity in
-#                        every UAV's keystore)
+#                        fleet's); the UAVs' CAs differ, so no UAV's identity is accepted by
+#                        another; an operator per UAV unless --one-operator is given; with
+#                        --shared-room, --one-operator or --gui one CA for the fleet (DIR/ca) and
+#                        the fleet's own identities for the supervisor and the GUI (DIR/fleet:
+#                        keystore.sh init DIR/fleet --fleet /uav1,... --ca DIR/ca)
 #   --one-operator       one simulated supervisor for the fleet, serving one UAV at a time (default,
-#                        except with --shared-room)
+#                        except with --shared-room or --secure)
 #   --operator-per-uav   each UAV its own simulated operator
 #   --gui                one GUI for the whole fleet on the operator station (gui --fleet): every
 #                        UAV in one map, keys 1-9 select the one supervised; a window with a
@@ -106,29 +107,41 @@ if [ "$shared_room" = 1 ]; then
   [ -n "$one_operator" ] || one_operator=0  # an operator per UAV unless --one-operator is given
 fi
 if [ -n "$secure" ]; then
-  [ "$gui" = 0 ] && [ "$one_operator" != 1 ] || die "--secure excludes --gui and --one-operator (one keystore per UAV)"
-  one_operator=0
+  [ -n "$one_operator" ] || one_operator=0  # secured: an operator per UAV unless --one-operator
   mkdir -p "$secure" || die "cannot create $secure"
   secure="$(cd "$secure" && pwd)"
-  # Separate rooms: a CA per UAV (no UAV's identity is accepted by another). A shared room: one
-  # CA for the fleet ($secure/ca), so that the UAVs authenticate each other on /fleet/position;
-  # each UAV's permissions still name only its own namespace's topics and the fleet's.
+  # Separate rooms, each UAV its own operator: a CA per UAV (no UAV's identity is accepted by
+  # another). A shared room, the one supervisor or the fleet GUI: one CA for the fleet
+  # ($secure/ca), so that the UAVs authenticate each other on /fleet/position and the fleet's
+  # own identities ($secure/fleet: operator_sim, gui) are accepted by every UAV; each UAV's
+  # permissions still name only its own namespace's topics and the fleet's.
+  fleet_ca=0
+  { [ "$shared_room" = 1 ] || [ "$one_operator" = 1 ] || [ "$gui" = 1 ]; } && fleet_ca=1
   ca_args=()
-  [ "$shared_room" = 1 ] && ca_args=(--ca "$secure/ca")
+  [ "$fleet_ca" = 1 ] && ca_args=(--ca "$secure/ca")
   for k in $(seq "$uavs"); do
     if [ -d "$secure/uav$k/enclaves" ]; then
-      if [ "$shared_room" = 1 ]; then
+      if [ "$fleet_ca" = 1 ]; then
         cmp -s "$secure/uav$k/public/ca.cert.pem" "$secure/ca/public/ca.cert.pem" ||
-          die "--shared-room --secure: $secure/uav$k has a CA of its own (made for separate rooms); give a new folder"
+          die "--secure: $secure/uav$k has a CA of its own (made for UAVs that share no CA); give a new folder"
       else
         [ ! -f "$secure/uav$k/private/ca_dir" ] ||
-          die "--secure: $secure/uav$k shares the fleet's CA (made for a shared room); give a new folder"
+          die "--secure: $secure/uav$k shares the fleet's CA (made for a shared room, one supervisor or the GUI); give a new folder"
       fi
       continue
     fi
     "$root/launch_scripts/keystore.sh" init "$secure/uav$k" --ns "/uav$k" "${ca_args[@]}" > /dev/null ||
       die "cannot make the keystore $secure/uav$k"
   done
+  if [ "$fleet_ca" = 1 ]; then
+    if [ -d "$secure/fleet/enclaves" ]; then
+      grep -q "rt/uav$uavs/" "$secure/fleet/enclaves/operator_sim/.subscribe" ||
+        die "--secure: $secure/fleet was made for fewer than $uavs UAVs; give a new folder"
+    else
+      "$root/launch_scripts/keystore.sh" init "$secure/fleet" --fleet "$(seq -s, -f "/uav%g" "$uavs")" \
+        --ca "$secure/ca" > /dev/null || die "cannot make the fleet's keystore $secure/fleet"
+    fi
+  fi
 fi
 outage_uav="" outage_at="" outage_for=""
 if [ -n "$outage" ]; then
@@ -147,6 +160,7 @@ case "$env_name" in *.yaml) scenario_file="$env_name" ;; *) scenario_file="$root
 fleet_ns=$(seq -s, -f "/uav%g" "$uavs")
 operator_args=(--config "$root/config/components/operator_sim.yaml" --scenario "$scenario_file" --fleet "$fleet_ns"
   --trials "$trials" --seed "$seed" --operator attentive)
+[ "${fleet_ca:-0}" = 1 ] && operator_args+=(--secure "$secure/fleet")
 source "$root/launch_scripts/lib/test_hosts.sh"
 if [ "$local_run" = 0 ]; then
   test_hosts_can_create || die "test hosts need root and iproute2 (network namespaces); or give --local"
@@ -232,6 +246,7 @@ gui_pid=""
 if [ "$gui" = 1 ]; then
   gui_args=(--scenario "$scenario_file" --config "$root/config/components/path_generator.yaml"
     --fleet "$fleet_ns" --snapshot "$out/gui_last.png")
+  [ "${fleet_ca:-0}" = 1 ] && gui_args+=(--secure "$secure/fleet")
   if [ -z "${DISPLAY:-}" ] && [ -z "${QT_QPA_PLATFORM:-}" ]; then
     mkdir -p "$out/gui"
     gui_args+=(--headless --rate 5 --frames-dir "$out/gui")

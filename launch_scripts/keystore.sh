@@ -7,6 +7,10 @@
 #       made there if CADIR has none: keystores sharing it authenticate each other, each still
 #       permitted only its own namespace's topics and the fleet's shared ones, as the UAVs of a
 #       shared room need; the path is recorded in DIR/private/ca_dir, add and rotate use it)
+#   launch_scripts/keystore.sh init DIR --fleet NS,NS,... --ca CADIR [--days N]
+#       the fleet's own identities, under the fleet's CA: operator_sim (the one supervisor,
+#       operator_sim --fleet) and gui (gui --fleet), each permitted what its node declares in
+#       every namespace listed; subjects CN=/fleet/NAME
 #       a CA (identity and permissions CA in one, as SROS2 makes it), the governance (signed;
 #       governance.p7s: authentication and access control; governance_encrypted.p7s: payloads and
 #       metadata encrypted too), and one enclave per node of the system (the components, the
@@ -43,13 +47,14 @@ case "$cmd" in -h|--help|help) usage; exit 0 ;; esac
 [ $# -ge 1 ] || die "$cmd needs a keystore directory"
 ks="$1"; shift
 
-ns="" days=3650 publish="" subscribe="" names=() bench=0 ca_dir=""
+ns="" days=3650 publish="" subscribe="" names=() bench=0 ca_dir="" fleet=""
 parse_opts() {
   while [ $# -gt 0 ]; do
     case "$1" in
       --ns) ns="${2:?--ns needs a namespace}"; shift ;;
       --days) days="${2:?--days needs a number}"; shift ;;
       --ca) ca_dir="${2:?--ca needs a folder}"; shift ;;
+      --fleet) fleet="${2:?--fleet needs namespaces}"; shift ;;
       --publish) publish="${2?--publish needs topics}"; shift ;;
       --subscribe) subscribe="${2?--subscribe needs topics}"; shift ;;
       --bench) bench=1 ;;
@@ -156,7 +161,7 @@ dds_name() {
 # matched to an identity by its subject, and it travels in the clear in the handshake).
 subject_path() {  # subject_path NAME
   local kns
-  kns="$(cat "$ks/public/namespace" 2>/dev/null || true)"
+  kns="$(cat "$ks/public/subject_prefix" 2>/dev/null || cat "$ks/public/namespace" 2>/dev/null || true)"
   echo "${kns%/}/$1"
 }
 
@@ -222,6 +227,10 @@ case "$cmd" in
   init)
     parse_opts "$@"
     [ ! -e "$ks/enclaves" ] || die "$ks already holds a keystore (use add or rotate)"
+    if [ -n "$fleet" ]; then
+      [ -z "$ns" ] || die "--fleet excludes --ns (it lists the namespaces)"
+      [ -n "$ca_dir" ] || die "--fleet needs --ca (the CA the UAVs' keystores share)"
+    fi
     [ -x "$bin/bilateral_ports" ] || die "$bin/bilateral_ports not found: build first (launch_scripts/setup.sh)"
     mkdir -p "$ks/public" "$ks/private" "$ks/enclaves"
     chmod 700 "$ks/private"
@@ -243,6 +252,33 @@ case "$cmd" in
     governance_xml ENCRYPT > "$ks/enclaves/governance_encrypted.xml"
     smime_sign "$ks/enclaves/governance.xml" "$ks/enclaves/governance.p7s"
     smime_sign "$ks/enclaves/governance_encrypted.xml" "$ks/enclaves/governance_encrypted.p7s"
+    if [ -n "$fleet" ]; then  # the fleet's supervisor and GUI, permitted in every namespace
+      echo "/fleet" > "$ks/public/subject_prefix"
+      op_pub="" op_sub="" gui_pub="" gui_sub=""
+      IFS=',' read -r -a fleet_list <<< "$fleet"
+      # Its participant has no namespace of its own (its node-level topics, parameter_events),
+      # and a node in every namespace.
+      g="$(ns="" node_grants operator_sim)"
+      op_pub="$(sed -n 's/^publish //p' <<< "$g")"$'\n'
+      op_sub="$(sed -n 's/^subscribe //p' <<< "$g")"$'\n'
+      for n in "${fleet_list[@]}"; do
+        [[ "$n" =~ ^/[A-Za-z_][A-Za-z0-9_]*$ ]] || die "--fleet: '$n' is not a namespace (/uav1)"
+        g="$(ns="$n" node_grants operator_sim)"
+        op_pub+="$(sed -n 's/^publish //p' <<< "$g")"$'\n'
+        op_sub+="$(sed -n 's/^subscribe //p' <<< "$g")"$'\n'
+        for t in /operator/select_target /operator/gesture; do gui_pub+="$(ns="$n" dds_name "$t")"$'\n'; done
+        for t in /uav/state /uav/path /uav/setpoint /uav/safety_distance /uav/target /uav/warning; do
+          gui_sub+="$(ns="$n" dds_name "$t")"$'\n'
+        done
+      done
+      issue_identity operator_sim
+      grant operator_sim "$(sort -u <<< "$op_pub" | sed '/^$/d')" "$(sort -u <<< "$op_sub" | sed '/^$/d')"
+      issue_identity gui
+      grant gui "$(printf 'ros_discovery_info\n%s' "$gui_pub" | sed '/^$/d')" \
+        "$(printf 'ros_discovery_info\n%s' "$gui_sub" | sed '/^$/d')"
+      echo "keystore.sh: $ks: the fleet's operator_sim and gui for ${#fleet_list[@]} namespace(s) ($fleet)"
+      exit 0
+    fi
     nodes="$("$bin/bilateral_ports" | sed -n 's/^{"node":"\([^"]*\)".*/\1/p')"
     [ -n "$nodes" ] || die "bilateral_ports listed no nodes"
     for n in $nodes; do
@@ -271,6 +307,7 @@ case "$cmd" in
   add)
     parse_opts "$@"
     [ -z "$ca_dir" ] || die "--ca is an option of init (a keystore's CA is chosen when it is made)"
+    [ -z "$fleet" ] || die "--fleet is an option of init"
     [ "${#names[@]}" -eq 1 ] || die "add needs one NAME"
     name="${names[0]#/}"
     [[ "$name" =~ ^[A-Za-z_][A-Za-z0-9_]*$ ]] || die "'$name' is not a node name (letters, digits, _)"
@@ -288,6 +325,7 @@ case "$cmd" in
   verify)
     parse_opts "$@"
     [ -z "$ca_dir" ] || die "--ca is an option of init (a keystore's CA is chosen when it is made)"
+    [ -z "$fleet" ] || die "--fleet is an option of init"
     [ -d "$ks/enclaves" ] || die "$ks is not a keystore (no enclaves/)"
     bad=0 count=0
     for dir in "$ks"/enclaves/*/; do
@@ -317,6 +355,7 @@ case "$cmd" in
   rotate)
     parse_opts "$@"
     [ -z "$ca_dir" ] || die "--ca is an option of init (a keystore's CA is chosen when it is made)"
+    [ -z "$fleet" ] || die "--fleet is an option of init"
     [ -f "$(ca_key)" ] || die "$ks has no CA"
     [ "${#names[@]}" -gt 0 ] || for dir in "$ks"/enclaves/*/; do names+=("$(basename "$dir")"); done
     for name in "${names[@]}"; do

@@ -14,6 +14,9 @@
 # selected for one while a fist session of the other runs.
 # And two UAVs secured (--secure: one keystore per UAV namespace): both reach; while they fly, an
 # unauthenticated reader of /uav1/uav/state gets nothing, UAV 1's own gui identity gets the state.
+# And secured with the one supervisor and the fleet GUI (--secure --one-operator --gui: the UAVs'
+# keystores share the fleet's CA, the supervisor and the GUI run as the fleet's own identities):
+# both reach, the supervisor served both (four services), the GUI drew its last frame.
 # And two UAVs sharing one room on loopback (--shared-room, seed 2: the plan that ends in contact
 # in the door when the UAVs do not keep apart, monte_carlo --uavs 2 --seed 2 --trials 1 --param
 # path_generator.keep_apart=false --param setpoint_selector.keep_apart=false), twice: with the
@@ -30,8 +33,8 @@ fleet="$1" topic="$2"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
-modes=(--local one_operator secure shared_room shared_room_secure)
-test_hosts_can_create && modes=(hosts --local one_operator secure shared_room shared_room_secure)
+modes=(--local one_operator secure secure_one_operator shared_room shared_room_secure)
+test_hosts_can_create && modes=(hosts --local one_operator secure secure_one_operator shared_room shared_room_secure)
 test_hosts_can_create && command -v fast-discovery-server > /dev/null && modes+=(discovery_server)
 fail=0
 for mode in "${modes[@]}"; do
@@ -39,6 +42,7 @@ for mode in "${modes[@]}"; do
   extra=(--uavs 2)
   [ "$mode" = --local ] && extra+=(--local --gui)
   [ "$mode" = discovery_server ] && extra=(--uavs 4 --profile discovery_client)
+  [ "$mode" = secure_one_operator ] && extra+=(--local --secure "$dir/keys_fleet" --one-operator --gui)
   [ "$mode" = shared_room ] && extra+=(--local --shared-room --seed 2 --one-operator)
   [ "$mode" = shared_room_secure ] && extra+=(--local --shared-room --seed 2 --secure "$dir/keys_shared")
   echoes=()
@@ -81,7 +85,8 @@ except (OSError, ValueError, IndexError):
     print(json.dumps({"mode": mode, "rc": rc, "error": "no JSON line"}))
     sys.exit(1)
 import os
-gui_ok = mode != "--local" or (os.path.getsize(out + "/gui_last.png") > 0 if os.path.exists(out + "/gui_last.png") else False)
+gui_ok = mode not in ("--local", "secure_one_operator") or (
+    os.path.getsize(out + "/gui_last.png") > 0 if os.path.exists(out + "/gui_last.png") else False)
 def gestures(k):  # (stamp, gesture) of the operator's events into UAV k's namespace
     events = []
     try:
@@ -155,7 +160,7 @@ if mode.startswith("shared_room"):
     sep = shared["min_separation_m"]
     ok = (ok and r.get("shared_room") is True and shared["uav_contacts"] == 0 and isinstance(sep, (int, float))
           and 0 < sep < 1.0 and all(v == 2 for v in shared["fleet_position_writers"].values()))
-if mode == "shared_room":
+if mode in ("shared_room", "secure_one_operator"):
     op = r.get("operator") or {}
     ok = ok and r.get("operator_per_uav") is False and (op.get("services") or 0) >= 4
 if mode == "one_operator":
