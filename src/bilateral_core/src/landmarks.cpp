@@ -107,9 +107,10 @@ void AStarPlanner::landmark_query(int from, int to, const AStarOptions& options)
   lm_scale_ = options.chi * lm_margin_;
   // Where the landmarks know no more than the octile distance at the start (open rooms, sparse
   // random obstacles: the octile distance is nearly exact) they would only cost their lookups:
-  // this query goes without them (measured, bench_planner: arena and random-32-32-10 are
-  // 10-15 % slower with them, room-32-32-4 and maze-32-32-2 30-45 % faster). Either way the
-  // heuristic is consistent: the choice changes the work, not the path's cost.
+  // this query goes without them (measured before this rule, 16 landmarks, every scenario
+  // query in a loop: arena 29 % and random-32-32-10 18 % slower with them, room-32-32-4 32 %
+  // and maze-32-32-2 39 % faster). Either way the heuristic is consistent: the choice changes
+  // the work, not the path's cost.
   const double dx = std::abs(xy(from).x - xy(to).x), dy = std::abs(xy(from).y - xy(to).y);
   const double octile = options.chi * (0.41421356237309504880 * std::min(dx, dy) + std::max(dx, dy)) * w0_lat_;
   if (landmark_h(from) < octile + w0_lat_) lm_active_ = 0;

@@ -5,6 +5,7 @@
 // weight grid and planner (about 10 MB) spent 25 of their 30 ms from the map to the first path
 // in page faults. With huge pages the same memory costs a fault per 2 MiB (docs/performance.md).
 // Where the kernel has no huge pages (or THP is off) the advice is ignored: plain pages, as before.
+// Each such array is mapped in whole 2 MiB pages (at most 2 MiB more than it needs).
 #pragma once
 #include <cstddef>
 #include <new>
