@@ -96,6 +96,7 @@ if(CycloneDDS_FOUND)
   bilateral_add_test(test_cyclone_interop bilateral_dds SOURCES interop/test_cyclone_interop.cpp
     LIBS bilateral_record::bilateral_mcap bilateral_dds::bilateral_dds DEFINES ${DDS_TOOL_DEFINES}
     RUN_SCENARIO="${REPO_ROOT}/launch_scripts/run_scenario.sh" INSTALL_BIN="${INSTALL_BIN}"
+    FLEET_EXPERIMENT="${REPO_ROOT}/launch_scripts/fleet_experiment.sh"
     CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>" CYCLONE_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_localhost.xml")
 else()
   message(WARNING "Cyclone DDS not found: the interop test is not built (launch_scripts/setup.sh installs it)")

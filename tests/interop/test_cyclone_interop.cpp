@@ -126,6 +126,41 @@ TEST(CycloneInterop, CycloneDecodesOurRosDiscoveryInfoInTheJazzyLayout) {
   ours.stop();
 }
 
+// A fleet as a ROS 2 Jazzy graph on rmw_cyclonedds sees it: two UAVs flying on loopback
+// (fleet_experiment.sh --uavs 2 --local, the one supervisor), and Cyclone DDS decoding
+// ros_discovery_info with its own types: every component of each UAV a node in that UAV's
+// namespace (what `ros2 node list` shows as /uav1/path_generator, /uav2/path_generator, ...),
+// none outside them; and the one supervisor one node, /operator_sim, whose readers and writers
+// are both UAVs' (a single UAV's operator_sim has 5 topic readers and 4 topic writers).
+TEST(CycloneInterop, CycloneSeesEachUavsNodesInItsNamespace) {
+  const std::string out = temp_path("fleet_graph");
+  ChildProcess fleet({"/bin/bash", FLEET_EXPERIMENT, "--uavs", "2", "--local", "--out", out}, out + ".log");
+  // Once both UAVs fly (each run's recording has its first state), the graph is complete.
+  ChildProcess flying({BILATERAL_TOPIC, "echo", "/uav/setpoint", "--ns", "/uav2", "--count", "20", "--timeout", "60"},
+                      temp_path("fleet_graph_sp.log"));
+  ASSERT_EQ(flying.wait(70), 0) << flying.log();
+  ChildProcess peer({CYCLONE_PEER, "sub-graph", "4"}, temp_path("cyclone_fleet_graph.log"), {kCycloneUri});
+  ASSERT_EQ(peer.wait(20), 0) << peer.log();
+  const std::string log = peer.log();
+  for (const char* ns : {"/uav1", "/uav2"}) {
+    for (const char* node : {"path_generator", "setpoint_selector", "position_controller", "uav_sim",
+                             "parameter_handler", "task_manager", "feedback_generator", "mission_monitor"}) {
+      const std::string entry = std::string("{\"namespace\":\"") + ns + "\",\"name\":\"" + node + "\"";
+      EXPECT_NE(log.find(entry), std::string::npos) << ns << "/" << node << " not in the graph:\n" << log;
+    }
+  }
+  EXPECT_EQ(log.find("{\"namespace\":\"/\",\"name\":\"path_generator\""), std::string::npos)
+      << "a UAV's node outside its namespace:\n"
+      << log;
+  const auto at = log.rfind("{\"namespace\":\"/\",\"name\":\"operator_sim\"");
+  ASSERT_NE(at, std::string::npos) << "the one supervisor is not in the graph:\n" << log;
+  const std::string op = log.substr(at, log.find('}', at) - at + 1);
+  EXPECT_GE(json_number(op, "readers"), 10) << op;
+  EXPECT_GE(json_number(op, "writers"), 8) << op;
+  ASSERT_EQ(fleet.wait(120), 0) << fleet.log();
+  EXPECT_EQ(json_number(last_json_line(fleet.log()), "reached"), 2) << fleet.log();
+}
+
 namespace {
 // Cyclone DDS's own DDS Security plugins (libdds_security_*, a second implementation of the
 // standard), found where Debian installs them; "" when they are not there.
