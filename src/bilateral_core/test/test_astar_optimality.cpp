@@ -211,15 +211,7 @@ TEST(AStarOptimality, WalledGridsWithDoorsEqualDijkstra) {
 
 TEST(AStarOptimality, UniformRandomGridsEqualDijkstra) {
   for (int n : {50, 300}) {
-    std::mt19937_64 rng(n);
-    core::Grid g;
-    g.nx = g.ny = n;
-    g.resolution = 1.0;
-    std::vector<uint8_t> free(static_cast<size_t>(n) * n);
-    std::bernoulli_distribution obstacle(0.25);
-    for (auto& f : free) f = obstacle(rng) ? 0 : 1;
-    const core::WeightGrid wg(g, free);
-    expect_optimal(wg, n == 50 ? 150 : 25, 13);
+    expect_optimal(uniform_random_grid(n, 0.25, static_cast<uint64_t>(n)), n == 50 ? 150 : 25, 13);
   }
 }
 
@@ -231,14 +223,7 @@ TEST(AStarOptimality, UniformRandomGridsEqualDijkstra) {
 TEST(AStarOptimality, JumpPointSearchOnUniformGridsEqualsDijkstraWithFewerExpansions) {
   for (const double density : {0.05, 0.2, 0.35}) {
     for (const int n : {40, 280}) {
-      std::mt19937_64 rng(static_cast<uint64_t>(1000 * density) + static_cast<uint64_t>(n));
-      core::Grid g;
-      g.nx = g.ny = n;
-      g.resolution = 1.0;
-      std::vector<uint8_t> free(static_cast<size_t>(n) * n);
-      std::bernoulli_distribution obstacle(density);
-      for (auto& f : free) f = obstacle(rng) ? 0 : 1;
-      const core::WeightGrid wg(g, free);
+      const auto wg = uniform_random_grid(n, density, static_cast<uint64_t>(1000 * density) + static_cast<uint64_t>(n));
       SCOPED_TRACE("density " + std::to_string(density) + ", n " + std::to_string(n));
       expect_optimal(wg, n == 40 ? 200 : 30, 17, 1.0);
       expect_optimal(wg, n == 40 ? 100 : 15, 19, 0.99);
