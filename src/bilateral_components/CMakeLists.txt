@@ -15,7 +15,7 @@ find_package(bilateral_config REQUIRED)
 # The node classes (src/nodes, include/bilateral_nodes): every component's behaviour without DDS,
 # shared by the executables (thin shells), the lockstep runner and the unit tests.
 set(NODES setpoint_selector_node position_controller_node uav_sim_node path_generator_node parameter_handler_node
-  feedback_generator_node task_manager_node operator_sim_node mission_monitor_node lockstep_bus)
+  feedback_generator_node task_manager_node operator_sim_node mission_monitor_node supervision_router lockstep_bus)
 set(NODE_SOURCES)
 foreach(n ${NODES})
   list(APPEND NODE_SOURCES src/nodes/${n}.cpp)
@@ -43,7 +43,7 @@ target_link_libraries(bilateral_shells PUBLIC bilateral_app PRIVATE bilateral_pr
   bilateral_device_emulation::bilateral_device_emulation)
 
 set(COMPONENTS ${SHELLS} mission_monitor monte_carlo bilateral_params bilateral_launch_plan bilateral_container
-  fleet_scenarios)
+  fleet_scenarios supervision_router)
 foreach(c ${COMPONENTS})
   add_executable(${c} apps/${c}.cpp)
   target_link_libraries(${c} PRIVATE bilateral_app bilateral_shells)
@@ -72,6 +72,8 @@ if(BUILD_TESTING)
   bilateral_add_gtest(test_nodes SOURCES test/test_nodes.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}"
     ENVIRONMENT "BILATERAL_LOG_LEVEL=warn")
   bilateral_add_gtest(test_fleet_nodes SOURCES test/test_fleet_nodes.cpp LIBS bilateral_app DEFINES CONFIG_DIR="${cfg}"
+    ENVIRONMENT "BILATERAL_LOG_LEVEL=warn")
+  bilateral_add_gtest(test_supervision_router SOURCES test/test_supervision_router.cpp LIBS bilateral_app
     ENVIRONMENT "BILATERAL_LOG_LEVEL=warn")
   get_filename_component(docs "${CMAKE_CURRENT_SOURCE_DIR}/../../docs" ABSOLUTE)
   bilateral_add_gtest(test_param_tables SOURCES test/test_param_tables.cpp LIBS bilateral_app

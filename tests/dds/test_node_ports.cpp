@@ -35,6 +35,8 @@ struct Factory {
   app::Scenario sc = app::load_scenario(std::string(CONFIG_DIR) + "/scenarios/door.yaml");
   app::LockstepConfig cfg = app::load_lockstep_config(sc, std::string(CONFIG_DIR) + "/components", "attentive", {});
   app::TrialPlan plan = app::make_trial_plan(sc, 1, 1);
+  std::shared_ptr<N::SupervisionRouter> router =
+      std::make_shared<N::SupervisionRouter>(std::vector<std::string>{"/uav1"}, N::stamp_from_seconds);
 
   template <class Node>
   std::unique_ptr<Node> make(typename Node::Outputs o) {
@@ -72,6 +74,8 @@ struct Factory {
       return std::make_unique<Node>(typename Node::Config{}, o, stamp);
     if constexpr (std::is_same_v<Node, drv::ArmbandLinkNode>)
       return std::make_unique<Node>(typename Node::Config{}, o, 0.0);
+    if constexpr (std::is_same_v<Node, N::SupervisionStationNode>) return std::make_unique<Node>(router, o);
+    if constexpr (std::is_same_v<Node, N::SupervisedUavNode>) return std::make_unique<Node>(router, 0, o);
   }
 };
 
@@ -139,7 +143,7 @@ TEST(NodePorts, BothBindersBindExactlyTheDeclaredPortsOfEveryNode) {
     }
     ++checked;
   });
-  EXPECT_EQ(checked, 14);
+  EXPECT_EQ(checked, 16);
 }
 
 TEST(NodePorts, TheDocsTableIsTheOneGeneratedFromTheDeclarations) {

@@ -126,7 +126,7 @@ TEST(FirmwareSimavr, HandshakeAndPulsePatternTimingOnThePins) {
   }
   const auto r = sim.replies(300ms);
   ASSERT_GE(r.size(), 3u) << sim.log();
-  EXPECT_EQ(r[0], (std::vector<uint8_t>{PROTO_VERSION_REPLY, PROTO_VERSION, 1, 0}));
+  EXPECT_EQ(r[0], (std::vector<uint8_t>{PROTO_VERSION_REPLY, PROTO_VERSION, 1, 1}));
   EXPECT_EQ(r[1], (std::vector<uint8_t>{0x82, 7}));
   bool done = false;
   for (const auto& f : r) done = done || f == std::vector<uint8_t>{PROTO_DONE, 1};

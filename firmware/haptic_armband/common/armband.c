@@ -33,11 +33,11 @@ static void handle(armband* a, const proto_frame* f, uint32_t now_ms) {
       return;
     }
     case PROTO_START_PATTERN:
-      if (f->len != 3) {
+      if (f->len != 3 && f->len != 4) { /* the identity byte is optional (version 1 hosts) */
         nack(a, PROTO_ERR_LENGTH, f->cmd);
         return;
       }
-      if (!pe_start(&a->engine, f->payload[1], f->payload[2], now_ms)) {
+      if (!pe_start_identified(&a->engine, f->payload[1], f->payload[2], f->len == 4 ? f->payload[3] : 0, now_ms)) {
         nack(a, PROTO_ERR_ARGUMENT, f->cmd);
         return;
       }

@@ -11,7 +11,7 @@ extern "C" {
 #endif
 
 #define ARMBAND_FW_MAJOR 1
-#define ARMBAND_FW_MINOR 0
+#define ARMBAND_FW_MINOR 1
 
 typedef void (*armband_send_fn)(const uint8_t* bytes, size_t n, void* user);
 

@@ -8,6 +8,7 @@ static const uint8_t kHalfSine[33] = {0,   25,  50,  74,  98,  120, 142, 162, 18
 void pe_init(pe_state* s) {
   s->pattern = PE_PATTERN_STOP;
   s->intensity = 0;
+  s->identity = 0;
   s->start_ms = 0;
   s->active = false;
 }
@@ -23,14 +24,23 @@ uint32_t pe_duration_ms(uint8_t pattern) {
   }
 }
 
+uint32_t pe_identity_ms(uint8_t identity) {
+  return identity ? (uint32_t)identity * (PE_TAP_ON_MS + PE_TAP_OFF_MS) + PE_TAP_PAUSE_MS : 0u;
+}
+
 bool pe_start(pe_state* s, uint8_t pattern, uint8_t intensity, uint32_t now_ms) {
-  if (pattern >= PE_PATTERN_COUNT) return false;
+  return pe_start_identified(s, pattern, intensity, 0, now_ms);
+}
+
+bool pe_start_identified(pe_state* s, uint8_t pattern, uint8_t intensity, uint8_t identity, uint32_t now_ms) {
+  if (pattern >= PE_PATTERN_COUNT || identity > PE_IDENTITY_MAX) return false;
   if (pattern == PE_PATTERN_STOP) {
     pe_stop(s);
     return true;
   }
   s->pattern = pattern;
   s->intensity = intensity;
+  s->identity = identity;
   s->start_ms = now_ms;
   s->active = true;
   return true;
@@ -47,11 +57,18 @@ bool pe_update(pe_state* s, uint32_t now_ms, uint8_t duty[PE_MOTORS]) {
   uint8_t k;
   for (k = 0; k < PE_MOTORS; ++k) duty[k] = 0;
   if (!s->active) return false;
-  const uint32_t t = now_ms - s->start_ms; /* wraps correctly with unsigned arithmetic */
-  if (t >= pe_duration_ms(s->pattern)) {
+  uint32_t t = now_ms - s->start_ms; /* wraps correctly with unsigned arithmetic */
+  const uint32_t taps = pe_identity_ms(s->identity);
+  if (t >= taps + pe_duration_ms(s->pattern)) {
     pe_stop(s);
     return false;
   }
+  if (t < taps) { /* the identity: K taps of all motors, then the pause */
+    if (t < (uint32_t)s->identity * (PE_TAP_ON_MS + PE_TAP_OFF_MS) && t % (PE_TAP_ON_MS + PE_TAP_OFF_MS) < PE_TAP_ON_MS)
+      for (k = 0; k < PE_MOTORS; ++k) duty[k] = s->intensity;
+    return true;
+  }
+  t -= taps;
   if (s->pattern == PE_PATTERN_PULSE) {
     const uint32_t phase = t % (PE_PULSE_ON_MS + PE_PULSE_OFF_MS);
     if (phase < PE_PULSE_ON_MS)

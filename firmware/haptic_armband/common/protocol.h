@@ -7,12 +7,14 @@
  *
  * Host -> armband                          Armband -> host
  *   HELLO   0x01 [host_version]              VERSION 0x81 [proto_version fw_major fw_minor]
- *   START   0x02 [seq pattern intensity]     ACK     0x82/0x83/0x84 [seq]  (0x80 | command)
+ *   START   0x02 [seq pattern intensity      ACK     0x82/0x83/0x84 [seq]  (0x80 | command)
+ *                 (identity)]
  *   STOP    0x03 [seq]                       NACK    0xE0 [error command]
  *   PING    0x04 [seq]  (keep-alive)         DONE    0xD0 [pattern]  (a pattern finished)
  * Any valid frame feeds the watchdog: motors stop when the host is silent for
- * PROTO_WATCHDOG_MS. A frame not completed within PROTO_BYTE_TIMEOUT_MS of its start byte is a
- * truncated frame: dropped with NACK(PROTO_ERR_TRUNCATED). */
+ * PROTO_WATCHDOG_MS. START's identity (version 2; optional, 0 when absent) is the UAV of a fleet
+ * the cue is for, 1..PE_IDENTITY_MAX: played as that many taps before the pattern. A frame not completed within
+ * PROTO_BYTE_TIMEOUT_MS of its start byte is a truncated frame: dropped with NACK(PROTO_ERR_TRUNCATED). */
 #ifndef HAPTIC_PROTOCOL_H
 #define HAPTIC_PROTOCOL_H
 
@@ -25,7 +27,7 @@ extern "C" {
 #endif
 
 #define PROTO_START 0x7E
-#define PROTO_VERSION 1
+#define PROTO_VERSION 2 /* 2: START may carry the UAV identity */
 #define PROTO_MAX_LEN 16
 #define PROTO_BYTE_TIMEOUT_MS 50u
 #define PROTO_WATCHDOG_MS 500u /* the host pings every 200 ms while it lives */

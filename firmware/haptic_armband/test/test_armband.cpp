@@ -3,6 +3,7 @@
 // truncated frame), serial input handled while a pattern plays, and the watchdog stop.
 #include <gtest/gtest.h>
 
+#include <utility>
 #include <vector>
 
 extern "C" {
@@ -81,6 +82,35 @@ TEST(PatternEngine, WaveTravelsAroundTheArmInOneSecond) {
   EXPECT_FALSE(pe_start(&s, 7, 255, 0)) << "unknown pattern";
 }
 
+TEST(PatternEngine, AFleetsCueTapsItsUavsNumberBeforeThePattern) {
+  pe_state s;
+  pe_init(&s);
+  ASSERT_TRUE(pe_start_identified(&s, PE_PATTERN_PULSE, 200, 3, 1000));
+  uint8_t d[4];
+  std::vector<std::pair<uint32_t, uint32_t>> on;  // [start, end) of each burst, relative to the start
+  bool was_on = false;
+  uint32_t last = 0;
+  for (uint32_t t = 1000; t < 4000; ++t) {
+    if (!pe_update(&s, t, d)) break;
+    last = t - 1000;
+    const bool now_on = d[0] != 0;
+    for (int k = 1; k < 4; ++k) EXPECT_EQ(d[k], d[0]) << "all motors together";
+    if (now_on && !was_on) on.push_back({t - 1000, 0});
+    if (!now_on && was_on) on.back().second = t - 1000;
+    was_on = now_on;
+  }
+  if (was_on) on.back().second = last + 1;
+  // Three taps of 80 ms every 200 ms, a 300 ms pause, then the pulse: five times 150 ms.
+  ASSERT_EQ(on.size(), 8u);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(on[k], (std::pair<uint32_t, uint32_t>{200u * k, 200u * k + 80}));
+  for (int k = 0; k < 5; ++k)
+    EXPECT_EQ(on[3 + k], (std::pair<uint32_t, uint32_t>{900u + 200 * k, 900u + 200 * k + 150}));
+  EXPECT_EQ(last + 1, pe_identity_ms(3) + pe_duration_ms(PE_PATTERN_PULSE));
+  EXPECT_EQ(pe_identity_ms(PE_IDENTITY_MAX) + pe_duration_ms(PE_PATTERN_WAVE), 2900u)
+      << "eight UAVs fit between a help request's cues (3 s)";
+  EXPECT_FALSE(pe_start_identified(&s, PE_PATTERN_PULSE, 200, PE_IDENTITY_MAX + 1, 0));
+}
+
 TEST(Protocol, Crc8AndEncodeMatchTheDocumentedFrame) {
   EXPECT_EQ(proto_crc8(reinterpret_cast<const uint8_t*>("123456789"), 9), 0xF4) << "CRC-8 check value";
   uint8_t buf[8];
@@ -103,6 +133,7 @@ TEST(Armband, HandshakeStartAckAndDone) {
   send(a, PROTO_START_PATTERN, {42, PE_PATTERN_PULSE, 255}, 20);
   ASSERT_EQ(l.replies.size(), 2u);
   EXPECT_EQ(l.replies[1], (std::vector<uint8_t>{0x82, 42}));
+  EXPECT_EQ(a.engine.identity, 0) << "a version 1 START: no identity";
   uint8_t d[4];
   for (uint32_t t = 20; t <= 1030; t += 2) {
     if (t % 200 == 0) send(a, PROTO_PING, {static_cast<uint8_t>(t / 200)}, t);  // the host stays alive
@@ -124,17 +155,19 @@ TEST(Armband, BadFramesGetNacksAndAreDropped) {
   send(a, 0x33, {1}, 6);                                                                  // unknown command
   send(a, PROTO_START_PATTERN, {1, 9, 255}, 7);                                           // unknown pattern
   send(a, PROTO_START_PATTERN, {1}, 8);                                                   // wrong length
+  send(a, PROTO_START_PATTERN, {1, 1, 255, 9}, 8);                                        // UAV 9: too many taps
   for (uint8_t b : {uint8_t{0x7E}, uint8_t{0x05}, uint8_t{0x02}}) armband_rx(&a, b, 10);  // truncated
   uint8_t d[4];
   armband_tick(&a, 30, d);
-  EXPECT_EQ(l.replies.size(), 4u) << "not yet timed out";
+  EXPECT_EQ(l.replies.size(), 5u) << "not yet timed out";
   armband_tick(&a, 61, d);
-  ASSERT_EQ(l.replies.size(), 5u);
+  ASSERT_EQ(l.replies.size(), 6u);
   EXPECT_EQ(l.replies[0], (std::vector<uint8_t>{PROTO_NACK, PROTO_ERR_CHECKSUM, 0}));
   EXPECT_EQ(l.replies[1], (std::vector<uint8_t>{PROTO_NACK, PROTO_ERR_UNKNOWN_COMMAND, 0x33}));
   EXPECT_EQ(l.replies[2], (std::vector<uint8_t>{PROTO_NACK, PROTO_ERR_ARGUMENT, PROTO_START_PATTERN}));
   EXPECT_EQ(l.replies[3], (std::vector<uint8_t>{PROTO_NACK, PROTO_ERR_LENGTH, PROTO_START_PATTERN}));
-  EXPECT_EQ(l.replies[4], (std::vector<uint8_t>{PROTO_NACK, PROTO_ERR_TRUNCATED, 0}));
+  EXPECT_EQ(l.replies[4], (std::vector<uint8_t>{PROTO_NACK, PROTO_ERR_ARGUMENT, PROTO_START_PATTERN}));
+  EXPECT_EQ(l.replies[5], (std::vector<uint8_t>{PROTO_NACK, PROTO_ERR_TRUNCATED, 0}));
   EXPECT_FALSE(a.engine.active);
   send(a, PROTO_PING, {9}, 70);  // the parser recovered
   EXPECT_EQ(l.replies.back(), (std::vector<uint8_t>{0x84, 9}));

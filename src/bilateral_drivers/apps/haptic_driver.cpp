@@ -107,6 +107,11 @@ int main(int argc, char** argv) {
     binder.guard().run([&] {
       const auto& c = link.counters();
       LOG_INFO("acks " << c.acks << ", nacks " << c.nacks << ", patterns done " << c.dones);
+      node.set_exit_stat("cues_sent", std::to_string(c.cues_sent));
+      node.set_exit_stat("cues_dropped", std::to_string(c.cues_dropped));
+      node.set_exit_stat("cues_unidentified", std::to_string(c.cues_unidentified));
+      node.set_exit_stat("acks", std::to_string(c.acks));
+      node.set_exit_stat("nacks", std::to_string(c.nacks));
       link.stop();  // leave the armband quiet
     });
     return 0;

@@ -57,12 +57,15 @@ void ArmbandLinkNode::on_bytes(const uint8_t* data, std::size_t n, double t) {
     if (r != PROTO_GOT_FRAME) continue;
     last_reply_ = t;
     if (f.cmd == PROTO_VERSION_REPLY && f.len >= 3) {
-      if (f.payload[0] != PROTO_VERSION) {
+      if (f.payload[0] != PROTO_VERSION && f.payload[0] != kOldestVersion) {
         lost(DeviceFault::UnsupportedVersion,
-             "protocol version " + std::to_string(f.payload[0]) + ", expected " + std::to_string(PROTO_VERSION), t);
+             "protocol version " + std::to_string(f.payload[0]) + ", expected " + std::to_string(kOldestVersion) +
+                 " or " + std::to_string(PROTO_VERSION),
+             t);
         return;
       }
       connected_ = true;
+      version_ = f.payload[0];
       LOG_INFO("armband connected on " << cfg_.port_name << ": firmware " << int(f.payload[1]) << "."
                                        << int(f.payload[2]));
       if (lost_kind_) {
@@ -101,14 +104,20 @@ void ArmbandLinkNode::tick(double t) {
   while (!queue_.empty()) {
     const auto c = queue_.front();
     queue_.pop_front();
-    const bool ok =
-        c.pattern() == 0 ? send(PROTO_STOP, {++seq_}) : send(PROTO_START_PATTERN, {++seq_, c.pattern(), c.intensity()});
+    // A fleet's cue names its UAV (version 2); one UAV's cue is a version 1 START, byte for byte.
+    const bool identified = c.uav() != 0 && c.pattern() != 0;
+    if (identified && (version_ < 2 || c.uav() > PE_IDENTITY_MAX)) ++n_.cues_unidentified;
+    const bool ok = c.pattern() == 0 ? send(PROTO_STOP, {++seq_})
+                    : identified && version_ >= 2 && c.uav() <= PE_IDENTITY_MAX
+                        ? send(PROTO_START_PATTERN, {++seq_, c.pattern(), c.intensity(), c.uav()})
+                        : send(PROTO_START_PATTERN, {++seq_, c.pattern(), c.intensity()});
     if (!ok) {
       lost(DeviceFault::NoData, "write failed", t);
       return;
     }
     ++n_.cues_sent;
-    LOG_INFO("cue " << c.cue_number() << ": pattern " << int(c.pattern()) << " (seq " << int(seq_) << ")");
+    LOG_INFO("cue " << c.cue_number() << ": pattern " << int(c.pattern()) << ", UAV " << int(c.uav()) << " (seq "
+                    << int(seq_) << ")");
   }
   if (t - last_ping_ >= kPingPeriodS) {
     last_ping_ = t;

@@ -22,11 +22,15 @@ namespace {
 
 using Bytes = std::vector<uint8_t>;
 // Hand-computed frames (LEN CMD PAYLOAD, CRC-8/0x07 of those bytes):
-const Bytes kHello = {0x7E, 0x02, 0x01, 0x01, 0xC4};                 // HELLO, host version 1
-const Bytes kVersion1 = {0x7E, 0x04, 0x81, 0x01, 0x01, 0x00, 0xD6};  // VERSION 1, firmware 1.0
-const Bytes kVersion2 = {0x7E, 0x04, 0x81, 0x02, 0x01, 0x00, 0x6B};  // VERSION 2 (not ours)
-const Bytes kAckStart5 = {0x7E, 0x02, 0x82, 0x05, 0x51};             // ACK of START seq 5
-const Bytes kNackUnknown9 = {0x7E, 0x03, 0xE0, 0x02, 0x09, 0xE1};    // NACK: unknown command 0x09
+const Bytes kHello = {0x7E, 0x02, 0x01, 0x02, 0xCD};                 // HELLO, host version 2
+const Bytes kVersion1 = {0x7E, 0x04, 0x81, 0x01, 0x01, 0x00, 0xD6};  // VERSION 1, firmware 1.0 (no identity)
+const Bytes kVersion2 = {0x7E, 0x04, 0x81, 0x02, 0x01, 0x01, 0x6C};  // VERSION 2, firmware 1.1
+const Bytes kVersion3 = {0x7E, 0x04, 0x81, 0x03, 0x01, 0x01, 0x07};  // VERSION 3 (not ours)
+// START seq 1, pulse at 200: with UAV 2's identity, and without (a version 1 START)
+const Bytes kStartPulseUav2 = {0x7E, 0x05, 0x02, 0x01, 0x01, 0xC8, 0x02, 0x7F};
+const Bytes kStartPulse = {0x7E, 0x04, 0x02, 0x01, 0x01, 0xC8, 0xAB};
+const Bytes kAckStart5 = {0x7E, 0x02, 0x82, 0x05, 0x51};           // ACK of START seq 5
+const Bytes kNackUnknown9 = {0x7E, 0x03, 0xE0, 0x02, 0x09, 0xE1};  // NACK: unknown command 0x09
 
 bilateral_msgs::msg::HapticCue cue(uint8_t pattern, uint32_t number = 1) {
   bilateral_msgs::msg::HapticCue c;
@@ -62,7 +66,7 @@ TEST(ArmbandLinkNode, SaysHelloAsTheProtocolDefinesItAndConnectsOnTheVersionRepl
   node.on_opened(0);
   EXPECT_EQ(line.written, kHello);
   EXPECT_FALSE(node.connected());
-  node.on_bytes(kVersion1.data(), kVersion1.size(), 0.01);
+  node.on_bytes(kVersion2.data(), kVersion2.size(), 0.01);
   EXPECT_TRUE(node.connected());
   node.on_bytes(kAckStart5.data(), kAckStart5.size(), 0.02);
   node.on_bytes(kNackUnknown9.data(), kNackUnknown9.size(), 0.03);
@@ -75,12 +79,12 @@ TEST(ArmbandLinkNode, AnotherProtocolVersionIsALostArmband) {
   Line line;
   auto node = make(line);
   node.on_opened(0);
-  node.on_bytes(kVersion2.data(), kVersion2.size(), 0.01);
+  node.on_bytes(kVersion3.data(), kVersion3.size(), 0.01);
   EXPECT_FALSE(node.connected());
   EXPECT_FALSE(node.port_open()) << "the shell closes the port";
   ASSERT_EQ(line.faults.all.size(), 1u);
   EXPECT_EQ(line.faults.all[0].fault, DeviceFault::UnsupportedVersion);
-  EXPECT_NE(line.faults.all[0].text.find("protocol version 2, expected 1"), std::string::npos);
+  EXPECT_NE(line.faults.all[0].text.find("protocol version 3, expected 1 or 2"), std::string::npos);
 }
 
 TEST(ArmbandLinkNode, SilenceAfterHelloIsLostOnceRetriedEverySecondAndItsReturnReported) {
@@ -100,7 +104,7 @@ TEST(ArmbandLinkNode, SilenceAfterHelloIsLostOnceRetriedEverySecondAndItsReturnR
   ASSERT_EQ(line.faults.all.size(), 1u) << "one report per loss, not per attempt";
   EXPECT_EQ(line.faults.all[0].fault, DeviceFault::NoAnswer);
   node.on_opened(4.2);
-  node.on_bytes(kVersion1.data(), kVersion1.size(), 4.21);
+  node.on_bytes(kVersion2.data(), kVersion2.size(), 4.21);
   ASSERT_EQ(line.faults.all.size(), 2u);
   EXPECT_EQ(line.faults.count(DeviceFault::NoAnswer, /*cleared=*/true), 1u) << "back";
 }
@@ -113,7 +117,7 @@ TEST(ArmbandLinkNode, CuesWaitForTheHandshakeAtMostSixteenAndAFailedWriteLosesTh
   node.on_opened(0);
   node.tick(0.01);
   EXPECT_EQ(node.counters().cues_sent, 0u) << "not before VERSION";
-  node.on_bytes(kVersion1.data(), kVersion1.size(), 0.02);
+  node.on_bytes(kVersion2.data(), kVersion2.size(), 0.02);
   node.tick(0.03);
   EXPECT_EQ(node.counters().cues_sent, 16u);
   line.ok = false;
@@ -131,7 +135,7 @@ TEST(ArmbandLinkNode, AnArmbandThatStopsAnsweringWithThePortOpenIsLostAndItsRetu
   Line line;
   auto node = make(line);
   node.on_opened(0);
-  node.on_bytes(kVersion1.data(), kVersion1.size(), 0.01);
+  node.on_bytes(kVersion2.data(), kVersion2.size(), 0.01);
   for (int k = 1; k <= 4; ++k) node.tick(0.2 * k);  // pings, no answers, 0.8 s
   EXPECT_TRUE(node.connected());
   node.tick(1.05);
@@ -141,7 +145,7 @@ TEST(ArmbandLinkNode, AnArmbandThatStopsAnsweringWithThePortOpenIsLostAndItsRetu
   EXPECT_NE(line.faults.all.back().text.find("no reply to PING"), std::string::npos) << line.faults.all.back().text;
   ASSERT_TRUE(node.wants_open(2.1));
   node.on_opened(2.1);
-  node.on_bytes(kVersion1.data(), kVersion1.size(), 2.11);
+  node.on_bytes(kVersion2.data(), kVersion2.size(), 2.11);
   EXPECT_EQ(line.faults.count(DeviceFault::NoData, /*cleared=*/true), 1u);
 }
 
@@ -337,4 +341,27 @@ TEST(ArmbandLinkNode, OverANoisySerialLineEveryImpairmentLosesAtMostOneFrameAndT
   EXPECT_EQ(faults.count(DeviceFault::NoData, /*cleared=*/true), 1u) << "the armband back";
   EXPECT_TRUE(line.node.connected());
   EXPECT_TRUE(line.cue_runs(10));
+}
+
+TEST(ArmbandLinkNode, AFleetsCueNamesItsUavAndOneUavsCueIsAVersionOneStart) {
+  for (const bool old_firmware : {false, true}) {
+    for (const uint8_t uav : {0, 2}) {
+      Line line;
+      auto node = make(line);
+      node.on_opened(0);
+      const Bytes& version = old_firmware ? kVersion1 : kVersion2;
+      node.on_bytes(version.data(), version.size(), 0.01);
+      ASSERT_TRUE(node.connected()) << "version 1 firmware is still served";
+      line.written.clear();
+      auto c = cue(1);
+      c.uav(uav);
+      node.on_cue(c);
+      node.tick(0.02);
+      const Bytes& expected = uav != 0 && !old_firmware ? kStartPulseUav2 : kStartPulse;
+      ASSERT_GE(line.written.size(), expected.size());
+      EXPECT_EQ(Bytes(line.written.begin(), line.written.begin() + static_cast<long>(expected.size())), expected)
+          << "old firmware " << old_firmware << ", UAV " << int(uav);
+      EXPECT_EQ(node.counters().cues_unidentified, uav != 0 && old_firmware ? 1u : 0u);
+    }
+  }
 }

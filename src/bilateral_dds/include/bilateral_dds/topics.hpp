@@ -49,6 +49,11 @@ inline constexpr Topic<Gesture> kGesture{"/operator/gesture", QosClass::EventKee
 inline constexpr Topic<HapticCue> kHaptic{"/operator/haptic", QosClass::Event, "event", "feedback_generator"};
 inline constexpr Topic<geometry_msgs::msg::PointStamped> kSelectTarget{"/operator/select_target", QosClass::Event,
                                                                        "event", "gui / operator_sim"};
+// A fleet's operator station (supervision_router): which UAV the one suit, Myo and armband
+// serve, and the GUI's request to change it.
+inline constexpr Topic<SupervisedUav> kSupervised{"/operator/supervised", QosClass::Latched, "on change",
+                                                  "supervision_router"};
+inline constexpr Topic<SupervisedUav> kSupervise{"/operator/supervise", QosClass::Event, "event", "gui"};
 // The fleet's shared topic: each UAV's planner publishes where its UAV is (its state, at
 // path_generator.fleet_rate_hz) and keeps apart from the others.
 inline constexpr Topic<FleetPosition> kFleetPosition{"/fleet/position", QosClass::StateStream, "50 Hz",
@@ -76,6 +81,8 @@ void for_each(F&& f) {
   f(kGesture);
   f(kHaptic);
   f(kSelectTarget);
+  f(kSupervised);
+  f(kSupervise);
   f(kFleetPosition);
   f(kParameterEvents);
 }

@@ -1,15 +1,15 @@
 // haptic_driver's behaviour without DDS, a serial port or a clock: the host side of the armband's
 // framed serial protocol (firmware/haptic_armband/common/protocol.h). On a newly opened port it
 // says HELLO and waits up to 0.5 s for VERSION (another protocol version, or silence, is a lost
-// armband); then each /operator/haptic cue becomes START (pattern, intensity) or STOP with a
-// sequence number, PING keeps the firmware's 0.5 s watchdog fed every 200 ms, and ACK, NACK and
-// DONE replies are counted. A lost armband is one fault report with its reason (NoAnswer: cannot
-// open, or no answer to HELLO; UnsupportedVersion: another protocol; NoData: port gone, write
-// failed, or no reply to the PINGs for kReplyTimeoutS with the port still open), the port is
-// given up and retried every second; its return clears that fault.
-// The shell (apps/haptic_driver.cpp) owns the port and serialises every call with one mutex:
-// every 5 ms, wants_open() -> open -> on_opened() / on_open_failed(); on_bytes() with what was
-// read (on_port_gone() when the read fails); tick(); close its port when port_open() is false.
+// armband; version 1 firmware is still served); then each /operator/haptic cue becomes START
+// (pattern, intensity and, for a fleet's cue on version 2 firmware, the UAV: the armband taps its
+// number first) or STOP with a sequence number, PING keeps the firmware's 0.5 s watchdog fed every 200 ms, and ACK,
+// NACK and DONE replies are counted. A lost armband is one fault report with its reason (NoAnswer: cannot open, or no
+// answer to HELLO; UnsupportedVersion: another protocol; NoData: port gone, write failed, or no reply to the PINGs for
+// kReplyTimeoutS with the port still open), the port is given up and retried every second; its return clears that
+// fault. The shell (apps/haptic_driver.cpp) owns the port and serialises every call with one mutex: every 5 ms,
+// wants_open() -> open -> on_opened() / on_open_failed(); on_bytes() with what was read (on_port_gone() when the read
+// fails); tick(); close its port when port_open() is false.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -24,6 +24,7 @@
 #include "bilateral_nodes/ports.hpp"
 
 extern "C" {
+#include "pattern_engine.h"  // PE_IDENTITY_MAX
 #include "protocol.h"
 }
 
@@ -56,12 +57,14 @@ class ArmbandLinkNode {
   struct Counters {
     uint64_t acks = 0, nacks = 0, dones = 0, garbled = 0;
     uint64_t cues_sent = 0, cues_dropped = 0;  // dropped: more than 16 waiting
+    uint64_t cues_unidentified = 0;            // a fleet's cue played without its UAV (version 1, UAV > 8)
   };
   static constexpr double kRetryS = 1.0;         // between attempts to open the port
   static constexpr double kHelloTimeoutS = 0.5;  // HELLO -> VERSION
   static constexpr double kPingPeriodS = 0.2;    // below the firmware's 0.5 s watchdog
   static constexpr double kReplyTimeoutS = 1.0;  // five PINGs without any reply: the firmware is gone
   static constexpr std::size_t kQueueMax = 16;
+  static constexpr uint8_t kOldestVersion = 1;  // firmware that cannot tap a UAV's number
 
   ArmbandLinkNode(const Config& cfg, Outputs out, double t0);
 
@@ -90,6 +93,7 @@ class ArmbandLinkNode {
   const double t0_;
   proto_parser parser_{};
   bool open_ = false, connected_ = false;
+  uint8_t version_ = 0;                              // the connected firmware's protocol version
   std::optional<protocols::DeviceFault> lost_kind_;  // the reported loss, until the armband is back
   double last_reply_ = 0;                            // the last valid frame from the armband
   double next_try_, hello_sent_ = 0, last_ping_ = 0;

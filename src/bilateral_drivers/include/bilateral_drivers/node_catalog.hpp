@@ -20,6 +20,7 @@
 #include "bilateral_nodes/ports.hpp"
 #include "bilateral_nodes/position_controller_node.hpp"
 #include "bilateral_nodes/setpoint_selector_node.hpp"
+#include "bilateral_nodes/supervision_router.hpp"
 #include "bilateral_nodes/task_manager_node.hpp"
 #include "bilateral_nodes/uav_sim_node.hpp"
 
@@ -42,6 +43,8 @@ void for_each_node_type(F&& f) {
   f(NodeType<nodes::UavSimNode>{});
   f(NodeType<nodes::OperatorSimNode>{});
   f(NodeType<nodes::MissionMonitorNode>{});
+  f(NodeType<nodes::SupervisionStationNode>{});
+  f(NodeType<nodes::SupervisedUavNode>{});
   f(NodeType<NatNetClientNode>{});
   f(NodeType<XsensStreamNode>{});
   f(NodeType<MyoPollerNode>{});
