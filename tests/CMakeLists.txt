@@ -123,6 +123,7 @@ if(TARGET haptic_firmware::haptic_sim AND EXISTS "${HAPTIC_FIRMWARE_ELF}")
     HAPTIC_SIM="$<TARGET_FILE:haptic_firmware::haptic_sim>" FIRMWARE_ELF="${HAPTIC_FIRMWARE_ELF}"
     HAPTIC_DRIVER="$<TARGET_FILE:bilateral_drivers::haptic_driver>"
     FEEDBACK_GENERATOR="$<TARGET_FILE:bilateral_components::feedback_generator>"
+    SUPERVISION_ROUTER="$<TARGET_FILE:bilateral_components::supervision_router>"
     FEEDBACK_CONFIG="${CONFIG_DIR}/components/feedback_generator.yaml")
 else()
   message(WARNING "haptic_sim or the firmware ELF missing: the simavr tests are not built")

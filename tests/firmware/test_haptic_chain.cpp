@@ -10,6 +10,7 @@
 
 #include "child_process.hpp"
 #include "json_line.hpp"
+#include "text_file.hpp"
 #include "wait_until.hpp"
 
 using bilateral::test::ChildProcess;
@@ -142,4 +143,96 @@ TEST(HapticChain, AMissingArmbandAtStartReachesAReaderThatJoinsLaterWithItsReaso
   EXPECT_EQ(json_number(w, "reason"), 1) << w;
   EXPECT_NE(w.find("\"active\":true"), std::string::npos) << w;
   EXPECT_EQ(driver.stop(), 0);
+}
+
+// A fleet's operator station with its one armband (supervision_router between the devices'
+// topics and two UAVs' namespaces): a double tap gives the operator's gestures to UAV 2 and UAV
+// 1 hears none of them; UAV 2's help request, while UAV 2 is not yet the one supervised or after,
+// reaches the armband as UAV 2's: two taps on every motor, the pause, then the wave.
+TEST(HapticChain, AFleetsHelpRequestTapsItsUavsNumberAndGesturesReachTheSupervisedUavOnly) {
+  const std::string pty = temp_path("fleet_pty"), trace = temp_path("fleet.csv");
+  ChildProcess sim({HAPTIC_SIM, "--elf", FIRMWARE_ELF, "--pty", pty, "--trace", trace, "--duration", "40"},
+                   temp_path("fleet_sim.log"));
+  ASSERT_TRUE(pty_ready(pty)) << sim.log();
+  const std::string driver_stats = temp_path("fleet_driver.json"), router_stats = temp_path("fleet_router.json");
+  ChildProcess driver({HAPTIC_DRIVER, "--port", pty, "--stats", driver_stats}, temp_path("fleet_driver.log"),
+                      {"BILATERAL_LOG_LEVEL=info"});
+  ChildProcess router({SUPERVISION_ROUTER, "--fleet", "/uav1,/uav2", "--stats", router_stats},
+                      temp_path("fleet_router.log"));
+  ChildProcess fb1({FEEDBACK_GENERATOR, "--config", FEEDBACK_CONFIG, "--ns", "/uav1"}, temp_path("fleet_fb1.log"));
+  ChildProcess fb2({FEEDBACK_GENERATOR, "--config", FEEDBACK_CONFIG, "--ns", "/uav2"}, temp_path("fleet_fb2.log"));
+  ChildProcess echo1({BILATERAL_TOPIC, "echo", "/operator/gesture", "--ns", "/uav1", "--json", "--timeout", "60"},
+                     temp_path("fleet_echo1.log"));
+  ChildProcess echo2({BILATERAL_TOPIC, "echo", "/operator/gesture", "--ns", "/uav2", "--json", "--timeout", "60"},
+                     temp_path("fleet_echo2.log"));
+  ASSERT_TRUE(wait_for_log(driver, "armband connected", 5000ms)) << driver.log() << sim.log();
+
+  // The double tap: UAV 2 supervised, announced on /operator/supervised (latched).
+  ChildProcess tap({BILATERAL_TOPIC, "pub", "/operator/gesture", "{gesture: 5, source: myo}", "--wait-match", "10"},
+                   temp_path("fleet_tap.log"));
+  ASSERT_EQ(tap.wait(20), 0) << tap.log();
+  ChildProcess supervised(
+      {BILATERAL_TOPIC, "echo", "/operator/supervised", "--json", "--count", "1", "--timeout", "10"},
+      temp_path("fleet_supervised.log"));
+  ASSERT_EQ(supervised.wait(15), 0) << supervised.log();
+  const std::string s = last_json_line(supervised.log());
+  EXPECT_EQ(json_number(s, "index"), 2) << s;
+  EXPECT_EQ(json_number(s, "reason"), 1) << "by the gesture: " << s;
+  EXPECT_NE(s.find("\"uav\":\"/uav2\""), std::string::npos) << s;
+
+  // Fist and rest until UAV 2's echo has one (its reader matched the router's writer), at most 10 times.
+  int sent = 0;
+  for (; sent < 10 && last_json_line(echo2.log()).empty(); ++sent) {
+    for (const char* g : {"{gesture: 1, source: myo}", "{gesture: 0, source: myo}"}) {
+      ChildProcess pub({BILATERAL_TOPIC, "pub", "/operator/gesture", g, "--wait-match", "5"},
+                       temp_path("fleet_fist.log"));
+      ASSERT_EQ(pub.wait(15), 0) << pub.log();
+    }
+    wait_until([&] { return !last_json_line(echo2.log()).empty(); }, 1.0);
+  }
+  ASSERT_FALSE(last_json_line(echo2.log()).empty()) << "UAV 2 got the operator's gestures: " << router.log();
+  EXPECT_NE(echo2.log().find("\"gesture\":1"), std::string::npos) << echo2.log();
+
+  // UAV 2's help request: its cues every 3 s, each with UAV 2's number first.
+  ChildProcess help({BILATERAL_TOPIC, "pub", "/uav/warning",
+                     "{code: 1, severity: 1, active: true, source: setpoint_selector, text: blocked}", "--ns", "/uav2",
+                     "--wait-match", "10"},
+                    temp_path("fleet_help.log"));
+  ASSERT_EQ(help.wait(20), 0) << help.log();
+  ASSERT_TRUE(wait_until([&] { return motor_on(trace, 0).size() >= 3 && motor_on(trace, 3).size() >= 3; }, 10.0))
+      << driver.log();
+  ChildProcess solved({BILATERAL_TOPIC, "pub", "/uav/warning",
+                       "{code: 1, severity: 0, active: false, source: setpoint_selector, text: moving}", "--ns",
+                       "/uav2", "--wait-match", "5"},
+                      temp_path("fleet_solved.log"));
+  ASSERT_EQ(solved.wait(15), 0);
+  EXPECT_EQ(router.stop(), 0) << router.log();
+  const std::string stats = bilateral::test::read_file(router_stats);
+  EXPECT_EQ(json_number(stats, "switches"), 1) << stats;
+  EXPECT_EQ(json_number(stats, "supervised"), 2) << stats;
+  EXPECT_GE(json_number(stats, "cues_forwarded"), 1) << stats;
+  EXPECT_EQ(driver.stop(), 0) << driver.log();
+  const std::string armband = bilateral::test::read_file(driver_stats);
+  EXPECT_GE(json_number(armband, "cues_sent"), 1) << armband;
+  EXPECT_EQ(json_number(armband, "cues_unidentified"), 0) << armband;
+  echo1.stop();
+  echo2.stop();
+  fb1.stop();
+  fb2.stop();
+  sim.stop();
+  EXPECT_TRUE(last_json_line(echo1.log()).empty()) << "UAV 1 heard the gestures made for UAV 2: " << echo1.log();
+
+  // On the pins: two 80 ms taps 200 ms apart on every motor, the wave 700 ms after the first tap
+  // (two taps, then the 300 ms pause), on the last motor 666 ms after that.
+  const auto m0 = motor_on(trace, 0), m3 = motor_on(trace, 3);
+  ASSERT_GE(m0.size(), 3u);
+  ASSERT_GE(m3.size(), 3u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(m0[k].second - m0[k].first, 80, 6) << "tap " << k;
+    EXPECT_NEAR(m3[k].first, m0[k].first, 3) << "every motor taps together";
+  }
+  EXPECT_NEAR(m0[1].first - m0[0].first, 200, 5);
+  EXPECT_NEAR(m0[2].first - m0[0].first, 700, 12) << "two taps, not one or three, before the wave";
+  EXPECT_GT(m0[2].second - m0[2].first, 250) << "the wave's half sine, not a tap";
+  EXPECT_NEAR(m3[2].first - m0[2].first, 666, 12) << "the wave travels around the arm";
 }
