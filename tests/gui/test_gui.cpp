@@ -211,3 +211,29 @@ TEST(GuiProcess, AFleetGuiShowsEveryUavAndClicksGoToTheSelectedOne) {
   EXPECT_TRUE(near_colour(shot, view.px(core::Vec2(1.5, 1.0)), gui::kRsRed)) << "uav1 drawn where its state says";
   EXPECT_TRUE(near_colour(shot, view.px(core::Vec2(4.5, 1.5)), gui::kRsRed)) << "uav2 drawn where its state says";
 }
+
+// With a fleet's operator station the GUI follows the station's choice (/operator/supervised,
+// latched: a double tap made before the GUI started): started with UAV 1 selected, its click goes
+// to UAV 2, whom the station supervises.
+TEST(GuiProcess, AFleetGuiFollowsTheOperatorStationsChoice) {
+  const gui::View view(door().bounds(), 800, gui::fleet_status_px(2));
+  const cv::Point c = view.px(core::Vec2(4.0, 5.0));
+  ChildProcess station(
+      {BILATERAL_TOPIC, "pub", "/operator/supervised",
+       "{index: 2, uav: /uav2, fleet_size: 2, reason: 1, switch_number: 1}", "--wait-match", "0", "--keep-alive", "20"},
+      temp_path("follow_station.log"));
+  ChildProcess echo2({BILATERAL_TOPIC, "echo", "/operator/select_target", "--ns", "/uav2", "--json", "--count", "1",
+                      "--timeout", "15"},
+                     temp_path("follow_echo2.log"));
+  ChildProcess echo1(
+      {BILATERAL_TOPIC, "echo", "/operator/select_target", "--ns", "/uav1", "--json", "--count", "1", "--timeout", "8"},
+      temp_path("follow_echo1.log"));
+  ChildProcess g(
+      {GUI, "--headless", "--scenario", SCENARIO, "--config", PLANNER_CONFIG, "--fleet", "/uav1,/uav2", "--select", "1",
+       "--duration", "6", "--click", std::to_string(c.x) + "," + std::to_string(c.y), "--click-at", "3"},
+      temp_path("follow_gui.log"));
+  ASSERT_EQ(echo2.wait(20), 0) << "the click went to the station's UAV 2: " << echo2.log() << g.log();
+  EXPECT_NE(echo1.wait(20), 0) << "UAV 1, selected at start, gets no target: " << echo1.log();
+  EXPECT_EQ(g.wait(20), 0) << g.log();
+  station.stop();
+}

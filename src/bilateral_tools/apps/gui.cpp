@@ -4,7 +4,9 @@
 // frames to PNG files instead of a window. With --fleet NS,NS,... it shows every UAV of a fleet
 // (each run under its namespace, launch_scripts/fleet_experiment.sh) in one map, and the
 // operator supervises one of them at a time: keys '1'..'9' select it, and the click and the
-// r_s keys go to the selected UAV's namespace.
+// r_s keys go to the selected UAV's namespace. With a fleet's operator station
+// (supervision_router) the selection is the station's: the GUI follows /operator/supervised (a
+// double tap) and its keys ask for a UAV on /operator/supervise.
 #include <cstdio>
 #include <memory>
 #include <mutex>
@@ -151,6 +153,26 @@ int main(int argc, char** argv) {
           });
     }
 
+    // A fleet's operator station (supervision_router) says which UAV the devices serve: the GUI
+    // follows it, and its keys 1-9 ask the station for the UAV they name.
+    std::unique_ptr<bd::Subscriber<bilateral_msgs::msg::SupervisedUav>> station_choice;
+    std::unique_ptr<bd::Publisher<bilateral_msgs::msg::SupervisedUav>> station_request;
+    if (many) {
+      station_choice = std::make_unique<bd::Subscriber<bilateral_msgs::msg::SupervisedUav>>(
+          node, bd::topics::kSupervised.name, bd::topics::kSupervised.qos,
+          [&](const bilateral_msgs::msg::SupervisedUav& s) {
+            if (s.index() < 1 || s.index() > shown.size() || s.fleet_size() != shown.size()) {
+              LOG_WARN("the station supervises UAV " << int(s.index()) << " of " << int(s.fleet_size())
+                                                     << ", this GUI shows " << shown.size() << ": not followed");
+              return;
+            }
+            std::lock_guard<std::mutex> l(m);
+            selected = s.index() - 1u;
+          });
+      station_request = std::make_unique<bd::Publisher<bilateral_msgs::msg::SupervisedUav>>(
+          node, bd::topics::kSupervise.name, bd::topics::kSupervise.qos);
+    }
+
     auto on_click = [&](int x, int y) {
       const core::Vec2 q = view.world(x, y);
       if (!sc.map.bounds().contains(q)) return;
@@ -219,8 +241,17 @@ int main(int argc, char** argv) {
         if (key == '-' || key == '_') step(true);
         if (key == '+' || key == '=') step(false);
         if (many && key >= '1' && key < '1' + static_cast<int>(shown.size())) {
-          std::lock_guard<std::mutex> l(m);
-          selected = static_cast<std::size_t>(key - '1');
+          {
+            std::lock_guard<std::mutex> l(m);
+            selected = static_cast<std::size_t>(key - '1');
+          }
+          bilateral_msgs::msg::SupervisedUav r;
+          r.header(app::header());
+          r.index(static_cast<uint8_t>(key - '0'));
+          r.uav(prefixes[static_cast<std::size_t>(key - '1')]);
+          r.fleet_size(static_cast<uint8_t>(shown.size()));
+          r.reason(bilateral_msgs::msg::SupervisedUav_Constants::BY_GUI);
+          station_request->publish(r);  // the devices follow, where a station runs
         }
       }
     }
