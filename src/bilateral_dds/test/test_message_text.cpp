@@ -18,8 +18,8 @@ TEST(MessageText, JsonThenYamlRoundTripsEveryTypeExactly) {
     EXPECT_TRUE(parsed == original) << bilateral_msgs_reflection::Reflect<T>::ros_name << ": " << bd::to_json(original)
                                     << " vs " << bd::to_json(parsed);
   });
-  EXPECT_EQ(n, 49)
-      << "25 message types of the contract and ROS 2 standard, 24 of the ROS 2 graph and parameter services";
+  EXPECT_EQ(n, 50)
+      << "26 message types of the contract and ROS 2 standard, 24 of the ROS 2 graph and parameter services";
 }
 
 TEST(MessageText, JsonOfAPointStampedIsExact) {
@@ -68,7 +68,7 @@ TEST(Contract, TopicNamesFollowRos2ConventionUnderANamespace) {
   EXPECT_EQ(bd::dds_topic_name("/uav1", "/fleet/position"), "rt/fleet/position");
   EXPECT_TRUE(bd::fleet_wide_topic("fleet/position"));
   EXPECT_FALSE(bd::fleet_wide_topic("/uav/state"));
-  ASSERT_EQ(bd::contract_topics().size(), 18u);
+  ASSERT_EQ(bd::contract_topics().size(), 20u);
   const auto* state = bd::find_contract_topic("uav/state");
   ASSERT_NE(state, nullptr);
   EXPECT_EQ(state->type, "nav_msgs/msg/Odometry");
