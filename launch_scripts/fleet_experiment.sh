@@ -56,6 +56,12 @@
 #   --one-operator       one simulated supervisor for the fleet, serving one UAV at a time (default,
 #                        except with --shared-room or --secure)
 #   --operator-per-uav   each UAV its own simulated operator
+#   --devices            the one supervisor wears one emulated suit and Myo for the whole fleet
+#                        (operator_sim --fleet --devices), read by xsens_driver and myo_driver on
+#                        the operator station and given to the supervised UAV by the fleet's
+#                        operator station (supervision_router): the supervisor double-taps until
+#                        the station supervises the UAV it serves; at most 8 UAVs; not with
+#                        --operator-per-uav or --secure; the JSON line adds "station"
 #   --gui                one GUI for the whole fleet on the operator station (gui --fleet): every
 #                        UAV in one map, keys 1-9 select the one supervised; a window with a
 #                        display, else headless frames in DIR/gui/ and DIR/gui_last.png
@@ -66,7 +72,7 @@
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 uavs="" local_run=0 env_name=door trials=1 seed=1 out="" record=0 outage="" gui=0 profile=static_peers one_operator="" secure=""
-shared_room=0
+shared_room=0 devices=0
 usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }  # the header above
 die() { echo "fleet_experiment: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -80,6 +86,7 @@ while [ $# -gt 0 ]; do
     --record) record=1 ;;
     --shared-room) shared_room=1 ;;
     --gui) gui=1 ;;
+    --devices) devices=1 ;;
     --one-operator) one_operator=1 ;;
     --operator-per-uav) one_operator=0 ;;
     --secure) secure="${2:?--secure needs a keystore folder}"; shift ;;
@@ -101,6 +108,12 @@ case "$profile" in
     ;;
   *) die "--profile must be static_peers or discovery_client" ;;
 esac
+if [ "$devices" = 1 ]; then
+  [ "$one_operator" != 0 ] || die "--devices: one supervisor wears the suit and Myo (not with --operator-per-uav)"
+  one_operator=1
+  [ -z "$secure" ] || die "--devices: the operator station's processes have no DDS Security identities yet (not with --secure)"
+  [ "$uavs" -le 8 ] || die "--devices: the armband taps a UAV's number up to 8 (--uavs 1-8)"
+fi
 if [ "$shared_room" = 1 ]; then
   [ "$uavs" -ge 2 ] || die "--shared-room needs at least 2 UAVs"
   [ "$trials" = 1 ] || die "--shared-room flies one trial"
@@ -161,6 +174,9 @@ fleet_ns=$(seq -s, -f "/uav%g" "$uavs")
 operator_args=(--config "$root/config/components/operator_sim.yaml" --scenario "$scenario_file" --fleet "$fleet_ns"
   --trials "$trials" --seed "$seed" --operator attentive)
 [ "${fleet_ca:-0}" = 1 ] && operator_args+=(--secure "$secure/fleet")
+device_host=127.0.0.1
+[ "$local_run" = 0 ] && device_host=10.77.0.2  # the operator station's address
+[ "$devices" = 1 ] && operator_args+=(--devices --device-host "$device_host")
 source "$root/launch_scripts/lib/test_hosts.sh"
 if [ "$local_run" = 0 ]; then
   test_hosts_can_create || die "test hosts need root and iproute2 (network namespaces); or give --local"
@@ -178,6 +194,7 @@ if [ "$one_operator" = 1 ]; then  # checked before any process starts (each UAV'
 fi
 
 runs=()
+station_pids=()
 cleanup() {
   trap - EXIT INT TERM
   local p
@@ -186,6 +203,8 @@ cleanup() {
   [ -n "${outage_pid:-}" ] && kill "$outage_pid" 2>/dev/null && wait "$outage_pid" 2>/dev/null
   [ -n "${gui_pid:-}" ] && kill -TERM "$gui_pid" 2>/dev/null && wait "$gui_pid" 2>/dev/null
   [ -n "${operator_pid:-}" ] && kill -TERM "$operator_pid" 2>/dev/null && wait "$operator_pid" 2>/dev/null
+  for p in "${station_pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  for p in "${station_pids[@]}"; do wait "$p" 2>/dev/null; done
   [ -n "${server_pid:-}" ] && kill -TERM "$server_pid" 2>/dev/null && wait "$server_pid" 2>/dev/null
   if [ "$local_run" = 1 ]; then rm -rf "$test_hosts_dir"; else test_hosts_cleanup; fi
 }
@@ -236,6 +255,19 @@ if [ "$local_run" = 0 ]; then
   on_operator_station=(ip netns exec "${test_host[2]}")
   dds_station_args=(--profile "$profile" --profiles-file "$out/test_hosts_profiles.xml")
 fi
+if [ "$devices" = 1 ]; then
+  # The operator station's own processes: the suit's and the Myo's drivers (as for one UAV, no
+  # namespace) and the station that gives them to the supervised UAV.
+  "${on_operator_station[@]}" "$bin/xsens_driver" "${dds_station_args[@]}" --bind "$device_host" --port 9763 \
+    --stats "$out/xsens_driver_stats.json" > "$out/xsens_driver.log" 2>&1 &
+  station_pids+=("$!")
+  "${on_operator_station[@]}" "$bin/myo_driver" "${dds_station_args[@]}" --host "$device_host" --port 5000 \
+    --stats "$out/myo_driver_stats.json" > "$out/myo_driver.log" 2>&1 &
+  station_pids+=("$!")
+  "${on_operator_station[@]}" "$bin/supervision_router" "${dds_station_args[@]}" --fleet "$fleet_ns" \
+    --stats "$out/supervision_router_stats.json" > "$out/supervision_router.log" 2>&1 &
+  station_pids+=("$!")
+fi
 operator_pid=""
 if [ "$one_operator" = 1 ]; then
   "${on_operator_station[@]}" "$bin/operator_sim" "${dds_station_args[@]}" "${operator_args[@]}" \
@@ -278,6 +310,9 @@ if [ -n "$operator_pid" ]; then  # its exit statistics, after the runs it served
   wait "$operator_pid" 2>/dev/null
   operator_pid=""
 fi
+for p in "${station_pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
+for p in "${station_pids[@]}"; do wait "$p" 2>/dev/null; done
+station_pids=()
 wall=$(python3 -c "import time; print(time.time() - $t0)")
 links="{}"
 if [ "$local_run" = 0 ]; then
@@ -291,10 +326,10 @@ if [ "$local_run" = 0 ]; then
 fi
 # Which machine each component runs on (the manifest), for the stations' CPU time.
 "$bin/bilateral_launch_plan" --hosts 2>/dev/null | cut -f1,2 > "$out/machines.txt"
-python3 - "$out" "$uavs" "$wall" "$links" "$one_operator" "$shared_room" <<'PY'
+python3 - "$out" "$uavs" "$wall" "$links" "$one_operator" "$shared_room" "$devices" <<'PY'
 import glob, json, os, sys
 out, uavs, wall, links = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), json.loads(sys.argv[4])
-one_operator, shared_room = sys.argv[5] == "1", sys.argv[6] == "1"
+one_operator, shared_room, devices = sys.argv[5] == "1", sys.argv[6] == "1", sys.argv[7] == "1"
 machine = {"recorder": "ground_station", "mission_monitor": "ground_station"}
 for line in open(os.path.join(out, "machines.txt")):
     host, name = line.split()
@@ -338,8 +373,24 @@ if one_operator:
         first_target = s.get("first_target_after_s_per_uav", [])
         total["operator"] = {"services": s.get("services"), "reselections": s.get("reselections"),
                              "first_target_s": first_target}
+        if devices:
+            total["operator"]["station_taps"] = s.get("station_taps")
     except (OSError, ValueError):
         total["operator"] = {"error": "no statistics (see operator_sim.log)"}
+if devices:  # the operator station: what its router gave to which UAV
+    station = {}
+    for name in ("supervision_router", "xsens_driver", "myo_driver"):
+        try:
+            s = json.load(open(os.path.join(out, name + "_stats.json")))
+        except (OSError, ValueError):
+            station[name] = {"error": "no statistics (see %s.log)" % name}
+            continue
+        cpu["operator_station"] += s.get("cpu_s", 0.0)
+        if name == "supervision_router":
+            for key in ("supervised", "switches", "gestures_routed", "myo_routed", "hands_routed", "cues_forwarded",
+                        "requests_refused"):
+                station[key] = s.get(key)
+    total["station"] = station
 total["per_uav"] = per_uav
 try:
     total["link_outage"] = json.load(open(os.path.join(out, "link_outage.json")))

@@ -25,17 +25,27 @@
 # reach, no contact between them, each UAV's planner heard both UAVs on the one /fleet/position
 # topic (two writers across the namespaces; mutation checked: keystores with a CA each, as for
 # separate rooms, leave each planner one writer, its own), and they came within 1 m of each other.
+# And two UAVs on loopback with the one supervisor wearing one emulated suit and Myo for the fleet
+# (--devices): xsens_driver, myo_driver and the fleet's operator station (supervision_router)
+# between them and the UAVs; both reach, the supervisor double-tapped the station over to the UAV
+# it served (station switches and taps at least one each), the devices' hand and gestures reached
+# the UAVs through the station, and the gestures it gave each namespace (echoed here) never
+# overlap in fist sessions. Mutation checked: a station that ignores the double tap (every
+# gesture to UAV 1) fails it: the supervisor, serving UAV 2 first, taps for it to no end and
+# neither UAV reaches.
 # Ends with one JSON line per mode. Needs root for the test hosts;
-# without it only --local runs.
+# without it only --local runs. FLEET_CHECK_MODES (below) picks modes.
 #   fleet_experiment_check.sh FLEET_EXPERIMENT BILATERAL_TOPIC
 set -uo pipefail
 fleet="$1" topic="$2"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
-modes=(--local one_operator secure secure_one_operator shared_room shared_room_secure)
-test_hosts_can_create && modes=(hosts --local one_operator secure secure_one_operator shared_room shared_room_secure)
+modes=(--local one_operator devices secure secure_one_operator shared_room shared_room_secure)
+test_hosts_can_create && modes=(hosts --local one_operator devices secure secure_one_operator shared_room shared_room_secure)
 test_hosts_can_create && command -v fast-discovery-server > /dev/null && modes+=(discovery_server)
+# FLEET_CHECK_MODES="devices one_operator": only those modes (a developer's quick run).
+[ -n "${FLEET_CHECK_MODES:-}" ] && read -ra modes <<< "$FLEET_CHECK_MODES"
 fail=0
 for mode in "${modes[@]}"; do
   out="$dir/${mode#--}"
@@ -46,8 +56,9 @@ for mode in "${modes[@]}"; do
   [ "$mode" = shared_room ] && extra+=(--local --shared-room --seed 2 --one-operator)
   [ "$mode" = shared_room_secure ] && extra+=(--local --shared-room --seed 2 --secure "$dir/keys_shared")
   echoes=()
-  if [ "$mode" = one_operator ]; then
-    extra+=(--local --one-operator)
+  [ "$mode" = devices ] && extra+=(--local --devices)
+  if [ "$mode" = one_operator ] || [ "$mode" = devices ]; then
+    [ "$mode" = one_operator ] && extra+=(--local --one-operator)
     for k in 1 2; do
       "$topic" echo /operator/gesture --ns "/uav$k" --json --timeout 200 \
         > "$out.gestures$k" 2> /dev/null &
@@ -119,7 +130,7 @@ if mode == "secure":
         except (OSError, ValueError):
             return None
     secured = {"stranger_echo_rc": rc_of("stranger"), "own_identity_echo_rc": rc_of("own")}
-if mode == "one_operator":
+if mode in ("one_operator", "devices"):
     e1, e2 = gestures(1), gestures(2)
     s1, s2 = fist_sessions(e1), fist_sessions(e2)
     overlap = any(a < d and c < b for a, b in s1 for c, d in s2)
@@ -149,7 +160,7 @@ if mode.startswith("shared_room"):
 print(json.dumps({"mode": mode, "shared_room": shared, "rc": rc, "uavs": r.get("uavs"), "reached": r.get("reached"),
                   "collisions": r.get("collisions"), "per_uav_reached": [p.get("reached") for p in per],
                   "state_writers": writers, "gui_snapshot": gui_ok, "one_at_a_time": one_at_a_time, "secured": secured,
-                  "operator": r.get("operator"), "load": r.get("load")}))
+                  "operator": r.get("operator"), "station": r.get("station"), "load": r.get("load")}))
 ok = (rc == 0 and r.get("uavs") == n and r.get("trials") == n and r.get("reached") == n and r.get("collisions") == 0
       and len(per) == n and all(p.get("reached") == 1 and p.get("collisions") == 0 for p in per)
       and r.get("reached") == sum(p.get("reached", 0) for p in per)
@@ -163,7 +174,12 @@ if mode.startswith("shared_room"):
 if mode in ("shared_room", "secure_one_operator"):
     op = r.get("operator") or {}
     ok = ok and r.get("operator_per_uav") is False and (op.get("services") or 0) >= 4
-if mode == "one_operator":
+if mode == "devices":
+    op, st = r.get("operator") or {}, r.get("station") or {}
+    ok = (ok and (op.get("station_taps") or 0) >= 1 and (st.get("switches") or 0) >= 1
+          and (st.get("gestures_routed") or 0) >= 4 and (st.get("hands_routed") or 0) > 0
+          and (st.get("myo_routed") or 0) > 0)
+if mode in ("one_operator", "devices"):
     op = r.get("operator") or {}
     ok = (ok and r.get("operator_per_uav") is False and (op.get("services") or 0) >= 4
           and min(one_at_a_time["fist_sessions"]) >= 1 and not one_at_a_time["overlap"]

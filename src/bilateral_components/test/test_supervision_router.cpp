@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bilateral_nodes/attention.hpp"
 #include "bilateral_nodes/supervision_router.hpp"
 
 namespace N = bilateral::nodes;
@@ -165,4 +166,35 @@ TEST(SupervisionRouter, AFleetTheArmbandCannotNameIsRefusedAndANodeGoneTakesItsO
   s.station.reset();
   s.relays[1]->on_cue(HapticCue{});
   EXPECT_TRUE(s.cues.empty());
+}
+
+// The simulated supervisor on such a station (operator_sim --fleet --devices): it double-taps,
+// long enough for a 10 Hz poll, until the station supervises the UAV it serves, waiting for the
+// station's answer between taps; the UAV served acts only once the station supervises it.
+TEST(StationTaps, TheSupervisorDoubleTapsUntilTheStationSupervisesTheUavItServes) {
+  N::StationTaps taps;
+  EXPECT_FALSE(taps.pose(1, -1, 0.0)) << "the station's choice not known yet: no tap";
+  EXPECT_EQ(taps.pose(1, 0, 1.0), GC::DOUBLE_TAP);
+  EXPECT_EQ(taps.pose(1, 0, 1.0 + N::StationTaps::kHoldS - 0.01), GC::DOUBLE_TAP) << "held for the poll";
+  EXPECT_TRUE(taps.tapping(1.0 + N::StationTaps::kHoldS - 0.01));
+  EXPECT_EQ(taps.pose(1, 0, 1.0 + N::StationTaps::kHoldS + 0.01), GC::REST);
+  EXPECT_FALSE(taps.tapping(1.0 + N::StationTaps::kHoldS + 0.01));
+  const double settled = 1.0 + N::StationTaps::kHoldS + N::StationTaps::kSettleS;
+  EXPECT_EQ(taps.pose(1, 0, settled - 0.01), GC::REST) << "waiting for the station's answer";
+  EXPECT_EQ(taps.pose(1, 0, settled + 0.01), GC::DOUBLE_TAP) << "no answer: tap again";
+  EXPECT_FALSE(taps.pose(1, 1, settled + N::StationTaps::kHoldS + 0.05))
+      << "answered within the pause: the served UAV's own pose at once (a fingers-spread it shows)";
+  EXPECT_FALSE(taps.pose(1, 1, settled + 2.0)) << "supervised: the served UAV's own pose";
+  EXPECT_FALSE(taps.pose(-1, 1, settled + 3.0)) << "nobody served";
+  EXPECT_EQ(taps.taps(), 2);
+
+  N::Attention attention;
+  int supervised = 0;
+  attention.set_gate([&](int uav) { return uav == supervised; });
+  EXPECT_TRUE(attention.request(0));
+  attention.release(0);
+  EXPECT_FALSE(attention.request(1)) << "served, but the station still gives the devices to UAV 0";
+  EXPECT_EQ(attention.served(), 1);
+  supervised = 1;
+  EXPECT_TRUE(attention.request(1));
 }

@@ -7,6 +7,7 @@
 // streamer (bilateral_device_emulation/operator_wearables.hpp), so xsens_driver and myo_driver
 // are in the loop exactly as with the real suit. Its ports are its node class's declaration.
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -43,19 +44,95 @@ namespace {
 // its runs; in a shared room each UAV's scenario has its own start and target), all sharing one
 // Attention: the operator serves one UAV at a time. The nodes keep references to their scenario
 // and configuration: both vectors are complete before the first node is made.
+// Where the emulated devices of --devices are served.
+struct DeviceEndpoints {
+  std::string host;
+  int mvn_port, myo_port;
+};
+
+// With devices (--fleet --devices): one suit and one Myo for the whole fleet, read by
+// xsens_driver and myo_driver and given to the supervised UAV by the operator station
+// (supervision_router). The supervisor acts for the UAV it serves only once the station
+// supervises it (/operator/supervised: the Attention's gate), and double-taps until it does
+// (StationTaps); the suit shows the served UAV's hand, the Myo its pose and roll.
+class FleetWearables {
+ public:
+  FleetWearables(bd::Node& node, const DeviceEndpoints& at, std::size_t fleet_size, N::Attention& attention)
+      : fleet_size_(fleet_size),
+        mvn_sock_("0.0.0.0", 0),
+        mvn_to_(pr::UdpSocket::address(at.host, static_cast<uint16_t>(at.mvn_port))),
+        myo_sock_(at.host, static_cast<uint16_t>(at.myo_port)),
+        station_(node, bd::topics::kSupervised.name, bd::topics::kSupervised.qos,
+                 [this](const bilateral_msgs::msg::SupervisedUav& s) {
+                   if (s.index() >= 1 && s.index() <= fleet_size_) supervised_ = s.index() - 1;
+                 }) {
+    attention.set_gate([this](int uav) { return supervised_.load() == uav && !tapping(); });
+    LOG_INFO("devices: MVN stream to " << at.host << ":" << at.mvn_port << ", Myo streamer on " << at.host << ":"
+                                       << at.myo_port << ", one suit and Myo for the fleet's operator station");
+  }
+  /// Serves the devices at t from the served UAV's node (nullptr: nobody is served).
+  void serve(int served, const N::OperatorSimNode* n, double t, double t0) {
+    uint8_t pose = 0;
+    int roll = 9;
+    if (n) {
+      hand_ = n->hand();
+      pose = n->pose();
+      roll = n->roll();
+    }
+    {
+      std::lock_guard<std::mutex> l(m_);
+      if (auto tap = taps_.pose(served, supervised_.load(), t)) pose = *tap;
+    }
+    for (const auto& bytes : wearables_.suit_sample(hand_.x(), hand_.y(), static_cast<uint32_t>((t - t0) * 1000)))
+      mvn_sock_.send_to(mvn_to_, bytes.data(), bytes.size());
+    uint8_t buf[64];
+    sockaddr_in from{};
+    long k;
+    while ((k = myo_sock_.receive(buf, sizeof buf, 0, &from)) >= 0) {
+      if (auto reply = wearables_.myo_reply(buf, static_cast<std::size_t>(k), pose, roll))
+        myo_sock_.send_to(from, reply->data(), reply->size());
+    }
+  }
+  int taps() const {
+    std::lock_guard<std::mutex> l(m_);
+    return taps_.taps();
+  }
+
+ private:
+  bool tapping() const {
+    std::lock_guard<std::mutex> l(m_);
+    return taps_.tapping(app::mono_now());
+  }
+  mutable std::mutex m_;  // taps_: served from the first binder's loop, read by every UAV's gate
+  const std::size_t fleet_size_;
+  pr::UdpSocket mvn_sock_;
+  sockaddr_in mvn_to_;
+  pr::UdpSocket myo_sock_;
+  std::atomic<int> supervised_{-1};
+  bd::Subscriber<bilateral_msgs::msg::SupervisedUav> station_;
+  N::StationTaps taps_;
+  bilateral::device_side::OperatorWearables wearables_;
+  core::Vec2 hand_ = core::Vec2::Zero();
+};
+
 int serve_fleet(const app::ComponentArgs& args, const std::vector<std::string>& fleet,
                 const std::vector<app::Scenario>& scenarios, const std::vector<app::OperatorConfig>& configs,
-                int trials, int seed) {
+                int trials, int seed, const DeviceEndpoints* devices) {
   bd::Node node(args.node);
   auto attention = std::make_shared<N::Attention>();
+  std::unique_ptr<FleetWearables> wearables;
+  if (devices) wearables = std::make_unique<FleetWearables>(node, *devices, fleet.size(), *attention);
   std::vector<std::unique_ptr<app::DdsBinder>> binders;
   std::vector<N::OperatorSimNode*> nodes;
   for (std::size_t k = 0; k < fleet.size(); ++k) {
     binders.push_back(std::make_unique<app::DdsBinder>(node, fleet[k]));
+    if (devices)  // the drivers reading the devices publish these, through the station
+      for (const char* t : {bd::topics::kRightHand.name, bd::topics::kMyo.name, bd::topics::kGesture.name})
+        binders.back()->leave_unbound(t);
     const app::Scenario& sc = scenarios[k];
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed + static_cast<int>(k)));
     auto& n = binders.back()->bind<N::OperatorSimNode>([&](N::OperatorSimNode::Outputs o) {
-      auto p = std::make_unique<N::OperatorSimNode>(sc, configs[k], plan, false, o, app::wall_stamp,
+      auto p = std::make_unique<N::OperatorSimNode>(sc, configs[k], plan, devices != nullptr, o, app::wall_stamp,
                                                     N::OperatorSimNode::kStartAtFirstTick);
       p->share_attention(attention, static_cast<int>(k), fleet[k].substr(1));
       return p;
@@ -67,7 +144,19 @@ int serve_fleet(const app::ComponentArgs& args, const std::vector<std::string>& 
   binders.front()->serve_parameters(args.name, args.config, args.overrides);
   std::vector<std::thread> loops;
   for (std::size_t k = 1; k < binders.size(); ++k) loops.emplace_back([&, k] { binders[k]->run(); });
-  binders.front()->run();
+  const double t0 = app::mono_now();
+  binders.front()->run([&] {
+    if (!wearables) return false;
+    const int served = attention->served();
+    const double t = app::mono_now();
+    if (served < 0) {
+      wearables->serve(served, nullptr, t, t0);
+    } else {
+      std::lock_guard<std::mutex> lock(binders[static_cast<std::size_t>(served)]->guard().mutex());
+      wearables->serve(served, nodes[static_cast<std::size_t>(served)], t, t0);
+    }
+    return false;
+  });
   for (auto& l : loops) l.join();
   int reselections = 0;
   std::string first = "[";
@@ -87,6 +176,7 @@ int serve_fleet(const app::ComponentArgs& args, const std::vector<std::string>& 
   node.set_exit_stat("first_target_after_s", v);
   node.set_exit_stat("first_target_after_s_per_uav", first + "]");
   node.set_exit_stat("services", std::to_string(attention->handovers()));
+  if (wearables) node.set_exit_stat("station_taps", std::to_string(wearables->taps()));
   return 0;
 }
 
@@ -120,7 +210,8 @@ int operator_sim_main(int argc, char** argv) {
   args.parser.option("--fleet", "NS,NS,...",
                      "one supervisor for several UAVs, each run under its namespace (e.g. /uav1,/uav2; UAV K\n"
                      "flies the plan of --seed + K - 1): it serves one UAV at a time, the others wait (not\n"
-                     "with --ns or --devices)",
+                     "with --ns); with --devices one suit and Myo for all, through a fleet's operator station\n"
+                     "(supervision_router): it double-taps until the station supervises the UAV it serves",
                      &fleet_list);
   args.parser.option("--fleet-scenarios", "FILE,FILE,...",
                      "with --fleet: each UAV's own scenario, one per namespace in --fleet's order (a room the\n"
@@ -133,7 +224,6 @@ int operator_sim_main(int argc, char** argv) {
     const app::OperatorConfig cfg =
         app::operator_config(bilateral::io::YamlDoc::load(args.config), sc, profile, args.overrides);
     if (!fleet_list.empty()) {
-      if (devices) throw bilateral::io::ConfigError("--fleet", "", "excludes --devices (one suit and Myo per run)");
       if (!args.node.ns.empty())
         throw bilateral::io::ConfigError("--fleet", "", "excludes --ns (it names the namespaces)");
       const std::vector<std::string> fleet = app::fleet_namespaces("--fleet", fleet_list);
@@ -154,7 +244,10 @@ int operator_sim_main(int argc, char** argv) {
       std::vector<app::OperatorConfig> configs;
       for (const app::Scenario& s : scenarios)
         configs.push_back(app::operator_config(bilateral::io::YamlDoc::load(args.config), s, profile, args.overrides));
-      return serve_fleet(args, fleet, scenarios, configs, trials, seed);
+      for (int port : {mvn_port, myo_port})
+        if (port < 1 || port > 65535) throw bilateral::io::ConfigError("--mvn-port/--myo-port", "", "must be 1..65535");
+      const DeviceEndpoints at{device_host, mvn_port, myo_port};
+      return serve_fleet(args, fleet, scenarios, configs, trials, seed, devices ? &at : nullptr);
     }
     if (!fleet_scenarios.empty())
       throw bilateral::io::ConfigError("--fleet-scenarios", "", "needs --fleet (the namespaces it belongs to)");
