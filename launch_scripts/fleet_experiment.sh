@@ -61,7 +61,8 @@
 #                        the operator station and given to the supervised UAV by the fleet's
 #                        operator station (supervision_router): the supervisor double-taps until
 #                        the station supervises the UAV it serves; at most 8 UAVs; not with
-#                        --operator-per-uav or --secure; the JSON line adds "station"
+#                        --operator-per-uav; with --secure the station's processes run as the
+#                        fleet's own identities (DIR/fleet); the JSON line adds "station"
 #   --gui                one GUI for the whole fleet on the operator station (gui --fleet): every
 #                        UAV in one map, keys 1-9 select the one supervised; a window with a
 #                        display, else headless frames in DIR/gui/ and DIR/gui_last.png
@@ -111,7 +112,6 @@ esac
 if [ "$devices" = 1 ]; then
   [ "$one_operator" != 0 ] || die "--devices: one supervisor wears the suit and Myo (not with --operator-per-uav)"
   one_operator=1
-  [ -z "$secure" ] || die "--devices: the operator station's processes have no DDS Security identities yet (not with --secure)"
   [ "$uavs" -le 8 ] || die "--devices: the armband taps a UAV's number up to 8 (--uavs 1-8)"
 fi
 if [ "$shared_room" = 1 ]; then
@@ -150,6 +150,8 @@ if [ -n "$secure" ]; then
     if [ -d "$secure/fleet/enclaves" ]; then
       grep -q "rt/uav$uavs/" "$secure/fleet/enclaves/operator_sim/.subscribe" ||
         die "--secure: $secure/fleet was made for fewer than $uavs UAVs; give a new folder"
+      [ -d "$secure/fleet/enclaves/supervision_router" ] ||
+        die "--secure: $secure/fleet has no operator station identities (made by an older keystore.sh); give a new folder"
     else
       "$root/launch_scripts/keystore.sh" init "$secure/fleet" --fleet "$(seq -s, -f "/uav%g" "$uavs")" \
         --ca "$secure/ca" > /dev/null || die "cannot make the fleet's keystore $secure/fleet"
@@ -255,16 +257,18 @@ if [ "$local_run" = 0 ]; then
   on_operator_station=(ip netns exec "${test_host[2]}")
   dds_station_args=(--profile "$profile" --profiles-file "$out/test_hosts_profiles.xml")
 fi
+station_secure=()
+[ "$devices" = 1 ] && [ "${fleet_ca:-0}" = 1 ] && station_secure=(--secure "$secure/fleet")
 if [ "$devices" = 1 ]; then
   # The operator station's own processes: the suit's and the Myo's drivers (as for one UAV, no
   # namespace) and the station that gives them to the supervised UAV.
-  "${on_operator_station[@]}" "$bin/xsens_driver" "${dds_station_args[@]}" --bind "$device_host" --port 9763 \
+  "${on_operator_station[@]}" "$bin/xsens_driver" "${dds_station_args[@]}" "${station_secure[@]}" --bind "$device_host" --port 9763 \
     --stats "$out/xsens_driver_stats.json" > "$out/xsens_driver.log" 2>&1 &
   station_pids+=("$!")
-  "${on_operator_station[@]}" "$bin/myo_driver" "${dds_station_args[@]}" --host "$device_host" --port 5000 \
+  "${on_operator_station[@]}" "$bin/myo_driver" "${dds_station_args[@]}" "${station_secure[@]}" --host "$device_host" --port 5000 \
     --stats "$out/myo_driver_stats.json" > "$out/myo_driver.log" 2>&1 &
   station_pids+=("$!")
-  "${on_operator_station[@]}" "$bin/supervision_router" "${dds_station_args[@]}" --fleet "$fleet_ns" \
+  "${on_operator_station[@]}" "$bin/supervision_router" "${dds_station_args[@]}" "${station_secure[@]}" --fleet "$fleet_ns" \
     --stats "$out/supervision_router_stats.json" > "$out/supervision_router.log" 2>&1 &
   station_pids+=("$!")
 fi

@@ -9,8 +9,9 @@
 #       shared room need; the path is recorded in DIR/private/ca_dir, add and rotate use it)
 #   launch_scripts/keystore.sh init DIR --fleet NS,NS,... --ca CADIR [--days N]
 #       the fleet's own identities, under the fleet's CA: operator_sim (the one supervisor,
-#       operator_sim --fleet) and gui (gui --fleet), each permitted what its node declares in
-#       every namespace listed; subjects CN=/fleet/NAME
+#       operator_sim --fleet), gui (gui --fleet) and the operator station (supervision_router,
+#       with xsens_driver, myo_driver and haptic_driver at the station's names), each permitted
+#       what its node declares in every namespace listed; subjects CN=/fleet/NAME
 #       a CA (identity and permissions CA in one, as SROS2 makes it), the governance (signed;
 #       governance.p7s: authentication and access control; governance_encrypted.p7s: payloads and
 #       metadata encrypted too), and one enclave per node of the system (the components, the
@@ -261,11 +262,19 @@ case "$cmd" in
       g="$(ns="" node_grants operator_sim)"
       op_pub="$(sed -n 's/^publish //p' <<< "$g")"$'\n'
       op_sub="$(sed -n 's/^subscribe //p' <<< "$g")"$'\n'
+      # The operator station (supervision_router): its own node at the station's names, a relay
+      # node in every namespace.
+      g="$(ns="" node_grants supervision_router)"
+      st_pub="$(sed -n 's/^publish //p' <<< "$g")"$'\n'
+      st_sub="$(sed -n 's/^subscribe //p' <<< "$g")"$'\n'
       for n in "${fleet_list[@]}"; do
         [[ "$n" =~ ^/[A-Za-z_][A-Za-z0-9_]*$ ]] || die "--fleet: '$n' is not a namespace (/uav1)"
         g="$(ns="$n" node_grants operator_sim)"
         op_pub+="$(sed -n 's/^publish //p' <<< "$g")"$'\n'
         op_sub+="$(sed -n 's/^subscribe //p' <<< "$g")"$'\n'
+        g="$(ns="$n" node_grants supervision_relay)"
+        st_pub+="$(sed -n 's/^publish //p' <<< "$g")"$'\n'
+        st_sub+="$(sed -n 's/^subscribe //p' <<< "$g")"$'\n'
         for t in /operator/select_target /operator/gesture; do gui_pub+="$(ns="$n" dds_name "$t")"$'\n'; done
         for t in /uav/state /uav/path /uav/setpoint /uav/safety_distance /uav/target /uav/warning; do
           gui_sub+="$(ns="$n" dds_name "$t")"$'\n'
@@ -273,10 +282,21 @@ case "$cmd" in
       done
       issue_identity operator_sim
       grant operator_sim "$(sort -u <<< "$op_pub" | sed '/^$/d')" "$(sort -u <<< "$op_sub" | sed '/^$/d')"
+      issue_identity supervision_router
+      grant supervision_router "$(sort -u <<< "$st_pub" | sed '/^$/d')" "$(sort -u <<< "$st_sub" | sed '/^$/d')"
+      # The station's devices, as for one UAV without a namespace: the suit, the Myo, the armband.
+      for d in xsens_driver myo_driver haptic_driver; do
+        g="$(ns="" node_grants "$d")"
+        issue_identity "$d"
+        grant "$d" "$(sed -n 's/^publish //p' <<< "$g")" "$(sed -n 's/^subscribe //p' <<< "$g")"
+      done
+      # The GUI follows the station's choice and asks it for a UAV (keys 1-9).
+      gui_pub+="$(dds_name /operator/supervise)"$'\n'
+      gui_sub+="$(dds_name /operator/supervised)"$'\n'
       issue_identity gui
       grant gui "$(printf 'ros_discovery_info\n%s' "$gui_pub" | sed '/^$/d')" \
         "$(printf 'ros_discovery_info\n%s' "$gui_sub" | sed '/^$/d')"
-      echo "keystore.sh: $ks: the fleet's operator_sim and gui for ${#fleet_list[@]} namespace(s) ($fleet)"
+      echo "keystore.sh: $ks: the fleet's operator_sim, gui, supervision_router, xsens_driver, myo_driver and haptic_driver for ${#fleet_list[@]} namespace(s) ($fleet)"
       exit 0
     fi
     nodes="$("$bin/bilateral_ports" | sed -n 's/^{"node":"\([^"]*\)".*/\1/p')"

@@ -32,7 +32,10 @@
 # the UAVs through the station, and the gestures it gave each namespace (echoed here) never
 # overlap in fist sessions. Mutation checked: a station that ignores the double tap (every
 # gesture to UAV 1) fails it: the supervisor, serving UAV 2 first, taps for it to no end and
-# neither UAV reaches.
+# neither UAV reaches. Then the same secured (devices_secure: --devices --secure, the station's
+# processes as the fleet's own identities): both reach through the station (mutation checked:
+# the station's identity without its relays' grants in the namespaces: the station cannot start
+# and neither UAV reaches).
 # Ends with one JSON line per mode. Needs root for the test hosts;
 # without it only --local runs. FLEET_CHECK_MODES (below) picks modes.
 #   fleet_experiment_check.sh FLEET_EXPERIMENT BILATERAL_TOPIC
@@ -41,8 +44,9 @@ fleet="$1" topic="$2"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 source "$(dirname "$0")/../../launch_scripts/lib/test_hosts.sh"
-modes=(--local one_operator devices secure secure_one_operator shared_room shared_room_secure)
-test_hosts_can_create && modes=(hosts --local one_operator devices secure secure_one_operator shared_room shared_room_secure)
+modes=(--local one_operator devices devices_secure secure secure_one_operator shared_room shared_room_secure)
+test_hosts_can_create && modes=(hosts --local one_operator devices devices_secure secure secure_one_operator shared_room
+  shared_room_secure)
 test_hosts_can_create && command -v fast-discovery-server > /dev/null && modes+=(discovery_server)
 # FLEET_CHECK_MODES="devices one_operator": only those modes (a developer's quick run).
 [ -n "${FLEET_CHECK_MODES:-}" ] && read -ra modes <<< "$FLEET_CHECK_MODES"
@@ -57,11 +61,19 @@ for mode in "${modes[@]}"; do
   [ "$mode" = shared_room_secure ] && extra+=(--local --shared-room --seed 2 --secure "$dir/keys_shared")
   echoes=()
   [ "$mode" = devices ] && extra+=(--local --devices)
-  if [ "$mode" = one_operator ] || [ "$mode" = devices ]; then
+  [ "$mode" = devices_secure ] && extra+=(--local --devices --secure "$dir/keys_station")
+  if [ "$mode" = one_operator ] || [ "$mode" = devices ] || [ "$mode" = devices_secure ]; then
     [ "$mode" = one_operator ] && extra+=(--local --one-operator)
     for k in 1 2; do
-      "$topic" echo /operator/gesture --ns "/uav$k" --json --timeout 200 \
-        > "$out.gestures$k" 2> /dev/null &
+      if [ "$mode" = devices_secure ]; then  # as UAV K's parameter handler, once its keystore exists
+        (
+          for _ in $(seq 200); do [ -f "$dir/keys_station/uav$k/enclaves/parameter_handler/permissions.p7s" ] && break; sleep 0.1; done
+          exec "$topic" echo /operator/gesture --ns "/uav$k" --json --timeout 200 \
+            --secure "$dir/keys_station/uav$k" --identity parameter_handler
+        ) > "$out.gestures$k" 2> /dev/null &
+      else
+        "$topic" echo /operator/gesture --ns "/uav$k" --json --timeout 200 > "$out.gestures$k" 2> /dev/null &
+      fi
       echoes+=($!)
     done
   fi
@@ -130,7 +142,7 @@ if mode == "secure":
         except (OSError, ValueError):
             return None
     secured = {"stranger_echo_rc": rc_of("stranger"), "own_identity_echo_rc": rc_of("own")}
-if mode in ("one_operator", "devices"):
+if mode in ("one_operator", "devices", "devices_secure"):
     e1, e2 = gestures(1), gestures(2)
     s1, s2 = fist_sessions(e1), fist_sessions(e2)
     overlap = any(a < d and c < b for a, b in s1 for c, d in s2)
@@ -174,12 +186,12 @@ if mode.startswith("shared_room"):
 if mode in ("shared_room", "secure_one_operator"):
     op = r.get("operator") or {}
     ok = ok and r.get("operator_per_uav") is False and (op.get("services") or 0) >= 4
-if mode == "devices":
+if mode in ("devices", "devices_secure"):
     op, st = r.get("operator") or {}, r.get("station") or {}
     ok = (ok and (op.get("station_taps") or 0) >= 1 and (st.get("switches") or 0) >= 1
           and (st.get("gestures_routed") or 0) >= 4 and (st.get("hands_routed") or 0) > 0
           and (st.get("myo_routed") or 0) > 0)
-if mode in ("one_operator", "devices"):
+if mode in ("one_operator", "devices", "devices_secure"):
     op = r.get("operator") or {}
     ok = (ok and r.get("operator_per_uav") is False and (op.get("services") or 0) >= 4
           and min(one_at_a_time["fist_sessions"]) >= 1 and not one_at_a_time["overlap"]

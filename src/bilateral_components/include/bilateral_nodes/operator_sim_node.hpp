@@ -37,6 +37,7 @@ class OperatorSimNode {
     b.input(topics::kHaptic, &OperatorSimNode::on_haptic);
     b.input(topics::kWarning, &OperatorSimNode::on_warning);
     b.input(topics::kTarget, &OperatorSimNode::on_target);
+    b.input(topics::kSupervised, &OperatorSimNode::on_supervised);
     b.tick(&OperatorSimNode::tick);
   }
   struct Outputs {
@@ -57,6 +58,11 @@ class OperatorSimNode {
   void on_warning(const bilateral_msgs::msg::Warning& w, double t);
   /// The task manager's target: the last selection was taken up.
   void on_target(const geometry_msgs::msg::PointStamped& target, double t);
+  /// A fleet's operator station says which UAV its devices serve (operator_sim --fleet
+  /// --devices: the supervisor acts for a UAV only once the station supervises it).
+  void on_supervised(const bilateral_msgs::msg::SupervisedUav& s) { station_uav_ = s.uav(); }
+  /// The namespace the station supervises ("" before it said).
+  const std::string& station_uav() const { return station_uav_; }
   void tick(double t);
   /// One of a fleet served by one supervisor: this node acts only while `attention` serves
   /// `uav` (operator_sim --fleet); without it, always.
@@ -102,6 +108,7 @@ class OperatorSimNode {
   std::shared_ptr<Attention> attention_;
   int uav_ = 0;
   std::string who_;  // "uav2: " in the log of a fleet's supervisor
+  std::string station_uav_;
   core::Vec2 hand_;
   double select_t_ = -1;   // fingers-spread pending at this time
   double release_t_ = -1;  // back to rest at this time

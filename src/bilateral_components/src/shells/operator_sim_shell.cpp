@@ -7,7 +7,6 @@
 // streamer (bilateral_device_emulation/operator_wearables.hpp), so xsens_driver and myo_driver
 // are in the loop exactly as with the real suit. Its ports are its node class's declaration.
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -53,35 +52,39 @@ struct DeviceEndpoints {
 // With devices (--fleet --devices): one suit and one Myo for the whole fleet, read by
 // xsens_driver and myo_driver and given to the supervised UAV by the operator station
 // (supervision_router). The supervisor acts for the UAV it serves only once the station
-// supervises it (/operator/supervised: the Attention's gate), and double-taps until it does
-// (StationTaps); the suit shows the served UAV's hand, the Myo its pose and roll.
+// supervises it (/operator/supervised, an input of every OperatorSimNode; the Attention's gate),
+// and double-taps until it does (StationTaps); the suit shows the served UAV's hand, the Myo its
+// pose and roll.
 class FleetWearables {
  public:
-  FleetWearables(bd::Node& node, const DeviceEndpoints& at, std::size_t fleet_size, N::Attention& attention)
-      : fleet_size_(fleet_size),
+  FleetWearables(const DeviceEndpoints& at, std::vector<std::string> fleet)
+      : fleet_(std::move(fleet)),
         mvn_sock_("0.0.0.0", 0),
         mvn_to_(pr::UdpSocket::address(at.host, static_cast<uint16_t>(at.mvn_port))),
-        myo_sock_(at.host, static_cast<uint16_t>(at.myo_port)),
-        station_(node, bd::topics::kSupervised.name, bd::topics::kSupervised.qos,
-                 [this](const bilateral_msgs::msg::SupervisedUav& s) {
-                   if (s.index() >= 1 && s.index() <= fleet_size_) supervised_ = s.index() - 1;
-                 }) {
-    attention.set_gate([this](int uav) { return supervised_.load() == uav && !tapping(); });
+        myo_sock_(at.host, static_cast<uint16_t>(at.myo_port)) {
     LOG_INFO("devices: MVN stream to " << at.host << ":" << at.mvn_port << ", Myo streamer on " << at.host << ":"
                                        << at.myo_port << ", one suit and Myo for the fleet's operator station");
+  }
+  /// Whether UAV k's node (its station_uav()) may act: the station supervises it, no tap held.
+  bool ready(std::size_t k, const N::OperatorSimNode& n) const {
+    std::lock_guard<std::mutex> l(m_);
+    return n.station_uav() == fleet_[k] && !taps_.tapping(app::mono_now());
   }
   /// Serves the devices at t from the served UAV's node (nullptr: nobody is served).
   void serve(int served, const N::OperatorSimNode* n, double t, double t0) {
     uint8_t pose = 0;
     int roll = 9;
+    int supervised = -1;
     if (n) {
       hand_ = n->hand();
       pose = n->pose();
       roll = n->roll();
+      for (std::size_t k = 0; k < fleet_.size(); ++k)
+        if (fleet_[k] == n->station_uav()) supervised = static_cast<int>(k);
     }
     {
       std::lock_guard<std::mutex> l(m_);
-      if (auto tap = taps_.pose(served, supervised_.load(), t)) pose = *tap;
+      if (auto tap = taps_.pose(served, supervised, t)) pose = *tap;
     }
     for (const auto& bytes : wearables_.suit_sample(hand_.x(), hand_.y(), static_cast<uint32_t>((t - t0) * 1000)))
       mvn_sock_.send_to(mvn_to_, bytes.data(), bytes.size());
@@ -99,17 +102,11 @@ class FleetWearables {
   }
 
  private:
-  bool tapping() const {
-    std::lock_guard<std::mutex> l(m_);
-    return taps_.tapping(app::mono_now());
-  }
   mutable std::mutex m_;  // taps_: served from the first binder's loop, read by every UAV's gate
-  const std::size_t fleet_size_;
+  const std::vector<std::string> fleet_;
   pr::UdpSocket mvn_sock_;
   sockaddr_in mvn_to_;
   pr::UdpSocket myo_sock_;
-  std::atomic<int> supervised_{-1};
-  bd::Subscriber<bilateral_msgs::msg::SupervisedUav> station_;
   N::StationTaps taps_;
   bilateral::device_side::OperatorWearables wearables_;
   core::Vec2 hand_ = core::Vec2::Zero();
@@ -121,7 +118,7 @@ int serve_fleet(const app::ComponentArgs& args, const std::vector<std::string>& 
   bd::Node node(args.node);
   auto attention = std::make_shared<N::Attention>();
   std::unique_ptr<FleetWearables> wearables;
-  if (devices) wearables = std::make_unique<FleetWearables>(node, *devices, fleet.size(), *attention);
+  if (devices) wearables = std::make_unique<FleetWearables>(*devices, fleet);
   std::vector<std::unique_ptr<app::DdsBinder>> binders;
   std::vector<N::OperatorSimNode*> nodes;
   for (std::size_t k = 0; k < fleet.size(); ++k) {
@@ -139,6 +136,10 @@ int serve_fleet(const app::ComponentArgs& args, const std::vector<std::string>& 
     });
     nodes.push_back(&n);
   }
+  // Called in UAV k's tick, under its binder's lock: its node's state may be read.
+  if (wearables)
+    attention->set_gate(
+        [&](int k) { return wearables->ready(static_cast<std::size_t>(k), *nodes[static_cast<std::size_t>(k)]); });
   LOG_INFO("one supervisor for " << fleet.size() << " UAV(s), " << trials << " target(s) each, input "
                                  << configs.front().target_input);
   binders.front()->serve_parameters(args.name, args.config, args.overrides);

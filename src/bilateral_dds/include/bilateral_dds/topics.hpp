@@ -50,10 +50,11 @@ inline constexpr Topic<HapticCue> kHaptic{"/operator/haptic", QosClass::Event, "
 inline constexpr Topic<geometry_msgs::msg::PointStamped> kSelectTarget{"/operator/select_target", QosClass::Event,
                                                                        "event", "gui / operator_sim"};
 // A fleet's operator station (supervision_router): which UAV the one suit, Myo and armband
-// serve, and the GUI's request to change it.
+// serve, and the GUI's request to change it. The station's own topics: fleet-wide, a node bound
+// under a UAV's namespace (the simulated supervisor's) reads the station's one choice.
 inline constexpr Topic<SupervisedUav> kSupervised{"/operator/supervised", QosClass::Latched, "on change",
-                                                  "supervision_router"};
-inline constexpr Topic<SupervisedUav> kSupervise{"/operator/supervise", QosClass::Event, "event", "gui"};
+                                                  "supervision_router", true};
+inline constexpr Topic<SupervisedUav> kSupervise{"/operator/supervise", QosClass::Event, "event", "gui", true};
 // The fleet's shared topic: each UAV's planner publishes where its UAV is (its state, at
 // path_generator.fleet_rate_hz) and keeps apart from the others.
 inline constexpr Topic<FleetPosition> kFleetPosition{"/fleet/position", QosClass::StateStream, "50 Hz",
