@@ -166,11 +166,14 @@ SetpointOutput SetpointSelector::update(const Vec2& x_c, double t) {
     out.x_p = out.x_sp = *hold_;
     return out;
   }
-  // Target reached: hold the target.
+  // Target reached: hold the target, where the way to it keeps r_i from every obstacle; else
+  // hold where x_c is (relocated out of the r_s band). Within the target tolerance the UAV has
+  // arrived; the last centimetres to the exact goal are not worth a contact: in a fleet another
+  // UAV may have stopped beside that goal (its disc is in the map) after this one arrived.
   if ((x_c - path_.back()).norm() < p_.target_tolerance) {
     out.target_reached = true;
     out.path_index = path_.size() - 1;
-    out.x_p = path_.back();
+    out.x_p = map_->d_obs(out.x_c, path_.back()) > limits_.r_i ? path_.back() : out.x_c;
     out.x_sp = limit_r_max(out.x_c, out.x_p, p_.r_max, &out.r_max_limited);
     if (!reached_) {
       reached_ = true;

@@ -203,6 +203,30 @@ TEST(SetpointSelector, AHelpRequestStaysThroughHoverDriftReplansAndRsStepsUntilT
 }
 
 // Holding a reached target asks for nothing, however the UAV drifts about it.
+// A fleet (the three-UAV graze traced in docs/performance.md): this UAV has arrived, within the
+// target tolerance, and another UAV has stopped beside its exact goal (its disc of 0.26 m, in
+// the map). Going on to the goal would push into it: the selector holds where the UAV is; with
+// the way to the goal clear by r_i it holds the goal as before.
+TEST(SetpointSelector, AnArrivedUavHoldsShortOfAGoalAnotherUavStandsBeside) {
+  const auto room = open_room();
+  const Vec2 goal(6, 2), arrived(5.9, 2.0);
+  const auto beside = room.with_discs({{Vec2(6.5, 2.0), 0.26}});  // 0.24 m from the goal
+  core::SetpointSelectorParams p;
+  p.target_tolerance = 0.15;
+  for (const bool other_there : {false, true}) {
+    const core::ObstacleMap& map = other_there ? beside : room;
+    core::SetpointSelector sel(map, p, 0.31, kLimits);
+    sel.set_path(line(Vec2(2, 2), goal, 40), 0.0);
+    const auto out = sel.update(arrived, 1.0);
+    ASSERT_TRUE(out.target_reached);
+    if (other_there) {
+      EXPECT_NEAR((out.x_sp - arrived).norm(), 0.0, 1e-9) << "held where it arrived, not pushed into the other";
+    } else {
+      EXPECT_NEAR((out.x_sp - goal).norm(), 0.0, 1e-9) << "the goal held, as for one UAV";
+    }
+  }
+}
+
 TEST(SetpointSelector, HoldingAReachedTargetNeverAsksForHelp) {
   const auto map = open_room();
   core::SetpointSelectorParams p;
