@@ -1,6 +1,7 @@
 #include "bilateral_app/scenario.hpp"
 
 #include <cstdio>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -165,7 +166,7 @@ std::vector<TrialPlan> fleet_trial_plans(const Scenario& s, int uavs, uint64_t s
   if (s.regions.size() != 2) throw io::ConfigError(s.file, "trial_regions", "needed for a fleet's trials");
   std::mt19937_64 rng(seed);
   const double clearance = s.trial_point_clearance(), spacing = fleet_spacing(s);
-  auto draw = [&](const TrialRegion& r, const std::vector<core::Vec2>& taken) {
+  auto draw = [&](const TrialRegion& r, const std::vector<core::Vec2>& taken) -> std::optional<core::Vec2> {
     std::uniform_real_distribution<double> ux(r.min.x(), r.max.x()), uy(r.min.y(), r.max.y());
     for (int attempt = 0; attempt < 10000; ++attempt) {
       const core::Vec2 p(ux(rng), uy(rng));
@@ -174,22 +175,35 @@ std::vector<TrialPlan> fleet_trial_plans(const Scenario& s, int uavs, uint64_t s
       for (const auto& q : taken) apart = apart && (p - q).norm() >= spacing;
       if (apart) return p;
     }
-    throw io::ConfigError(s.file, "trial_regions",
-                          "cannot hold " + std::to_string(uavs) + " UAVs " + std::to_string(spacing) +
-                              " m apart (2 uav_radius + hard_clearance) with clearance " + std::to_string(clearance) +
-                              " m");
+    return std::nullopt;
   };
   const TrialRegion& from = s.regions[upward ? 0 : 1];
   const TrialRegion& to = s.regions[upward ? 1 : 0];
-  std::vector<core::Vec2> starts, targets;
-  std::vector<TrialPlan> plans(static_cast<std::size_t>(uavs));
-  for (auto& plan : plans) {
-    starts.push_back(draw(from, starts));
-    targets.push_back(draw(to, targets));
-    plan.start = Eigen::Vector3d(starts.back().x(), starts.back().y(), s.start.z());
-    plan.targets = {targets.back()};
+  // Points are placed one after the other; the first ones may leave no room for the last (four
+  // UAVs in the door room's regions: about one trial in 500). Then the whole set is drawn again,
+  // from where the generator is: a set placed at the first round is the same as ever.
+  for (int round = 0; round < 100; ++round) {
+    std::vector<core::Vec2> starts, targets;
+    std::vector<TrialPlan> plans(static_cast<std::size_t>(uavs));
+    bool placed = true;
+    for (auto& plan : plans) {
+      const auto a = draw(from, starts);
+      const auto b = a ? draw(to, targets) : std::nullopt;
+      if (!a || !b) {
+        placed = false;
+        break;
+      }
+      starts.push_back(*a);
+      targets.push_back(*b);
+      plan.start = Eigen::Vector3d(a->x(), a->y(), s.start.z());
+      plan.targets = {*b};
+    }
+    if (placed) return plans;
   }
-  return plans;
+  throw io::ConfigError(s.file, "trial_regions",
+                        "cannot hold " + std::to_string(uavs) + " UAVs " + std::to_string(spacing) +
+                            " m apart (2 uav_radius + hard_clearance) with clearance " + std::to_string(clearance) +
+                            " m (100 placements tried)");
 }
 
 }  // namespace bilateral::app

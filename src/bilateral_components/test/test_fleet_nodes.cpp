@@ -295,3 +295,22 @@ TEST(FleetReferee, TwoDiscsTouchingIsACrashMeasuredFromBothStates) {
   EXPECT_TRUE(v.uav_contact);
   EXPECT_LT(v.min_separation, 0.0);
 }
+
+// Four UAVs' starts and targets in the door room's regions: placed one after the other, the
+// first ones can leave no room for the last (one trial of `monte_carlo --uavs 4 --trials 500
+// --seed 2` stopped the whole run so); the set is then drawn again. Every seed of a range gets
+// its four pairs, each 2 uav_radius + hard_clearance apart.
+TEST(FleetTrials, EverySeedPlacesFourUavsApartInTheDoorRoom) {
+  const app::Scenario sc = door();
+  const double spacing = 2 * sc.uav_radius + sc.hard_clearance;
+  for (uint64_t seed = 0; seed < 3000; ++seed) {
+    std::vector<app::TrialPlan> plans;
+    ASSERT_NO_THROW(plans = app::fleet_trial_plans(sc, 4, seed, seed % 2 == 0)) << "seed " << seed;
+    ASSERT_EQ(plans.size(), 4u);
+    for (std::size_t a = 0; a < plans.size(); ++a)
+      for (std::size_t b = a + 1; b < plans.size(); ++b) {
+        ASSERT_GE((plans[a].start - plans[b].start).head<2>().norm(), spacing - 1e-12) << "seed " << seed;
+        ASSERT_GE((plans[a].targets[0] - plans[b].targets[0]).norm(), spacing - 1e-12) << "seed " << seed;
+      }
+  }
+}
