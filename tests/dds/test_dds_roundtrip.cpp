@@ -77,7 +77,7 @@ TEST(DdsRoundTrip, EveryMessageTypeRoundTripsExactlyThroughAnotherProcess) {
     using T = typename decltype(tag)::type;
     expect_round_trip<T>(node, 7 * ++types);
   });
-  EXPECT_EQ(types, 49) << "every IDL struct is exercised (the contract and ROS 2 standard types, and the ROS 2 graph "
+  EXPECT_EQ(types, 50) << "every IDL struct is exercised (the contract and ROS 2 standard types, and the ROS 2 graph "
                           "and parameter-service types)";
   EXPECT_TRUE(peer.running()) << peer.log();
   EXPECT_EQ(peer.stop(), 0) << "peer must exit cleanly on SIGTERM\n" << peer.log();
