@@ -68,8 +68,8 @@ class Attention {
 /// --devices, docs/components.md "A fleet's operator station"): while the UAV it serves is not
 /// the one the station supervises, it double-taps, the pose held kHoldS so the Myo streamer's
 /// 10 Hz poll sees it, then rests kSettleS for the station's answer before it taps again. Once the
-// station answers, the served UAV's own pose is shown at once (a fingers-spread made then must
-// not be hidden by the rest).
+/// station answers, the served UAV's own pose is shown at once (a fingers-spread made then must
+/// not be hidden by the rest).
 class StationTaps {
  public:
   static constexpr double kHoldS = 0.3, kSettleS = 0.6;

@@ -37,12 +37,6 @@ namespace N = bilateral::nodes;
 namespace bilateral::shells {
 namespace {
 
-// --fleet: one supervisor for several UAVs, each run under its namespace. One participant (no
-// namespace of its own), one OperatorSimNode per UAV bound under the UAV's namespace, UAV K
-// flying the plan of seed + K - 1 of its scenario (as launch_scripts/fleet_experiment.sh seeds
-// its runs; in a shared room each UAV's scenario has its own start and target), all sharing one
-// Attention: the operator serves one UAV at a time. The nodes keep references to their scenario
-// and configuration: both vectors are complete before the first node is made.
 // Where the emulated devices of --devices are served.
 struct DeviceEndpoints {
   std::string host;
@@ -112,6 +106,12 @@ class FleetWearables {
   core::Vec2 hand_ = core::Vec2::Zero();
 };
 
+// --fleet: one supervisor for several UAVs, each run under its namespace. One participant (no
+// namespace of its own), one OperatorSimNode per UAV bound under the UAV's namespace, UAV K
+// flying the plan of seed + K - 1 of its scenario (as launch_scripts/fleet_experiment.sh seeds
+// its runs; in a shared room each UAV's scenario has its own start and target), all sharing one
+// Attention: the operator serves one UAV at a time. The nodes keep references to their scenario
+// and configuration: both vectors are complete before the first node is made.
 int serve_fleet(const app::ComponentArgs& args, const std::vector<std::string>& fleet,
                 const std::vector<app::Scenario>& scenarios, const std::vector<app::OperatorConfig>& configs,
                 int trials, int seed, const DeviceEndpoints* devices) {
@@ -224,6 +224,8 @@ int operator_sim_main(int argc, char** argv) {
     const app::Scenario sc = app::load_scenario(scenario_file);
     const app::OperatorConfig cfg =
         app::operator_config(bilateral::io::YamlDoc::load(args.config), sc, profile, args.overrides);
+    for (int port : {mvn_port, myo_port})
+      if (port < 1 || port > 65535) throw bilateral::io::ConfigError("--mvn-port/--myo-port", "", "must be 1..65535");
     if (!fleet_list.empty()) {
       if (!args.node.ns.empty())
         throw bilateral::io::ConfigError("--fleet", "", "excludes --ns (it names the namespaces)");
@@ -245,17 +247,12 @@ int operator_sim_main(int argc, char** argv) {
       std::vector<app::OperatorConfig> configs;
       for (const app::Scenario& s : scenarios)
         configs.push_back(app::operator_config(bilateral::io::YamlDoc::load(args.config), s, profile, args.overrides));
-      for (int port : {mvn_port, myo_port})
-        if (port < 1 || port > 65535) throw bilateral::io::ConfigError("--mvn-port/--myo-port", "", "must be 1..65535");
       const DeviceEndpoints at{device_host, mvn_port, myo_port};
       return serve_fleet(args, fleet, scenarios, configs, trials, seed, devices ? &at : nullptr);
     }
     if (!fleet_scenarios.empty())
       throw bilateral::io::ConfigError("--fleet-scenarios", "", "needs --fleet (the namespaces it belongs to)");
     const app::TrialPlan plan = app::make_trial_plan(sc, trials, static_cast<uint64_t>(seed));
-
-    for (int port : {mvn_port, myo_port})
-      if (port < 1 || port > 65535) throw bilateral::io::ConfigError("--mvn-port/--myo-port", "", "must be 1..65535");
     bd::Node node(args.node);
     app::DdsBinder binder(node);
     // With --devices the operator topics come from the drivers reading the emulated devices.
