@@ -136,6 +136,7 @@ std::vector<TrialVerdict> LockstepRunner::run_series(const TrialPlan& plan, uint
 
 std::vector<TrialVerdict> LockstepRunner::run_fleet_trial(int k, uint64_t seed, int uavs) {
   const uint64_t trial_seed = seed * 1000003ull + static_cast<uint64_t>(k);
+  if (cfg_.trace) *cfg_.trace << "fleet trial " << k << " (" << uavs << " UAVs)\n";
   return run_fleet(fleet_trial_plans(sc_, uavs, trial_seed, k % 2 == 0), seed * 7919ull + static_cast<uint64_t>(k));
 }
 
@@ -175,6 +176,24 @@ std::vector<TrialVerdict> LockstepRunner::run_fleet(const std::vector<TrialPlan>
     f.monitor = &b.bind<N::MissionMonitorNode>(
         [&](N::MissionMonitorNode::Outputs) { return std::make_unique<N::MissionMonitorNode>(room, plan, mo, 0.0); },
         0.0057 + shift);
+  }
+  if (cfg.trace) {  // as for one UAV, each line naming its UAV (the fleet's lines interleave)
+    namespace T = bilateral::dds::topics;
+    std::ostream& tr = *cfg.trace;
+    for (std::size_t u = 0; u < plans.size(); ++u) {
+      const std::string ns = "/uav" + std::to_string(u + 1);
+      bus.subscribe<bilateral_msgs::msg::Warning>(ns + T::kWarning.name, [&tr, ns](const auto& w, double t) {
+        tr << ns << " t=" << t << " warning " << int(w.code()) << (w.active() ? " on" : " off") << " (" << w.source()
+           << ": " << w.text() << ")\n";
+      });
+      bus.subscribe<bilateral_msgs::msg::SafetyDistance>(
+          ns + T::kSafetyDistance.name, [&tr, ns](const auto& r, double t) {
+            tr << ns << " t=" << t << " r_s=" << r.r_s() << " level " << int(r.level()) << "\n";
+          });
+      bus.subscribe<geometry_msgs::msg::PointStamped>(ns + T::kTarget.name, [&tr, ns](const auto& p, double t) {
+        tr << ns << " t=" << t << " target (" << p.point().x() << ", " << p.point().y() << ")\n";
+      });
+    }
   }
   for (auto& f : fleet) f.binder->start();
   using Status = N::MissionMonitorNode::Status;
