@@ -169,16 +169,22 @@ TEST(GuiProcess, WindowModeRunsOnTheOffscreenPlatform) {
   EXPECT_GE(std::atoi(g.log().c_str() + p + 5), 10) << g.log();
 }
 
+namespace {
+// The first click published into UAV ns's namespace (/operator/select_target), within timeout_s.
+std::unique_ptr<ChildProcess> click_echo(const std::string& ns, int timeout_s, const std::string& log) {
+  return std::make_unique<ChildProcess>(
+      std::vector<std::string>{BILATERAL_TOPIC, "echo", "/operator/select_target", "--ns", ns, "--json", "--count", "1",
+                               "--timeout", std::to_string(timeout_s)},
+      temp_path(log));
+}
+}  // namespace
+
 TEST(GuiProcess, AFleetGuiShowsEveryUavAndClicksGoToTheSelectedOne) {
   const gui::View view(door().bounds(), 800, gui::fleet_status_px(2));
   const cv::Point c = view.px(core::Vec2(4.0, 5.0));
   const std::string snap = temp_path("gui_fleet.png");
-  ChildProcess echo2({BILATERAL_TOPIC, "echo", "/operator/select_target", "--ns", "/uav2", "--json", "--count", "1",
-                      "--timeout", "15"},
-                     temp_path("fleet_echo2.log"));
-  ChildProcess echo1(
-      {BILATERAL_TOPIC, "echo", "/operator/select_target", "--ns", "/uav1", "--json", "--count", "1", "--timeout", "8"},
-      temp_path("fleet_echo1.log"));
+  auto echo2 = click_echo("/uav2", 15, "fleet_echo2.log");
+  auto echo1 = click_echo("/uav1", 8, "fleet_echo1.log");
   ChildProcess g({GUI, "--headless", "--scenario", SCENARIO, "--config", PLANNER_CONFIG, "--fleet", "/uav1,/uav2",
                   "--select", "2", "--duration", "6", "--click", std::to_string(c.x) + "," + std::to_string(c.y),
                   "--click-at", "3", "--snapshot", snap},
@@ -197,10 +203,10 @@ TEST(GuiProcess, AFleetGuiShowsEveryUavAndClicksGoToTheSelectedOne) {
                                  "--keep-alive", "5"},
         temp_path(std::string("fleet_rs") + (ns + 1) + ".log")));
   }
-  ASSERT_EQ(echo2.wait(20), 0) << echo2.log() << g.log();
-  EXPECT_NE(echo1.wait(20), 0) << "the unselected UAV gets no target: " << echo1.log();
+  ASSERT_EQ(echo2->wait(20), 0) << echo2->log() << g.log();
+  EXPECT_NE(echo1->wait(20), 0) << "the unselected UAV gets no target: " << echo1->log();
   EXPECT_EQ(g.wait(20), 0) << g.log();
-  const std::string json = last_json_line(echo2.log());
+  const std::string json = last_json_line(echo2->log());
   const auto pos = json.find("\"point\":");
   ASSERT_NE(pos, std::string::npos) << json;
   EXPECT_NEAR(json_number(json.substr(pos), "x"), 4.0, 2.0 / view.scale());
@@ -222,18 +228,14 @@ TEST(GuiProcess, AFleetGuiFollowsTheOperatorStationsChoice) {
       {BILATERAL_TOPIC, "pub", "/operator/supervised",
        "{index: 2, uav: /uav2, fleet_size: 2, reason: 1, switch_number: 1}", "--wait-match", "0", "--keep-alive", "20"},
       temp_path("follow_station.log"));
-  ChildProcess echo2({BILATERAL_TOPIC, "echo", "/operator/select_target", "--ns", "/uav2", "--json", "--count", "1",
-                      "--timeout", "15"},
-                     temp_path("follow_echo2.log"));
-  ChildProcess echo1(
-      {BILATERAL_TOPIC, "echo", "/operator/select_target", "--ns", "/uav1", "--json", "--count", "1", "--timeout", "8"},
-      temp_path("follow_echo1.log"));
+  auto echo2 = click_echo("/uav2", 15, "follow_echo2.log");
+  auto echo1 = click_echo("/uav1", 8, "follow_echo1.log");
   ChildProcess g(
       {GUI, "--headless", "--scenario", SCENARIO, "--config", PLANNER_CONFIG, "--fleet", "/uav1,/uav2", "--select", "1",
        "--duration", "6", "--click", std::to_string(c.x) + "," + std::to_string(c.y), "--click-at", "3"},
       temp_path("follow_gui.log"));
-  ASSERT_EQ(echo2.wait(20), 0) << "the click went to the station's UAV 2: " << echo2.log() << g.log();
-  EXPECT_NE(echo1.wait(20), 0) << "UAV 1, selected at start, gets no target: " << echo1.log();
+  ASSERT_EQ(echo2->wait(20), 0) << "the click went to the station's UAV 2: " << echo2->log() << g.log();
+  EXPECT_NE(echo1->wait(20), 0) << "UAV 1, selected at start, gets no target: " << echo1->log();
   EXPECT_EQ(g.wait(20), 0) << g.log();
   station.stop();
 }
